@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.25)
+project(phugoid VERSION 0.1.0 DESCRIPTION "Quantitative study of an airplane's phugoid motion" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PHUGOID_WERROR "Treat compiler warnings as errors" OFF)
+option(PHUGOID_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PHUGOID_BUILD_TESTS "Build the tests" ON)
+option(PHUGOID_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+
+# All dependencies come from Debian packages (scripts/install-deps.sh); nothing is downloaded.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(yaml-cpp 0.7 REQUIRED CONFIG)
+find_package(fmt 9 REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+
+add_library(phugoid_warnings INTERFACE)
+target_compile_options(phugoid_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wold-style-cast
+  -Wdouble-promotion -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual -Wnull-dereference
+  -Wimplicit-fallthrough $<$<BOOL:${PHUGOID_WERROR}>:-Werror>)
+
+add_library(phugoid_options INTERFACE)
+if(PHUGOID_SANITIZE)
+  target_compile_options(phugoid_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                  -fno-sanitize-recover=all)
+  target_link_options(phugoid_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Pure computation: Eigen only, no I/O.
+add_library(phugoid_core STATIC
+  src/core/atmosphere.cpp
+  src/core/trim.cpp
+  src/core/linear_model.cpp
+  src/core/modes.cpp
+  src/core/approximations.cpp
+  src/core/response.cpp
+  src/core/analysis.cpp)
+target_include_directories(phugoid_core PUBLIC src)
+target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE phugoid_warnings)
+
+# Input (YAML, units) and rendering (table, CSV, JSON).
+add_library(phugoid_io STATIC
+  src/io/input_error.cpp
+  src/io/units.cpp
+  src/io/case_loader.cpp
+  src/io/number_format.cpp
+  src/io/render_analysis.cpp
+  src/io/render_atmosphere.cpp)
+target_include_directories(phugoid_io PUBLIC src)
+target_link_libraries(phugoid_io PUBLIC phugoid_core fmt::fmt nlohmann_json::nlohmann_json
+                      PRIVATE yaml-cpp phugoid_warnings)
+target_compile_definitions(phugoid_io PRIVATE PHUGOID_VERSION="${PROJECT_VERSION}")
+
+# The command layer, runnable in-process (tests call it without a shell).
+add_library(phugoid_cli STATIC
+  src/cli/app.cpp
+  src/cli/output.cpp
+  src/cli/cmd_analyze.cpp
+  src/cli/cmd_atmosphere.cpp)
+target_include_directories(phugoid_cli PUBLIC src)
+target_link_libraries(phugoid_cli PUBLIC phugoid_io CLI11::CLI11 PRIVATE yaml-cpp phugoid_warnings)
+target_compile_definitions(phugoid_cli PRIVATE PHUGOID_VERSION="${PROJECT_VERSION}")
+
+add_executable(phugoid src/cli/main.cpp)
+target_link_libraries(phugoid PRIVATE phugoid_cli phugoid_warnings)
+
+if(PHUGOID_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,42 @@
+// The whole analysis of one case: atmosphere -> trim -> linear model -> roots -> approximations
+// -> free responses. A failed trim is a value (status), not an exception.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/approximations.hpp"
+#include "core/atmosphere.hpp"
+#include "core/case.hpp"
+#include "core/linear_model.hpp"
+#include "core/modes.hpp"
+#include "core/response.hpp"
+#include "core/trim.hpp"
+
+namespace phugoid {
+
+struct Analysis {
+    std::string name;
+    // Present for a case given as aircraft + condition.
+    std::optional<AtmosphereState> atmosphere;
+    std::optional<TrimResult> trim;
+    std::optional<Engine> engine;
+    // Present when the trim succeeded, or for a case given as a linear model.
+    std::optional<LinearModel> model;
+    Characteristic characteristic;
+    Roots roots;
+    ModeCharacteristics modes;
+    ModeShapes shapes;
+    Approximations approximations;
+    std::vector<FreeResponse> responses;  // one per perturbation of the case
+
+    bool ok() const { return model.has_value(); }
+};
+
+// The state vector (dV/V_e, dH, gamma) of a perturbation at the trim speed.
+Eigen::Vector3d perturbation_state(const Perturbation& p, double speed_mps);
+
+Analysis analyze(const Case& c);
+
+}  // namespace phugoid

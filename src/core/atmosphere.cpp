@@ -1,0 +1,90 @@
+#include "core/atmosphere.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+#include "core/constants.hpp"
+
+namespace phugoid {
+namespace {
+
+using constants::g0_mps2;
+using constants::R_air_J_kgK;
+
+// Layer index for an altitude: the layer above at a boundary.
+std::size_t layer_index(double altitude_m) {
+    std::size_t i = 0;
+    while (i + 1 < constants::isa_layers.size() && altitude_m >= constants::isa_layers[i + 1].base_altitude_m)
+        ++i;
+    return i;
+}
+
+struct LayerBase {
+    double temperature_K;
+    double pressure_Pa;
+};
+
+// Temperature and pressure at the base of each layer, integrated once from sea level.
+struct LayerBases {
+    std::array<LayerBase, constants::isa_layers.size()> at;
+};
+
+// Hydrostatic integration over a layer of constant lapse rate (ISO 2533 eqs. for p(H)).
+double pressure_in_layer(const LayerBase& base, double lapse_K_per_m, double dH_m) {
+    if (lapse_K_per_m == 0.0)
+        return base.pressure_Pa * std::exp(-g0_mps2 * dH_m / (R_air_J_kgK * base.temperature_K));
+    const double T = base.temperature_K + lapse_K_per_m * dH_m;
+    return base.pressure_Pa * std::pow(T / base.temperature_K, -g0_mps2 / (R_air_J_kgK * lapse_K_per_m));
+}
+
+LayerBases compute_layer_bases() {
+    LayerBases bases{};
+    bases.at[0] = {constants::T0_K, constants::p0_Pa};
+    for (std::size_t i = 1; i < constants::isa_layers.size(); ++i) {
+        const auto& below = constants::isa_layers[i - 1];
+        const double dH = constants::isa_layers[i].base_altitude_m - below.base_altitude_m;
+        bases.at[i] = {bases.at[i - 1].temperature_K + below.lapse_K_per_m * dH,
+                       pressure_in_layer(bases.at[i - 1], below.lapse_K_per_m, dH)};
+    }
+    return bases;
+}
+
+const LayerBases& layer_bases() {
+    static const LayerBases bases = compute_layer_bases();
+    return bases;
+}
+
+}  // namespace
+
+bool isa_altitude_in_range(double altitude_m) {
+    return altitude_m >= constants::isa_bottom_m && altitude_m <= constants::isa_top_m;
+}
+
+AtmosphereState isa(double altitude_m, double isa_offset_K) {
+    const std::size_t i = layer_index(altitude_m);
+    const auto& layer = constants::isa_layers[i];
+    const LayerBase& base = layer_bases().at[i];
+    const double dH = altitude_m - layer.base_altitude_m;
+
+    const double T_isa = base.temperature_K + layer.lapse_K_per_m * dH;
+    const double T = T_isa + isa_offset_K;
+    AtmosphereState s;
+    s.altitude_m = altitude_m;
+    s.temperature_K = T;
+    s.pressure_Pa = pressure_in_layer(base, layer.lapse_K_per_m, dH);
+    s.density_kg_m3 = s.pressure_Pa / (R_air_J_kgK * T);
+    // rho = p/(R T): (1/rho) d(rho)/dz = (1/p) dp/dz - (1/T) dT/dz, with dp/dz = -rho g and a real
+    // height dz = (T/T_isa) dH, so dT/dz = L T_isa/T (theory-and-errata.md §1).
+    s.rho_H_per_m = -(g0_mps2 / R_air_J_kgK + layer.lapse_K_per_m * T_isa / T) / T;
+    s.speed_of_sound_mps = std::sqrt(constants::gamma_air * R_air_J_kgK * T);
+    return s;
+}
+
+AtmosphereState atmosphere_at(const Condition& condition) {
+    AtmosphereState s = isa(condition.altitude_m, condition.isa_offset_K);
+    if (condition.atmosphere == AtmosphereModel::constant_density) s.rho_H_per_m = 0.0;
+    return s;
+}
+
+}  // namespace phugoid

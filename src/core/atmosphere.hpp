@@ -1,0 +1,29 @@
+// International Standard Atmosphere (ISO 2533 / ICAO Doc 7488), geopotential altitude.
+#pragma once
+
+#include "core/case.hpp"
+
+namespace phugoid {
+
+struct AtmosphereState {
+    double altitude_m = 0.0;  // geopotential (pressure altitude when isa_offset_K != 0)
+    double temperature_K = 0.0;
+    double pressure_Pa = 0.0;
+    double density_kg_m3 = 0.0;
+    // rho_H = (1/rho) d(rho)/dH per metre of real height, notes §10.1; 0 for constant density.
+    double rho_H_per_m = 0.0;
+    double speed_of_sound_mps = 0.0;
+};
+
+// True when the altitude lies in the range the ISA is defined on here (-5 km to 84 852 m).
+bool isa_altitude_in_range(double altitude_m);
+
+// ISA at a geopotential altitude. With isa_offset_K the altitude is a pressure altitude:
+// p = p_ISA(H), T = T_ISA(H) + offset, rho = p/(R T) (theory-and-errata.md §1). At a layer
+// boundary the layer above is used for rho_H. Precondition: isa_altitude_in_range(altitude_m).
+AtmosphereState isa(double altitude_m, double isa_offset_K = 0.0);
+
+// The atmosphere a condition asks for (ISA, or ISA values with rho_H = 0 for constant density).
+AtmosphereState atmosphere_at(const Condition& condition);
+
+}  // namespace phugoid

@@ -1,0 +1,68 @@
+// The input of one analysis, in SI units: what a case file describes once loaded.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/constants.hpp"
+
+namespace phugoid {
+
+// Thrust at fixed throttle: F/F_e = (V/V_e)^n_V (rho/rho_e)^n_rho (notes §10.1, item 3).
+struct Engine {
+    double n_V = 0.0;
+    double n_rho = 1.0;
+    std::string preset;  // the preset name it came from, or empty for explicit exponents
+};
+
+struct Aircraft {
+    double mass_kg = 0.0;
+    double wing_area_m2 = 0.0;
+    double thrust_angle_rad = 0.0;  // alpha_F: thrust line relative to the zero of alpha
+    double CL0 = 0.0;
+    double CL_alpha_per_rad = 0.0;
+    double CD0 = 0.0;
+    double k = 0.0;                              // C_D = CD0 + k C_L^2
+    std::optional<double> alpha_max_rad;         // trim above it is infeasible
+    Engine engine;
+};
+
+enum class AtmosphereModel { isa, constant_density };
+
+struct Condition {
+    double altitude_m = 0.0;               // geopotential (a pressure altitude when isa_offset != 0)
+    std::optional<double> speed_mps;       // exactly one of speed_mps and mach is set
+    std::optional<double> mach;
+    AtmosphereModel atmosphere = AtmosphereModel::isa;
+    double isa_offset_K = 0.0;
+    double gravity_mps2 = constants::g0_mps2;
+};
+
+// A linear model given directly as the entries of A (and optionally B), notes' Airbus example.
+struct LinearModelInput {
+    double speed_mps = 0.0;
+    double U_V = 0.0, U_H = 0.0, U_gamma = 0.0, Gamma_V = 0.0, Gamma_H = 0.0;
+    std::optional<double> U_alpha, U_F, Gamma_alpha, Gamma_F;
+    double gravity_mps2 = constants::g0_mps2;
+};
+
+// An initial perturbation of the state (DeltaV/V_e, DeltaH, gamma). A speed given in m/s is kept
+// as such and divided by V_e once the trim speed is known.
+struct Perturbation {
+    std::optional<double> dV_mps;
+    std::optional<double> dV_hat;
+    double dH_m = 0.0;
+    double gamma_rad = 0.0;
+};
+
+struct Case {
+    std::string name;
+    // Either aircraft + condition, or linear_model.
+    std::optional<Aircraft> aircraft;
+    std::optional<Condition> condition;
+    std::optional<LinearModelInput> linear_model;
+    std::vector<Perturbation> perturbations;
+};
+
+}  // namespace phugoid

@@ -1,0 +1,140 @@
+#include "core/trim.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <optional>
+
+namespace phugoid {
+namespace {
+
+constexpr double half_pi = std::numbers::pi / 2.0;
+constexpr double rad_to_deg = 180.0 / std::numbers::pi;
+
+// f(alpha) = C_L + C_D tan(alpha + alpha_F) - m g/(q S), zero at the trim, and its derivative.
+struct LevelFlightResidual {
+    const Aircraft& ac;
+    double weight_coefficient;  // m g / (q S)
+
+    double CL(double alpha) const { return ac.CL0 + ac.CL_alpha_per_rad * alpha; }
+    double CD(double alpha) const {
+        const double cl = CL(alpha);
+        return ac.CD0 + ac.k * cl * cl;
+    }
+    double operator()(double alpha) const {
+        return CL(alpha) + CD(alpha) * std::tan(alpha + ac.thrust_angle_rad) - weight_coefficient;
+    }
+    double derivative(double alpha) const {
+        const double theta = alpha + ac.thrust_angle_rad;
+        const double c = std::cos(theta);
+        const double CD_alpha = 2.0 * ac.k * CL(alpha) * ac.CL_alpha_per_rad;
+        return ac.CL_alpha_per_rad + CD_alpha * std::tan(theta) + CD(alpha) / (c * c);
+    }
+};
+
+struct Bracket {
+    double lo, hi;  // f(lo) < 0 <= f(hi)
+};
+
+// Newton's method kept inside a sign-change bracket: a step that leaves it is replaced by
+// bisection, so convergence to the bracketed root is guaranteed.
+double polish_root(const LevelFlightResidual& f, Bracket b, double x, int& iterations) {
+    constexpr int max_iterations = 200;
+    for (iterations = 1; iterations <= max_iterations; ++iterations) {
+        const double fx = f(x);
+        if (fx == 0.0) return x;
+        if (fx < 0.0) b.lo = x; else b.hi = x;
+        const double fp = f.derivative(x);
+        double next = x - fx / fp;
+        if (!(next > b.lo && next < b.hi)) next = 0.5 * (b.lo + b.hi);
+        const double step = std::abs(next - x);
+        x = next;
+        if (step <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(x), 1e-3)) return x;
+        if (b.hi - b.lo <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(x), 1e-3))
+            return x;
+    }
+    return x;
+}
+
+}  // namespace
+
+double condition_speed(const Condition& condition, const AtmosphereState& atmosphere) {
+    if (condition.speed_mps) return *condition.speed_mps;
+    return condition.mach.value_or(0.0) * atmosphere.speed_of_sound_mps;
+}
+
+TrimResult trim(const Aircraft& ac, const AtmosphereState& atm, double speed_mps, double gravity_mps2) {
+    TrimResult r;
+    r.speed_mps = speed_mps;
+    r.mach = speed_mps / atm.speed_of_sound_mps;
+    r.dynamic_pressure_Pa = 0.5 * atm.density_kg_m3 * speed_mps * speed_mps;
+    const LevelFlightResidual f{ac, ac.mass_kg * gravity_mps2 / (r.dynamic_pressure_Pa * ac.wing_area_m2)};
+
+    // Search interval: positive lift (alpha > alpha_0) and the thrust line within +-90 deg.
+    const double alpha_zero_lift = -ac.CL0 / ac.CL_alpha_per_rad;
+    const double margin = 1e-9;
+    const double lo = std::max(alpha_zero_lift, -half_pi - ac.thrust_angle_rad + margin);
+    const double hi = half_pi - ac.thrust_angle_rad - margin;
+    auto fail = [&](TrimStatus status, const char* why) {
+        r.status = status;
+        r.message = why;
+        return r;
+    };
+    if (!(lo < hi) || !(f(hi) > 0.0))
+        return fail(TrimStatus::no_solution,
+                    "no level-flight trim: even at alpha near 90 deg the lift and thrust cannot carry the "
+                    "weight at this speed and altitude");
+
+    // Where tan(alpha + alpha_F) >= 0 and C_L >= 0, f' = C_Lalpha + C_Dalpha tan + C_D/cos^2 > 0, so f
+    // has at most one root there. Below that (thrust line pointing down) f may turn, so that part
+    // is scanned for the first sign change: the smallest positive-lift trim.
+    const double monotone_from = std::max(lo, -ac.thrust_angle_rad);
+    std::optional<Bracket> bracket;
+    if (f(lo) >= 0.0) {
+        if (f(lo) > 0.0)
+            return fail(TrimStatus::no_solution,
+                        "no positive-lift trim: the thrust needed to balance drag already exceeds the "
+                        "weight at zero lift (check thrust_angle and CL0)");
+        bracket = Bracket{lo, lo};
+    } else if (monotone_from > lo) {
+        constexpr int scan_points = 64;
+        double prev = lo;
+        for (int i = 1; i <= scan_points && !bracket; ++i) {
+            const double x = lo + (monotone_from - lo) * i / scan_points;
+            if (f(x) >= 0.0) bracket = Bracket{prev, x};
+            prev = x;
+        }
+    }
+    if (!bracket) bracket = Bracket{monotone_from, hi};
+
+    double alpha = bracket->lo;
+    if (bracket->hi > bracket->lo) {
+        const double guess = (f.weight_coefficient - ac.CL0) / ac.CL_alpha_per_rad;
+        const double start = (guess > bracket->lo && guess < bracket->hi) ? guess : 0.5 * (bracket->lo + bracket->hi);
+        alpha = polish_root(f, *bracket, start, r.iterations);
+    }
+
+    const double theta = alpha + ac.thrust_angle_rad;
+    r.alpha_rad = alpha;
+    r.CL = f.CL(alpha);
+    r.CD = f.CD(alpha);
+    r.CD_alpha_per_rad = 2.0 * ac.k * r.CL * ac.CL_alpha_per_rad;
+    r.thrust_N = r.dynamic_pressure_Pa * ac.wing_area_m2 * r.CD / std::cos(theta);
+    r.E_prime = r.CL / r.CD + std::tan(theta);
+    r.residual = f(alpha) / f.weight_coefficient;
+    if (!(std::abs(r.residual) < 1e-10))
+        return fail(TrimStatus::not_converged, "the trim solver did not converge");
+
+    if (ac.alpha_max_rad && alpha > *ac.alpha_max_rad) {
+        char text[160];
+        std::snprintf(text, sizeof text, "alpha %.4g deg > alpha_max %.4g deg", alpha * rad_to_deg,
+                      *ac.alpha_max_rad * rad_to_deg);
+        return fail(TrimStatus::alpha_above_max, text);
+    }
+    r.status = TrimStatus::ok;
+    return r;
+}
+
+}  // namespace phugoid

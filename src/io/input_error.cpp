@@ -1,0 +1,82 @@
+#include "io/input_error.hpp"
+
+#include <cstddef>
+#include <utility>
+
+#include <fmt/format.h>
+
+namespace phugoid::io {
+namespace {
+
+std::string format_error(const Location& where, const std::string& key_path, const std::string& message) {
+    std::string out;
+    if (!where.file.empty()) {
+        out += where.file;
+        if (where.line > 0) out += fmt::format(":{}:{}", where.line, where.column);
+        out += ": ";
+    }
+    if (!key_path.empty()) out += key_path + ": ";
+    out += message;
+    return out;
+}
+
+// Length of the well-formed UTF-8 sequence starting at s[i], or 0 when it is not well formed.
+std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
+    const auto lead = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;
+    if (lead >= 0xC2 && lead <= 0xDF) n = 2;
+    else if (lead >= 0xE0 && lead <= 0xEF) n = 3;
+    else if (lead >= 0xF0 && lead <= 0xF4) n = 4;
+    else return 0;
+    if (i + n > s.size()) return 0;
+    for (std::size_t k = 1; k < n; ++k) {
+        if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
+    }
+    return n;
+}
+
+}  // namespace
+
+InputError::InputError(Location where, std::string key_path, std::string message)
+    : std::runtime_error(format_error(where, key_path, message)),
+      where_(std::move(where)),
+      key_path_(std::move(key_path)),
+      message_(std::move(message)) {}
+
+std::string quoted(std::string_view text) {
+    constexpr std::size_t max_shown = 80;
+    std::string out = "\"";
+    std::size_t shown = 0;
+    for (std::size_t i = 0; i < text.size(); ++shown) {
+        if (shown == max_shown) {
+            out += "...";
+            break;
+        }
+        const char c = text[i];
+        const auto byte = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+            ++i;
+        } else if (byte >= 0x20 && byte < 0x7F) {
+            out += c;
+            ++i;
+        } else if (const std::size_t n = byte >= 0x80 ? utf8_sequence_length(text, i) : 0; n > 0) {
+            out += text.substr(i, n);
+            i += n;
+        } else if (c == '\t') {
+            out += "\\t";
+            ++i;
+        } else if (c == '\n') {
+            out += "\\n";
+            ++i;
+        } else {
+            out += fmt::format("\\x{:02X}", byte);
+            ++i;
+        }
+    }
+    out += '"';
+    return out;
+}
+
+}  // namespace phugoid::io

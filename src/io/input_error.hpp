@@ -1,0 +1,43 @@
+// An error in what the user gave us (a file, a --set, a command-line value), located precisely.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace phugoid::io {
+
+// Where an input value came from. Lines and columns are 1-based (yaml-cpp's Mark is 0-based).
+struct Location {
+    std::string file;  // a path, "<stdin>" or "--set"
+    int line = 0;      // 0 when unknown
+    int column = 0;
+};
+
+// Formats as "file:line:col: key.path: message", e.g.
+// "mirage.yaml:4:14: aircraft.wing_area: expected an area such as \"36 m^2\", got \"-36 m^2\" (must be > 0)".
+class InputError : public std::runtime_error {
+public:
+    InputError(Location where, std::string key_path, std::string message);
+
+    const Location& where() const noexcept { return where_; }
+    const std::string& key_path() const noexcept { return key_path_; }
+    const std::string& message() const noexcept { return message_; }
+
+private:
+    Location where_;
+    std::string key_path_;
+    std::string message_;
+};
+
+// `text` in double quotes for a message: quotes, backslashes, control characters and invalid UTF-8
+// escaped, and cut to about 80 characters, so that garbage input cannot garble the terminal.
+std::string quoted(std::string_view text);
+
+// A failure to read or write a file (exit code 1), as opposed to bad content (exit code 2).
+class IoError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+}  // namespace phugoid::io

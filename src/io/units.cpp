@@ -1,0 +1,166 @@
+#include "io/units.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+#include "core/constants.hpp"
+#include "io/input_error.hpp"
+
+namespace phugoid::io {
+namespace {
+
+namespace c = phugoid::constants;
+
+struct Unit {
+    std::string_view symbol;
+    Dimension dimension;
+    double to_si;    // value_si = value * to_si
+    bool listed;     // shown in the list of accepted units (false for spelling variants)
+};
+
+// Exact factors (constants.hpp); a per-angle unit converts to per rad, so /deg multiplies by 180/pi.
+constexpr std::array units{
+    Unit{"m", Dimension::length, 1.0, true},
+    Unit{"km", Dimension::length, 1000.0, true},
+    Unit{"ft", Dimension::length, c::ft_m, true},
+    Unit{"m/s", Dimension::speed, 1.0, true},
+    Unit{"km/h", Dimension::speed, 1000.0 / 3600.0, true},
+    Unit{"kt", Dimension::speed, c::kt_mps, true},
+    Unit{"mph", Dimension::speed, c::mile_m / 3600.0, true},
+    Unit{"ft/s", Dimension::speed, c::ft_m, true},
+    Unit{"kg", Dimension::mass, 1.0, true},
+    Unit{"t", Dimension::mass, 1000.0, true},
+    Unit{"lb", Dimension::mass, c::lb_kg, true},
+    Unit{"m^2", Dimension::area, 1.0, true},
+    Unit{"ft^2", Dimension::area, c::ft_m * c::ft_m, true},
+    Unit{"m²", Dimension::area, 1.0, false},
+    Unit{"ft²", Dimension::area, c::ft_m * c::ft_m, false},
+    Unit{"N", Dimension::force, 1.0, true},
+    Unit{"kN", Dimension::force, 1000.0, true},
+    Unit{"lbf", Dimension::force, c::lbf_N, true},
+    Unit{"deg", Dimension::angle, c::deg_rad, true},
+    Unit{"rad", Dimension::angle, 1.0, true},
+    Unit{"K", Dimension::temperature, 1.0, true},
+    Unit{"/deg", Dimension::per_angle, 1.0 / c::deg_rad, true},
+    Unit{"/rad", Dimension::per_angle, 1.0, true},
+    Unit{"1/deg", Dimension::per_angle, 1.0 / c::deg_rad, false},
+    Unit{"1/rad", Dimension::per_angle, 1.0, false},
+    Unit{"deg^-1", Dimension::per_angle, 1.0 / c::deg_rad, false},
+    Unit{"rad^-1", Dimension::per_angle, 1.0, false},
+    Unit{"m/s^2", Dimension::acceleration, 1.0, true},
+    Unit{"m/s²", Dimension::acceleration, 1.0, false},
+    Unit{"s", Dimension::time, 1.0, true},
+    Unit{"min", Dimension::time, 60.0, true},
+    Unit{"h", Dimension::time, 3600.0, true},
+};
+
+const Unit* find_unit(std::string_view symbol) {
+    for (const Unit& u : units) {
+        if (u.symbol == symbol) return &u;
+    }
+    return nullptr;
+}
+
+// The noun in "m/s is a speed unit".
+std::string_view noun(Dimension d) {
+    switch (d) {
+        case Dimension::length: return "length";
+        case Dimension::speed: return "speed";
+        case Dimension::mass: return "mass";
+        case Dimension::area: return "area";
+        case Dimension::force: return "force";
+        case Dimension::angle: return "angle";
+        case Dimension::temperature: return "temperature";
+        case Dimension::per_angle: return "per-angle";
+        case Dimension::acceleration: return "acceleration";
+        case Dimension::time: return "time";
+        case Dimension::dimensionless: return "dimensionless";
+    }
+    return "unknown";
+}
+
+std::string with_article(std::string_view word) {
+    const bool vowel = !word.empty() && std::string_view("aeiou").find(word.front()) != std::string_view::npos;
+    return std::string(vowel ? "an " : "a ") + std::string(word);
+}
+
+// "m, km or ft"
+std::string accepted_units(Dimension d) {
+    std::vector<std::string_view> symbols;
+    for (const Unit& u : units) {
+        if (u.dimension == d && u.listed) symbols.push_back(u.symbol);
+    }
+    std::string out;
+    for (std::size_t i = 0; i < symbols.size(); ++i) {
+        if (i > 0) out += i + 1 == symbols.size() ? " or " : ", ";
+        out += symbols[i];
+    }
+    return out;
+}
+
+bool is_space(char ch) { return ch == ' ' || ch == '\t'; }
+
+std::string_view trim(std::string_view s) {
+    while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+    while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+    return s;
+}
+
+QuantityResult failure(std::string_view text, Dimension d, std::string_view reason = {}) {
+    std::string message = "expected " + describe(d) + ", got ";
+    message += trim(text).empty() ? std::string("an empty value") : quoted(text);
+    if (!reason.empty()) message += " (" + std::string(reason) + ")";
+    return {std::nullopt, std::move(message)};
+}
+
+}  // namespace
+
+std::string describe(Dimension d) {
+    switch (d) {
+        case Dimension::length: return "a length such as \"12000 m\"";
+        case Dimension::speed: return "a speed such as \"200 m/s\"";
+        case Dimension::mass: return "a mass such as \"7400 kg\"";
+        case Dimension::area: return "an area such as \"36 m^2\"";
+        case Dimension::force: return "a force such as \"30 kN\"";
+        case Dimension::angle: return "an angle such as \"2 deg\"";
+        case Dimension::temperature: return "a temperature difference such as \"15 K\"";
+        case Dimension::per_angle: return "a lift-curve slope such as \"0.0384615 /deg\" or \"2.20368 /rad\"";
+        case Dimension::acceleration: return "an acceleration such as \"9.80665 m/s^2\"";
+        case Dimension::time: return "a time such as \"20 min\"";
+        case Dimension::dimensionless: return "a number";
+    }
+    return "a value";
+}
+
+QuantityResult parse_quantity(std::string_view text, Dimension d) {
+    std::string_view rest = trim(text);
+    if (rest.empty()) return failure(text, d);
+
+    // from_chars is locale-independent but takes no '+'; accept one before a digit or a point.
+    if (rest.size() > 1 && rest.front() == '+' && rest[1] != '-' && rest[1] != '+') rest.remove_prefix(1);
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), value);
+    if (ec == std::errc::result_out_of_range) return failure(text, d, "the number is out of range");
+    if (ec != std::errc()) return failure(text, d);
+    if (!std::isfinite(value)) return failure(text, d, "not a finite number");
+
+    const std::string_view symbol = trim(rest.substr(static_cast<std::size_t>(end - rest.data())));
+    if (symbol.empty()) return {ParsedQuantity{value, {}}, {}};
+
+    const Unit* unit = find_unit(symbol);
+    if (unit == nullptr) {
+        if (d == Dimension::dimensionless) return failure(text, d, "a number takes no unit");
+        return failure(text, d, "unknown unit " + quoted(symbol) + "; use " + accepted_units(d));
+    }
+    if (unit->dimension != d) {
+        const std::string reason = std::string(symbol) + " is " + with_article(noun(unit->dimension)) + " unit";
+        return failure(text, d, d == Dimension::dimensionless ? reason + "; a number takes no unit" : reason);
+    }
+    const double value_si = value * unit->to_si;
+    if (!std::isfinite(value_si)) return failure(text, d, "the number is out of range");
+    return {ParsedQuantity{value_si, std::string(symbol)}, {}};
+}
+
+}  // namespace phugoid::io

@@ -1,0 +1,30 @@
+find_package(GTest 1.10 REQUIRED)
+include(GoogleTest)
+
+# Unit and reference tests (GoogleTest). Oracles are the spec's values, published ISA tables,
+# identities and finite differences: never the code's own constants.
+add_executable(phugoid_tests
+  test_atmosphere.cpp
+  test_reference.cpp
+  test_linear_model.cpp
+  test_modes.cpp
+  test_response.cpp
+  test_units.cpp
+  test_case_loader.cpp
+  test_render.cpp
+  test_cli.cpp)
+target_link_libraries(phugoid_tests PRIVATE phugoid_cli GTest::gtest GTest::gtest_main phugoid_warnings)
+target_compile_definitions(phugoid_tests PRIVATE
+  PHUGOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(phugoid_tests DISCOVERY_TIMEOUT 60)
+
+# The binary itself, as a user runs it: exit code and message for each shipped config and each
+# file of the bad-input corpus.
+set(PHUGOID_EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
+function(phugoid_cli_test name exit_code expected_substring)
+  add_test(NAME cli.${name}
+           COMMAND bash ${PHUGOID_EXPECT} $<TARGET_FILE:phugoid> ${exit_code} "${expected_substring}" ${ARGN}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+include(cli/shipped_configs.cmake)
+include(bad_input.cmake)
