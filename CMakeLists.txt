@@ -53,11 +53,11 @@ add_library(phugoid_io STATIC
   src/io/case_loader.cpp
   src/io/number_format.cpp
   src/io/render_analysis.cpp
+  src/io/render_report.cpp
   src/io/render_atmosphere.cpp)
 target_include_directories(phugoid_io PUBLIC src)
 target_link_libraries(phugoid_io PUBLIC phugoid_core fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp phugoid_warnings)
-target_compile_definitions(phugoid_io PRIVATE PHUGOID_VERSION="${PROJECT_VERSION}")
 
 # The command layer, runnable in-process (tests call it without a shell).
 add_library(phugoid_cli STATIC
@@ -66,8 +66,9 @@ add_library(phugoid_cli STATIC
   src/cli/cmd_analyze.cpp
   src/cli/cmd_atmosphere.cpp)
 target_include_directories(phugoid_cli PUBLIC src)
-target_link_libraries(phugoid_cli PUBLIC phugoid_io CLI11::CLI11 PRIVATE yaml-cpp phugoid_warnings)
-target_compile_definitions(phugoid_cli PRIVATE PHUGOID_VERSION="${PROJECT_VERSION}")
+target_link_libraries(phugoid_cli PUBLIC phugoid_io CLI11::CLI11 PRIVATE phugoid_warnings)
+target_compile_definitions(phugoid_cli PRIVATE PHUGOID_VERSION="${PROJECT_VERSION}"
+                                               PHUGOID_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
 
 add_executable(phugoid src/cli/main.cpp)
 target_link_libraries(phugoid PRIVATE phugoid_cli phugoid_warnings)

@@ -28,3 +28,12 @@ function(phugoid_cli_test name exit_code expected_substring)
 endfunction()
 include(cli/shipped_configs.cmake)
 include(bad_input.cmake)
+
+# Standard input as a case file, through a real pipe.
+add_test(NAME cli.stdin
+         COMMAND bash -c "$<TARGET_FILE:phugoid> analyze - --format csv < configs/mirage-iii.yaml | grep -q ',0.0816234'"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# A closed pipe ends the run quietly: no error message.
+add_test(NAME cli.closed_pipe
+         COMMAND bash -c "err=$(mktemp); $<TARGET_FILE:phugoid> atmosphere --step 1 --to 84852 --format csv 2>$err | head -c 10 >/dev/null; test ! -s $err; s=$?; rm -f $err; exit $s"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -8,18 +8,6 @@
 namespace phugoid::io {
 namespace {
 
-std::string format_error(const Location& where, const std::string& key_path, const std::string& message) {
-    std::string out;
-    if (!where.file.empty()) {
-        out += where.file;
-        if (where.line > 0) out += fmt::format(":{}:{}", where.line, where.column);
-        out += ": ";
-    }
-    if (!key_path.empty()) out += key_path + ": ";
-    out += message;
-    return out;
-}
-
 // Length of the well-formed UTF-8 sequence starting at s[i], or 0 when it is not well formed.
 std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
     const auto lead = static_cast<unsigned char>(s[i]);
@@ -35,17 +23,10 @@ std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
     return n;
 }
 
-}  // namespace
-
-InputError::InputError(Location where, std::string key_path, std::string message)
-    : std::runtime_error(format_error(where, key_path, message)),
-      where_(std::move(where)),
-      key_path_(std::move(key_path)),
-      message_(std::move(message)) {}
-
-std::string quoted(std::string_view text) {
+// Control characters and invalid UTF-8 as \xNN (tab and newline as \t, \n), at most 80 characters.
+std::string escaped(std::string_view text, bool escape_quotes) {
     constexpr std::size_t max_shown = 80;
-    std::string out = "\"";
+    std::string out;
     std::size_t shown = 0;
     for (std::size_t i = 0; i < text.size(); ++shown) {
         if (shown == max_shown) {
@@ -54,7 +35,7 @@ std::string quoted(std::string_view text) {
         }
         const char c = text[i];
         const auto byte = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\') {
+        if (escape_quotes && (c == '"' || c == '\\')) {
             out += '\\';
             out += c;
             ++i;
@@ -75,8 +56,31 @@ std::string quoted(std::string_view text) {
             ++i;
         }
     }
-    out += '"';
     return out;
 }
+
+std::string format_error(const Location& where, const std::string& key_path, const std::string& message) {
+    std::string out;
+    if (!where.file.empty()) {
+        out += where.file;
+        if (where.line > 0) out += fmt::format(":{}:{}", where.line, where.column);
+        out += ": ";
+    }
+    if (!key_path.empty()) out += escaped(key_path, false) + ": ";
+    out += message;
+    return out;
+}
+
+}  // namespace
+
+InputError::InputError(Location where, std::string key_path, std::string message)
+    : std::runtime_error(format_error(where, key_path, message)),
+      where_(std::move(where)),
+      key_path_(std::move(key_path)),
+      message_(std::move(message)) {}
+
+std::string printable(std::string_view text) { return escaped(text, false); }
+
+std::string in_quotes(std::string_view text) { return "\"" + escaped(text, true) + "\""; }
 
 }  // namespace phugoid::io

@@ -30,9 +30,11 @@ private:
     std::string message_;
 };
 
-// `text` in double quotes for a message: quotes, backslashes, control characters and invalid UTF-8
-// escaped, and cut to about 80 characters, so that garbage input cannot garble the terminal.
-std::string quoted(std::string_view text);
+// `text` made safe to print in a message: control characters and invalid UTF-8 escaped (\xNN) and
+// cut to about 80 characters, so that garbage input cannot garble the terminal.
+std::string printable(std::string_view text);
+// The same in double quotes, with quotes and backslashes escaped: got "-36 m^2".
+std::string in_quotes(std::string_view text);
 
 // A failure to read or write a file (exit code 1), as opposed to bad content (exit code 2).
 class IoError : public std::runtime_error {

@@ -2,8 +2,12 @@
 
 #include <array>
 #include <charconv>
+#include <cstddef>
 #include <cmath>
+#include <string>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 #include "core/constants.hpp"
 #include "io/input_error.hpp"
@@ -108,9 +112,15 @@ std::string_view trim(std::string_view s) {
     return s;
 }
 
+// YAML's spellings of NaN and infinity (".nan", "-.Inf"...), which from_chars does not read.
+bool is_yaml_non_finite(std::string_view s) {
+    if (!s.empty() && (s.front() == '-' || s.front() == '+')) s.remove_prefix(1);
+    return s.size() > 1 && s.front() == '.' && std::string_view("nNiI").find(s[1]) != std::string_view::npos;
+}
+
 QuantityResult failure(std::string_view text, Dimension d, std::string_view reason = {}) {
     std::string message = "expected " + describe(d) + ", got ";
-    message += trim(text).empty() ? std::string("an empty value") : quoted(text);
+    message += trim(text).empty() ? std::string("an empty value") : in_quotes(text);
     if (!reason.empty()) message += " (" + std::string(reason) + ")";
     return {std::nullopt, std::move(message)};
 }
@@ -140,6 +150,7 @@ QuantityResult parse_quantity(std::string_view text, Dimension d) {
 
     // from_chars is locale-independent but takes no '+'; accept one before a digit or a point.
     if (rest.size() > 1 && rest.front() == '+' && rest[1] != '-' && rest[1] != '+') rest.remove_prefix(1);
+    if (is_yaml_non_finite(rest)) return failure(text, d, "not a finite number");
     double value = 0.0;
     const auto [end, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), value);
     if (ec == std::errc::result_out_of_range) return failure(text, d, "the number is out of range");
@@ -152,7 +163,7 @@ QuantityResult parse_quantity(std::string_view text, Dimension d) {
     const Unit* unit = find_unit(symbol);
     if (unit == nullptr) {
         if (d == Dimension::dimensionless) return failure(text, d, "a number takes no unit");
-        return failure(text, d, "unknown unit " + quoted(symbol) + "; use " + accepted_units(d));
+        return failure(text, d, "unknown unit " + in_quotes(symbol) + "; use " + accepted_units(d));
     }
     if (unit->dimension != d) {
         const std::string reason = std::string(symbol) + " is " + with_article(noun(unit->dimension)) + " unit";

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The test command of the README and CI: installs the dependencies, builds with warnings as
+# errors, runs every test (GoogleTest and the binary's CLI tests) through CTest, then does the
+# same in a build with AddressSanitizer and UndefinedBehaviorSanitizer. Fails if no test ran.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+jobs=$(nproc)
+
+run_suite() {
+  local dir=$1
+  shift
+  echo "== configure and build: $dir ($*)"
+  cmake -S . -B "$dir" -DPHUGOID_WERROR=ON "$@"
+  cmake --build "$dir" --parallel "$jobs"
+  echo "== test: $dir"
+  ctest --test-dir "$dir" --output-on-failure --no-tests=error --parallel "$jobs"
+}
+
+run_suite build -DCMAKE_BUILD_TYPE=Release
+if [ "${PHUGOID_SKIP_SANITIZERS:-0}" != 1 ]; then
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    run_suite build-sanitize -DCMAKE_BUILD_TYPE=Debug -DPHUGOID_SANITIZE=ON
+fi

@@ -1,0 +1,71 @@
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "core/analysis.hpp"
+#include "io/case_loader.hpp"
+#include "io/render.hpp"
+
+namespace phugoid::cli {
+
+CLI::App* setup_analyze(CLI::App& app, AnalyzeOptions& o) {
+    CLI::App* cmd = app.add_subcommand(
+        "analyze",
+        "Trim, linear model (A, B), characteristic equation, exact roots beside the notes' approximations, "
+        "mode characteristics and shapes, and the free response to each perturbation of the case.");
+    cmd->add_option("files", o.files,
+                    "case files (YAML), merged in order: a later file overrides keys of an earlier one, so an "
+                    "aircraft file and a flight-condition file can be given separately; - reads standard input")
+        ->required();
+    cmd->add_option("--set", o.overrides,
+                    "override a key after the files are merged, e.g. --set condition.altitude=\"30000 ft\" "
+                    "--set aircraft.engine=turbofan (repeatable)");
+    cmd->add_option("--table", o.table,
+                    "with --format csv: summary (one row per case, default) or responses (the free-response "
+                    "coefficients, one row per perturbation and variable)")
+        ->check(CLI::IsMember({"summary", "responses"}));
+    cmd->add_option("--precision", o.precision, "CSV significant digits (default: shortest round-trip)")
+        ->check(CLI::Range(1, 17));
+    add_output_options(*cmd, o.output);
+    cmd->footer(
+        "Examples:\n"
+        "  phugoid analyze configs/mirage-iii.yaml\n"
+        "  phugoid analyze configs/mirage-iii-aircraft.yaml configs/sea-level-200mps.yaml\n"
+        "  phugoid analyze configs/mirage-iii.yaml --set condition.altitude=\"12 km\" --format json\n"
+        "  phugoid analyze configs/airbus-linear.yaml --format csv --table responses > responses.csv\n"
+        "Exit status: 0 ok, 1 I/O error, 2 bad input, 3 no trim (infeasible flight condition).");
+    return cmd;
+}
+
+int run_analyze(const AnalyzeOptions& o, Streams s) {
+    std::vector<io::CaseSource> sources;
+    for (const std::string& f : o.files) sources.push_back({f});
+    std::vector<io::Override> overrides;
+    for (const std::string& a : o.overrides) overrides.push_back({a});
+    const Case c = io::load_case(sources, overrides);
+    const Analysis an = analyze(c);
+
+    std::string text;
+    switch (resolve_format(o.output, s.stdout_is_terminal)) {
+        case Format::table: text = io::analysis_text(c, an); break;
+        case Format::json: text = io::analysis_json(an).dump(2) + '\n'; break;
+        case Format::csv: {
+            io::CsvOptions csv;
+            if (o.precision > 0) csv.precision = o.precision;
+            text = io::to_csv(o.table == "responses" ? io::responses_table(an) : io::summary_table({&an}), csv);
+            break;
+        }
+    }
+    write_output(text, o.output, s.out);
+    if (!an.ok()) {
+        s.err << fmt::format("phugoid: error: {}: no trim at H = {} m, V = {} m/s: {}\n", fmt::join(o.files, " + "),
+                             io::format_significant(an.atmosphere->altitude_m, 6),
+                             io::format_significant(an.trim->speed_mps, 6), an.trim->message);
+        return exit_no_trim;
+    }
+    return exit_ok;
+}
+
+}  // namespace phugoid::cli

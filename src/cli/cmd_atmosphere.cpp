@@ -1,0 +1,71 @@
+#include <cmath>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.hpp"
+#include "core/atmosphere.hpp"
+#include "io/input_error.hpp"
+#include "io/render.hpp"
+#include "io/units.hpp"
+
+namespace phugoid::cli {
+namespace {
+
+double option_quantity(const std::string& option, const std::string& text, io::Dimension d) {
+    const io::QuantityResult r = io::parse_quantity(text, d);
+    if (!r.quantity) throw io::InputError({option, 0, 0}, "", r.error);
+    return r.quantity->value_si;
+}
+
+}  // namespace
+
+CLI::App* setup_atmosphere(CLI::App& app, AtmosphereOptions& o) {
+    CLI::App* cmd = app.add_subcommand(
+        "atmosphere", "The International Standard Atmosphere (ISO 2533): T, p, ρ, ρ_H = (1/ρ) dρ/dH and the "
+                      "speed of sound from --from to --to (included) by --step, geopotential altitude.");
+    cmd->add_option("--from", o.from, "first altitude (a length: \"0 m\", \"10000 ft\")")->capture_default_str();
+    cmd->add_option("--to", o.to, "last altitude, included when on the grid (up to 84852 m)")->capture_default_str();
+    cmd->add_option("--step", o.step, "altitude step (> 0)")->capture_default_str();
+    cmd->add_option("--isa-offset", o.isa_offset,
+                    "temperature deviation (\"15 K\"); the altitude is then a pressure altitude")->capture_default_str();
+    add_output_options(*cmd, o.output);
+    cmd->footer("Example:\n  phugoid atmosphere --from 0 --to \"40000 ft\" --step \"5000 ft\" --format csv");
+    return cmd;
+}
+
+int run_atmosphere(const AtmosphereOptions& o, Streams s) {
+    const double from = option_quantity("--from", o.from, io::Dimension::length);
+    const double to = option_quantity("--to", o.to, io::Dimension::length);
+    const double step = option_quantity("--step", o.step, io::Dimension::length);
+    const double offset = option_quantity("--isa-offset", o.isa_offset, io::Dimension::temperature);
+    for (const auto& [name, h] : {std::pair{"--from", from}, std::pair{"--to", to}})
+        if (!isa_altitude_in_range(h))
+            throw io::InputError({name, 0, 0}, "",
+                                 "the ISA is defined here from -5000 m to 84852 m geopotential (86 km geometric)");
+    if (!(step > 0.0)) throw io::InputError({"--step", 0, 0}, "", "the step must be > 0");
+    if (!(to >= from)) throw io::InputError({"--to", 0, 0}, "", "--to must not be below --from");
+    if ((to - from) / step > 1e6) throw io::InputError({"--step", 0, 0}, "", "more than a million altitudes");
+    if (!(std::abs(offset) <= 150.0)) throw io::InputError({"--isa-offset", 0, 0}, "", "must be within ±150 K");
+
+    const io::Table t = io::atmosphere_table(from, to, step, offset);
+    std::string text;
+    switch (resolve_format(o.output, s.stdout_is_terminal)) {
+        case Format::table: text = io::to_text(t, 6); break;
+        case Format::csv: text = io::to_csv(t); break;
+        case Format::json: {
+            nlohmann::json rows = nlohmann::json::array();
+            for (const auto& row : t.rows) {
+                nlohmann::json r;
+                for (std::size_t j = 0; j < t.header.size(); ++j) r[t.header[j]] = std::get<double>(row[j]);
+                rows.push_back(r);
+            }
+            text = rows.dump(2) + '\n';
+            break;
+        }
+    }
+    write_output(text, o.output, s.out);
+    return exit_ok;
+}
+
+}  // namespace phugoid::cli

@@ -1,0 +1,36 @@
+// One options struct, setup and run function per subcommand (CLI11's subcom_in_files pattern).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cli/app.hpp"
+#include "cli/output.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace phugoid::cli {
+
+struct AnalyzeOptions {
+    std::vector<std::string> files;
+    std::vector<std::string> overrides;  // --set KEY=VALUE
+    std::string table = "summary";       // CSV: summary | responses
+    int precision = 0;                   // CSV significant digits; 0: round-trip
+    OutputOptions output;
+};
+CLI::App* setup_analyze(CLI::App& app, AnalyzeOptions& options);
+int run_analyze(const AnalyzeOptions& options, Streams streams);
+
+struct AtmosphereOptions {
+    std::string from = "0 m";
+    std::string to = "20000 m";
+    std::string step = "1000 m";
+    std::string isa_offset = "0 K";
+    OutputOptions output;
+};
+CLI::App* setup_atmosphere(CLI::App& app, AtmosphereOptions& options);
+int run_atmosphere(const AtmosphereOptions& options, Streams streams);
+
+}  // namespace phugoid::cli

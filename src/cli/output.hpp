@@ -1,0 +1,32 @@
+// Where a command's output goes, and in which format.
+#pragma once
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace phugoid::cli {
+
+enum class Format { table, csv, json };
+
+struct OutputOptions {
+    std::string format;  // "table", "csv", "json" or empty (chosen by resolve_format)
+    std::string path;    // empty: standard output
+};
+
+// Adds --format and --output to a subcommand.
+void add_output_options(CLI::App& command, OutputOptions& options);
+
+// The explicit --format; else the --output file's extension (.csv, .json); else a table on a
+// terminal and CSV otherwise (a pipe or a file).
+Format resolve_format(const OutputOptions& options, bool stdout_is_terminal);
+
+// Writes text to the --output file atomically (a temporary file in the same directory, renamed
+// over the target only once complete), or to `out`. Throws io::IoError on failure.
+void write_output(const std::string& text, const OutputOptions& options, std::ostream& out);
+
+}  // namespace phugoid::cli

@@ -1,0 +1,44 @@
+// Number formatting for output: shortest round-trip for CSV, fixed significant digits for tables.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace phugoid::io {
+
+// Shortest text that reads back to the same double (std::to_chars); -0 is written as 0.
+std::string format_roundtrip(double x);
+// `digits` significant digits, %g style; -0 is written as 0.
+std::string format_significant(double x, int digits);
+
+// A table cell: empty (a quantity that does not exist), a number, or text.
+using Cell = std::variant<std::monostate, double, std::string>;
+Cell cell(const std::optional<double>& x);
+
+// A rectangular table: the one shape every output format is rendered from.
+struct Table {
+    std::string title;                 // printed above the table in text form; not in CSV
+    std::vector<std::string> header;   // column names (CSV) or headings (text)
+    std::vector<std::vector<Cell>> rows;
+    std::string note;                  // printed below the table in text form
+};
+
+struct CsvOptions {
+    bool header = true;
+    std::optional<int> precision;  // significant digits; round-trip when absent
+    bool decimal_comma = false;    // ';' between fields and ',' as the decimal mark
+};
+
+// RFC 4180 quoting (a field with the separator, a quote or a line break is quoted, quotes doubled),
+// one record per line ending in LF.
+std::string to_csv(const Table& table, const CsvOptions& options = {});
+void append_csv_field(std::string& out, std::string_view field, char separator);
+
+// Aligned columns for a terminal: numbers right-aligned to `digits` significant digits, text
+// left-aligned, "-" for an empty cell. Widths count UTF-8 code points.
+std::string to_text(const Table& table, int digits = 6);
+
+}  // namespace phugoid::io

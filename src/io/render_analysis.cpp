@@ -1,0 +1,310 @@
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "io/render.hpp"
+
+namespace phugoid::io {
+namespace {
+
+using nlohmann::json;
+constexpr double rad_to_deg = 180.0 / std::numbers::pi;
+
+std::optional<double> scaled(const std::optional<double>& x, double factor) {
+    if (x) return *x * factor;
+    return std::nullopt;
+}
+
+json value(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
+
+const char* kind_name(RootsKind k) { return k == RootsKind::oscillatory ? "oscillatory" : "real"; }
+
+const char* stability_name(Stability s) {
+    switch (s) {
+        case Stability::stable: return "stable";
+        case Stability::neutral: return "neutral";
+        case Stability::unstable: return "unstable";
+    }
+    return "unstable";
+}
+
+// Pick a value out of an analysis only when the part it belongs to exists.
+template <typename F>
+Cell when_ok(const Analysis& an, F f) {
+    if (!an.ok()) return std::monostate{};
+    return f();
+}
+template <typename F>
+Cell when_trimmed(const Analysis& an, F f) {
+    if (!an.trim) return std::monostate{};
+    return f(*an.trim);
+}
+template <typename F>
+Cell when_atmosphere(const Analysis& an, F f) {
+    if (!an.atmosphere) return std::monostate{};
+    return f(*an.atmosphere);
+}
+bool trim_ok(const Analysis& an) { return an.trim && an.trim->status == TrimStatus::ok; }
+
+std::optional<double> pair_value(const Analysis& an, double x) {
+    if (an.roots.kind == RootsKind::oscillatory) return x;
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::string status_text(const Analysis& an) {
+    if (!an.trim || an.trim->status == TrimStatus::ok) return "ok";
+    switch (an.trim->status) {
+        case TrimStatus::alpha_above_max: return "no_trim: " + an.trim->message;
+        case TrimStatus::no_solution: return "no_trim: no level-flight solution";
+        case TrimStatus::not_converged: return "no_trim: solver did not converge";
+        case TrimStatus::ok: break;
+    }
+    return "ok";
+}
+
+const std::vector<SummaryColumn>& summary_columns() {
+    static const std::vector<SummaryColumn> columns = {
+        {"name", [](const Analysis& a) -> Cell { return a.name; }},
+        {"altitude_m", [](const Analysis& a) { return when_atmosphere(a, [](const auto& s) -> Cell { return s.altitude_m; }); }},
+        {"speed_mps", [](const Analysis& a) -> Cell {
+             if (a.trim) return a.trim->speed_mps;
+             if (a.model) return a.model->speed_mps;
+             return std::monostate{};
+         }},
+        {"mach", [](const Analysis& a) { return when_trimmed(a, [](const TrimResult& t) -> Cell { return t.mach; }); }},
+        {"density_kg_m3", [](const Analysis& a) { return when_atmosphere(a, [](const auto& s) -> Cell { return s.density_kg_m3; }); }},
+        {"rho_H_per_m", [](const Analysis& a) { return when_atmosphere(a, [](const auto& s) -> Cell { return s.rho_H_per_m; }); }},
+        {"alpha_deg", [](const Analysis& a) -> Cell {
+             if (!trim_ok(a) && !(a.trim && a.trim->status == TrimStatus::alpha_above_max)) return std::monostate{};
+             return when_trimmed(a, [](const TrimResult& t) -> Cell { return t.alpha_rad * rad_to_deg; });
+         }},
+        {"CL", [](const Analysis& a) { return trim_ok(a) ? Cell(a.trim->CL) : Cell(); }},
+        {"CD", [](const Analysis& a) { return trim_ok(a) ? Cell(a.trim->CD) : Cell(); }},
+        {"thrust_N", [](const Analysis& a) { return trim_ok(a) ? Cell(a.trim->thrust_N) : Cell(); }},
+        {"E_prime", [](const Analysis& a) { return trim_ok(a) ? Cell(a.trim->E_prime) : Cell(); }},
+        {"n_V", [](const Analysis& a) { return a.engine ? Cell(a.engine->n_V) : Cell(); }},
+        {"n_rho", [](const Analysis& a) { return a.engine ? Cell(a.engine->n_rho) : Cell(); }},
+        {"A1", [](const Analysis& a) { return when_ok(a, [&]() -> Cell { return a.characteristic.A1; }); }},
+        {"A2", [](const Analysis& a) { return when_ok(a, [&]() -> Cell { return a.characteristic.A2; }); }},
+        {"A3", [](const Analysis& a) { return when_ok(a, [&]() -> Cell { return a.characteristic.A3; }); }},
+        {"s1", [](const Analysis& a) { return when_ok(a, [&]() -> Cell { return a.roots.s1; }); }},
+        {"a", [](const Analysis& a) { return when_ok(a, [&] { return cell(pair_value(a, a.roots.a)); }); }},
+        {"b", [](const Analysis& a) { return when_ok(a, [&] { return cell(pair_value(a, a.roots.b)); }); }},
+        {"period_s", [](const Analysis& a) { return when_ok(a, [&] { return cell(a.modes.period_s); }); }},
+        {"damping_ratio", [](const Analysis& a) { return when_ok(a, [&] { return cell(a.modes.damping_ratio); }); }},
+        {"time_to_half_s", [](const Analysis& a) { return when_ok(a, [&] { return cell(a.modes.time_to_half_s); }); }},
+        {"s1_approx", [](const Analysis& a) { return when_ok(a, [&] { return cell(a.approximations.s1.approx); }); }},
+        {"a_approx", [](const Analysis& a) { return when_ok(a, [&] { return cell(a.approximations.a.approx); }); }},
+        {"b_approx", [](const Analysis& a) { return when_ok(a, [&] { return cell(a.approximations.b.approx); }); }},
+        {"period_approx_s", [](const Analysis& a) { return when_ok(a, [&] { return cell(a.approximations.period_s.approx); }); }},
+        {"period_lanchester_s",
+         [](const Analysis& a) { return when_ok(a, [&] { return cell(a.approximations.period_lanchester_s.approx); }); }},
+        {"status", [](const Analysis& a) -> Cell { return status_text(a); }},
+    };
+    return columns;
+}
+
+const SummaryColumn* find_summary_column(std::string_view name) {
+    for (const SummaryColumn& c : summary_columns())
+        if (c.name == name) return &c;
+    return nullptr;
+}
+
+Table summary_table(const std::vector<const Analysis*>& analyses) {
+    Table t;
+    for (const SummaryColumn& c : summary_columns()) t.header.emplace_back(c.name);
+    for (const Analysis* an : analyses) {
+        auto& row = t.rows.emplace_back();
+        for (const SummaryColumn& c : summary_columns()) row.push_back(c.value(*an));
+    }
+    return t;
+}
+
+Table responses_table(const Analysis& an) {
+    Table t;
+    t.header = {"name", "perturbation", "variable", "A", "B", "C", "K", "psi_deg", "psi_cos_deg"};
+    static const char* const names[3] = {"V_hat", "H_m", "gamma_rad"};
+    for (std::size_t p = 0; p < an.responses.size(); ++p) {
+        const FreeResponse& fr = an.responses[p];
+        if (!fr.variables) continue;
+        for (std::size_t i = 0; i < 3; ++i) {
+            const VariableResponse& v = (*fr.variables)[i];
+            t.rows.push_back({an.name, static_cast<double>(p + 1), std::string(names[i]), v.A, cell(v.B), cell(v.C),
+                              cell(v.K), cell(scaled(v.psi_rad, rad_to_deg)), cell(scaled(v.psi_cos_rad, rad_to_deg))});
+        }
+    }
+    return t;
+}
+
+namespace {
+
+json estimate_json(const Estimate& e) { return value(e.approx); }
+
+json variable_json(const VariableResponse& v, double factor) {
+    return {{"A", v.A * factor},
+            {"B", value(scaled(v.B, factor))},
+            {"C", value(scaled(v.C, factor))},
+            {"K", value(scaled(v.K, factor))},
+            {"psi_deg", value(scaled(v.psi_rad, rad_to_deg))},
+            {"psi_cos_deg", value(scaled(v.psi_cos_rad, rad_to_deg))},
+            {"A_s2", value(scaled(v.A2, factor))},
+            {"A_s3", value(scaled(v.A3, factor))}};
+}
+
+json response_json(const FreeResponse& fr, double speed_mps) {
+    json r;
+    r["initial"] = {{"V_hat", fr.x0(0)}, {"H_m", fr.x0(1)}, {"gamma_rad", fr.x0(2)}};
+    r["initial_rates"] = {{"V_hat", fr.x0_dot(0)}, {"H_m", fr.x0_dot(1)}, {"gamma_rad", fr.x0_dot(2)}};
+    r["initial_accelerations"] = {{"V_hat", fr.x0_ddot(0)}, {"H_m", fr.x0_ddot(1)}, {"gamma_rad", fr.x0_ddot(2)}};
+    if (!fr.variables) {
+        r["V_hat"] = r["H"] = r["gamma"] = r["V_mps"] = r["gamma_deg"] = nullptr;
+        r["note"] = "repeated roots: the response is not a sum of distinct exponentials";
+        return r;
+    }
+    const auto& v = *fr.variables;
+    r["V_hat"] = variable_json(v[0], 1.0);
+    r["H"] = variable_json(v[1], 1.0);
+    r["gamma"] = variable_json(v[2], 1.0);
+    r["V_mps"] = variable_json(v[0], speed_mps);
+    r["gamma_deg"] = variable_json(v[2], rad_to_deg);
+    return r;
+}
+
+json matrix_json(const auto& m) {
+    json rows = json::array();
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+        json row = json::array();
+        for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j) == 0.0 ? 0.0 : m(i, j));
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+}  // namespace
+
+json analysis_json(const Analysis& an) {
+    json j;
+    j["name"] = an.name;
+    j["status"] = status_text(an);
+    if (an.atmosphere) {
+        const AtmosphereState& s = *an.atmosphere;
+        j["atmosphere"] = {{"altitude_m", s.altitude_m},           {"temperature_K", s.temperature_K},
+                           {"pressure_Pa", s.pressure_Pa},         {"density_kg_m3", s.density_kg_m3},
+                           {"rho_H_per_m", s.rho_H_per_m},         {"speed_of_sound_mps", s.speed_of_sound_mps}};
+    } else {
+        j["atmosphere"] = nullptr;
+    }
+    if (an.trim) {
+        const TrimResult& t = *an.trim;
+        const bool ok = t.status == TrimStatus::ok;
+        auto ok_only = [&](double x) { return ok ? json(x) : json(nullptr); };
+        j["trim"] = {{"speed_mps", t.speed_mps},
+                     {"mach", t.mach},
+                     {"alpha_deg", (ok || t.status == TrimStatus::alpha_above_max) ? json(t.alpha_rad * rad_to_deg) : json(nullptr)},
+                     {"CL", ok_only(t.CL)},
+                     {"CD", ok_only(t.CD)},
+                     {"CD_alpha_per_rad", ok_only(t.CD_alpha_per_rad)},
+                     {"thrust_N", ok_only(t.thrust_N)},
+                     {"E_prime", ok_only(t.E_prime)},
+                     {"dynamic_pressure_Pa", t.dynamic_pressure_Pa},
+                     {"residual", ok_only(t.residual)},
+                     {"iterations", t.iterations},
+                     {"status", status_text(an)}};
+    } else {
+        j["trim"] = nullptr;
+    }
+    j["engine"] = an.engine ? json{{"n_V", an.engine->n_V}, {"n_rho", an.engine->n_rho},
+                                   {"preset", an.engine->preset.empty() ? json(nullptr) : json(an.engine->preset)}}
+                            : json(nullptr);
+    if (!an.ok()) {
+        for (const char* k : {"linear_model", "characteristic", "roots", "approximations", "mode_shapes", "responses"})
+            j[k] = nullptr;
+        return j;
+    }
+    const LinearModel& m = *an.model;
+    const auto B = m.B();
+    j["linear_model"] = {{"speed_mps", m.speed_mps},
+                         {"gravity_mps2", m.gravity_mps2},
+                         {"A", matrix_json(m.A())},
+                         {"B", B ? matrix_json(*B) : json(nullptr)},
+                         {"U_V", m.U_V},
+                         {"U_H", m.U_H == 0.0 ? 0.0 : m.U_H},
+                         {"U_gamma", m.U_gamma},
+                         {"Gamma_V", m.Gamma_V},
+                         {"Gamma_H", m.Gamma_H == 0.0 ? 0.0 : m.Gamma_H},
+                         {"U_alpha", value(m.U_alpha)},
+                         {"U_F", value(m.U_F)},
+                         {"Gamma_alpha", value(m.Gamma_alpha)},
+                         {"Gamma_F", value(m.Gamma_F)}};
+    j["characteristic"] = {{"A1", an.characteristic.A1}, {"A2", an.characteristic.A2}, {"A3", an.characteristic.A3}};
+
+    const Roots& r = an.roots;
+    const ModeCharacteristics& mc = an.modes;
+    json eig = json::array();
+    for (const auto& z : r.eigenvalues()) eig.push_back({z.real(), z.imag()});
+    const bool osc = r.kind == RootsKind::oscillatory;
+    j["roots"] = {{"kind", kind_name(r.kind)},
+                  {"s1", r.s1},
+                  {"a", osc ? json(r.a) : json(nullptr)},
+                  {"b", osc ? json(r.b) : json(nullptr)},
+                  {"s2", osc ? json(nullptr) : json(r.s2)},
+                  {"s3", osc ? json(nullptr) : json(r.s3)},
+                  {"eigenvalues", eig},
+                  {"period_s", value(mc.period_s)},
+                  {"damping_ratio", value(mc.damping_ratio)},
+                  {"natural_frequency_rad_s", value(mc.natural_frequency_rad_s)},
+                  {"time_to_half_s", value(mc.time_to_half_s)},
+                  {"time_to_double_s", value(mc.time_to_double_s)},
+                  {"time_to_half_aperiodic_s", value(mc.time_to_half_aperiodic_s)},
+                  {"time_to_double_aperiodic_s", value(mc.time_to_double_aperiodic_s)},
+                  {"cycles_to_half", value(mc.cycles_to_half)},
+                  {"stable", mc.stability == Stability::stable},
+                  {"stability", stability_name(mc.stability)}};
+
+    const Approximations& ap = an.approximations;
+    j["approximations"] = {{"s1", estimate_json(ap.s1)},
+                           {"a", estimate_json(ap.a)},
+                           {"b", estimate_json(ap.b)},
+                           {"b_sqrtA2", estimate_json(ap.b_sqrtA2)},
+                           {"period_s", estimate_json(ap.period_s)},
+                           {"period_lanchester_s", estimate_json(ap.period_lanchester_s)},
+                           {"s1_physical", estimate_json(ap.s1_physical)},
+                           {"a_physical", estimate_json(ap.a_physical)},
+                           {"damping_ratio", estimate_json(ap.damping_ratio)},
+                           {"rel_error_s1", value(ap.s1.rel_error)},
+                           {"rel_error_a", value(ap.a.rel_error)},
+                           {"rel_error_b", value(ap.b.rel_error)},
+                           {"rel_error_b_sqrtA2", value(ap.b_sqrtA2.rel_error)},
+                           {"rel_error_period", value(ap.period_s.rel_error)},
+                           {"rel_error_period_lanchester", value(ap.period_lanchester_s.rel_error)},
+                           {"rel_error_s1_physical", value(ap.s1_physical.rel_error)},
+                           {"rel_error_a_physical", value(ap.a_physical.rel_error)},
+                           {"rel_error_damping_ratio", value(ap.damping_ratio.rel_error)}};
+
+    const AperiodicShape& as = an.shapes.aperiodic;
+    json shapes;
+    shapes["aperiodic"] = {{"H_over_V", value(as.H_over_V)}, {"H_over_gamma", value(as.H_over_gamma)},
+                           {"V_over_gamma", value(as.V_over_gamma)}};
+    if (an.shapes.phugoid) {
+        const PhugoidShape& ps = *an.shapes.phugoid;
+        shapes["phugoid"] = {{"H_over_V", value(ps.H_over_V)},
+                             {"H_over_gamma", value(ps.H_over_gamma)},
+                             {"V_over_gamma", value(ps.V_over_gamma)},
+                             {"phase_H_minus_V_deg", value(ps.phase_H_minus_V_deg)},
+                             {"phase_H_minus_gamma_deg", value(ps.phase_H_minus_gamma_deg)},
+                             {"phase_gamma_minus_V_deg", value(ps.phase_gamma_minus_V_deg)}};
+    } else {
+        shapes["phugoid"] = nullptr;
+    }
+    j["mode_shapes"] = shapes;
+
+    json responses = json::array();
+    for (const FreeResponse& fr : an.responses) responses.push_back(response_json(fr, m.speed_mps));
+    j["responses"] = responses;
+    return j;
+}
+
+}  // namespace phugoid::io

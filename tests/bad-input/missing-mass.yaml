@@ -1,0 +1,11 @@
+# The mass is required.
+name: bad input
+aircraft:
+  wing_area: 36 m^2
+  CL_alpha: 0.0384615 /deg
+  CD0: 0.015
+  k: 0.4
+  engine: subsonic_jet
+condition:
+  altitude: 0 m
+  speed: 200 m/s

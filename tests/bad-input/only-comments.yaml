@@ -1,0 +1,3 @@
+# A case file with nothing but comments.
+# aircraft:
+#   mass: 7400 kg

@@ -1,0 +1,12 @@
+# A number too large for a double.
+name: bad input
+aircraft:
+  mass: 7400 kg
+  wing_area: 1e999 m^2
+  CL_alpha: 0.0384615 /deg
+  CD0: 0.015
+  k: 0.4
+  engine: subsonic_jet
+condition:
+  altitude: 0 m
+  speed: 200 m/s

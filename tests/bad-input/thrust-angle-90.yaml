@@ -1,0 +1,13 @@
+# A thrust line at 90 deg.
+name: bad input
+aircraft:
+  mass: 7400 kg
+  wing_area: 36 m^2
+  CL_alpha: 0.0384615 /deg
+  CD0: 0.015
+  k: 0.4
+  engine: subsonic_jet
+  thrust_angle: 90 deg
+condition:
+  altitude: 0 m
+  speed: 200 m/s

@@ -1,0 +1,3 @@
+# The top level must be a mapping, not a list.
+- aircraft
+- condition

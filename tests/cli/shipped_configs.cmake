@@ -1,0 +1,17 @@
+# Every shipped config runs, and its output carries a value the spec gives for it
+# (theory-and-errata.md §3), as a user sees it.
+phugoid_cli_test(config.mirage_iii 0 "-0.00350826" analyze configs/mirage-iii.yaml --format csv)
+phugoid_cli_test(config.mirage_iii_table 0 "84.1642" analyze configs/mirage-iii.yaml --format table)
+phugoid_cli_test(config.mirage_iii_constant_density 0 "-0.0105273" analyze configs/mirage-iii-constant-density.yaml --format csv)
+phugoid_cli_test(config.mirage_iii_12km 0 "-0.004160340" analyze configs/mirage-iii-12km.yaml --format csv)
+phugoid_cli_test(config.airbus_linear 0 "-0.0011678" analyze configs/airbus-linear.yaml --format csv)
+phugoid_cli_test(config.aircraft_plus_trim 0 "15591.18" analyze configs/mirage-iii-aircraft.yaml configs/sea-level-200mps.yaml --format csv)
+phugoid_cli_test(config.set_override 0 "Mirage III,12000," analyze configs/mirage-iii.yaml --set "condition.altitude=12 km" --format csv)
+phugoid_cli_test(config.json 0 "\"kind\": \"oscillatory\"" analyze configs/mirage-iii.yaml --format json)
+phugoid_cli_test(config.responses_csv 0 "Airbus (linear model),1,H_m,32.75" analyze configs/airbus-linear.yaml --format csv --table responses)
+phugoid_cli_test(atmosphere.csv 0 "11000,216.65,22632.0" atmosphere --from 0 --to "20 km" --step "1 km" --format csv)
+phugoid_cli_test(version 0 "built with Eigen" --version)
+phugoid_cli_test(help 0 "Exit status" analyze --help)
+phugoid_cli_test(no_trim_alpha_max 3 "alpha_max 26 deg" analyze configs/mirage-iii.yaml --set "condition.speed=50 m/s")
+phugoid_cli_test(bad_command_line 2 "format" analyze configs/mirage-iii.yaml --format xml)
+phugoid_cli_test(no_subcommand 2 "subcommand" )
