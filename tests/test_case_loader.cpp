@@ -463,8 +463,8 @@ TEST(CaseLoaderErrors, MalformedYamlPointsAtTheMark) {
     EXPECT_EQ(ErrorOf("aircraft:\n  mass: 1\n    wing_area: 2\n"), "mirage.yaml:3:14: malformed YAML: illegal map value");
     EXPECT_EQ(ErrorOf(kMirage + "perturbations: [{dV: 2 m/s}\n"),
               "mirage.yaml:11:1: malformed YAML: end of sequence flow not found");
-    EXPECT_EQ(ErrorOf("aircraft:\n\tmass: 1\n"),
-              "mirage.yaml:2:1: malformed YAML: illegal tab when looking for indentation");
+    EXPECT_EQ(ErrorOf("aircraft:\n  mass: 1\n\tk: 2\n"),
+              "mirage.yaml:3:1: malformed YAML: illegal tab when looking for indentation");
 }
 
 TEST(CaseLoaderErrors, DeepNestingIsAnInputError) {

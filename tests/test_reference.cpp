@@ -147,11 +147,11 @@ TEST(ReferenceMirageSeaLevel, RelativeErrorsAreSignedApproxMinusExactOverExact) 
 
 TEST(ReferenceMirageSeaLevel, PhysicalParameterApproximations) {
     // theory-and-errata.md §1 written out with the spec's E' and rho_H (not printed in §3.1).
-    const double V = 200.0, E = 4.65769799701, rho_H = -9.60028415e-5;
-    const double stiffness = 2.0 * g0 / (V * V) - rho_H;
+    const double speed = 200.0, E = 4.65769799701, rho_H = -9.60028415e-5;
+    const double stiffness = 2.0 * g0 / (speed * speed) - rho_H;
     const phugoid::Approximations& ap = mirage_sea_level().approximations;
-    EXPECT_REL(ap.s1_physical.approx, g0 * rho_H * 2.0 / (V * E * stiffness), 1e-8);
-    EXPECT_REL(ap.a_physical.approx, g0 / (2.0 * V * E) * (-2.0 * rho_H / stiffness - 2.0), 1e-8);
+    EXPECT_REL(ap.s1_physical.approx, g0 * rho_H * 2.0 / (speed * E * stiffness), 1e-8);
+    EXPECT_REL(ap.a_physical.approx, g0 / (2.0 * speed * E) * (-2.0 * rho_H / stiffness - 2.0), 1e-8);
     EXPECT_REL(ap.damping_ratio.approx, 1.0 / (std::sqrt(2.0) * E), 1e-8);
 }
 
@@ -241,8 +241,8 @@ TEST(ReferenceAirbus, CharacteristicAndRootsWithCorrectedGammaH) {
     EXPECT_FALSE(an.trim.has_value());
     EXPECT_PRINTED(an.characteristic.A1, 5.88707e-3);
     EXPECT_PRINTED(an.characteristic.A2, 5.96056e-3);
-    // The spec prints 6.95434e-6; -200 * (-5.88707e-3 * -5.90646e-6) ... evaluates to 6.954349e-6, which
-    // rounds to 6.95435e-6 (the spec's digit is truncated): compare to 2e-6 relative.
+    // The spec prints 6.95434e-6, but A3 = V U_V Gamma_H = 200 (5.88707e-3)(5.90646e-6) = 6.954349e-6
+    // rounds to 6.95435e-6 (the spec's last digit is truncated): compare to 2e-6 relative.
     EXPECT_REL(an.characteristic.A3, 6.95434e-6, 2e-6);
     EXPECT_REL(an.characteristic.A3, 200.0 * 5.88707e-3 * 5.90646e-6, 1e-14);
     ASSERT_EQ(an.roots.kind, phugoid::RootsKind::oscillatory);
@@ -423,7 +423,9 @@ TEST(ReferenceRocket, GuardsMisprint8RocketDamping) {
     const double expected = -g0 / (200.0 * an.trim->E_prime);
     EXPECT_REL(an.roots.a, expected, 1e-12);
     EXPECT_REL(an.approximations.a_physical.approx, expected, 1e-12);
-    EXPECT_EQ(an.roots.s1, 0.0);
+    // A3 = g^2 rho_H (n_V - 2 n_rho)/(V E') = 0 up to the rounding of V (U_V Gamma_H - U_H Gamma_V).
+    EXPECT_LT(std::abs(an.characteristic.A3), 1e-18);
+    EXPECT_LT(std::abs(an.roots.s1), 1e-15);
 }
 
 }  // namespace

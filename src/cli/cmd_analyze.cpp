@@ -21,7 +21,8 @@ CLI::App* setup_analyze(CLI::App& app, AnalyzeOptions& o) {
         ->required();
     cmd->add_option("--set", o.overrides,
                     "override a key after the files are merged, e.g. --set condition.altitude=\"30000 ft\" "
-                    "--set aircraft.engine=turbofan (repeatable)");
+                    "--set aircraft.engine=turbofan (repeatable)")
+        ->allow_extra_args(false);
     cmd->add_option("--table", o.table,
                     "with --format csv: summary (one row per case, default) or responses (the free-response "
                     "coefficients, one row per perturbation and variable)")

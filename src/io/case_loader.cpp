@@ -296,7 +296,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
             row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
         }
     }
-    return row.back();
+    return row[b.size()];
 }
 
 // The name closest to `word` (Levenshtein, ignoring case), when close enough to be a likely typo.

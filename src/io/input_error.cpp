@@ -81,6 +81,11 @@ InputError::InputError(Location where, std::string key_path, std::string message
 
 std::string printable(std::string_view text) { return escaped(text, false); }
 
-std::string in_quotes(std::string_view text) { return "\"" + escaped(text, true) + "\""; }
+std::string in_quotes(std::string_view text) {
+    std::string out(1, '"');  // appended piecewise: `"\"" + s` trips GCC 12's -Wrestrict false positive
+    out += escaped(text, true);
+    out += '"';
+    return out;
+}
 
 }  // namespace phugoid::io

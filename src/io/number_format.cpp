@@ -109,7 +109,7 @@ std::string to_text(const Table& table, int digits) {
         for (std::size_t j = 0; j < cells.size(); ++j) {
             const std::size_t pad = width[j] - display_width(cells[j]);
             const bool r = align_right && (*align_right)[j];
-            l += ' ';
+            l += j == 0 ? " " : "  ";
             if (r) l.append(pad, ' ');
             l += cells[j];
             if (!r && j + 1 < cells.size()) l.append(pad, ' ');

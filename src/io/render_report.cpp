@@ -30,16 +30,16 @@ std::string header_text(const Case& c, const Analysis& an) {
     t.rows.push_back(quantity("mass m", ac.mass_kg, "kg"));
     t.rows.push_back(quantity("wing area S", ac.wing_area_m2, "m²"));
     t.rows.push_back(quantity("thrust angle α_F", ac.thrust_angle_rad * rad_to_deg, "deg"));
-    t.rows.push_back({std::string("lift C_L = C_L0 + C_Lα α"),
-                      fmt::format("{} + {} α", number(ac.CL0), number(ac.CL_alpha_per_rad)), std::string("α in rad"),
-                      fmt::format("(C_Lα = {} /deg)", number(ac.CL_alpha_per_rad / rad_to_deg))});
-    t.rows.push_back({std::string("drag C_D = C_D0 + k C_L²"), fmt::format("{} + {} C_L²", number(ac.CD0), number(ac.k)),
-                      std::string(), std::string()});
+    t.rows.push_back(quantity("zero-α lift C_L0", ac.CL0, ""));
+    t.rows.push_back(quantity("lift slope C_Lα", ac.CL_alpha_per_rad, "1/rad",
+                              fmt::format("= {} /deg", number(ac.CL_alpha_per_rad / rad_to_deg))));
+    t.rows.push_back(quantity("zero-lift drag C_D0", ac.CD0, "", "C_D = C_D0 + k C_L²"));
+    t.rows.push_back(quantity("induced drag factor k", ac.k, ""));
     if (ac.alpha_max_rad) t.rows.push_back(quantity("alpha_max", *ac.alpha_max_rad * rad_to_deg, "deg"));
     const std::string engine = ac.engine.preset.empty() ? std::string("explicit exponents") : ac.engine.preset;
     t.rows.push_back({std::string("engine"), engine, std::string(),
-                      fmt::format("F/F_e = (V/V_e)^{} (ρ/ρ_e)^{}, 2n_ρ − n_V = {}", number(ac.engine.n_V),
-                                  number(ac.engine.n_rho), number(2.0 * ac.engine.n_rho - ac.engine.n_V))});
+                      fmt::format("n_V = {}, n_ρ = {}: F/F_e = (V/V_e)^n_V (ρ/ρ_e)^n_ρ", number(ac.engine.n_V),
+                                  number(ac.engine.n_rho))});
     return out + section(t);
 }
 
