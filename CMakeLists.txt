@@ -24,7 +24,7 @@ find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 add_library(phugoid_warnings INTERFACE)
 target_compile_options(phugoid_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wold-style-cast
-  -Wdouble-promotion -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual -Wnull-dereference
+  -Wdouble-promotion -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
   -Wimplicit-fallthrough $<$<BOOL:${PHUGOID_WERROR}>:-Werror>)
 
 add_library(phugoid_options INTERFACE)

@@ -38,8 +38,7 @@ const std::string kCondition = R"(condition:
   speed: 200 m/s
 )";
 
-const std::string kValidKeys =
-    "(valid keys: mass, wing_area, thrust_angle, CL0, CL_alpha, CD0, k, alpha_max, engine)";
+const std::string kValidKeys = "(valid keys: mass, wing_area, thrust_angle, CL0, CL_alpha, CD0, k, alpha_max, engine)";
 
 std::string Replace(std::string text, const std::string& from, const std::string& to) {
     const auto at = text.find(from);
@@ -175,8 +174,9 @@ TEST(CaseLoader, MergesAnAircraftFileAndAConditionFile) {
 }
 
 TEST(CaseLoader, LaterFileOverridesKeysOfAnEarlierOne) {
-    const Case c = load_case_from_strings({"base.yaml", "high.yaml"},
-                                          {kMirage + kCondition, "condition:\n  altitude: 30000 ft\naircraft:\n  mass: 8 t\n"});
+    const Case c =
+        load_case_from_strings({"base.yaml", "high.yaml"},
+                               {kMirage + kCondition, "condition:\n  altitude: 30000 ft\naircraft:\n  mass: 8 t\n"});
     EXPECT_DOUBLE_EQ(c.condition->altitude_m, 9144.0);
     EXPECT_DOUBLE_EQ(*c.condition->speed_mps, 200.0);  // kept from the first file
     EXPECT_DOUBLE_EQ(c.aircraft->mass_kg, 8000.0);
@@ -280,8 +280,9 @@ TEST(CaseLoader, IsaLimitsAreAccepted) {
 // ---- Errors: exact file:line:col, key path, what was expected and what was found ----
 
 TEST(CaseLoaderErrors, NegativeValuePointsAtTheValue) {
-    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "36 m^2", "-36 m^2")),
-              "mirage.yaml:4:14: aircraft.wing_area: expected an area such as \"36 m^2\", got \"-36 m^2\" (must be > 0)");
+    EXPECT_EQ(
+        ErrorOf(Replace(kMirage + kCondition, "36 m^2", "-36 m^2")),
+        "mirage.yaml:4:14: aircraft.wing_area: expected an area such as \"36 m^2\", got \"-36 m^2\" (must be > 0)");
 }
 
 TEST(CaseLoaderErrors, UnknownKeyPointsAtTheKeyAndSuggests) {
@@ -429,27 +430,31 @@ TEST(CaseLoaderErrors, DuplicateKey) {
 
 TEST(CaseLoaderErrors, PerturbationErrorsNameTheItem) {
     const std::string text = kMirage + kCondition + "perturbations:\n  - {dV: 2 m/s}\n  - {dV: 2 m/s, dV_hat: 0.01}\n";
-    EXPECT_EQ(ErrorOf(text), "mirage.yaml:15:17: perturbations[2].dV_hat: give either \"dV\" or \"dV_hat\", not both "
-                             "(\"dV\" is given at line 15, column 6)");
+    EXPECT_EQ(ErrorOf(text),
+              "mirage.yaml:15:17: perturbations[2].dV_hat: give either \"dV\" or \"dV_hat\", not both "
+              "(\"dV\" is given at line 15, column 6)");
     EXPECT_EQ(ErrorOf(kMirage + kCondition + "perturbations:\n  - {dV: 2 m/s}\n  - {dh: 1 m}\n"),
               "mirage.yaml:15:6: perturbations[2].dh: unknown key; did you mean \"dH\"? "
               "(valid keys: dV, dV_hat, dH, gamma)");
     EXPECT_EQ(ErrorOf(kMirage + kCondition + "perturbations:\n  - {gamma: 2 m}\n"),
               "mirage.yaml:14:13: perturbations[1].gamma: expected an angle such as \"2 deg\", got \"2 m\" "
               "(m is a length unit)");
-    EXPECT_EQ(ErrorOf(kMirage + kCondition + "perturbations:\n  dV: 2 m/s\n"),
-              "mirage.yaml:14:3: perturbations: expected a list of perturbations such as [{dV: 2 m/s}, {gamma: 1 deg}], "
-              "got a mapping");
+    EXPECT_EQ(
+        ErrorOf(kMirage + kCondition + "perturbations:\n  dV: 2 m/s\n"),
+        "mirage.yaml:14:3: perturbations: expected a list of perturbations such as [{dV: 2 m/s}, {gamma: 1 deg}], "
+        "got a mapping");
 }
 
 TEST(CaseLoaderErrors, AircraftAndConditionOrLinearModel) {
     const std::string linear = "linear_model: {speed: 200, U_V: 0, U_H: 0, U_gamma: 0, Gamma_V: 0, Gamma_H: 0}\n";
     EXPECT_EQ(ErrorOf(kMirage + kCondition + linear),
               "mirage.yaml:1:1: give either `aircraft` and `condition`, or `linear_model`, not both");
-    EXPECT_EQ(ErrorOf(kMirage),
-              "mirage.yaml:1:1: missing required key \"condition\" (the flight condition: altitude, and speed or mach)");
-    EXPECT_EQ(ErrorOf(kCondition), "mirage.yaml:1:1: missing required key \"aircraft\" "
-                                   "(the airplane: mass, wing_area, CL_alpha, CD0, k, engine)");
+    EXPECT_EQ(
+        ErrorOf(kMirage),
+        "mirage.yaml:1:1: missing required key \"condition\" (the flight condition: altitude, and speed or mach)");
+    EXPECT_EQ(ErrorOf(kCondition),
+              "mirage.yaml:1:1: missing required key \"aircraft\" "
+              "(the airplane: mass, wing_area, CL_alpha, CD0, k, engine)");
     EXPECT_EQ(ErrorOf("name: nothing\n"),
               "mirage.yaml:1:1: missing required keys \"aircraft\" and \"condition\" (or \"linear_model\")");
 }
@@ -460,7 +465,8 @@ TEST(CaseLoaderErrors, LinearModelMissingKey) {
 }
 
 TEST(CaseLoaderErrors, MalformedYamlPointsAtTheMark) {
-    EXPECT_EQ(ErrorOf("aircraft:\n  mass: 1\n    wing_area: 2\n"), "mirage.yaml:3:14: malformed YAML: illegal map value");
+    EXPECT_EQ(ErrorOf("aircraft:\n  mass: 1\n    wing_area: 2\n"),
+              "mirage.yaml:3:14: malformed YAML: illegal map value");
     EXPECT_EQ(ErrorOf(kMirage + "perturbations: [{dV: 2 m/s}\n"),
               "mirage.yaml:11:1: malformed YAML: end of sequence flow not found");
     EXPECT_EQ(ErrorOf("aircraft:\n  mass: 1\n\tk: 2\n"),
@@ -485,13 +491,15 @@ TEST(CaseLoaderErrors, EmptyFiles) {
 TEST(CaseLoaderErrors, TopLevelMustBeAMapping) {
     EXPECT_EQ(ErrorOf("# a list\n- aircraft\n- condition\n"),
               "mirage.yaml:2:1: expected a mapping with `aircraft` and `condition`, or `linear_model`, got a list");
-    EXPECT_EQ(ErrorOf("just words"),
-              "mirage.yaml:1:1: expected a mapping with `aircraft` and `condition`, or `linear_model`, got \"just words\"");
+    EXPECT_EQ(
+        ErrorOf("just words"),
+        "mirage.yaml:1:1: expected a mapping with `aircraft` and `condition`, or `linear_model`, got \"just words\"");
 }
 
 TEST(CaseLoaderErrors, ErrorInTheSecondFileNamesThatFile) {
-    EXPECT_EQ(ErrorOf({"mirage.yaml", "trim.yaml"}, {kMirage, Replace(kCondition, "200 m/s", "200 m")}),
-              "trim.yaml:3:10: condition.speed: expected a speed such as \"200 m/s\", got \"200 m\" (m is a length unit)");
+    EXPECT_EQ(
+        ErrorOf({"mirage.yaml", "trim.yaml"}, {kMirage, Replace(kCondition, "200 m/s", "200 m")}),
+        "trim.yaml:3:10: condition.speed: expected a speed such as \"200 m/s\", got \"200 m\" (m is a length unit)");
 }
 
 TEST(CaseLoaderErrors, SetErrorsPointIntoTheAssignment) {
@@ -504,7 +512,8 @@ TEST(CaseLoaderErrors, SetErrorsPointIntoTheAssignment) {
               "--set:1:26: aircraft.engine.n_rh: unknown key; did you mean \"n_rho\"? (valid keys: n_V, n_rho)");
     EXPECT_EQ(ErrorOf(text, {{"aircraft.mass="}}),
               "--set:1:15: aircraft.mass: expected a mass such as \"7400 kg\", got an empty value");
-    EXPECT_EQ(ErrorOf(text, {{"aircraft.mass=[1"}}), "--set:1:15: aircraft.mass: malformed YAML: end of sequence flow not found");
+    EXPECT_EQ(ErrorOf(text, {{"aircraft.mass=[1"}}),
+              "--set:1:15: aircraft.mass: malformed YAML: end of sequence flow not found");
 }
 
 TEST(CaseLoaderErrors, SetNeedsKeyEqualsValue) {
@@ -525,7 +534,8 @@ TEST(CaseLoaderErrors, BothSpeedAndMachInOneSet) {
 
 TEST(InputErrorFormat, OmitsWhatIsUnknown) {
     using phugoid::io::Location;
-    EXPECT_STREQ(InputError(Location{"a.yaml", 4, 14}, "aircraft.mass", "bad").what(), "a.yaml:4:14: aircraft.mass: bad");
+    EXPECT_STREQ(InputError(Location{"a.yaml", 4, 14}, "aircraft.mass", "bad").what(),
+                 "a.yaml:4:14: aircraft.mass: bad");
     EXPECT_STREQ(InputError(Location{"a.yaml", 0, 0}, "aircraft.mass", "bad").what(), "a.yaml: aircraft.mass: bad");
     EXPECT_STREQ(InputError(Location{"a.yaml", 2, 1}, "", "bad").what(), "a.yaml:2:1: bad");
     const InputError e(Location{"--set", 1, 5}, "k", "m");

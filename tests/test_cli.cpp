@@ -1,5 +1,6 @@
 // The command layer in-process: exit codes, where output goes, and atomic --output.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -134,8 +135,13 @@ TEST(Cli, AtmosphereRejectsAltitudeOutOfRange) {
 TEST(Cli, AtmosphereInFeet) {
     const Result r = run({"atmosphere", "--from", "0 ft", "--to", "10000 ft", "--step", "10000 ft", "--format", "csv"});
     EXPECT_EQ(r.code, 0) << r.err;
-    // 10000 ft = 3048 m exactly; ISA 3048 m: 268.338 K (ICAO Doc 7488).
-    EXPECT_NE(r.out.find("\n3048,268.338"), std::string::npos) << r.out;
+    // 10000 ft = 3048 m exactly; ISA 3048 m: 268.338 K, 69681.7 Pa (ICAO Doc 7488).
+    const std::size_t row = r.out.find("\n3048,");
+    ASSERT_NE(row, std::string::npos) << r.out;
+    char* end = nullptr;
+    const double T = std::strtod(r.out.c_str() + row + 6, &end);
+    EXPECT_NEAR(T, 268.338, 1e-9);
+    EXPECT_NEAR(std::strtod(end + 1, nullptr), 69681.7, 0.1);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // det(sI - A) and the physical closed forms of theory-and-errata.md §1, and trim failures.
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -24,11 +25,8 @@ struct FlightCase {
     phugoid::Condition condition;
 };
 
-phugoid::Aircraft with_engine(double n_V, double n_rho) {
-    phugoid::Aircraft ac = mirage();
-    ac.engine = phugoid::Engine{n_V, n_rho, ""};
-    return ac;
-}
+// GoogleTest prints the case by its name, not as bytes.
+void PrintTo(const FlightCase& c, std::ostream* os) { *os << c.name; }
 
 std::vector<FlightCase> flight_cases() {
     std::vector<FlightCase> cases;
@@ -62,7 +60,7 @@ std::vector<FlightCase> flight_cases() {
     phugoid::Condition constant_alt = level_flight(9000.0, 200.0);
     constant_alt.atmosphere = phugoid::AtmosphereModel::constant_density;
     cases.push_back({"ConstantDensityTurboprop", with_engine(-1.0, 1.0), constant_alt});
-    // Awkward: a high trim alpha (about 20 deg) with the thrust line tilted up.
+    // Awkward: a high trim alpha (23 deg) with the thrust line tilted up.
     phugoid::Aircraft slow = with_engine(-1.0, 1.0);
     slow.thrust_angle_rad = 4.0 * deg;
     cases.push_back({"HighAlpha", slow, level_flight(12000.0, 110.0)});
@@ -177,7 +175,7 @@ TEST_P(LinearModelAt, AMatchesFiniteDifferences) {
     const Trimmed t = trim_and_linearize(fc);
     const Jacobians fd = finite_differences(fc, t.trim);
     const Eigen::Matrix3d A = t.model.A();
-    expect_columns_match<3>(A, fd.A, 1e-7, 1e-13, "A");
+    expect_columns_match<3>(A, fd.A, 1e-8, 1e-13, "A");  // observed <= 1e-9
     // The height row: dH/dt = V sin(gamma).
     EXPECT_EQ(A(1, 0), 0.0);
     EXPECT_EQ(A(1, 1), 0.0);
@@ -195,7 +193,7 @@ TEST_P(LinearModelAt, BMatchesFiniteDifferences) {
     const Jacobians fd = finite_differences(fc, t.trim);
     const auto B = t.model.B();
     ASSERT_TRUE(B.has_value());
-    expect_columns_match<2>(*B, fd.B, 1e-7, 1e-13, "B");
+    expect_columns_match<2>(*B, fd.B, 1e-8, 1e-13, "B");
     EXPECT_EQ((*B)(1, 0), 0.0);
     EXPECT_EQ((*B)(1, 1), 0.0);
     EXPECT_EQ(fd.B(1, 0), 0.0);
@@ -262,9 +260,9 @@ TEST_P(LinearModelAt, EntriesMatchClosedForms) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Conditions, LinearModelAt, testing::ValuesIn(flight_cases()),
-                         [](const testing::TestParamInfo<FlightCase>& info) { return info.param.name; });
+                         [](const testing::TestParamInfo<FlightCase>& case_info) { return case_info.param.name; });
 
-TEST(LinearModel, RampjetAndSubsonicJetZeroEntries) {
+TEST(LinearModel, RamjetHasExactZeroEntries) {
     // U_V = 0 exactly for n_V = 2, U_H = 0 exactly for n_rho = 1: the ramjet is neutrally stable.
     const FlightCase ramjet{"Ramjet", with_engine(2.0, 1.0), level_flight(9000.0, 200.0)};
     const Trimmed t = trim_and_linearize(ramjet);

@@ -326,8 +326,10 @@ TEST(ReferenceAirbus, GuardsMisprint13PhaseConventions) {
 TEST(ReferenceAirbus, CasesBAndCCoefficients) {
     const Analysis& an = airbus_cases();
     const auto& hb = coefficients(an, 1, H);
-    EXPECT_PRINTED(hb.A, 80.2191);
-    // The spec prints B_H = 19.7809; 100 - A_H = 19.780953, which rounds to 19.7810: 5e-6 relative.
+    // The spec prints A_H = 80.2191 and B_H = 19.7809; A_H = 80.219047 (40-digit computation) rounds to
+    // 80.2190 and B_H = 100 - A_H = 19.780953 to 19.7810: the spec's last digits are off, so 1e-6 and
+    // 5e-6 relative.
+    EXPECT_REL(hb.A, 80.2191, 1e-6);
     EXPECT_REL(hb.B, 19.7809, 5e-6);
     EXPECT_REL(hb.A + *hb.B, 100.0, 1e-12);
     EXPECT_PRINTED(hb.C, 1.81967);

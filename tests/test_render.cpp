@@ -1,5 +1,6 @@
 // Output formats: number formatting, CSV quoting, the interface.md names, and that what is
 // written reads back to the very numbers computed.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <random>
@@ -143,9 +144,12 @@ TEST(Summary, LinearModelCaseLeavesTrimFieldsEmpty) {
     ASSERT_EQ(header.size(), row.size());
     for (std::size_t i = 0; i < header.size(); ++i) {
         if (header[i] == "alpha_deg" || header[i] == "altitude_m" || header[i] == "thrust_N" ||
-            header[i] == "period_approx_s")
+            header[i] == "period_approx_s") {
             EXPECT_EQ(row[i], "") << header[i];
-        if (header[i] == "speed_mps") EXPECT_EQ(row[i], "200");
+        }
+        if (header[i] == "speed_mps") {
+            EXPECT_EQ(row[i], "200");
+        }
     }
 }
 
@@ -219,9 +223,18 @@ TEST(Report, TextShowsEverySectionWithUnits) {
     const auto c = load_config("mirage-iii.yaml");
     const std::string text = phugoid::io::analysis_text(c, phugoid::analyze(c));
     for (const char* s : {"Atmosphere", "Level-flight trim", "Linear model", "Characteristic equation", "Roots",
-                          "Approximations", "Mode shapes", "Free response 1", "2.12221 deg", "15591.2 N", "84.1642 s",
-                          "-0.00350827", "-0.00877322 ± 0.0746539i", "-1.078 %", "+0.215 %"})
+                          "Approximations", "Mode shapes", "Free response 1", "-0.00350827",
+                          "-0.00877322 ± 0.0746539i", "-1.078 %", "+0.215 %"})
         EXPECT_NE(text.find(s), std::string::npos) << s;
+    // A value and its unit on one line (theory-and-errata.md §3.1).
+    const std::vector<std::pair<std::string, std::string>> with_units = {
+        {"angle of attack", " 2.12221  deg"}, {"thrust F_e", " 15591.2  N"}, {"period T", " 84.1642  s"}};
+    const auto l = lines(text);
+    for (const auto& [label, value] : with_units) {
+        const auto it = std::find_if(l.begin(), l.end(), [&](const std::string& x) { return x.find(label) != std::string::npos; });
+        ASSERT_NE(it, l.end()) << label;
+        EXPECT_NE(it->find(value), std::string::npos) << *it;
+    }
 }
 
 TEST(Atmosphere, TableIncludesTheStopWithoutAccumulatedRounding) {

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "core/case.hpp"
+#include "core/linear_model.hpp"
 
 namespace phugoid::test {
 
@@ -71,6 +72,45 @@ inline LinearModelInput airbus(double Gamma_H = airbus_Gamma_H) {
     m.Gamma_V = 9.74698e-2;
     m.Gamma_H = Gamma_H;
     m.gravity_mps2 = g0;
+    return m;
+}
+
+inline Aircraft with_engine(double n_V, double n_rho) {
+    Aircraft ac = mirage();
+    ac.engine = Engine{n_V, n_rho, ""};
+    return ac;
+}
+
+// A very draggy Mirage: at sea level and 80 m/s E' = 0.78 and the phugoid pair has split into
+// two real roots.
+inline Aircraft draggy_mirage() {
+    Aircraft ac = mirage();
+    ac.CD0 = 0.6;
+    return ac;
+}
+
+// The cubic (s - r1)(s - r2)(s - r3).
+inline Characteristic cubic_with_real_roots(double r1, double r2, double r3) {
+    return {-(r1 + r2 + r3), r1 * r2 + r1 * r3 + r2 * r3, -r1 * r2 * r3};
+}
+// The cubic (s - s1)((s - a)^2 + b^2).
+inline Characteristic cubic_with_pair(double s1, double a, double b) {
+    const double w2 = a * a + b * b;
+    return {-(s1 + 2.0 * a), w2 + 2.0 * a * s1, -s1 * w2};
+}
+
+// A linear model at 200 m/s whose cubic is c: U_gamma = -g/V and Gamma_V = 2g/V as in flight,
+// U_V, Gamma_H and U_H solved from A1 = -U_V, A2 = -V Gamma_H - U_gamma Gamma_V,
+// A3 = V (U_V Gamma_H - U_H Gamma_V).
+inline LinearModel model_with_characteristic(const Characteristic& c) {
+    LinearModel m;
+    m.speed_mps = 200.0;
+    m.gravity_mps2 = g0;
+    m.U_V = -c.A1;
+    m.U_gamma = -g0 / 200.0;
+    m.Gamma_V = 2.0 * g0 / 200.0;
+    m.Gamma_H = (-m.U_gamma * m.Gamma_V - c.A2) / 200.0;
+    m.U_H = (m.U_V * m.Gamma_H - c.A3 / 200.0) / m.Gamma_V;
     return m;
 }
 

@@ -25,7 +25,7 @@ struct LayerBase {
     double pressure_Pa;
 };
 
-// Temperature and pressure at the base of each layer, integrated once from sea level.
+// Pressure at the base of each layer, integrated once from sea level.
 struct LayerBases {
     std::array<LayerBase, constants::isa_layers.size()> at;
 };
@@ -40,11 +40,11 @@ double pressure_in_layer(const LayerBase& base, double lapse_K_per_m, double dH_
 
 LayerBases compute_layer_bases() {
     LayerBases bases{};
-    bases.at[0] = {constants::T0_K, constants::p0_Pa};
+    bases.at[0] = {constants::isa_layers[0].base_temperature_K, constants::p0_Pa};
     for (std::size_t i = 1; i < constants::isa_layers.size(); ++i) {
         const auto& below = constants::isa_layers[i - 1];
         const double dH = constants::isa_layers[i].base_altitude_m - below.base_altitude_m;
-        bases.at[i] = {bases.at[i - 1].temperature_K + below.lapse_K_per_m * dH,
+        bases.at[i] = {constants::isa_layers[i].base_temperature_K,
                        pressure_in_layer(bases.at[i - 1], below.lapse_K_per_m, dH)};
     }
     return bases;

@@ -14,23 +14,24 @@ inline constexpr double R_air_J_kgK = 287.05287;
 inline constexpr double gamma_air = 1.4;
 
 // Sea-level ISA values (ISO 2533).
-inline constexpr double T0_K = 288.15;
 inline constexpr double p0_Pa = 101325.0;
 
-// ISA layers: base geopotential altitude [m] and temperature lapse rate dT/dH [K/m]
-// (ISO 2533 / U.S. Standard Atmosphere 1976, to 84 852 m geopotential = 86 km geometric).
+// ISA layers: base geopotential altitude [m], base temperature [K] and lapse rate dT/dH [K/m]
+// (ISO 2533 / U.S. Standard Atmosphere 1976, to 84 852 m geopotential = 86 km geometric). The base
+// temperatures are the standard's defined values, so that no rounding accumulates across layers.
 struct IsaLayer {
     double base_altitude_m;
+    double base_temperature_K;
     double lapse_K_per_m;
 };
 inline constexpr std::array<IsaLayer, 7> isa_layers{{
-    {0.0, -0.0065},
-    {11000.0, 0.0},
-    {20000.0, 0.0010},
-    {32000.0, 0.0028},
-    {47000.0, 0.0},
-    {51000.0, -0.0028},
-    {71000.0, -0.0020},
+    {0.0, 288.15, -0.0065},
+    {11000.0, 216.65, 0.0},
+    {20000.0, 216.65, 0.0010},
+    {32000.0, 228.65, 0.0028},
+    {47000.0, 270.65, 0.0},
+    {51000.0, 270.65, -0.0028},
+    {71000.0, 214.65, -0.0020},
 }};
 inline constexpr double isa_top_m = 84852.0;
 // Below sea level the first layer is extended down to -5 km (ICAO Doc 7488 tabulates to -5 km).

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Geometry>
-
 namespace phugoid {
 namespace {
 
@@ -123,14 +121,16 @@ ModeCharacteristics characterize(const Roots& roots) {
 
 Eigen::Vector3cd eigenvector(const Eigen::Matrix3d& A, std::complex<double> lambda) {
     const Eigen::Matrix3cd M = A.cast<std::complex<double>>() - lambda * Eigen::Matrix3cd::Identity();
-    // The null vector is orthogonal (bilinearly) to every row: the cross product of two rows. Take
-    // the largest of the three products, the best conditioned.
+    // The null vector is orthogonal (bilinearly, without conjugation) to every row of M: the cross
+    // product of two rows. Written out because Eigen's cross() conjugates complex results. The
+    // largest of the three products is the best conditioned.
+    auto cross = [](const Eigen::Vector3cd& u, const Eigen::Vector3cd& v) {
+        return Eigen::Vector3cd(u(1) * v(2) - u(2) * v(1), u(2) * v(0) - u(0) * v(2), u(0) * v(1) - u(1) * v(0));
+    };
     Eigen::Vector3cd best = Eigen::Vector3cd::Zero();
     const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
     for (const auto& pr : pairs) {
-        const Eigen::Vector3cd r0 = M.row(pr[0]).transpose();
-        const Eigen::Vector3cd r1 = M.row(pr[1]).transpose();
-        const Eigen::Vector3cd v = r0.cross(r1);
+        const Eigen::Vector3cd v = cross(M.row(pr[0]).transpose(), M.row(pr[1]).transpose());
         if (v.norm() > best.norm()) best = v;
     }
     return best;

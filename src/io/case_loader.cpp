@@ -1,5 +1,9 @@
 #include "io/case_loader.hpp"
 
+#include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -16,10 +20,6 @@
 #include <system_error>
 #include <utility>
 #include <variant>
-
-#include <fmt/format.h>
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/yaml.h>
 
 #include "core/constants.hpp"
 #include "io/units.hpp"
@@ -64,10 +64,13 @@ std::string describe_location(const Location& there, const Location& here) {
 // What was found, for the "got ..." part of a message.
 std::string found(const Node& node) {
     switch (node.kind) {
-        case Node::Kind::null: return node.text.empty() ? "an empty value" : in_quotes(node.text);
-        case Node::Kind::scalar: return node.text.empty() ? "an empty value" : in_quotes(node.text);
-        case Node::Kind::sequence: return "a list";
-        case Node::Kind::map: return "a mapping";
+        case Node::Kind::null:
+        case Node::Kind::scalar:
+            return node.text.empty() ? "an empty value" : in_quotes(node.text);
+        case Node::Kind::sequence:
+            return "a list";
+        case Node::Kind::map:
+            return "a mapping";
     }
     return "a value";
 }
@@ -76,8 +79,7 @@ std::string found(const Node& node) {
     throw InputError(where, key_path, std::move(message));
 }
 
-constexpr std::string_view expected_top_level =
-    "expected a mapping with `aircraft` and `condition`, or `linear_model`";
+constexpr std::string_view expected_top_level = "expected a mapping with `aircraft` and `condition`, or `linear_model`";
 
 // ---- From yaml-cpp to the tree ----
 
@@ -110,10 +112,14 @@ std::string null_text(const Origin& origin, const YAML::Mark& mark) {
 
 std::string yaml_kind(const YAML::Node& node) {
     switch (node.Type()) {
-        case YAML::NodeType::Sequence: return "a list";
-        case YAML::NodeType::Map: return "a mapping";
-        case YAML::NodeType::Scalar: return in_quotes(node.Scalar());
-        default: return "an empty key";
+        case YAML::NodeType::Sequence:
+            return "a list";
+        case YAML::NodeType::Map:
+            return "a mapping";
+        case YAML::NodeType::Scalar:
+            return in_quotes(node.Scalar());
+        default:
+            return "an empty key";
     }
 }
 
@@ -148,7 +154,9 @@ Node to_tree(const YAML::Node& yaml, const Origin& origin, const std::string& pa
             break;
         case YAML::NodeType::Sequence:
             node.kind = Node::Kind::sequence;
-            for (const YAML::Node& item : yaml) node.items.push_back(to_tree(item, origin, item_path(path, node.items.size())));
+            for (const YAML::Node& item : yaml) {
+                node.items.push_back(to_tree(item, origin, item_path(path, node.items.size())));
+            }
             break;
         case YAML::NodeType::Map:
             node.kind = Node::Kind::map;
@@ -170,8 +178,8 @@ Entry* find_entry(Node& map, std::string_view key) {
 // Keys that stand for each other: a later source giving one drops the other given earlier, so that
 // `--set condition.mach=0.8` works on a file that gives a speed.
 std::optional<std::string_view> alternative_to(std::string_view key) {
-    constexpr std::array<std::pair<std::string_view, std::string_view>, 4> alternatives{{
-        {"speed", "mach"}, {"mach", "speed"}, {"dV", "dV_hat"}, {"dV_hat", "dV"}}};
+    constexpr std::array<std::pair<std::string_view, std::string_view>, 4> alternatives{
+        {{"speed", "mach"}, {"mach", "speed"}, {"dV", "dV_hat"}, {"dV_hat", "dV"}}};
     for (const auto& [name, other] : alternatives) {
         if (key == name) return other;
     }
@@ -205,7 +213,8 @@ void merge(Node& into, Node&& from) {
 
 [[noreturn]] void fail_malformed(const Origin& origin, const YAML::Exception& e, const std::string& key_path) {
     const bool too_deep = dynamic_cast<const YAML::DeepRecursion*>(&e) != nullptr;
-    fail(locate(origin, e.mark), key_path, "malformed YAML: " + (too_deep ? std::string("nested too deeply") : printable(e.msg)));
+    fail(locate(origin, e.mark), key_path,
+         "malformed YAML: " + (too_deep ? std::string("nested too deeply") : printable(e.msg)));
 }
 
 struct SourceText {
@@ -224,8 +233,10 @@ Node parse_source(const SourceText& source) {
             if (tree.kind != Node::Kind::map) {
                 fail(tree.where, "", fmt::format("{}, got {}", expected_top_level, found(tree)));
             }
-            if (merged) merge(*merged, std::move(tree));
-            else merged = std::move(tree);
+            if (merged)
+                merge(*merged, std::move(tree));
+            else
+                merged = std::move(tree);
         }
     } catch (const YAML::Exception& e) {
         fail_malformed(origin, e, "");
@@ -341,8 +352,8 @@ public:
     }
 
     const Entry* entry(std::string_view key) const {
-        const auto it = std::find_if(node_.entries.begin(), node_.entries.end(),
-                                     [&](const Entry& e) { return e.key == key; });
+        const auto it =
+            std::find_if(node_.entries.begin(), node_.entries.end(), [&](const Entry& e) { return e.key == key; });
         return it == node_.entries.end() ? nullptr : &*it;
     }
     const Node* find(std::string_view key) const {
@@ -375,9 +386,15 @@ private:
 // Range checks on a value in SI units: the reason it is out of range, or empty when it is fine.
 using RangeCheck = std::string_view (*)(double);
 
-std::string_view any_value(double) { return {}; }
-std::string_view positive(double v) { return v > 0.0 ? "" : "must be > 0"; }
-std::string_view non_negative(double v) { return v >= 0.0 ? "" : "must be >= 0"; }
+std::string_view any_value(double) {
+    return {};
+}
+std::string_view positive(double v) {
+    return v > 0.0 ? "" : "must be > 0";
+}
+std::string_view non_negative(double v) {
+    return v >= 0.0 ? "" : "must be >= 0";
+}
 std::string_view within_right_angle(double v_rad) {
     return std::abs(v_rad) < 90.0 * constants::deg_rad ? "" : "must be strictly between -90 deg and 90 deg";
 }
@@ -500,9 +517,9 @@ struct EnginePreset {
     double n_rho;
 };
 constexpr std::array engine_presets{
-    EnginePreset{"rocket", 0.0, 0.0},           EnginePreset{"ramjet", 2.0, 1.0},
-    EnginePreset{"supersonic_jet", 1.0, 1.0},   EnginePreset{"subsonic_jet", 0.0, 1.0},
-    EnginePreset{"turbofan", -0.5, 1.0},        EnginePreset{"turboprop", -1.0, 1.0},
+    EnginePreset{"rocket", 0.0, 0.0},         EnginePreset{"ramjet", 2.0, 1.0},
+    EnginePreset{"supersonic_jet", 1.0, 1.0}, EnginePreset{"subsonic_jet", 0.0, 1.0},
+    EnginePreset{"turbofan", -0.5, 1.0},      EnginePreset{"turboprop", -1.0, 1.0},
     EnginePreset{"piston", -1.0, 1.0},
 };
 
@@ -531,7 +548,8 @@ AtmosphereModel read_atmosphere(const Node& node, const std::string& path) {
     if (name == "constant_density") return AtmosphereModel::constant_density;
     const std::vector<std::string_view> names{"isa", "constant_density"};
     fail(node.where, path,
-         fmt::format("unknown atmosphere model {}{} (models: {})", in_quotes(name), did_you_mean(name, names), list(names)));
+         fmt::format("unknown atmosphere model {}{} (models: {})", in_quotes(name), did_you_mean(name, names),
+                     list(names)));
 }
 
 Aircraft read_aircraft(const Node& node, const std::string& path) {
@@ -587,7 +605,8 @@ Case to_case(const Node& root, std::string default_name) {
     const MapView top(root, "", {"name", "aircraft", "condition", "perturbations", "linear_model"});
     Case result;
     const Node* name = top.find("name");
-    result.name = name != nullptr ? read_string(*name, "name", "a name such as \"Mirage III\"") : std::move(default_name);
+    result.name =
+        name != nullptr ? read_string(*name, "name", "a name such as \"Mirage III\"") : std::move(default_name);
 
     const Node* aircraft = top.find("aircraft");
     const Node* condition = top.find("condition");
@@ -647,8 +666,10 @@ Case load(const std::vector<SourceText>& sources, const std::vector<Override>& o
     root.kind = Node::Kind::map;
     for (const SourceText& source : sources) {
         Node tree = parse_source(source);
-        if (&source == &sources.front()) root = std::move(tree);
-        else merge(root, std::move(tree));
+        if (&source == &sources.front())
+            root = std::move(tree);
+        else
+            merge(root, std::move(tree));
     }
     for (const Override& override_ : overrides) merge(root, parse_override(override_));
     return to_case(root, sources.empty() ? std::string("case") : default_name(sources.front().name));

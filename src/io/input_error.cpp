@@ -1,9 +1,9 @@
 #include "io/input_error.hpp"
 
+#include <fmt/format.h>
+
 #include <cstddef>
 #include <utility>
-
-#include <fmt/format.h>
 
 namespace phugoid::io {
 namespace {
@@ -12,10 +12,14 @@ namespace {
 std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
     const auto lead = static_cast<unsigned char>(s[i]);
     std::size_t n = 0;
-    if (lead >= 0xC2 && lead <= 0xDF) n = 2;
-    else if (lead >= 0xE0 && lead <= 0xEF) n = 3;
-    else if (lead >= 0xF0 && lead <= 0xF4) n = 4;
-    else return 0;
+    if (lead >= 0xC2 && lead <= 0xDF)
+        n = 2;
+    else if (lead >= 0xE0 && lead <= 0xEF)
+        n = 3;
+    else if (lead >= 0xF0 && lead <= 0xF4)
+        n = 4;
+    else
+        return 0;
     if (i + n > s.size()) return 0;
     for (std::size_t k = 1; k < n; ++k) {
         if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
@@ -79,7 +83,9 @@ InputError::InputError(Location where, std::string key_path, std::string message
       key_path_(std::move(key_path)),
       message_(std::move(message)) {}
 
-std::string printable(std::string_view text) { return escaped(text, false); }
+std::string printable(std::string_view text) {
+    return escaped(text, false);
+}
 
 std::string in_quotes(std::string_view text) {
     std::string out(1, '"');  // appended piecewise: `"\"" + s` trips GCC 12's -Wrestrict false positive

@@ -2,8 +2,8 @@
 
 #include <array>
 #include <charconv>
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -20,9 +20,11 @@ namespace c = phugoid::constants;
 struct Unit {
     std::string_view symbol;
     Dimension dimension;
-    double to_si;    // value_si = value * to_si
-    bool listed;     // shown in the list of accepted units (false for spelling variants)
+    double to_si;  // value_si = value * to_si
+    bool listed;   // shown in the list of accepted units (false for spelling variants)
 };
+
+constexpr double ft2_m2 = c::ft_m * c::ft_m;
 
 // Exact factors (constants.hpp); a per-angle unit converts to per rad, so /deg multiplies by 180/pi.
 constexpr std::array units{
@@ -38,9 +40,9 @@ constexpr std::array units{
     Unit{"t", Dimension::mass, 1000.0, true},
     Unit{"lb", Dimension::mass, c::lb_kg, true},
     Unit{"m^2", Dimension::area, 1.0, true},
-    Unit{"ft^2", Dimension::area, c::ft_m * c::ft_m, true},
+    Unit{"ft^2", Dimension::area, ft2_m2, true},
     Unit{"m²", Dimension::area, 1.0, false},
-    Unit{"ft²", Dimension::area, c::ft_m * c::ft_m, false},
+    Unit{"ft²", Dimension::area, ft2_m2, false},
     Unit{"N", Dimension::force, 1.0, true},
     Unit{"kN", Dimension::force, 1000.0, true},
     Unit{"lbf", Dimension::force, c::lbf_N, true},
@@ -67,22 +69,32 @@ const Unit* find_unit(std::string_view symbol) {
     return nullptr;
 }
 
-// The noun in "m/s is a speed unit".
-std::string_view noun(Dimension d) {
-    switch (d) {
-        case Dimension::length: return "length";
-        case Dimension::speed: return "speed";
-        case Dimension::mass: return "mass";
-        case Dimension::area: return "area";
-        case Dimension::force: return "force";
-        case Dimension::angle: return "angle";
-        case Dimension::temperature: return "temperature";
-        case Dimension::per_angle: return "per-angle";
-        case Dimension::acceleration: return "acceleration";
-        case Dimension::time: return "time";
-        case Dimension::dimensionless: return "dimensionless";
+// The names of a dimension in messages: "m/s is a speed unit", "expected a speed such as ...".
+struct DimensionText {
+    Dimension dimension;
+    std::string_view noun;
+    std::string_view expected;
+};
+constexpr std::array dimension_texts{
+    DimensionText{Dimension::length, "length", "a length such as \"12000 m\""},
+    DimensionText{Dimension::speed, "speed", "a speed such as \"200 m/s\""},
+    DimensionText{Dimension::mass, "mass", "a mass such as \"7400 kg\""},
+    DimensionText{Dimension::area, "area", "an area such as \"36 m^2\""},
+    DimensionText{Dimension::force, "force", "a force such as \"30 kN\""},
+    DimensionText{Dimension::angle, "angle", "an angle such as \"2 deg\""},
+    DimensionText{Dimension::temperature, "temperature", "a temperature difference such as \"15 K\""},
+    DimensionText{Dimension::per_angle, "per-angle",
+                  "a lift-curve slope such as \"0.0384615 /deg\" or \"2.20368 /rad\""},
+    DimensionText{Dimension::acceleration, "acceleration", "an acceleration such as \"9.80665 m/s^2\""},
+    DimensionText{Dimension::time, "time", "a time such as \"20 min\""},
+    DimensionText{Dimension::dimensionless, "dimensionless", "a number"},
+};
+
+const DimensionText& text_of(Dimension d) {
+    for (const DimensionText& t : dimension_texts) {
+        if (t.dimension == d) return t;
     }
-    return "unknown";
+    return dimension_texts.back();
 }
 
 std::string with_article(std::string_view word) {
@@ -104,7 +116,9 @@ std::string accepted_units(Dimension d) {
     return out;
 }
 
-bool is_space(char ch) { return ch == ' ' || ch == '\t'; }
+bool is_space(char ch) {
+    return ch == ' ' || ch == '\t';
+}
 
 std::string_view trim(std::string_view s) {
     while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
@@ -128,20 +142,7 @@ QuantityResult failure(std::string_view text, Dimension d, std::string_view reas
 }  // namespace
 
 std::string describe(Dimension d) {
-    switch (d) {
-        case Dimension::length: return "a length such as \"12000 m\"";
-        case Dimension::speed: return "a speed such as \"200 m/s\"";
-        case Dimension::mass: return "a mass such as \"7400 kg\"";
-        case Dimension::area: return "an area such as \"36 m^2\"";
-        case Dimension::force: return "a force such as \"30 kN\"";
-        case Dimension::angle: return "an angle such as \"2 deg\"";
-        case Dimension::temperature: return "a temperature difference such as \"15 K\"";
-        case Dimension::per_angle: return "a lift-curve slope such as \"0.0384615 /deg\" or \"2.20368 /rad\"";
-        case Dimension::acceleration: return "an acceleration such as \"9.80665 m/s^2\"";
-        case Dimension::time: return "a time such as \"20 min\"";
-        case Dimension::dimensionless: return "a number";
-    }
-    return "a value";
+    return std::string(text_of(d).expected);
 }
 
 QuantityResult parse_quantity(std::string_view text, Dimension d) {
@@ -166,7 +167,7 @@ QuantityResult parse_quantity(std::string_view text, Dimension d) {
         return failure(text, d, "unknown unit " + in_quotes(symbol) + "; use " + accepted_units(d));
     }
     if (unit->dimension != d) {
-        const std::string reason = std::string(symbol) + " is " + with_article(noun(unit->dimension)) + " unit";
+        const std::string reason = std::string(symbol) + " is " + with_article(text_of(unit->dimension).noun) + " unit";
         return failure(text, d, d == Dimension::dimensionless ? reason + "; a number takes no unit" : reason);
     }
     const double value_si = value * unit->to_si;
