@@ -7,19 +7,8 @@
 #include "core/atmosphere.hpp"
 #include "io/input_error.hpp"
 #include "io/render.hpp"
-#include "io/units.hpp"
 
 namespace phugoid::cli {
-namespace {
-
-double option_quantity(const std::string& option, const std::string& text, io::Dimension d) {
-    const io::QuantityResult r = io::parse_quantity(text, d);
-    if (!r.quantity) throw io::InputError({option, 0, 0}, "", r.error);
-    return r.quantity->value_si;
-}
-
-}  // namespace
-
 CLI::App* setup_atmosphere(CLI::App& app, AtmosphereOptions& o) {
     CLI::App* cmd = app.add_subcommand(
         "atmosphere", "The International Standard Atmosphere (ISO 2533): T, p, ρ, ρ_H = (1/ρ) dρ/dH and the "

@@ -84,6 +84,12 @@ Format resolve_format(const OutputOptions& o, bool stdout_is_terminal) {
     return stdout_is_terminal ? Format::table : Format::csv;
 }
 
+double option_quantity(const std::string& option, const std::string& text, io::Dimension d) {
+    const io::QuantityResult r = io::parse_quantity(text, d);
+    if (!r.quantity) throw io::InputError({option, 0, 0}, "", r.error);
+    return r.quantity->value_si;
+}
+
 void write_output(const std::string& text, const OutputOptions& o, std::ostream& out) {
     if (!o.path.empty()) {
         write_atomically(text, o.path);

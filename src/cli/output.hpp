@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "io/units.hpp"
+
 namespace CLI {
 class App;
 }
@@ -24,6 +26,10 @@ void add_output_options(CLI::App& command, OutputOptions& options);
 // The explicit --format; else the --output file's extension (.csv, .json); else a table on a
 // terminal and CSV otherwise (a pipe or a file).
 Format resolve_format(const OutputOptions& options, bool stdout_is_terminal);
+
+// A command-line quantity such as --t-end "20 min" or --from "10000 ft", converted to SI by the
+// case files' grammar (io/units.hpp). Throws io::InputError naming the option.
+double option_quantity(const std::string& option, const std::string& text, io::Dimension dimension);
 
 // Writes text to the --output file atomically (a temporary file in the same directory, renamed
 // over the target only once complete), or to `out`. Throws io::IoError on failure.
