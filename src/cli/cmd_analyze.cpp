@@ -51,7 +51,7 @@ int run_analyze(const AnalyzeOptions& o, Streams s) {
     std::string text;
     switch (resolve_format(o.output, s.stdout_is_terminal)) {
         case Format::table: text = io::analysis_text(c, an); break;
-        case Format::json: text = io::analysis_json(an).dump(2) + '\n'; break;
+        case Format::json: text = io::analysis_json(an).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n'; break;
         case Format::csv: {
             io::CsvOptions csv;
             if (o.precision > 0) csv.precision = o.precision;

@@ -88,12 +88,20 @@ struct Origin {
     std::string file;
     std::string_view text;  // to tell an explicit "null" from an empty value
     int column_offset = 0;  // added to the columns of the first line
+    int line_offset = 0;    // lines before `text` in the file (a document after the first)
+    // Nodes converted so far. Aliases are expanded into the tree, so a "billion laughs" file of a
+    // few lines would otherwise expand without bound.
+    mutable std::size_t nodes = 0;
 };
+
+// Far more than any case file needs (a few dozen nodes), far less than would exhaust memory.
+constexpr std::size_t max_nodes = 100000;
 
 // yaml-cpp's Mark is 0-based and has no file name.
 Location locate(const Origin& origin, const YAML::Mark& mark) {
     if (mark.is_null()) return {origin.file, 0, 0};
-    return {origin.file, mark.line + 1, mark.column + 1 + (mark.line == 0 ? origin.column_offset : 0)};
+    return {origin.file, mark.line + 1 + origin.line_offset,
+            mark.column + 1 + (mark.line == 0 ? origin.column_offset : 0)};
 }
 
 // yaml-cpp gives no text for a null: recover "null" or "~" from the source, else it was empty.
@@ -147,6 +155,11 @@ void add_entry(Node& map, const YAML::Node& key, const YAML::Node& value, const 
 Node to_tree(const YAML::Node& yaml, const Origin& origin, const std::string& path) {
     Node node;
     node.where = locate(origin, yaml.Mark());
+    if (++origin.nodes > max_nodes) {
+        fail(node.where, path,
+             fmt::format("the document expands to more than {} YAML nodes (aliases of aliases?); a case file "
+                         "needs a few dozen", max_nodes));
+    }
     switch (yaml.Type()) {
         case YAML::NodeType::Scalar:
             node.kind = Node::Kind::scalar;
@@ -222,24 +235,109 @@ struct SourceText {
     std::string text;
 };
 
+// YAML is Unicode text, and every name we echo must be valid UTF-8 in a terminal and in JSON.
+void reject_invalid_utf8(const std::string& name, std::string_view text, int column_offset) {
+    const std::optional<std::size_t> bad = first_invalid_utf8(text);
+    if (!bad) return;
+    const std::string_view before = text.substr(0, *bad);
+    const std::size_t line_start = before.rfind('\n');
+    const int line = 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
+    const int column = 1 + static_cast<int>(*bad - (line_start == std::string_view::npos ? 0 : line_start + 1)) +
+                       (line == 1 ? column_offset : 0);
+    fail({name, line, column}, "",
+         fmt::format("invalid UTF-8 byte 0x{:02X}: case files must be UTF-8 text",
+                     static_cast<unsigned>(static_cast<unsigned char>(text[*bad]))));
+}
+
+// One document of a YAML stream: its text and the number of lines before it.
+struct DocumentText {
+    std::string_view text;
+    int first_line = 0;
+};
+
+bool is_marker(std::string_view line, std::string_view marker) {
+    return line.starts_with(marker) &&
+           (line.size() == marker.size() || std::string_view(" \t\r").find(line[marker.size()]) != std::string_view::npos);
+}
+
+// Where the first line that is neither blank, a comment, a directive nor a bare document marker
+// starts, if any.
+std::optional<std::size_t> first_content(std::string_view text) {
+    for (std::size_t pos = 0; pos < text.size();) {
+        const std::size_t end = std::min(text.find('\n', pos), text.size());
+        const std::string_view line = text.substr(pos, end - pos);
+        const std::size_t start = line.find_first_not_of(" \t\r");
+        const bool bare_marker = (is_marker(line, "---") || is_marker(line, "...")) &&
+                                 line.find_first_not_of(" \t\r", 3) == std::string_view::npos;
+        if (start != std::string_view::npos && line[start] != '#' && line[start] != '%' && !bare_marker)
+            return pos + start;
+        pos = end + 1;
+    }
+    return std::nullopt;
+}
+
+// The stream cut at its document markers ("---" and "..." at the start of a line, which YAML 1.2
+// forbids inside any scalar), so that each document is parsed alone by YAML::Load: yaml-cpp 0.7's
+// LoadAll loops forever, allocating, on some malformed streams such as ",  A:" (fixed upstream in
+// 2024, after Debian 12's package).
+std::vector<DocumentText> split_documents(std::string_view text) {
+    std::vector<DocumentText> docs;
+    std::size_t start = 0;
+    int start_line = 0;
+    int line_number = 0;
+    auto close = [&](std::size_t end) {
+        if (first_content(text.substr(start, end - start))) docs.push_back({text.substr(start, end - start), start_line});
+    };
+    for (std::size_t pos = 0; pos < text.size(); ++line_number) {
+        const std::size_t end = std::min(text.find('\n', pos), text.size());
+        const std::string_view line = text.substr(pos, end - pos);
+        const std::size_t next = std::min(end + 1, text.size());
+        if (is_marker(line, "---") && first_content(text.substr(start, pos - start))) {
+            close(pos);
+            start = pos;
+            start_line = line_number;
+        } else if (is_marker(line, "...")) {
+            close(pos);
+            start = next;
+            start_line = line_number + 1;
+        }
+        pos = next;
+    }
+    close(text.size());
+    return docs;
+}
+
 // All documents of one source, merged in order.
 Node parse_source(const SourceText& source) {
-    const Origin origin{source.name, source.text, 0};
+    reject_invalid_utf8(source.name, source.text, 0);
     std::optional<Node> merged;
-    try {
-        for (const YAML::Node& document : YAML::LoadAll(source.text)) {
-            if (document.IsNull()) continue;  // e.g. after a trailing "---"
-            Node tree = to_tree(document, origin, "");
-            if (tree.kind != Node::Kind::map) {
-                fail(tree.where, "", fmt::format("{}, got {}", expected_top_level, found(tree)));
-            }
-            if (merged)
-                merge(*merged, std::move(tree));
-            else
-                merged = std::move(tree);
+    for (const DocumentText& doc : split_documents(source.text)) {
+        const Origin origin{source.name, doc.text, 0, doc.first_line};
+        Node tree;
+        try {
+            const YAML::Node document = YAML::Load(std::string(doc.text));
+            tree = to_tree(document, origin, "");
+        } catch (const YAML::Exception& e) {
+            fail_malformed(origin, e, "");
         }
-    } catch (const YAML::Exception& e) {
-        fail_malformed(origin, e, "");
+        if (tree.kind != Node::Kind::map) {
+            // yaml-cpp reads some malformed text (",  A:") as an empty document: point at the text.
+            if (tree.kind == Node::Kind::null && tree.text.empty()) {
+                const std::size_t at = *first_content(doc.text);
+                const std::string_view before = doc.text.substr(0, at);
+                const std::size_t line_start = before.rfind('\n');
+                tree.where = {source.name, doc.first_line + 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n')),
+                              1 + static_cast<int>(at - (line_start == std::string_view::npos ? 0 : line_start + 1))};
+                const std::string_view rest = doc.text.substr(at);
+                tree.text = rest.substr(0, rest.find('\n'));
+                fail(tree.where, "", fmt::format("{}, got {}", expected_top_level, in_quotes(tree.text)));
+            }
+            fail(tree.where, "", fmt::format("{}, got {}", expected_top_level, found(tree)));
+        }
+        if (merged)
+            merge(*merged, std::move(tree));
+        else
+            merged = std::move(tree);
     }
     if (!merged) fail({source.name, 1, 1}, "", fmt::format("the file is empty: {}", expected_top_level));
     return std::move(*merged);
@@ -253,6 +351,7 @@ Node parse_override(const Override& override_) {
         fail({"--set", 1, 1}, "",
              "expected KEY=VALUE such as \"condition.altitude=30000 ft\", got " + in_quotes(assignment));
     }
+    reject_invalid_utf8("--set", assignment, 0);
     const std::string key_path = assignment.substr(0, equals);
 
     std::vector<std::pair<std::string, Location>> keys;
@@ -691,6 +790,195 @@ Case load_case_from_strings(const std::vector<std::string>& names, const std::ve
     sources.reserve(texts.size());
     for (std::size_t i = 0; i < texts.size(); ++i) sources.push_back({names[i], texts[i]});
     return load(sources, overrides);
+}
+
+// ---- Keys varied by a sweep ----
+
+namespace {
+
+template <class T, std::size_t N>
+std::optional<std::size_t> field_index(const std::array<Field<T>, N>& fields, std::string_view key) {
+    for (std::size_t i = 0; i < N; ++i) {
+        if (fields[i].key == key) return i;
+    }
+    return std::nullopt;
+}
+
+template <class T, std::size_t N>
+void set_field(const std::array<Field<T>, N>& fields, std::size_t index, T& into, double value) {
+    std::visit([&](auto member) { into.*member = value; }, fields[index].member);
+}
+
+// Drops the alternative of condition.speed or condition.mach (both optional members).
+struct DropAlternative {
+    Condition& condition;
+    void operator()(double Condition::*) const {}
+    void operator()(std::optional<double> Condition::*member) const { (condition.*member).reset(); }
+};
+
+}  // namespace
+
+CaseKey compile_key(const Case& base, std::string_view key_path, const Location& where) {
+    std::vector<std::pair<std::string_view, int>> parts;  // each part and its column in key_path
+    for (std::size_t start = 0; start <= key_path.size();) {
+        const std::size_t end = std::min(key_path.find('.', start), key_path.size());
+        if (end == start) {
+            fail(where, "", "expected a dotted key such as \"condition.altitude\", got " + in_quotes(key_path));
+        }
+        parts.emplace_back(key_path.substr(start, end - start), static_cast<int>(start));
+        start = end + 1;
+    }
+    auto at = [&](std::size_t i) { return Location{where.file, where.line, where.column + parts[i].second}; };
+    auto path_to = [&](std::size_t i) {
+        return std::string(key_path.substr(0, static_cast<std::size_t>(parts[i].second) + parts[i].first.size()));
+    };
+    auto unknown = [&](std::size_t i, const std::vector<std::string_view>& keys) {
+        fail(at(i), path_to(i),
+             fmt::format("unknown key{} (valid keys: {})", did_you_mean(parts[i].first, keys), list(keys)));
+    };
+    // A key is a value (the last part) or a mapping of the keys given (every other part).
+    auto expect_value = [&](std::size_t i) {
+        if (parts.size() > i + 1) fail(at(i + 1), path_to(i), "holds a value, not a mapping; vary " + path_to(i));
+    };
+    auto expect_mapping = [&](std::size_t i, const std::vector<std::string_view>& keys) {
+        if (parts.size() == i + 1) {
+            fail(at(i), path_to(i), fmt::format("is a mapping; vary one of its keys ({})", list(keys)));
+        }
+    };
+    constexpr std::string_view either = "give either `aircraft` and `condition`, or `linear_model`, not both";
+
+    CaseKey key;
+    key.path_ = std::string(key_path);
+    const std::string_view top = parts[0].first;
+    if (top == "name") {
+        expect_value(0);
+        key.target_ = CaseKey::Target::name;
+    } else if (top == "aircraft" || top == "condition") {
+        const bool aircraft = top == "aircraft";
+        const std::vector<std::string_view> keys =
+            aircraft ? keys_of(aircraft_fields, {"engine"}) : keys_of(condition_fields, {"atmosphere"});
+        expect_mapping(0, keys);
+        if (aircraft ? !base.aircraft : !base.condition) {
+            fail(at(0), path_to(0), fmt::format("the case is given as a linear_model ({})", either));
+        }
+        const std::string_view name = parts[1].first;
+        const std::optional<std::size_t> index =
+            aircraft ? field_index(aircraft_fields, name) : field_index(condition_fields, name);
+        if (aircraft && name == "engine") {
+            if (parts.size() == 2) {
+                key.target_ = CaseKey::Target::engine;
+            } else {
+                const std::vector<std::string_view> exponents = keys_of(engine_fields);
+                const std::optional<std::size_t> exponent = field_index(engine_fields, parts[2].first);
+                if (!exponent) unknown(2, exponents);
+                expect_value(2);
+                if (!base.aircraft->engine.preset.empty()) {
+                    fail(at(2), path_to(2),
+                         fmt::format("the engine is the preset \"{}\": vary aircraft.engine (e.g. rocket,ramjet), "
+                                     "or give the engine as {{n_V: ..., n_rho: ...}} to vary its exponents",
+                                     base.aircraft->engine.preset));
+                }
+                key.target_ = CaseKey::Target::engine_exponent;
+                key.field_ = *exponent;
+                key.dimension_ = engine_fields[*exponent].dimension;
+                key.range_check_ = engine_fields[*exponent].check;
+            }
+        } else if (!aircraft && name == "atmosphere") {
+            expect_value(1);
+            key.target_ = CaseKey::Target::atmosphere;
+        } else if (index) {
+            expect_value(1);
+            key.target_ = aircraft ? CaseKey::Target::aircraft : CaseKey::Target::condition;
+            key.field_ = *index;
+            key.dimension_ = aircraft ? aircraft_fields[*index].dimension : condition_fields[*index].dimension;
+            key.range_check_ = aircraft ? aircraft_fields[*index].check : condition_fields[*index].check;
+            if (!aircraft) {
+                if (const auto other = alternative_to(name)) {
+                    key.alternative_ = *field_index(condition_fields, *other);
+                    key.has_alternative_ = true;
+                }
+            }
+        } else {
+            unknown(1, keys);
+        }
+    } else if (top == "linear_model") {
+        const std::vector<std::string_view> keys = keys_of(linear_model_fields);
+        expect_mapping(0, keys);
+        if (!base.linear_model) fail(at(0), path_to(0), fmt::format("the case is given as aircraft and condition ({})", either));
+        const std::optional<std::size_t> index = field_index(linear_model_fields, parts[1].first);
+        if (!index) unknown(1, keys);
+        expect_value(1);
+        key.target_ = CaseKey::Target::linear_model;
+        key.field_ = *index;
+        key.dimension_ = linear_model_fields[*index].dimension;
+        key.range_check_ = linear_model_fields[*index].check;
+    } else if (top == "perturbations") {
+        fail(at(0), path_to(0), "cannot be varied: a sweep's columns do not depend on the free response");
+    } else {
+        unknown(0, {"name", "aircraft", "condition", "perturbations", "linear_model"});
+    }
+    return key;
+}
+
+CaseValue CaseKey::parse(std::string_view yaml_text, const Location& where) const {
+    // As parse_override does for the VALUE of --set.
+    const std::string text(yaml_text);
+    const Origin origin{where.file, text, where.column - 1};
+    Node node;
+    try {
+        node = to_tree(YAML::Load(text), origin, path_);
+    } catch (const YAML::Exception& e) {
+        fail_malformed(origin, e, path_);
+    }
+    if (node.kind == Node::Kind::null && node.text.empty()) node.where = where;
+    CaseValue value;
+    switch (target_) {
+        case Target::name: value.text = read_string(node, path_, "a name such as \"Mirage III\""); break;
+        case Target::engine: value.engine = read_engine(node, path_); break;
+        case Target::atmosphere: value.atmosphere = read_atmosphere(node, path_); break;
+        case Target::aircraft:
+        case Target::engine_exponent:
+        case Target::condition:
+        case Target::linear_model: value.number = read_quantity(node, path_, *dimension_, range_check_); break;
+    }
+    return value;
+}
+
+bool CaseKey::accepts(double value_si) const {
+    return std::isfinite(value_si) && range_check_(value_si).empty();
+}
+
+void CaseKey::check(double value_si, std::string_view shown, const Location& where) const {
+    const std::string_view reason = std::isfinite(value_si) ? range_check_(value_si) : "the number is out of range";
+    if (reason.empty()) return;
+    fail(where, path_, fmt::format("expected {}, got {} ({})", describe(*dimension_), in_quotes(shown), reason));
+}
+
+void CaseKey::set(Case& c, const CaseValue& value) const {
+    switch (target_) {
+        case Target::name: c.name = value.text; return;
+        case Target::engine: c.aircraft->engine = value.engine; return;
+        case Target::atmosphere: c.condition->atmosphere = value.atmosphere; return;
+        case Target::aircraft:
+        case Target::engine_exponent:
+        case Target::condition:
+        case Target::linear_model: set(c, value.number); return;
+    }
+}
+
+void CaseKey::set(Case& c, double value_si) const {
+    switch (target_) {
+        case Target::aircraft: set_field(aircraft_fields, field_, *c.aircraft, value_si); return;
+        case Target::engine_exponent: set_field(engine_fields, field_, c.aircraft->engine, value_si); return;
+        case Target::condition:
+            set_field(condition_fields, field_, *c.condition, value_si);
+            if (has_alternative_) std::visit(DropAlternative{*c.condition}, condition_fields[alternative_].member);
+            return;
+        case Target::linear_model: set_field(linear_model_fields, field_, *c.linear_model, value_si); return;
+        case Target::name:
+        case Target::engine:
+        case Target::atmosphere: return;
+    }
 }
 
 }  // namespace phugoid::io

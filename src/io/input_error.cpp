@@ -3,26 +3,36 @@
 #include <fmt/format.h>
 
 #include <cstddef>
+#include <optional>
 #include <utility>
 
 namespace phugoid::io {
 namespace {
 
-// Length of the well-formed UTF-8 sequence starting at s[i], or 0 when it is not well formed.
+// Length of the well-formed UTF-8 sequence starting at s[i], or 0 when it is not well formed
+// (Unicode 15, table 3-7: no overlong forms, no surrogates, nothing above U+10FFFF).
 std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
-    const auto lead = static_cast<unsigned char>(s[i]);
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
+    const unsigned char lead = byte(0);
     std::size_t n = 0;
-    if (lead >= 0xC2 && lead <= 0xDF)
+    unsigned char second_lo = 0x80, second_hi = 0xBF;
+    if (lead >= 0xC2 && lead <= 0xDF) {
         n = 2;
-    else if (lead >= 0xE0 && lead <= 0xEF)
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
         n = 3;
-    else if (lead >= 0xF0 && lead <= 0xF4)
+        if (lead == 0xE0) second_lo = 0xA0;
+        if (lead == 0xED) second_hi = 0x9F;
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
         n = 4;
-    else
+        if (lead == 0xF0) second_lo = 0x90;
+        if (lead == 0xF4) second_hi = 0x8F;
+    } else {
         return 0;
+    }
     if (i + n > s.size()) return 0;
-    for (std::size_t k = 1; k < n; ++k) {
-        if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
+    if (byte(1) < second_lo || byte(1) > second_hi) return 0;
+    for (std::size_t k = 2; k < n; ++k) {
+        if ((byte(k) & 0xC0) != 0x80) return 0;
     }
     return n;
 }
@@ -76,6 +86,19 @@ std::string format_error(const Location& where, const std::string& key_path, con
 }
 
 }  // namespace
+
+std::optional<std::size_t> first_invalid_utf8(std::string_view text) {
+    for (std::size_t i = 0; i < text.size();) {
+        if (static_cast<unsigned char>(text[i]) < 0x80) {
+            ++i;
+            continue;
+        }
+        const std::size_t n = utf8_sequence_length(text, i);
+        if (n == 0) return i;
+        i += n;
+    }
+    return std::nullopt;
+}
 
 InputError::InputError(Location where, std::string key_path, std::string message)
     : std::runtime_error(format_error(where, key_path, message)),

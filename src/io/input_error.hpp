@@ -1,6 +1,8 @@
 // An error in what the user gave us (a file, a --set, a command-line value), located precisely.
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -35,6 +37,9 @@ private:
 std::string printable(std::string_view text);
 // The same in double quotes, with quotes and backslashes escaped: got "-36 m^2".
 std::string in_quotes(std::string_view text);
+
+// The offset of the first byte that is not part of well-formed UTF-8, if any.
+std::optional<std::size_t> first_invalid_utf8(std::string_view text);
 
 // A failure to read or write a file (exit code 1), as opposed to bad content (exit code 2).
 class IoError : public std::runtime_error {

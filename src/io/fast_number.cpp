@@ -1,0 +1,192 @@
+#include "io/fast_number.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+
+namespace phugoid::io {
+namespace {
+
+__extension__ typedef unsigned __int128 uint128;  // GCC and Clang; __extension__ for -Wpedantic
+
+constexpr int max_pow5 = 27;  // 5^27 < 2^63: m * 5^q fits in 53 + 63 bits
+
+constexpr std::array<std::uint64_t, max_pow5 + 1> powers_of_5 = [] {
+    std::array<std::uint64_t, max_pow5 + 1> p{};
+    p[0] = 1;
+    for (std::size_t i = 1; i < p.size(); ++i) p[i] = p[i - 1] * 5;
+    return p;
+}();
+
+constexpr std::array<std::uint64_t, 19> powers_of_10 = [] {
+    std::array<std::uint64_t, 19> p{};
+    p[0] = 1;
+    for (std::size_t i = 1; i < p.size(); ++i) p[i] = p[i - 1] * 10;
+    return p;
+}();
+
+constexpr std::array<char, 200> digit_pairs = [] {
+    std::array<char, 200> t{};
+    for (std::size_t i = 0; i < 100; ++i) {
+        t[2 * i] = static_cast<char>('0' + i / 10);
+        t[2 * i + 1] = static_cast<char>('0' + i % 10);
+    }
+    return t;
+}();
+
+char* with_mark(char* first, char* last, char decimal_mark) {
+    if (decimal_mark != '.') std::replace(first, last, '.', decimal_mark);
+    return last;
+}
+
+char* fallback(char* out, double x, int digits, char decimal_mark) {
+    const auto result = std::to_chars(out, out + max_number_chars, x, std::chars_format::general, digits);
+    return with_mark(out, result.ptr, decimal_mark);
+}
+
+// floor(e2 log10(2)) for |e2| <= 1100 (78913 / 2^18 is log10(2) to 6e-7 relative); >> of a
+// negative int is an arithmetic shift in C++20.
+constexpr int floor_log10_pow2(int e2) { return (e2 * 78913) >> 18; }
+
+enum class Tail { below_half, half, above_half };
+
+// y = m 2^e 10^q split into its integer part and how its fraction compares with 1/2, exactly.
+// False when out of reach (then the caller falls back).
+bool scale(std::uint64_t m, int e, int q, std::uint64_t& integer, Tail& tail) {
+    if (q < 0 || q > max_pow5) return false;
+    const uint128 p = static_cast<uint128>(m) * powers_of_5[static_cast<std::size_t>(q)];
+    const int s = e + q;  // y = p 2^s
+    if (s >= 0) {
+        if (s > 63) return false;
+        const uint128 y = p << s;
+        if ((y >> 64) != 0) return false;
+        integer = static_cast<std::uint64_t>(y);
+        tail = Tail::below_half;  // no fraction
+        return true;
+    }
+    const int shift = -s;
+    if (shift >= 128) return false;
+    const uint128 y = p >> shift;
+    if ((y >> 64) != 0) return false;
+    integer = static_cast<std::uint64_t>(y);
+    const uint128 rest = p - (y << shift);
+    const uint128 half = static_cast<uint128>(1) << (shift - 1);
+    tail = rest < half ? Tail::below_half : rest > half ? Tail::above_half : Tail::half;
+    return true;
+}
+
+void write_pair(char* out, std::uint32_t two_digits) {
+    std::memcpy(out, &digit_pairs[2 * static_cast<std::size_t>(two_digits)], 2);
+}
+
+// The 8 decimal digits of v < 10^8 at out[0..8), as a tree of independent divisions.
+void write_8_digits(char* out, std::uint32_t v) {
+    const std::uint32_t high = v / 10000, low = v % 10000;
+    write_pair(out, high / 100);
+    write_pair(out + 2, high % 100);
+    write_pair(out + 4, low / 100);
+    write_pair(out + 6, low % 100);
+}
+
+// The `count` (1..17) decimal digits of n < 10^count, with leading zeros; returns where they
+// start in `buffer` (at least 17 characters).
+const char* write_digits(char* buffer, std::uint64_t n, int count) {
+    if (count <= 8) {
+        write_8_digits(buffer, static_cast<std::uint32_t>(n));
+        return buffer + 8 - count;
+    }
+    if (count <= 16) {
+        write_8_digits(buffer, static_cast<std::uint32_t>(n / 100000000));
+        write_8_digits(buffer + 8, static_cast<std::uint32_t>(n % 100000000));
+        return buffer + 16 - count;
+    }
+    const std::uint64_t rest = n % 10000000000000000;
+    buffer[0] = static_cast<char>('0' + n / 10000000000000000);
+    write_8_digits(buffer + 1, static_cast<std::uint32_t>(rest / 100000000));
+    write_8_digits(buffer + 9, static_cast<std::uint32_t>(rest % 100000000));
+    return buffer;
+}
+
+}  // namespace
+
+char* write_shortest(char* out, double x, char decimal_mark) {
+    if (x == 0.0) x = 0.0;  // -0 as 0, as format_roundtrip
+    const auto result = std::to_chars(out, out + max_number_chars, x);
+    return with_mark(out, result.ptr, decimal_mark);
+}
+
+char* write_significant(char* out, double x, int digits, char decimal_mark) {
+    if (x == 0.0) {
+        *out = '0';
+        return out + 1;
+    }
+    const auto bits = std::bit_cast<std::uint64_t>(x);
+    const int biased = static_cast<int>((bits >> 52) & 0x7FF);
+    if (biased == 0 || biased == 0x7FF || digits < 1 || digits > 17) return fallback(out, x, digits, decimal_mark);
+    const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1} << 52);
+    const int e = biased - 1075;  // |x| = m 2^e
+
+    // |x| = y 10^(exponent - digits + 1) with 10^(digits-1) <= y < 10^digits; exponent is the
+    // estimate or one more, since |x| lies in [2^(biased-1023), 2^(biased-1022)).
+    int exponent = floor_log10_pow2(biased - 1023);
+    std::uint64_t n = 0;
+    Tail tail = Tail::below_half;
+    const auto P = static_cast<std::size_t>(digits);
+    if (!scale(m, e, digits - 1 - exponent, n, tail)) return fallback(out, x, digits, decimal_mark);
+    if (n >= powers_of_10[P]) {
+        ++exponent;
+        if (!scale(m, e, digits - 1 - exponent, n, tail)) return fallback(out, x, digits, decimal_mark);
+    }
+    if (n < powers_of_10[P - 1] || n >= powers_of_10[P]) return fallback(out, x, digits, decimal_mark);
+    if (tail == Tail::above_half || (tail == Tail::half && (n & 1U) != 0)) ++n;  // ties to even
+    if (n == powers_of_10[P]) {  // 9.995 -> 10.0
+        n = powers_of_10[P - 1];
+        ++exponent;
+    }
+
+    // Copies below move a fixed 17 characters (inlined, no call), of which `count` are kept: the
+    // buffer and the caller's max_number_chars leave room for the rest.
+    char buffer[40];
+    const char* first = write_digits(buffer, n, digits);
+    int count = digits;
+    while (count > 1 && first[count - 1] == '0') --count;  // %g drops trailing zeros
+    if ((bits >> 63) != 0) *out++ = '-';
+
+    if (exponent < -4 || exponent >= digits) {  // %e form: d.ddde+XX
+        *out++ = first[0];
+        if (count > 1) {
+            *out++ = decimal_mark;
+            std::memcpy(out, first + 1, 16);
+            out += count - 1;
+        }
+        *out++ = 'e';
+        *out++ = exponent < 0 ? '-' : '+';
+        const int magnitude = exponent < 0 ? -exponent : exponent;
+        if (magnitude >= 100) *out++ = static_cast<char>('0' + magnitude / 100);
+        write_pair(out, static_cast<std::uint32_t>(magnitude % 100));
+        return out + 2;
+    }
+    if (exponent >= 0) {  // %f form with the point after exponent + 1 digits
+        const int integer_digits = exponent + 1;
+        std::memcpy(out, first, 17);
+        if (count <= integer_digits) {
+            std::memset(out + count, '0', 17);  // the integer's trailing zeros
+            return out + integer_digits;
+        }
+        out += integer_digits;
+        *out = decimal_mark;
+        std::memcpy(out + 1, first + integer_digits, 16);
+        return out + 1 + (count - integer_digits);
+    }
+    *out++ = '0';  // 0.000ddd
+    *out++ = decimal_mark;
+    std::memset(out, '0', 4);
+    out += -exponent - 1;
+    std::memcpy(out, first, 17);
+    return out + count;
+}
+
+}  // namespace phugoid::io

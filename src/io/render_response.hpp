@@ -1,0 +1,31 @@
+// Renders the histories of `phugoid response` and `phugoid step` as CSV tables, JSON and a human
+// summary, with the names of interface.md. Pure: returns text or JSON.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/analysis.hpp"
+#include "core/case.hpp"
+#include "core/history.hpp"
+#include "core/step.hpp"
+#include "io/number_format.hpp"
+
+namespace phugoid::io {
+
+// t_s,dV_hat,dV_mps,dH_m,gamma_rad,gamma_deg, then each variable's aperiodic and oscillatory parts
+// (dV_hat_aperiodic,dV_hat_oscillatory,...), then with the nonlinear run the *_nonlinear columns
+// (empty cells after an early stop). One row per sample.
+Table response_table(const Analysis& analysis, const ResponseRun& run);
+// `perturbation` is 1-based, as on the command line.
+nlohmann::json response_json(const Analysis& analysis, const ResponseRun& run, std::size_t perturbation);
+std::string response_text(const Analysis& analysis, const ResponseRun& run, std::size_t perturbation);
+
+// t_s,dV_hat,dV_mps,dH_m,gamma_rad,gamma_deg (+ the *_nonlinear columns).
+Table step_table(const Analysis& analysis, const StepRun& run);
+nlohmann::json step_json(const Analysis& analysis, const StepRun& run);
+std::string step_text(const Case& c, const Analysis& analysis, const StepRun& run);
+
+}  // namespace phugoid::io

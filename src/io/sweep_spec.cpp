@@ -1,0 +1,204 @@
+#include "io/sweep_spec.hpp"
+
+#include <cmath>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "io/input_error.hpp"
+#include "io/units.hpp"
+
+namespace phugoid::io {
+namespace {
+
+constexpr std::string_view spec_forms =
+    "a range start:stop:step with an optional unit after it (\"0:12000:3000\", \"0:40000:1000 ft\") or a comma "
+    "list (\"rocket,ramjet\", \"3000,6000 ft\")";
+
+bool is_space(char c) { return c == ' ' || c == '\t'; }
+
+// The text with its surrounding spaces removed, and where it starts in `outer`.
+struct Piece {
+    std::string_view text;
+    std::size_t offset;  // in the whole argument
+};
+
+Piece trimmed(std::string_view s, std::size_t offset) {
+    while (!s.empty() && is_space(s.front())) {
+        s.remove_prefix(1);
+        ++offset;
+    }
+    while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+    return {s, offset};
+}
+
+Location at(std::size_t offset) { return {"--vary", 1, static_cast<int>(offset) + 1}; }
+
+// Splits at the separator, outside {...}, [...] and quotes (so that an engine given as
+// {n_V: 0, n_rho: 1} is one item of a list).
+std::vector<Piece> split_top_level(Piece whole, char separator) {
+    std::vector<Piece> pieces;
+    int depth = 0;
+    char quote = 0;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i < whole.text.size(); ++i) {
+        const char c = whole.text[i];
+        if (quote != 0) {
+            if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+            quote = c;
+        } else if (c == '{' || c == '[') {
+            ++depth;
+        } else if ((c == '}' || c == ']') && depth > 0) {
+            --depth;
+        } else if (c == separator && depth == 0) {
+            pieces.push_back(trimmed(whole.text.substr(start, i - start), whole.offset + start));
+            start = i + 1;
+        }
+    }
+    pieces.push_back(trimmed(whole.text.substr(start), whole.offset + start));
+    return pieces;
+}
+
+// A bare number of the SPEC (no unit), by the quantity grammar, so "1e3", "+5" and the messages
+// are those of the case files.
+double number(const Piece& p, std::string_view what, const std::string& key) {
+    const QuantityResult r = parse_quantity(p.text, Dimension::dimensionless);
+    if (!r.quantity) {
+        throw InputError(at(p.offset), key,
+                         fmt::format("the {} of the range: {}{}", what, r.error,
+                                     r.error.find("no unit") != std::string::npos
+                                         ? "; the unit goes after the step, as in 0:40000:1000 ft"
+                                         : ""));
+    }
+    return r.quantity->value_si;
+}
+
+void parse_range(SweepAxis& axis, Piece spec, const std::string& key) {
+    const std::vector<Piece> parts = split_top_level(spec, ':');
+    if (parts.size() != 3) {
+        throw InputError(at(spec.offset), key,
+                         fmt::format("expected a range start:stop:step, got {}", in_quotes(spec.text)));
+    }
+    if (!axis.key.dimension()) {
+        throw InputError(at(spec.offset), key,
+                         "takes no range start:stop:step (it is not a number); give a comma list such as " +
+                             std::string(key == "aircraft.engine" ? "rocket,ramjet,subsonic_jet"
+                                         : key == "condition.atmosphere" ? "isa,constant_density"
+                                                                         : "\"A\",\"B\""));
+    }
+    const Dimension dimension = *axis.key.dimension();
+    // The step may carry the unit of the whole range: "1000 ft".
+    Piece step_part = parts[2];
+    Piece unit_part{{}, spec.offset + spec.text.size()};
+    for (std::size_t i = 0; i < step_part.text.size(); ++i) {
+        if (is_space(step_part.text[i])) {
+            unit_part = trimmed(step_part.text.substr(i), step_part.offset + i);
+            step_part = trimmed(step_part.text.substr(0, i), step_part.offset);
+            break;
+        }
+    }
+    const double start = number(parts[0], "start", key);
+    const double stop = number(parts[1], "stop", key);
+    const double step = number(step_part, "step", key);
+    if (!unit_part.text.empty()) {
+        axis.unit = std::string(unit_part.text);
+        const std::string example = fmt::format("{} {}", parts[0].text, axis.unit);
+        const QuantityResult unit = parse_quantity(example, dimension);
+        if (!unit.quantity) throw InputError(at(unit_part.offset), key, unit.error);
+        axis.to_si = parse_quantity("1 " + axis.unit, dimension).quantity->value_si;
+    }
+    if (!(step > 0.0)) {
+        throw InputError(at(step_part.offset), key,
+                         fmt::format("the step of the range must be > 0, got {}", in_quotes(step_part.text)));
+    }
+    if (stop < start) {
+        throw InputError(at(parts[1].offset), key,
+                         fmt::format("empty range: the stop {} is below the start {}", in_quotes(parts[1].text),
+                                     in_quotes(parts[0].text)));
+    }
+    const double count = range_count(start, stop, step);
+    if (!(count <= max_sweep_points)) {
+        throw InputError(at(step_part.offset), key,
+                         fmt::format("the range has {} points, more than the limit of {:.0f}",
+                                     format_significant(count, 6), max_sweep_points));
+    }
+    axis.range = Range{start, step, static_cast<std::size_t>(count)};
+    // Every value is checked once by the schema, before the sweep starts.
+    for (std::size_t i = 0; i < axis.range->count; ++i) {
+        const double value = axis.range->at(i);
+        if (axis.key.accepts(value * axis.to_si)) continue;
+        const std::string shown = axis.unit.empty() ? format_roundtrip(value)
+                                                    : format_roundtrip(value) + " " + axis.unit;
+        axis.key.check(value * axis.to_si, shown, at(spec.offset));
+    }
+}
+
+bool is_bare_number(std::string_view text) {
+    const QuantityResult r = parse_quantity(text, Dimension::dimensionless);
+    return r.quantity.has_value();
+}
+
+void parse_list(SweepAxis& axis, Piece spec, const std::string& key) {
+    std::vector<Piece> items = split_top_level(spec, ',');
+    for (const Piece& item : items) {
+        if (item.text.empty()) {
+            throw InputError(at(item.offset), key,
+                             fmt::format("empty item in the list {}; expected {}", in_quotes(spec.text), spec_forms));
+        }
+    }
+    // "3000,6000,9000 ft": a unit after the last item applies to every bare number before it.
+    std::string unit;
+    if (const auto& dimension = axis.key.dimension(); dimension && items.size() > 1) {
+        const QuantityResult last = parse_quantity(items.back().text, *dimension);
+        bool all_bare = true;
+        for (std::size_t i = 0; i + 1 < items.size(); ++i) all_bare = all_bare && is_bare_number(items[i].text);
+        if (last.quantity && !last.quantity->unit.empty() && all_bare) unit = last.quantity->unit;
+    }
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const std::string text =
+            unit.empty() || i + 1 == items.size() ? std::string(items[i].text) : fmt::format("{} {}", items[i].text, unit);
+        CaseValue value = axis.key.parse(text, at(items[i].offset));
+        if (axis.key.dimension())
+            axis.shown.emplace_back(value.number);
+        else if (key == "name")
+            axis.shown.emplace_back(value.text);
+        else if (key == "aircraft.engine" && !value.engine.preset.empty())
+            axis.shown.emplace_back(value.engine.preset);
+        else
+            axis.shown.emplace_back(text);  // an engine {n_V: ..., n_rho: ...}, an atmosphere model
+        axis.values.push_back(std::move(value));
+    }
+}
+
+}  // namespace
+
+SweepAxis parse_vary(const Case& base, std::string_view argument) {
+    try {
+        const std::size_t equals = argument.find('=');
+        if (equals == std::string_view::npos || equals == 0) {
+            throw InputError(at(0), "",
+                             fmt::format("expected KEY=SPEC such as \"condition.altitude=0:12000:3000\", got {}",
+                                         in_quotes(argument)));
+        }
+        SweepAxis axis;
+        axis.argument = std::string(argument);
+        axis.key = compile_key(base, argument.substr(0, equals), at(0));
+        const std::string& key = axis.key.path();
+        const Piece spec = trimmed(argument.substr(equals + 1), equals + 1);
+        if (spec.text.empty()) {
+            throw InputError(at(spec.offset), key, fmt::format("expected {}, got an empty value", spec_forms));
+        }
+        const char first = spec.text.front();
+        const bool structured = first == '{' || first == '[' || first == '"' || first == '\'';
+        if (!structured && split_top_level(spec, ',').size() == 1 && split_top_level(spec, ':').size() > 1)
+            parse_range(axis, spec, key);
+        else
+            parse_list(axis, spec, key);
+        return axis;
+    } catch (const InputError& e) {
+        throw InputError(e.where(), e.key_path(), fmt::format("{} (in --vary {})", e.message(), in_quotes(argument)));
+    }
+}
+
+}  // namespace phugoid::io

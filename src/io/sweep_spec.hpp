@@ -1,0 +1,49 @@
+// The --vary KEY=SPEC arguments of phugoid sweep: SPEC is a range start:stop:step (the stop
+// included, an optional unit after it) or a comma list, each value validated by the case loader's
+// schema (case_loader.hpp's CaseKey) before the sweep starts.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/case.hpp"
+#include "core/sweep.hpp"
+#include "io/case_loader.hpp"
+#include "io/number_format.hpp"
+
+namespace phugoid::io {
+
+// One varied key and its values.
+struct SweepAxis {
+    std::string argument;  // KEY=SPEC as given
+    CaseKey key;
+    // A range: value i is range->at(i) in the SPEC's unit, range->at(i) * to_si in SI (the
+    // product parse_quantity forms for "<value> <unit>", so a point equals --set KEY="<value> <unit>").
+    std::optional<Range> range;
+    double to_si = 1.0;
+    std::string unit;  // as written after the range, or empty
+    // A list: the validated values, and what the key's column shows for each (an SI number, or
+    // the text of an engine preset, an atmosphere model or a name).
+    std::vector<CaseValue> values;
+    std::vector<Cell> shown;
+
+    std::size_t size() const { return range ? range->count : values.size(); }
+    void set(Case& c, std::size_t i) const {
+        if (range)
+            key.set(c, range->at(i) * to_si);
+        else
+            key.set(c, values[i]);
+    }
+    // The key's column at value i: a number in SI units, or text.
+    Cell column(std::size_t i) const { return range ? Cell(range->at(i) * to_si) : shown[i]; }
+};
+
+// Parses and validates one --vary argument for `base` (the loaded case). Throws InputError naming
+// the argument: an unknown key (with the nearest valid one), a malformed SPEC, a zero or negative
+// step, an empty range, more than max_sweep_points values, or a value the key does not accept.
+SweepAxis parse_vary(const Case& base, std::string_view argument);
+
+}  // namespace phugoid::io

@@ -1,0 +1,97 @@
+#include "harness.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/analysis.hpp"
+#include "io/case_loader.hpp"
+#include "io/render.hpp"
+#include "io/units.hpp"
+
+namespace phugoid::fuzz {
+namespace {
+
+void check(bool ok, const char* what) {
+    if (ok) return;
+    std::fprintf(stderr, "fuzz invariant broken: %s\n", what);
+    std::abort();
+}
+
+bool finite(double x) { return std::isfinite(x); }
+
+// What the loader promises about a case it accepted (the ranges documented in the README).
+void check_case(const Case& c) {
+    check(c.linear_model.has_value() != (c.aircraft.has_value() && c.condition.has_value()),
+          "exactly one of linear_model and aircraft+condition");
+    if (c.aircraft) {
+        const Aircraft& a = *c.aircraft;
+        check(finite(a.mass_kg) && a.mass_kg > 0.0, "mass > 0");
+        check(finite(a.wing_area_m2) && a.wing_area_m2 > 0.0, "wing area > 0");
+        check(finite(a.CL_alpha_per_rad) && a.CL_alpha_per_rad > 0.0, "CL_alpha > 0");
+        check(finite(a.CD0) && a.CD0 > 0.0 && finite(a.k) && a.k >= 0.0, "drag polar");
+        check(finite(a.CL0) && std::abs(a.thrust_angle_rad) < 1.5707963267948966, "CL0, thrust angle");
+        check(finite(a.engine.n_V) && finite(a.engine.n_rho), "engine exponents");
+        const Condition& k = *c.condition;
+        check(k.altitude_m >= -5000.0 && k.altitude_m <= 84852.0, "altitude in the ISA range");
+        check(k.speed_mps.has_value() != k.mach.has_value(), "speed or mach");
+        check(finite(k.gravity_mps2) && k.gravity_mps2 > 0.0 && finite(k.isa_offset_K), "gravity, offset");
+    }
+    for (const Perturbation& p : c.perturbations)
+        check(finite(p.dH_m) && finite(p.gamma_rad) && finite(p.dV_hat.value_or(0.0)) && finite(p.dV_mps.value_or(0.0)),
+              "finite perturbation");
+}
+
+// What analyze promises: a result or a status, and no NaN/infinity in what it reports as ok.
+void check_analysis(const Analysis& an) {
+    if (!an.ok()) {
+        check(io::status_text(an) != "ok", "a failed analysis has a reason");
+        return;
+    }
+    check(finite(an.characteristic.A1) && finite(an.characteristic.A2) && finite(an.characteristic.A3) &&
+              finite(an.roots.s1),
+          "finite characteristic and s1");
+    // Rendering must work for every analysis, whatever its numbers.
+    (void)io::analysis_json(an).dump();
+    (void)io::to_csv(io::summary_table({&an}));
+    (void)io::to_csv(io::responses_table(an));
+}
+
+// A valid case that a fuzzed --set is applied to.
+constexpr std::string_view base_yaml =
+    "aircraft: {mass: 7400 kg, wing_area: 36 m^2, CL_alpha: 0.0384615 /deg, CD0: 0.015, k: 0.4, "
+    "engine: subsonic_jet}\ncondition: {altitude: 0 m, speed: 200 m/s}\n";
+
+void load_and_analyze(const std::string& text, const std::vector<io::Override>& overrides) {
+    try {
+        const Case c = io::load_case_from_strings({"fuzz.yaml"}, {text}, overrides);
+        check_case(c);
+        const Analysis an = analyze(c);
+        check_analysis(an);
+        (void)io::analysis_text(c, an);
+    } catch (const io::InputError&) {
+    }
+}
+
+}  // namespace
+
+void run_one_input(const std::uint8_t* data, std::size_t size) {
+    const std::string text(reinterpret_cast<const char*>(data), size);
+
+    // The whole input as a case file.
+    load_and_analyze(text, {});
+
+    // Its first line as a quantity of every dimension, and as a --set over a valid case.
+    const std::string first_line = text.substr(0, text.find('\n'));
+    for (int d = 0; d <= static_cast<int>(io::Dimension::dimensionless); ++d) {
+        const io::QuantityResult q = io::parse_quantity(first_line, static_cast<io::Dimension>(d));
+        check(q.quantity.has_value() != !q.error.empty(), "a quantity or an error");
+        if (q.quantity) check(finite(q.quantity->value_si), "finite quantity");
+    }
+    if (first_line.find('=') != std::string::npos) load_and_analyze(std::string(base_yaml), {{first_line}});
+}
+
+}  // namespace phugoid::fuzz
