@@ -12,6 +12,7 @@ endif()
 option(PHUGOID_WERROR "Treat compiler warnings as errors" OFF)
 option(PHUGOID_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PHUGOID_BUILD_TESTS "Build the tests" ON)
+option(PHUGOID_FUZZ "Build the libFuzzer target tests/fuzz (clang only)" OFF)
 option(PHUGOID_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 
 # All dependencies come from Debian packages (scripts/install-deps.sh); nothing is downloaded.
@@ -20,6 +21,8 @@ find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(yaml-cpp 0.7 REQUIRED CONFIG)
 find_package(fmt 9 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+# Boost.Odeint (header-only) integrates the nonlinear equations of phugoid response/step.
+find_package(Boost 1.74 REQUIRED)
 
 add_library(phugoid_warnings INTERFACE)
 target_compile_options(phugoid_warnings INTERFACE
@@ -33,8 +36,13 @@ if(PHUGOID_SANITIZE)
                                                   -fno-sanitize-recover=all)
   target_link_options(phugoid_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(PHUGOID_FUZZ)
+  target_compile_options(phugoid_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                  -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(phugoid_options INTERFACE -fsanitize=address,undefined)
+endif()
 
-# Pure computation: Eigen only, no I/O.
+# Pure computation: Eigen (and the header-only Boost.Odeint), no I/O.
 add_library(phugoid_core STATIC
   src/core/atmosphere.cpp
   src/core/trim.cpp
@@ -42,9 +50,14 @@ add_library(phugoid_core STATIC
   src/core/modes.cpp
   src/core/approximations.cpp
   src/core/response.cpp
-  src/core/analysis.cpp)
+  src/core/analysis.cpp
+  src/core/time_grid.cpp
+  src/core/history.cpp
+  src/core/simulate.cpp
+  src/core/step.cpp
+  src/core/sweep.cpp)
 target_include_directories(phugoid_core PUBLIC src)
-target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE phugoid_warnings)
+target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE Boost::headers phugoid_warnings)
 
 # Input (YAML, units) and rendering (table, CSV, JSON).
 add_library(phugoid_io STATIC
@@ -54,7 +67,11 @@ add_library(phugoid_io STATIC
   src/io/number_format.cpp
   src/io/render_analysis.cpp
   src/io/render_report.cpp
-  src/io/render_atmosphere.cpp)
+  src/io/render_atmosphere.cpp
+  src/io/render_response.cpp
+  src/io/fast_number.cpp
+  src/io/sweep_spec.cpp
+  src/io/sweep_output.cpp)
 target_include_directories(phugoid_io PUBLIC src)
 target_link_libraries(phugoid_io PUBLIC phugoid_core fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp phugoid_warnings)
@@ -64,7 +81,10 @@ add_library(phugoid_cli STATIC
   src/cli/app.cpp
   src/cli/output.cpp
   src/cli/cmd_analyze.cpp
-  src/cli/cmd_atmosphere.cpp)
+  src/cli/cmd_atmosphere.cpp
+  src/cli/cmd_response.cpp
+  src/cli/cmd_step.cpp
+  src/cli/cmd_sweep.cpp)
 target_include_directories(phugoid_cli PUBLIC src)
 target_link_libraries(phugoid_cli PUBLIC phugoid_io CLI11::CLI11 PRIVATE phugoid_warnings)
 target_compile_definitions(phugoid_cli PRIVATE PHUGOID_VERSION="${PROJECT_VERSION}"
@@ -73,7 +93,19 @@ target_compile_definitions(phugoid_cli PRIVATE PHUGOID_VERSION="${PROJECT_VERSIO
 add_executable(phugoid src/cli/main.cpp)
 target_link_libraries(phugoid PRIVATE phugoid_cli phugoid_warnings)
 
+if(PHUGOID_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
 if(PHUGOID_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# Google Benchmark programs (libbenchmark-dev): measurements, not tests.
+if(PHUGOID_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_sweep tests/benchmarks/bench_sweep.cpp)
+  target_link_libraries(bench_sweep PRIVATE phugoid_cli benchmark::benchmark phugoid_warnings)
+  target_compile_definitions(bench_sweep PRIVATE PHUGOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

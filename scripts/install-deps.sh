@@ -7,6 +7,8 @@ packages=(
   build-essential cmake
   libeigen3-dev libcli11-dev libyaml-cpp-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libboost-dev
+  clang libclang-rt-14-dev
   gnuplot-nox hyperfine
 )
 

@@ -12,7 +12,15 @@ add_executable(phugoid_tests
   test_units.cpp
   test_case_loader.cpp
   test_render.cpp
-  test_cli.cpp)
+  test_cli.cpp
+  test_simulate.cpp
+  test_response_cmd.cpp
+  test_step.cpp
+  test_fuzz_regressions.cpp
+  test_sweep.cpp
+  test_hazards.cpp
+  fuzz/harness.cpp)
+target_include_directories(phugoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phugoid_tests PRIVATE phugoid_cli GTest::gtest GTest::gtest_main phugoid_warnings)
 target_compile_definitions(phugoid_tests PRIVATE
   PHUGOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -27,7 +35,9 @@ function(phugoid_cli_test name exit_code expected_substring)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 include(cli/shipped_configs.cmake)
+include(cli/sweep.cmake)
 include(bad_input.cmake)
+include(cli/response.cmake)
 
 # Standard input as a case file, through a real pipe.
 add_test(NAME cli.stdin

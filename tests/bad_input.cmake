@@ -46,3 +46,11 @@ phugoid_cli_test(bad.directory 1 "cannot read tests/bad-input" analyze ${B})
 phugoid_cli_test(bad.alias_bomb 2 "alias-bomb.yaml:2:37: a4[8][9][9][9][10]: the document expands to more than 100000 YAML nodes" analyze ${B}/alias-bomb.yaml)
 phugoid_cli_test(bad.invalid_utf8 2 "invalid-utf8-in-name.yaml:5:14: invalid UTF-8 byte 0x8D" analyze tests/fuzz/regressions/invalid-utf8-in-name.yaml --format json)
 phugoid_cli_test(bad.yaml_cpp_loadall_hang 2 "yaml-cpp-loadall-hang.yaml:1:1: expected a mapping" analyze tests/fuzz/regressions/yaml-cpp-loadall-hang.yaml)
+phugoid_cli_test(hazard.huge_mass 3 "no level-flight trim" analyze configs/mirage-iii.yaml --set aircraft.mass=1e308)
+phugoid_cli_test(hazard.tiny_mass 3 "numerical failure" analyze configs/mirage-iii.yaml --set aircraft.mass=1e-300)
+phugoid_cli_test(hazard.alpha_max_below_trim 3 "alpha 2.122 deg > alpha_max 2 deg" analyze configs/mirage-iii.yaml --set "aircraft.alpha_max=2 deg")
+phugoid_cli_test(hazard.output_dev_full 1 "cannot write /dev/full: No space left on device" analyze configs/mirage-iii.yaml --output /dev/full)
+# A full disk on standard output: exit 1 and a message (the shell's redirection, so not expect.sh).
+add_test(NAME cli.hazard.stdout_dev_full
+         COMMAND bash -c "msg=$($<TARGET_FILE:phugoid> analyze configs/mirage-iii.yaml --format csv 2>&1 >/dev/full); code=$?; echo \"$msg\"; test $code -eq 1 && [[ $msg == *'cannot write to standard output: No space left on device'* ]]"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

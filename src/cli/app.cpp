@@ -7,6 +7,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/cmd_response.hpp"
+#include "cli/cmd_step.hpp"
+#include "cli/cmd_sweep.hpp"
 #include "cli/commands.hpp"
 #include "io/input_error.hpp"
 
@@ -33,6 +36,12 @@ int run(const std::vector<std::string>& args, Streams s) {
     CLI::App* analyze_cmd = setup_analyze(app, analyze);
     AtmosphereOptions atmosphere;
     CLI::App* atmosphere_cmd = setup_atmosphere(app, atmosphere);
+    ResponseOptions response;
+    CLI::App* response_cmd = setup_response(app, response);
+    StepOptions step;
+    CLI::App* step_cmd = setup_step(app, step);
+    SweepOptions sweep;
+    CLI::App* sweep_cmd = setup_sweep(app, sweep);
 
     std::vector<const char*> argv;
     for (const std::string& a : args) argv.push_back(a.c_str());
@@ -46,6 +55,9 @@ int run(const std::vector<std::string>& args, Streams s) {
     try {
         if (analyze_cmd->parsed()) return run_analyze(analyze, s);
         if (atmosphere_cmd->parsed()) return run_atmosphere(atmosphere, s);
+        if (response_cmd->parsed()) return run_response(response, s);
+        if (step_cmd->parsed()) return run_step(step, s);
+        if (sweep_cmd->parsed()) return run_sweep(sweep, s);
     } catch (const io::InputError& e) {
         s.err << "phugoid: error: " << e.what() << '\n';
         return exit_bad_input;

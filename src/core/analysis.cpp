@@ -1,18 +1,17 @@
 #include "core/analysis.hpp"
 
+#include <cmath>
+
 namespace phugoid {
 namespace {
 
-void analyze_model(Analysis& an, const Case& c, const std::optional<PhysicalParameters>& physical) {
+// The characteristic, roots, mode characteristics and approximations of an.model.
+void summarize_model(Analysis& an, const std::optional<PhysicalParameters>& physical) {
     const LinearModel& model = *an.model;
-    const Eigen::Matrix3d A = model.A();
     an.characteristic = characteristic(model);
     an.roots = solve_characteristic(an.characteristic);
     an.modes = characterize(an.roots);
-    an.shapes = mode_shapes(A, an.roots);
     an.approximations = approximate(model, an.characteristic, an.roots, an.modes, physical);
-    for (const Perturbation& p : c.perturbations)
-        an.responses.push_back(free_response(A, an.roots, perturbation_state(p, model.speed_mps)));
 }
 
 }  // namespace
@@ -22,24 +21,60 @@ Eigen::Vector3d perturbation_state(const Perturbation& p, double speed_mps) {
     return {V_hat, p.dH_m, p.gamma_rad};
 }
 
-Analysis analyze(const Case& c) {
-    Analysis an;
+void analyze_summary(const Case& c, Analysis& an) {
+    // Every member is assigned or reset, once (a sweep calls this a million times).
     an.name = c.name;
+    if (an.shapes.phugoid || an.shapes.aperiodic.H_over_V || an.shapes.aperiodic.H_over_gamma ||
+        an.shapes.aperiodic.V_over_gamma)
+        an.shapes = {};
+    an.responses.clear();
     if (c.linear_model) {
+        an.atmosphere.reset();
+        an.trim.reset();
+        an.engine.reset();
         an.model = linear_model_from_input(*c.linear_model);
-        analyze_model(an, c, std::nullopt);
-        return an;
+        summarize_model(an, std::nullopt);
+        return;
     }
     const Aircraft& ac = *c.aircraft;
     const Condition& cond = *c.condition;
     an.engine = ac.engine;
     an.atmosphere = atmosphere_at(cond);
     an.trim = trim(ac, *an.atmosphere, condition_speed(cond, *an.atmosphere), cond.gravity_mps2);
-    if (an.trim->status != TrimStatus::ok) return an;
+    if (an.trim->status != TrimStatus::ok) {
+        an.model.reset();
+        an.characteristic = {};
+        an.roots = {};
+        an.modes = {};
+        an.approximations = {};
+        return;
+    }
     an.model = linearize(ac, *an.atmosphere, *an.trim, cond.gravity_mps2);
     const PhysicalParameters physical{an.trim->speed_mps, cond.gravity_mps2, an.atmosphere->rho_H_per_m,
                                       an.trim->E_prime, ac.engine.n_V, ac.engine.n_rho};
-    analyze_model(an, c, physical);
+    summarize_model(an, physical);
+    // An absurd but finite input (a mass of 1e-300 kg) can overflow the cubic's coefficients: report
+    // it as no trim rather than print NaN roots.
+    const Roots& r = an.roots;
+    if (!(std::isfinite(an.characteristic.A1) && std::isfinite(an.characteristic.A2) &&
+          std::isfinite(an.characteristic.A3) && std::isfinite(r.s1) && std::isfinite(r.a) && std::isfinite(r.b) &&
+          std::isfinite(r.s2) && std::isfinite(r.s3))) {
+        an.model.reset();
+        an.trim->status = TrimStatus::no_solution;
+        an.trim->message =
+            "numerical failure: the characteristic equation overflows (weight, speed or aircraft data far outside "
+            "any physical range?)";
+    }
+}
+
+Analysis analyze(const Case& c) {
+    Analysis an;
+    analyze_summary(c, an);
+    if (!an.ok()) return an;
+    const Eigen::Matrix3d A = an.model->A();
+    an.shapes = mode_shapes(A, an.roots);
+    for (const Perturbation& p : c.perturbations)
+        an.responses.push_back(free_response(A, an.roots, perturbation_state(p, an.model->speed_mps)));
     return an;
 }
 

@@ -39,4 +39,9 @@ Eigen::Vector3d perturbation_state(const Perturbation& p, double speed_mps);
 
 Analysis analyze(const Case& c);
 
+// What a sweep needs of analyze(): everything but the mode shapes and the free responses (left
+// empty), by the same functions in the same order, so every value is bit-identical to analyze()'s.
+// Overwrites `out` in place, so that a sweep reuses one Analysis per thread without allocating.
+void analyze_summary(const Case& c, Analysis& out);
+
 }  // namespace phugoid

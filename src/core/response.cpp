@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include <algorithm>
+
 #include <Eigen/LU>
+#include <unsupported/Eigen/MatrixFunctions>
 
 namespace phugoid {
 namespace {
@@ -31,6 +34,14 @@ FreeResponse free_response(const Eigen::Matrix3d& A, const Roots& roots, const E
     fr.x0_dot = A * x0;
     fr.x0_ddot = A * fr.x0_dot;
     fr.roots = roots;
+    fr.A = A;
+    const auto eig = roots.eigenvalues();
+    double largest = 0.0;
+    for (const auto& z : eig) largest = std::max(largest, std::abs(z));
+    fr.root_separation = largest > 0.0 ? std::min({std::abs(eig[0] - eig[1]), std::abs(eig[0] - eig[2]),
+                                                   std::abs(eig[1] - eig[2])}) / largest
+                                       : 0.0;
+    fr.ill_conditioned = fr.root_separation < near_coincident_separation;
     std::array<VariableResponse, 3> vars;
     if (roots.kind == RootsKind::oscillatory) {
         for (int i = 0; i < 3; ++i)
@@ -56,6 +67,7 @@ FreeResponse free_response(const Eigen::Matrix3d& A, const Roots& roots, const E
 }
 
 Eigen::Vector3d evaluate(const FreeResponse& fr, double t) {
+    if (fr.ill_conditioned || !fr.variables) return (fr.A * t).exp() * fr.x0;
     Eigen::Vector3d x;
     const Roots& r = fr.roots;
     for (int i = 0; i < 3; ++i) {

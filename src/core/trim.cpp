@@ -126,6 +126,12 @@ TrimResult trim(const Aircraft& ac, const AtmosphereState& atm, double speed_mps
     r.residual = f(alpha) / f.weight_coefficient;
     if (!(std::abs(r.residual) < 1e-10))
         return fail(TrimStatus::not_converged, "the trim solver did not converge");
+    // E' > 0 by the trim identity F_e cos(alpha_e + alpha_F) = q S C_D = m g/E'; a weight so small (or a
+    // speed so high) that E' underflows would make g/(V_e E') overflow in every entry of A.
+    if (!(r.E_prime > 0.0 && std::isfinite(r.E_prime) && std::isfinite(r.thrust_N) && std::isfinite(gravity_mps2 / (speed_mps * r.E_prime))))
+        return fail(TrimStatus::no_solution,
+                    "degenerate trim: the lift-to-drag ratio E' is not a usable positive number (a weight too "
+                    "small, or a speed too high, for this aircraft?)");
 
     if (ac.alpha_max_rad && alpha > *ac.alpha_max_rad) {
         char text[160];

@@ -491,6 +491,14 @@ std::string_view any_value(double) {
 std::string_view positive(double v) {
     return v > 0.0 ? "" : "must be > 0";
 }
+// A linear model's entries: a phugoid's are 1e-6 to 1e2 in SI; the bound keeps A1..A3 and the
+// roots far from overflow.
+std::string_view plausible_model_entry(double v) {
+    return std::abs(v) <= 1e6 ? "" : "must be within +-1e6 (SI units: 1/s or 1/(m s))";
+}
+std::string_view plausible_model_speed(double v) {
+    return v > 0.0 && v <= 1e5 ? "" : "must be > 0 and at most 1e5 m/s";
+}
 std::string_view non_negative(double v) {
     return v >= 0.0 ? "" : "must be >= 0";
 }
@@ -589,16 +597,16 @@ const std::array condition_fields{
 
 // The entries of A in SI units (1/s, 1/(m s)), notes' Airbus example.
 const std::array linear_model_fields{
-    Field<LinearModelInput>{"speed", D::speed, P::required, positive, &LinearModelInput::speed_mps},
-    Field<LinearModelInput>{"U_V", D::dimensionless, P::required, any_value, &LinearModelInput::U_V},
-    Field<LinearModelInput>{"U_H", D::dimensionless, P::required, any_value, &LinearModelInput::U_H},
-    Field<LinearModelInput>{"U_gamma", D::dimensionless, P::required, any_value, &LinearModelInput::U_gamma},
-    Field<LinearModelInput>{"Gamma_V", D::dimensionless, P::required, any_value, &LinearModelInput::Gamma_V},
-    Field<LinearModelInput>{"Gamma_H", D::dimensionless, P::required, any_value, &LinearModelInput::Gamma_H},
-    Field<LinearModelInput>{"U_alpha", D::dimensionless, P::optional, any_value, &LinearModelInput::U_alpha},
-    Field<LinearModelInput>{"U_F", D::dimensionless, P::optional, any_value, &LinearModelInput::U_F},
-    Field<LinearModelInput>{"Gamma_alpha", D::dimensionless, P::optional, any_value, &LinearModelInput::Gamma_alpha},
-    Field<LinearModelInput>{"Gamma_F", D::dimensionless, P::optional, any_value, &LinearModelInput::Gamma_F},
+    Field<LinearModelInput>{"speed", D::speed, P::required, plausible_model_speed, &LinearModelInput::speed_mps},
+    Field<LinearModelInput>{"U_V", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::U_V},
+    Field<LinearModelInput>{"U_H", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::U_H},
+    Field<LinearModelInput>{"U_gamma", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::U_gamma},
+    Field<LinearModelInput>{"Gamma_V", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::Gamma_V},
+    Field<LinearModelInput>{"Gamma_H", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::Gamma_H},
+    Field<LinearModelInput>{"U_alpha", D::dimensionless, P::optional, plausible_model_entry, &LinearModelInput::U_alpha},
+    Field<LinearModelInput>{"U_F", D::dimensionless, P::optional, plausible_model_entry, &LinearModelInput::U_F},
+    Field<LinearModelInput>{"Gamma_alpha", D::dimensionless, P::optional, plausible_model_entry, &LinearModelInput::Gamma_alpha},
+    Field<LinearModelInput>{"Gamma_F", D::dimensionless, P::optional, plausible_model_entry, &LinearModelInput::Gamma_F},
     Field<LinearModelInput>{"gravity", D::acceleration, P::optional, positive, &LinearModelInput::gravity_mps2},
 };
 

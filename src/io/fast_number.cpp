@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 
 namespace phugoid::io {
 namespace {
@@ -98,6 +99,11 @@ const char* write_digits(char* buffer, std::uint64_t n, int count) {
         write_8_digits(buffer, static_cast<std::uint32_t>(n));
         return buffer + 8 - count;
     }
+    if (count == 9) {  // the common --precision 9
+        buffer[0] = static_cast<char>('0' + n / 100000000);
+        write_8_digits(buffer + 1, static_cast<std::uint32_t>(n % 100000000));
+        return buffer;
+    }
     if (count <= 16) {
         write_8_digits(buffer, static_cast<std::uint32_t>(n / 100000000));
         write_8_digits(buffer + 8, static_cast<std::uint32_t>(n % 100000000));
@@ -110,6 +116,23 @@ const char* write_digits(char* buffer, std::uint64_t n, int count) {
     return buffer;
 }
 
+// How many of the `count` digits at `first` remain once trailing zeros are dropped (%g does),
+// at least 1: eight at a time, as the zero bytes of the digits XOR "00000000".
+int without_trailing_zeros(const char* first, int count) {
+    while (count > 1) {
+        const int block = std::min(count, 8);
+        std::uint64_t word = 0;
+        std::memcpy(&word, first + count - 8, 8);  // the digits may start less than 8 bytes in
+        word ^= 0x3030303030303030U;
+        // The last digit is the most significant byte of a little-endian word.
+        constexpr bool little = std::endian::native == std::endian::little;
+        const int zeros = word == 0 ? 8 : (little ? std::countl_zero(word) : std::countr_zero(word)) / 8;
+        if (zeros < block) return std::max(1, count - zeros);
+        count -= block;
+    }
+    return std::max(count, 1);
+}
+
 }  // namespace
 
 char* write_shortest(char* out, double x, char decimal_mark) {
@@ -118,14 +141,19 @@ char* write_shortest(char* out, double x, char decimal_mark) {
     return with_mark(out, result.ptr, decimal_mark);
 }
 
-char* write_significant(char* out, double x, int digits, char decimal_mark) {
+namespace {
+
+// write_significant for a digit count known at compile time (the divisions by powers of ten and
+// the choice of digit blocks are then constants).
+template <int digits>
+char* significant(char* out, double x, char decimal_mark) {
     if (x == 0.0) {
         *out = '0';
         return out + 1;
     }
     const auto bits = std::bit_cast<std::uint64_t>(x);
     const int biased = static_cast<int>((bits >> 52) & 0x7FF);
-    if (biased == 0 || biased == 0x7FF || digits < 1 || digits > 17) return fallback(out, x, digits, decimal_mark);
+    if (biased == 0 || biased == 0x7FF) return fallback(out, x, digits, decimal_mark);
     const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1} << 52);
     const int e = biased - 1075;  // |x| = m 2^e
 
@@ -134,7 +162,7 @@ char* write_significant(char* out, double x, int digits, char decimal_mark) {
     int exponent = floor_log10_pow2(biased - 1023);
     std::uint64_t n = 0;
     Tail tail = Tail::below_half;
-    const auto P = static_cast<std::size_t>(digits);
+    constexpr auto P = static_cast<std::size_t>(digits);
     if (!scale(m, e, digits - 1 - exponent, n, tail)) return fallback(out, x, digits, decimal_mark);
     if (n >= powers_of_10[P]) {
         ++exponent;
@@ -151,8 +179,7 @@ char* write_significant(char* out, double x, int digits, char decimal_mark) {
     // buffer and the caller's max_number_chars leave room for the rest.
     char buffer[40];
     const char* first = write_digits(buffer, n, digits);
-    int count = digits;
-    while (count > 1 && first[count - 1] == '0') --count;  // %g drops trailing zeros
+    const int count = without_trailing_zeros(first, digits);
     if ((bits >> 63) != 0) *out++ = '-';
 
     if (exponent < -4 || exponent >= digits) {  // %e form: d.ddde+XX
@@ -173,7 +200,7 @@ char* write_significant(char* out, double x, int digits, char decimal_mark) {
         const int integer_digits = exponent + 1;
         std::memcpy(out, first, 17);
         if (count <= integer_digits) {
-            std::memset(out + count, '0', 17);  // the integer's trailing zeros
+            std::memcpy(out + count, "0000000000000000", 16);  // the integer's trailing zeros (< 16)
             return out + integer_digits;
         }
         out += integer_digits;
@@ -183,10 +210,29 @@ char* write_significant(char* out, double x, int digits, char decimal_mark) {
     }
     *out++ = '0';  // 0.000ddd
     *out++ = decimal_mark;
-    std::memset(out, '0', 4);
+    std::memcpy(out, "0000", 4);
     out += -exponent - 1;
     std::memcpy(out, first, 17);
     return out + count;
+}
+
+
+template <std::size_t... I>
+constexpr std::array<SignificantWriter, sizeof...(I)> make_writers(std::index_sequence<I...>) {
+    return {&significant<static_cast<int>(I) + 1>...};
+}
+constexpr auto writers = make_writers(std::make_index_sequence<17>());
+
+}  // namespace
+
+SignificantWriter significant_writer(int digits) {
+    if (digits < 1 || digits > 17) return nullptr;
+    return writers[static_cast<std::size_t>(digits - 1)];
+}
+
+char* write_significant(char* out, double x, int digits, char decimal_mark) {
+    if (digits < 1 || digits > 17) return fallback(out, x, digits, decimal_mark);
+    return writers[static_cast<std::size_t>(digits - 1)](out, x, decimal_mark);
 }
 
 }  // namespace phugoid::io

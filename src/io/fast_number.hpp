@@ -22,4 +22,9 @@ char* write_shortest(char* out, double x, char decimal_mark = '.');
 // exactly with integers; elsewhere (and for subnormals, infinities and NaN) std::to_chars is used.
 char* write_significant(char* out, double x, int digits, char decimal_mark = '.');
 
+// write_significant for a fixed digit count (1..17; null otherwise), to pick once per column or
+// sweep rather than once per number.
+using SignificantWriter = char* (*)(char* out, double x, char decimal_mark);
+SignificantWriter significant_writer(int digits);
+
 }  // namespace phugoid::io

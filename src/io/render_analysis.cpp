@@ -58,7 +58,10 @@ std::string status_text(const Analysis& an) {
     if (!an.trim || an.trim->status == TrimStatus::ok) return "ok";
     switch (an.trim->status) {
         case TrimStatus::alpha_above_max: return "no_trim: " + an.trim->message;
-        case TrimStatus::no_solution: return "no_trim: no level-flight solution";
+        case TrimStatus::no_solution:
+            if (an.trim->message.starts_with("degenerate")) return "no_trim: degenerate trim (E' not usable)";
+            if (an.trim->message.starts_with("numerical failure")) return "no_trim: numerical failure";
+            return "no_trim: no level-flight solution";
         case TrimStatus::not_converged: return "no_trim: solver did not converge";
         case TrimStatus::ok: break;
     }
@@ -159,6 +162,8 @@ json response_json(const FreeResponse& fr, double speed_mps) {
     r["initial"] = {{"V_hat", fr.x0(0)}, {"H_m", fr.x0(1)}, {"gamma_rad", fr.x0(2)}};
     r["initial_rates"] = {{"V_hat", fr.x0_dot(0)}, {"H_m", fr.x0_dot(1)}, {"gamma_rad", fr.x0_dot(2)}};
     r["initial_accelerations"] = {{"V_hat", fr.x0_ddot(0)}, {"H_m", fr.x0_ddot(1)}, {"gamma_rad", fr.x0_ddot(2)}};
+    r["root_separation"] = fr.root_separation;
+    r["ill_conditioned"] = fr.ill_conditioned;
     if (!fr.variables) {
         r["V_hat"] = r["H"] = r["gamma"] = r["V_mps"] = r["gamma_deg"] = nullptr;
         r["note"] = "repeated roots: the response is not a sum of distinct exponentials";

@@ -210,6 +210,10 @@ std::string responses_text(const Analysis& an) {
             if (osc) t.rows.push_back({std::string(l.label), v.A * l.factor, s(v.B), s(v.C), s(v.K), deg(v.psi_rad), deg(v.psi_cos_rad)});
             else t.rows.push_back({std::string(l.label), v.A * l.factor, s(v.A2), s(v.A3)});
         }
+        if (fr.ill_conditioned)
+            t.note += fmt::format("\n  WARNING: the roots nearly coincide (relative separation {}): these coefficients "
+                                  "are large, cancel and are only as good as the roots; time histories use e^(At) x0",
+                                  format_significant(fr.root_separation, 2));
         out += section(t);
     }
     return out;

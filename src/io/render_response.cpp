@@ -134,6 +134,12 @@ std::string initial_text(const Eigen::Vector3d& x0, double V) {
                        number(x0(2) * rad_to_deg));
 }
 
+// A share as a percentage, 3 significant digits, without an exponent: "0.271 %", "1897 %".
+std::string percent(double share) {
+    const double p = 100.0 * share;
+    return std::abs(p) >= 1000.0 ? fmt::format("{:.0f} %", p) : fmt::format("{:.3g} %", p);
+}
+
 std::string four(double x) { return fmt::format("{:#.4g}", x); }
 
 }  // namespace
@@ -226,7 +232,7 @@ std::string response_text(const Analysis& an, const ResponseRun& run, std::size_
             const Peak& nl = (*run.nonlinear_peaks)[v];
             const Peak& d = (*run.max_difference)[v];
             row.insert(row.end(), {nl.value * form.factor, nl.t_s, std::abs(d.value) * form.factor, d.t_s});
-            row.emplace_back(lin.value != 0.0 ? Cell(fmt::format("{:.3g} %", 100.0 * std::abs(d.value / lin.value))) : Cell());
+            row.emplace_back(lin.value != 0.0 ? Cell(percent(std::abs(d.value / lin.value))) : Cell());
         }
         p.rows.push_back(std::move(row));
     }
@@ -422,7 +428,7 @@ std::string step_text(const Case& c, const Analysis& an, const StepRun& run) {
         row.push_back(s.settles[i] ? Cell(m.change * form.factor) : Cell());
         row.push_back(s.settles[i] ? scaled(m.peak_value) : Cell());
         row.push_back(s.settles[i] ? cell(m.peak_time_s) : Cell());
-        row.push_back(m.overshoot ? Cell(fmt::format("{:.3g} %", 100.0 * *m.overshoot)) : Cell());
+        row.push_back(m.overshoot ? Cell(percent(*m.overshoot)) : Cell());
         row.push_back(s.settles[i] ? cell(m.settling_time_s) : Cell());
         t.rows.push_back(std::move(row));
     }

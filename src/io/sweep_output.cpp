@@ -158,6 +158,7 @@ SweepFormatter::SweepFormatter(std::vector<SweepColumn> columns, SweepFormatOpti
         separator_ = ';';
         decimal_mark_ = ',';
     }
+    if (options_.precision) significant_ = significant_writer(*options_.precision);
     for (const SweepColumn& c : columns_) json_keys_.push_back(json_string(c.name) + ':');
     if (options_.header) {
         for (const SweepColumn& c : columns_) block_.header.push_back(c.name);
@@ -165,8 +166,7 @@ SweepFormatter::SweepFormatter(std::vector<SweepColumn> columns, SweepFormatOpti
 }
 
 char* SweepFormatter::number(char* p, double x) const {
-    return options_.precision ? write_significant(p, x, *options_.precision, decimal_mark_)
-                              : write_shortest(p, x, decimal_mark_);
+    return significant_ != nullptr ? significant_(p, x, decimal_mark_) : write_shortest(p, x, decimal_mark_);
 }
 
 void SweepFormatter::header(TextBuffer& out) const {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/analysis.hpp"
+#include "io/fast_number.hpp"
 #include "io/number_format.hpp"
 #include "io/sweep_spec.hpp"
 
@@ -98,6 +99,7 @@ private:
     std::vector<SweepColumn> columns_;
     SweepFormatOptions options_;
     std::span<const SweepAxis> axes_;
+    SignificantWriter significant_ = nullptr;  // for options.precision
     char separator_ = ',';
     char decimal_mark_ = '.';
     std::vector<std::string> json_keys_;  // "\"name\":" for each column

@@ -1,0 +1,140 @@
+#include "cli/cmd_response.hpp"
+
+#include <cmath>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "core/history.hpp"
+#include "io/case_loader.hpp"
+#include "io/input_error.hpp"
+#include "io/render_response.hpp"
+#include "io/units.hpp"
+
+namespace phugoid::cli {
+
+const char* const time_grid_help =
+    "Default time grid: the horizon lets both modes decay to 1 % of their amplitude, t = ln(100)/min(|s1|, |a|), "
+    "at least 5 periods and at most 2 h; when a mode does not decay (s1 = 0 at constant density or for a rocket or "
+    "ramjet, a = 0, or a growing mode) it is 10 periods, at most 2 h. The step is T/40 rounded down to 1, 2, 2.5 or "
+    "5 x 10^k s. With three real roots T is 2 pi over the largest |root|.";
+
+std::string files_label(const std::vector<std::string>& files) { return fmt::format("{}", fmt::join(files, " + ")); }
+
+std::optional<TimeGrid> grid_from_options(const std::string& t_end_text, const std::string& dt_text, const Roots& roots) {
+    if (t_end_text.empty() && dt_text.empty()) return std::nullopt;
+    const DefaultTimeGrid d = default_time_grid(roots);
+    TimeGrid g = d.grid;
+    auto positive = [](const char* option, const std::string& text) {
+        const double x = option_quantity(option, text, io::Dimension::time);
+        if (!(x > 0.0) || !std::isfinite(x))
+            throw io::InputError({option, 0, 0}, "", fmt::format("expected a time > 0 such as \"20 min\" or 0.5, got \"{}\"", text));
+        return x;
+    };
+    if (!t_end_text.empty()) g.t_end_s = positive("--t-end", t_end_text);
+    if (!dt_text.empty()) g.dt_s = positive("--dt", dt_text);
+    else g.dt_s = std::min(g.dt_s, nice_step_below(g.t_end_s / 50.0));  // at least 50 steps on a short --t-end
+    if (g.dt_s > g.t_end_s)
+        throw io::InputError({"--dt", 0, 0}, "",
+                             fmt::format("the step {} s is longer than the horizon --t-end {} s", g.dt_s, g.t_end_s));
+    if (grid_point_count(g) > static_cast<double>(max_grid_points))
+        throw io::InputError({"--dt", 0, 0}, "",
+                             fmt::format("{} s to {} s by {} s is {:.3g} samples, more than the limit of {}", 0, g.t_end_s,
+                                         g.dt_s, grid_point_count(g), max_grid_points));
+    return g;
+}
+
+LoadedCase load_and_analyze(const std::vector<std::string>& files, const std::vector<std::string>& overrides_text) {
+    std::vector<io::CaseSource> sources;
+    for (const std::string& f : files) sources.push_back({f});
+    std::vector<io::Override> overrides;
+    for (const std::string& a : overrides_text) overrides.push_back({a});
+    LoadedCase loaded{io::load_case(sources, overrides), {}};
+    loaded.analysis = analyze(loaded.c);
+    return loaded;
+}
+
+int report_no_trim(const LoadedCase& l, const std::vector<std::string>& files, Streams s) {
+    s.err << fmt::format("phugoid: error: {}: no trim at H = {} m, V = {} m/s: {}\n", files_label(files),
+                         io::format_significant(l.analysis.atmosphere->altitude_m, 6),
+                         io::format_significant(l.analysis.trim->speed_mps, 6), l.analysis.trim->message);
+    return exit_no_trim;
+}
+
+CLI::App* setup_response(CLI::App& app, ResponseOptions& o) {
+    CLI::App* cmd = app.add_subcommand(
+        "response",
+        "Time history of the free response to a perturbation of the case: the analytic linear solution (notes "
+        "§10.3), each mode's share, and with --nonlinear the point-mass equations (1) integrated numerically from "
+        "the same state. The table shows the peak excursions and the notes' decay tables (App. 1).");
+    cmd->add_option("files", o.files, "case files (YAML), merged in order; - reads standard input")->required();
+    cmd->add_option("--set", o.overrides, "override a key after the files are merged (repeatable)")->allow_extra_args(false);
+    cmd->add_option("--perturbation", o.perturbation, "which perturbation of the case file (1-based)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--t-end", o.t_end, "horizon, a time such as \"20 min\" or 1200 (default: see below)");
+    cmd->add_option("--dt", o.dt, "output step, a time such as \"0.5 s\" or 0.5 (default: see below)");
+    cmd->add_flag("--nonlinear", o.nonlinear,
+                  "also integrate the nonlinear equations (1) (alpha and throttle fixed, thrust F_e (V/V_e)^n_V "
+                  "(rho/rho_e)^n_rho, ISA density along the path); adds the *_nonlinear columns");
+    cmd->add_option("--tolerance", o.tolerance,
+                    "the integrator's relative tolerance (Dormand-Prince 5(4)); the default 1e-10 keeps the error "
+                    "below 1e-8 of the motion's size")
+        ->capture_default_str()
+        ->check(CLI::Range(1e-14, 1e-3));
+    cmd->add_option("--precision", o.precision, "CSV significant digits (default: shortest round-trip)")->check(CLI::Range(1, 17));
+    add_output_options(*cmd, o.output);
+    cmd->footer(std::string(time_grid_help) +
+                "\n\nCSV columns: t_s,dV_hat,dV_mps,dH_m,gamma_rad,gamma_deg, then each one's _aperiodic and _oscillatory "
+                "parts, then with --nonlinear dV_hat_nonlinear,dV_mps_nonlinear,dH_m_nonlinear,gamma_rad_nonlinear,"
+                "gamma_deg_nonlinear.\n"
+                "Examples:\n"
+                "  phugoid response configs/mirage-iii.yaml\n"
+                "  phugoid response configs/mirage-iii-12km.yaml --nonlinear --format csv > r.csv\n"
+                "  phugoid response configs/airbus-linear.yaml --perturbation 2 --t-end \"30 min\" --dt 1\n"
+                "Exit status: 0 ok, 1 I/O error, 2 bad input, 3 no trim.");
+    return cmd;
+}
+
+int run_response(const ResponseOptions& o, Streams s) {
+    const LoadedCase l = load_and_analyze(o.files, o.overrides);
+    if (!l.analysis.ok()) return report_no_trim(l, o.files, s);
+    const std::size_t count = l.c.perturbations.size();
+    if (count == 0)
+        throw io::InputError({files_label(o.files), 0, 0}, "perturbations",
+                             "the case has no perturbation to respond to; add one, e.g. --set 'perturbations=[{dV: 2 m/s}]'");
+    if (o.perturbation < 1 || o.perturbation > count)
+        throw io::InputError({"--perturbation", 0, 0}, "",
+                             fmt::format("expected 1 to {} (the case has {} perturbation{}), got {}", count, count,
+                                         count == 1 ? "" : "s", o.perturbation));
+    if (o.nonlinear && !l.c.aircraft)
+        throw io::InputError({"--nonlinear", 0, 0}, "",
+                             "the case is given as a linear_model (an A matrix): the nonlinear equations need an "
+                             "aircraft and a flight condition");
+
+    ResponseRequest request;
+    request.perturbation = o.perturbation - 1;
+    request.grid = grid_from_options(o.t_end, o.dt, l.analysis.roots);
+    request.nonlinear = o.nonlinear;
+    request.integrator.tolerance = o.tolerance;
+    const ResponseRun run = response_run(l.c, l.analysis, request);
+
+    std::string text;
+    switch (resolve_format(o.output, s.stdout_is_terminal)) {
+        case Format::table: text = io::response_text(l.analysis, run, o.perturbation); break;
+        case Format::json:
+            text = io::response_json(l.analysis, run, o.perturbation).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
+            break;
+        case Format::csv: {
+            io::CsvOptions csv;
+            if (o.precision > 0) csv.precision = o.precision;
+            text = io::to_csv(io::response_table(l.analysis, run), csv);
+            break;
+        }
+    }
+    write_output(text, o.output, s.out);
+    return exit_ok;
+}
+
+}  // namespace phugoid::cli

@@ -1,0 +1,103 @@
+#include "cli/cmd_step.hpp"
+
+#include <cmath>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli/cmd_response.hpp"
+#include "core/step.hpp"
+#include "io/input_error.hpp"
+#include "io/render_response.hpp"
+#include "io/units.hpp"
+
+namespace phugoid::cli {
+
+CLI::App* setup_step(CLI::App& app, StepOptions& o) {
+    CLI::App* cmd = app.add_subcommand(
+        "step",
+        "Response to a step in angle of attack and/or thrust held from t = 0 (notes §10.5): the new equilibrium "
+        "X_ss = -A^-1 B U, the time to get within 5 % of it, the overshoot, and the history X(t) = X_ss + "
+        "e^{At}(X0 - X_ss). With a singular A (constant density, rocket, ramjet) there is no new equilibrium and "
+        "the steady rates are reported instead.");
+    cmd->add_option("files", o.files, "case files (YAML), merged in order; - reads standard input")->required();
+    cmd->add_option("--set", o.overrides, "override a key after the files are merged (repeatable)")->allow_extra_args(false);
+    cmd->add_option("--dalpha", o.dalpha, "step in angle of attack, an angle such as \"1 deg\" (a bare number is rad)")
+        ->capture_default_str();
+    cmd->add_option("--dthrust", o.dthrust, "step in thrust, dF/F_e (0.1 is +10 %)")->capture_default_str();
+    cmd->add_option("--perturbation", o.perturbation,
+                    "start from this perturbation of the case file (1-based) instead of from trim");
+    cmd->add_option("--t-end", o.t_end, "horizon, a time such as \"20 min\" (default: see below)");
+    cmd->add_option("--dt", o.dt, "output step, a time such as 0.5 (default: see below)");
+    cmd->add_flag("--nonlinear", o.nonlinear,
+                  "also integrate the nonlinear equations (1) with alpha_e + dalpha and the thrust times (1 + dthrust), "
+                  "and re-trim them at the new settings to compare the linear X_ss with the nonlinear equilibrium");
+    cmd->add_option("--tolerance", o.tolerance, "the integrator's relative tolerance")
+        ->capture_default_str()
+        ->check(CLI::Range(1e-14, 1e-3));
+    cmd->add_option("--precision", o.precision, "CSV significant digits (default: shortest round-trip)")->check(CLI::Range(1, 17));
+    add_output_options(*cmd, o.output);
+    cmd->footer(std::string(time_grid_help) +
+                "\n\nTime to within 5 %: per variable, the last time |x - x_ss| exceeds 5 % of |x_ss - x0| (of the "
+                "largest |x - x_ss| when x_ss = x0, as for gamma from level flight); overall, the largest of them.\n"
+                "CSV columns: t_s,dV_hat,dV_mps,dH_m,gamma_rad,gamma_deg (+ the *_nonlinear forms with --nonlinear).\n"
+                "Examples:\n"
+                "  phugoid step configs/mirage-iii.yaml --dthrust 0.1\n"
+                "  phugoid step configs/mirage-iii.yaml --dalpha \"1 deg\" --dthrust 0.1 --nonlinear\n"
+                "  phugoid step configs/mirage-iii.yaml --dalpha \"0.5 deg\" --format csv > step.csv\n"
+                "Exit status: 0 ok, 1 I/O error, 2 bad input, 3 no trim.");
+    return cmd;
+}
+
+int run_step(const StepOptions& o, Streams s) {
+    const double dalpha = option_quantity("--dalpha", o.dalpha, io::Dimension::angle);
+    const double dthrust = option_quantity("--dthrust", o.dthrust, io::Dimension::dimensionless);
+    if (!(std::abs(dalpha) <= 0.5))
+        throw io::InputError({"--dalpha", 0, 0}, "", fmt::format("expected a step within ±0.5 rad (28.6 deg), got \"{}\"", o.dalpha));
+    if (!(dthrust > -1.0 && dthrust <= 10.0))
+        throw io::InputError({"--dthrust", 0, 0}, "",
+                             fmt::format("expected dF/F_e above -1 (no negative thrust) and at most 10, got \"{}\"", o.dthrust));
+
+    const LoadedCase l = load_and_analyze(o.files, o.overrides);
+    if (!l.analysis.ok()) return report_no_trim(l, o.files, s);
+    if (!l.analysis.model->B())
+        throw io::InputError({files_label(o.files), 0, 0}, "linear_model",
+                             "a step needs the control derivatives U_alpha, U_F, Gamma_alpha and Gamma_F (B), which "
+                             "this linear model does not give");
+    const std::size_t count = l.c.perturbations.size();
+    if (o.perturbation > count)
+        throw io::InputError({"--perturbation", 0, 0}, "",
+                             count == 0 ? std::string("the case has no perturbations")
+                                        : fmt::format("expected 1 to {}, got {}", count, o.perturbation));
+    if (o.nonlinear && !l.c.aircraft)
+        throw io::InputError({"--nonlinear", 0, 0}, "",
+                             "the case is given as a linear_model (an A matrix): the nonlinear equations need an "
+                             "aircraft and a flight condition");
+
+    StepRequest request;
+    request.control = {dalpha, dthrust};
+    if (o.perturbation > 0) request.perturbation = o.perturbation - 1;
+    request.grid = grid_from_options(o.t_end, o.dt, l.analysis.roots);
+    request.nonlinear = o.nonlinear;
+    request.integrator.tolerance = o.tolerance;
+    const StepRun run = step_run(l.c, l.analysis, request);
+
+    std::string text;
+    switch (resolve_format(o.output, s.stdout_is_terminal)) {
+        case Format::table: text = io::step_text(l.c, l.analysis, run); break;
+        case Format::json:
+            text = io::step_json(l.analysis, run).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
+            break;
+        case Format::csv: {
+            io::CsvOptions csv;
+            if (o.precision > 0) csv.precision = o.precision;
+            text = io::to_csv(io::step_table(l.analysis, run), csv);
+            break;
+        }
+    }
+    write_output(text, o.output, s.out);
+    return exit_ok;
+}
+
+}  // namespace phugoid::cli

@@ -1,0 +1,100 @@
+#include "core/history.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace phugoid {
+
+Eigen::Vector3d evaluate_aperiodic(const FreeResponse& fr, double t) {
+    Eigen::Vector3d x;
+    const double e = std::exp(fr.roots.s1 * t);
+    for (int i = 0; i < 3; ++i) x(i) = (*fr.variables)[static_cast<std::size_t>(i)].A * e;
+    return x;
+}
+
+Eigen::Vector3d evaluate_oscillatory(const FreeResponse& fr, double t) {
+    Eigen::Vector3d x;
+    const Roots& r = fr.roots;
+    for (int i = 0; i < 3; ++i) {
+        const VariableResponse& v = (*fr.variables)[static_cast<std::size_t>(i)];
+        if (r.kind == RootsKind::oscillatory)
+            x(i) = std::exp(r.a * t) * (*v.B * std::cos(r.b * t) + *v.C * std::sin(r.b * t));
+        else
+            x(i) = *v.A2 * std::exp(r.s2 * t) + *v.A3 * std::exp(r.s3 * t);
+    }
+    return x;
+}
+
+LinearHistory linear_history(const FreeResponse& fr, const std::vector<double>& times) {
+    LinearHistory h;
+    h.total.reserve(times.size());
+    // The total by evaluate() (the matrix exponential where the modal coefficients are absent or
+    // ill-conditioned); the shares only from well-conditioned coefficients.
+    const bool shares = fr.variables && !fr.ill_conditioned;
+    if (shares) {
+        h.aperiodic.reserve(times.size());
+        h.oscillatory.reserve(times.size());
+    }
+    for (double t : times) {
+        h.total.push_back(evaluate(fr, t));
+        if (!shares) continue;
+        h.aperiodic.push_back(evaluate_aperiodic(fr, t));
+        h.oscillatory.push_back(evaluate_oscillatory(fr, t));
+    }
+    return h;
+}
+
+std::array<Peak, 3> peaks(const std::vector<Eigen::Vector3d>& history, const std::vector<double>& times) {
+    std::array<Peak, 3> p{};
+    for (std::size_t k = 0; k < history.size() && k < times.size(); ++k)
+        for (std::size_t i = 0; i < 3; ++i) {
+            const double x = history[k](static_cast<Eigen::Index>(i));
+            if (std::abs(x) > std::abs(p[i].value)) p[i] = {x, times[k]};
+        }
+    return p;
+}
+
+DecayTables decay_tables(const Roots& r) {
+    DecayTables d;
+    for (double minutes : {1.0, 2.0, 3.0, 4.0, 10.0, 20.0})
+        d.aperiodic.push_back({60.0 * minutes, 0.0, std::exp(r.s1 * 60.0 * minutes)});
+    if (r.kind == RootsKind::oscillatory && r.b > 0.0) {
+        const double T = 2.0 * std::numbers::pi / r.b;
+        for (double n : {1.0, 2.0, 3.0, 5.0}) d.phugoid.push_back({n * T, n, std::exp(r.a * n * T)});
+    }
+    return d;
+}
+
+ResponseRun response_run(const Case& c, const Analysis& an, const ResponseRequest& req) {
+    ResponseRun run;
+    const LinearModel& model = *an.model;
+    const Eigen::Matrix3d A = model.A();
+    run.x0 = perturbation_state(c.perturbations[req.perturbation], model.speed_mps);
+    run.response = free_response(A, an.roots, run.x0);
+    run.default_grid = default_time_grid(an.roots);
+    run.default_used = !req.grid.has_value();
+    run.grid = req.grid.value_or(run.default_grid.grid);
+    run.times = grid_times(run.grid);
+    run.linear = linear_history(run.response, run.times);
+    run.linear_peaks = peaks(run.linear.total, run.times);
+    run.decay = decay_tables(an.roots);
+    if (!req.nonlinear) return run;
+
+    IntegratorOptions integrator = req.integrator;
+    if (!(integrator.motion_scale > 0.0)) {
+        double scale = 0.0;
+        for (const Eigen::Vector3d& x : run.linear.total)
+            scale = std::max(scale, scaled_size(x, model.speed_mps, model.gravity_mps2));
+        integrator.motion_scale = scale;
+    }
+    run.nonlinear = simulate(*c.aircraft, *c.condition, *an.trim, run.x0, Eigen::Vector2d::Zero(), run.times, integrator);
+    const std::vector<Eigen::Vector3d>& nl = run.nonlinear->states;
+    run.nonlinear_peaks = peaks(nl, run.times);
+    std::vector<Eigen::Vector3d> difference(nl.size());
+    for (std::size_t k = 0; k < nl.size(); ++k) difference[k] = nl[k] - run.linear.total[k];
+    run.max_difference = peaks(difference, run.times);
+    return run;
+}
+
+}  // namespace phugoid

@@ -1,0 +1,63 @@
+// The time grid of a history (phugoid response, phugoid step): its horizon and step, chosen from
+// the roots by default so that a plot shows the whole return to equilibrium.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/modes.hpp"
+
+namespace phugoid {
+
+struct TimeGrid {
+    double t_end_s = 0.0;
+    double dt_s = 0.0;
+};
+
+// How a default horizon was chosen.
+enum class HorizonRule {
+    decay_to_1_percent,  // ln(100)/min(|s1|, |a|): both modes at 1 % of their amplitude
+    floor_5_periods,     // that was shorter than 5 periods
+    cap_2_hours,         // that was longer than 2 h
+    neutral_10_periods,  // a mode neither decays nor grows (s1 = 0: constant density, rocket, ramjet; a = 0)
+    unstable_10_periods, // a mode grows
+};
+
+struct DefaultTimeGrid {
+    TimeGrid grid;
+    HorizonRule rule = HorizonRule::decay_to_1_percent;
+    // The reference time of the grid: the period T = 2 pi/b, or with three real roots 2 pi over the
+    // largest |root| (the fastest mode's time scale times 2 pi).
+    double reference_time_s = 0.0;
+    double unrounded_horizon_s = 0.0;  // before the floor, cap and rounding to a multiple of dt
+};
+
+inline constexpr double default_horizon_cap_s = 7200.0;
+inline constexpr double default_horizon_floor_periods = 5.0;
+inline constexpr double default_horizon_neutral_periods = 10.0;
+inline constexpr double default_steps_per_period = 40.0;
+// The most samples a grid may have (CLI input beyond it is rejected).
+inline constexpr std::size_t max_grid_points = 1'000'000;
+
+// The largest 1, 2, 2.5 or 5 x 10^k not above x (x > 0): a step that reads well in a table.
+double nice_step_below(double x);
+
+// Default grid for the roots of a case:
+//  - every mode decays: t_end = ln(100)/min(|s1|, |a|) (|s2|, |s3| for three real roots), at
+//    least 5 periods and at most 2 h;
+//  - a neutral or growing mode: t_end = 10 periods, at most 2 h;
+//  - dt = T/40 rounded down to 1, 2, 2.5 or 5 x 10^k s; t_end rounded up to a whole number of dt.
+DefaultTimeGrid default_time_grid(const Roots& roots);
+
+// 0, dt, 2 dt, ... and t_end itself as the last sample (t_k = k dt, computed by multiplication so
+// that no rounding accumulates). Precondition: 0 < dt, 0 < t_end, t_end/dt < max_grid_points.
+std::vector<double> grid_times(const TimeGrid& grid);
+
+// Number of samples grid_times would return (for validation before allocating).
+double grid_point_count(const TimeGrid& grid);
+
+// A short human description of the rule, e.g. "both modes decay to 1 %: ln(100)/|s1| = 1313 s".
+std::string describe(const DefaultTimeGrid& grid);
+
+}  // namespace phugoid

@@ -1,0 +1,606 @@
+// phugoid sweep: ranges and grids, the exact number formatting, the --vary keys compiled against
+// the loader's schema, and the command: every row equals `phugoid analyze` of the same point.
+#include <algorithm>
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/app.hpp"
+#include "core/analysis.hpp"
+#include "core/sweep.hpp"
+#include "io/case_loader.hpp"
+#include "io/fast_number.hpp"
+#include "io/render.hpp"
+#include "io/sweep_output.hpp"
+#include "io/sweep_spec.hpp"
+
+namespace {
+
+using namespace phugoid;
+namespace fs = std::filesystem;
+
+std::string config(const std::string& name) { return std::string(PHUGOID_SOURCE_DIR) + "/configs/" + name; }
+
+struct Result {
+    int code;
+    std::string out, err;
+};
+
+Result run(std::vector<std::string> args) {
+    args.insert(args.begin(), "phugoid");
+    std::ostringstream out, err;
+    const int code = cli::run(args, {out, err, false});
+    return {code, out.str(), err.str()};
+}
+
+// `phugoid sweep configs/mirage-iii.yaml --vary ... extra...`
+Result sweep(const std::vector<std::string>& vary, std::vector<std::string> extra = {},
+             const std::string& file = "mirage-iii.yaml") {
+    std::vector<std::string> args{"sweep", config(file)};
+    for (const std::string& v : vary) {
+        args.push_back("--vary");
+        args.push_back(v);
+    }
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run(args);
+}
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+}
+
+std::vector<std::string> fields(const std::string& line, char separator = ',') {
+    std::vector<std::string> out;
+    std::string field;
+    std::istringstream in(line);
+    while (std::getline(in, field, separator)) out.push_back(field);
+    if (!line.empty() && line.back() == separator) out.emplace_back();
+    return out;
+}
+
+// The CSV row of `phugoid analyze FILE --set ...` (the second line of its output).
+std::string analyze_row(const std::vector<std::string>& sets, io::CsvOptions csv = {},
+                        const std::string& file = "mirage-iii.yaml") {
+    std::vector<io::Override> overrides;
+    for (const std::string& s : sets) overrides.push_back({s});
+    const Case c = io::load_case({{config(file)}}, overrides);
+    const Analysis an = analyze(c);
+    const std::vector<std::string> text = lines(io::to_csv(io::summary_table({&an}), csv));
+    return text.at(1);
+}
+
+// The row without its first `varied` fields (the varied keys' columns).
+std::string without_varied(const std::string& row, std::size_t varied, char separator = ',') {
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < varied; ++i) at = row.find(separator, at) + 1;
+    return row.substr(at);
+}
+
+// ---- Ranges and grids ----
+
+TEST(SweepRange, FloatingStepGivesExactlyTheIssuesThousandPoints) {
+    const double n = range_count(150.0, 299.85, 0.15);
+    ASSERT_EQ(n, 1000.0);  // 149.85/0.15 is 998.99999999999989 in binary
+    const Range r{150.0, 0.15, 1000};
+    EXPECT_EQ(r.at(0), 150.0);
+    EXPECT_NEAR(r.at(999), 299.85, 1e-12);
+    EXPECT_EQ(r.at(999), 150.0 + 999 * 0.15);  // computed from i, not accumulated
+    EXPECT_EQ(range_count(0.0, 14985.0, 15.0), 1000.0);
+}
+
+TEST(SweepRange, StopIncludedOnlyWhenOnTheGrid) {
+    EXPECT_EQ(range_count(0.0, 12000.0, 3000.0), 5.0);
+    EXPECT_EQ(range_count(0.0, 11999.0, 3000.0), 4.0);
+    EXPECT_EQ(range_count(0.0, 0.3, 0.1), 4.0);  // 0.3/0.1 = 2.9999999999999996
+    EXPECT_EQ(range_count(0.0, 1.0, 0.1), 11.0);
+    EXPECT_EQ(range_count(5.0, 5.0, 1.0), 1.0);
+    EXPECT_EQ(range_count(5.0, 4.0, 1.0), 0.0);
+    EXPECT_EQ(range_count(0.0, 0.99999, 0.1), 10.0);  // 9.9999 steps: the stop is not a grid point
+}
+
+TEST(SweepGrid, FirstAxisIsOutermost) {
+    const Grid grid({2, 3});
+    ASSERT_EQ(grid.size(), 6u);
+    std::vector<std::size_t> walked, direct;
+    std::vector<std::size_t> i;
+    grid.indices(0, i);
+    std::size_t count = 0;
+    do {
+        grid.indices(count, direct);
+        EXPECT_EQ(i, direct) << "point " << count;
+        walked.push_back(i[0] * 10 + i[1]);
+        ++count;
+    } while (grid.next(i));
+    EXPECT_EQ(walked, (std::vector<std::size_t>{0, 1, 2, 10, 11, 12}));
+}
+
+// ---- Number formatting: write_significant must equal std::to_chars(general, P) ----
+
+std::string to_chars_text(double x, int digits) {
+    if (x == 0.0) x = 0.0;
+    char buffer[64];
+    const auto r = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, digits);
+    return std::string(buffer, r.ptr);
+}
+
+std::string fast_text(double x, int digits, char mark = '.') {
+    char buffer[io::max_number_chars];
+    return std::string(buffer, io::write_significant(buffer, x, digits, mark));
+}
+
+// Compares the two on `count` doubles from `next`, digits 1..17 in turn; reports the first misses.
+template <class Next>
+void expect_same_as_to_chars(std::size_t count, Next next) {
+    std::size_t misses = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        const double x = next();
+        const int digits = 1 + static_cast<int>(i % 17);
+        const std::string expected = to_chars_text(x, digits), actual = fast_text(x, digits);
+        if (actual == expected) continue;
+        if (++misses <= 10) {
+            ADD_FAILURE() << "x = " << to_chars_text(x, 17) << " (bits " << std::bit_cast<std::uint64_t>(x)
+                          << "), " << digits << " digits: " << actual << ", std::to_chars " << expected;
+        }
+    }
+    EXPECT_EQ(misses, 0u) << "of " << count;
+}
+
+#ifdef NDEBUG
+constexpr std::size_t random_doubles = 4'000'000;  // per distribution: 16 million in all
+#else
+constexpr std::size_t random_doubles = 300'000;  // debug and sanitizer builds are ~20x slower
+#endif
+
+TEST(FastNumber, EqualsToCharsOnRandomBitPatterns) {
+    std::mt19937_64 rng(20240601);
+    expect_same_as_to_chars(random_doubles, [&] {
+        for (;;) {
+            const double x = std::bit_cast<double>(rng());
+            if (std::isfinite(x)) return x;
+        }
+    });
+}
+
+TEST(FastNumber, EqualsToCharsOnLogUniformValuesInTheExactRange) {
+    // 1e-25..1e12 covers the integer path (about 1e-19..1e9 for 9 digits) and its edges.
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> exponent(-25.0, 12.0);
+    expect_same_as_to_chars(random_doubles, [&] {
+        const double x = std::pow(10.0, exponent(rng));
+        return (rng() & 1U) != 0 ? -x : x;
+    });
+}
+
+TEST(FastNumber, EqualsToCharsOnShortDecimalsAndTies) {
+    // Decimals of few digits (the grid values: 150.45, 3000, 0.15) and dyadic rationals, many of
+    // them exactly halfway between two roundings (0.125 to 2 digits: ties to even, 0.12).
+    std::mt19937_64 rng(11);
+    expect_same_as_to_chars(random_doubles, [&] {
+        const auto mantissa = static_cast<double>(rng() % 100'000'000);
+        if ((rng() & 1U) != 0) return mantissa / static_cast<double>(std::uint64_t{1} << (rng() % 48));
+        return mantissa * std::pow(10.0, static_cast<double>(static_cast<int>(rng() % 30) - 20));
+    });
+}
+
+TEST(FastNumber, EqualsToCharsNextToPowersOfTenAndRoundingEdges) {
+    std::vector<double> xs;
+    for (int e = -30; e <= 25; ++e) {
+        double x = std::pow(10.0, e);
+        for (int k = 0; k < 4; ++k) x = std::nextafter(x, 0.0);
+        for (int k = 0; k < 9; ++k, x = std::nextafter(x, 1e300)) xs.push_back(x);
+        for (double m : {9.5, 9.95, 9.995, 9.9995, 0.95, 5.0, 2.5, 1.5, 0.5})
+            xs.push_back(m * std::pow(10.0, e));
+    }
+    for (double x : {std::numeric_limits<double>::min(), std::numeric_limits<double>::denorm_min(),
+                     std::numeric_limits<double>::max(), 1e-320, 4.9406564584124654e-324, 0.1, 0.2, 0.3,
+                     1.0 / 3.0, 2.0 / 3.0, 123456789.0, 999999999.5, 99999999.95})
+        xs.push_back(x);
+    std::size_t i = 0;
+    expect_same_as_to_chars(xs.size() * 17, [&] { return xs[(i++) / 17]; });
+}
+
+TEST(FastNumber, ZeroNonFiniteAndDecimalMark) {
+    EXPECT_EQ(fast_text(0.0, 9), "0");
+    EXPECT_EQ(fast_text(-0.0, 9), "0");  // as format_significant: -0 reads as a sign error
+    EXPECT_EQ(fast_text(std::numeric_limits<double>::infinity(), 9), "inf");
+    EXPECT_EQ(fast_text(-std::numeric_limits<double>::infinity(), 9), "-inf");
+    EXPECT_EQ(fast_text(-9.600284151538574e-05, 9, ','), "-9,60028415e-05");
+    EXPECT_EQ(fast_text(299.85, 9, ','), "299,85");
+    EXPECT_EQ(fast_text(1e21, 9, ','), "1e+21");
+    char buffer[io::max_number_chars];
+    EXPECT_EQ(std::string(buffer, io::write_shortest(buffer, -0.0)), "0");
+    EXPECT_EQ(std::string(buffer, io::write_shortest(buffer, 0.1 + 0.2, ',')), "0,30000000000000004");
+    EXPECT_EQ(std::string(buffer, io::write_shortest(buffer, 2.5e-7)), io::format_roundtrip(2.5e-7));
+}
+
+// ---- --vary: keys and SPECs ----
+
+const Case& mirage_case() {
+    static const Case c = io::load_case({{config("mirage-iii.yaml")}}, {});
+    return c;
+}
+
+TEST(SweepSpec, RangeWithUnitIsConvertedAsTheLoaderConvertsIt) {
+    const io::SweepAxis axis = io::parse_vary(mirage_case(), "condition.altitude=0:40000:1000 ft");
+    ASSERT_EQ(axis.size(), 41u);
+    Case c = mirage_case();
+    axis.set(c, 30);
+    // What --set condition.altitude="30000 ft" gives.
+    const Case expected = io::load_case({{config("mirage-iii.yaml")}}, {{"condition.altitude=30000 ft"}});
+    EXPECT_EQ(c.condition->altitude_m, expected.condition->altitude_m);
+    EXPECT_EQ(c.condition->altitude_m, 9144.0);
+    EXPECT_EQ(std::get<double>(axis.column(30)), 9144.0);  // the column is in SI
+}
+
+TEST(SweepSpec, ListsTakeAUnitAfterTheLastItemOrOnEachItem) {
+    const io::SweepAxis after = io::parse_vary(mirage_case(), "condition.altitude=0, 3000,6000 ft");
+    ASSERT_EQ(after.size(), 3u);
+    EXPECT_EQ(after.values[1].number, 3000 * 0.3048);
+    EXPECT_EQ(after.values[2].number, 6000 * 0.3048);
+    const io::SweepAxis each = io::parse_vary(mirage_case(), "condition.altitude=3000 ft,2 km,500");
+    ASSERT_EQ(each.size(), 3u);
+    EXPECT_EQ(each.values[0].number, 3000 * 0.3048);
+    EXPECT_EQ(each.values[1].number, 2000.0);
+    EXPECT_EQ(each.values[2].number, 500.0);
+}
+
+TEST(SweepSpec, EnginePresetsAndExplicitExponents) {
+    const io::SweepAxis axis =
+        io::parse_vary(mirage_case(), "aircraft.engine=rocket,{n_V: -0.5, n_rho: 0.75},turboprop");
+    ASSERT_EQ(axis.size(), 3u);
+    EXPECT_EQ(axis.values[0].engine.preset, "rocket");
+    EXPECT_EQ(axis.values[1].engine.n_V, -0.5);
+    EXPECT_EQ(axis.values[1].engine.n_rho, 0.75);
+    EXPECT_EQ(axis.values[2].engine.n_V, -1.0);
+    EXPECT_EQ(std::get<std::string>(axis.column(0)), "rocket");
+    EXPECT_EQ(std::get<std::string>(axis.column(1)), "{n_V: -0.5, n_rho: 0.75}");
+    Case c = mirage_case();
+    axis.set(c, 1);
+    EXPECT_EQ(c.aircraft->engine.n_rho, 0.75);
+    EXPECT_TRUE(c.aircraft->engine.preset.empty());
+}
+
+TEST(SweepSpec, SpeedDropsMachAsSetDoes) {
+    const Case by_mach = io::load_case({{config("mirage-iii.yaml")}}, {{"condition.mach=0.5"}});
+    const io::SweepAxis axis = io::parse_vary(by_mach, "condition.speed=180,200");
+    Case c = by_mach;
+    axis.set(c, 1);
+    EXPECT_EQ(c.condition->speed_mps, 200.0);
+    EXPECT_FALSE(c.condition->mach.has_value());
+    const io::SweepAxis mach = io::parse_vary(mirage_case(), "condition.mach=0.5:0.7:0.1");
+    Case d = mirage_case();
+    mach.set(d, 2);
+    EXPECT_EQ(d.condition->mach, 0.5 + 2 * 0.1);
+    EXPECT_FALSE(d.condition->speed_mps.has_value());
+}
+
+// Each error names the argument and says what is wrong.
+void expect_vary_error(const std::string& argument, const std::string& message, const Case& base = mirage_case()) {
+    try {
+        io::parse_vary(base, argument);
+        ADD_FAILURE() << argument << ": no error";
+    } catch (const io::InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(message), std::string::npos) << argument << ": " << what;
+        EXPECT_NE(what.find("(in --vary \"" + argument + "\")"), std::string::npos) << what;
+        EXPECT_EQ(what.rfind("--vary:1:", 0), 0u) << what;
+    }
+}
+
+TEST(SweepSpec, ErrorsNameTheArgumentAndTheProblem) {
+    expect_vary_error("condition.altitud=0:100:10",
+                      "--vary:1:11: condition.altitud: unknown key; did you mean \"altitude\"?");
+    expect_vary_error("aircraft.wing_aera=30,40", "aircraft.wing_aera: unknown key; did you mean \"wing_area\"?");
+    expect_vary_error("conditon.speed=100", "conditon: unknown key; did you mean \"condition\"?");
+    expect_vary_error("condition.altitude=0:100:0", "the step of the range must be > 0, got \"0\"");
+    expect_vary_error("condition.altitude=0:100:-5", "the step of the range must be > 0, got \"-5\"");
+    expect_vary_error("condition.altitude=100:0:10", "empty range: the stop \"0\" is below the start \"100\"");
+    expect_vary_error("condition.altitude=0:1e12:1", "the range has 1e+12 points, more than the limit of 100000000");
+    expect_vary_error("condition.altitude=0:90000:1000", "got \"85000\" (the ISA is defined");
+    expect_vary_error("condition.altitude=0:40000:1000 kg", "got \"0 kg\" (kg is a mass unit)");
+    expect_vary_error("condition.altitude=0 ft:40000:1000", "the unit goes after the step");
+    expect_vary_error("condition.altitude=a:3:1", "the start of the range: expected a number, got \"a\"");
+    expect_vary_error("condition.altitude=0:3", "expected a range start:stop:step, got \"0:3\"");
+    expect_vary_error("condition.altitude=", "got an empty value");
+    expect_vary_error("condition.altitude=0,,3000", "empty item in the list");
+    expect_vary_error("condition.altitude", "expected KEY=SPEC");
+    expect_vary_error("aircraft.engine=rocket,rockit", "unknown engine preset \"rockit\"; did you mean \"rocket\"?");
+    expect_vary_error("aircraft.engine=0:1:1", "takes no range start:stop:step");
+    expect_vary_error("aircraft.engine.n_V=0,1", "the engine is the preset \"subsonic_jet\"");
+    expect_vary_error("aircraft.mass=7000,-1 kg", "expected a mass such as \"7400 kg\", got \"-1 kg\" (must be > 0)");
+    expect_vary_error("aircraft=1", "is a mapping; vary one of its keys");
+    expect_vary_error("condition.altitude.x=1", "holds a value, not a mapping");
+    expect_vary_error("perturbations=1", "cannot be varied");
+    expect_vary_error("linear_model.U_V=1", "the case is given as aircraft and condition");
+    expect_vary_error("condition.atmosphere=isa,constant_densty", "did you mean \"constant_density\"?");
+}
+
+TEST(SweepSpec, LinearModelCaseTakesItsOwnKeys) {
+    const Case airbus = io::load_case({{config("airbus-linear.yaml")}}, {});
+    const io::SweepAxis axis = io::parse_vary(airbus, "linear_model.Gamma_H=-6e-6:-5e-6:5e-7");
+    EXPECT_EQ(axis.size(), 3u);
+    expect_vary_error("aircraft.mass=7000", "the case is given as a linear_model", airbus);
+}
+
+// ---- The command ----
+
+constexpr const char* all_sweep_columns_after_name =
+    "name,altitude_m,speed_mps,mach,density_kg_m3,rho_H_per_m,alpha_deg,CL,CD,thrust_N,E_prime,n_V,n_rho,A1,A2,A3,"
+    "s1,a,b,period_s,damping_ratio,time_to_half_s,s1_approx,a_approx,b_approx,period_approx_s,"
+    "period_lanchester_s,status";
+
+TEST(SweepCommand, EveryAnalyzeColumnHasADirectExtractor) {
+    for (const io::SummaryColumn& c : io::summary_columns()) {
+        if (c.name == "name" || c.name == "status") continue;
+        EXPECT_NE(io::summary_value(c.name), nullptr) << c.name << " would be missing from sweep";
+    }
+    const Result r = sweep({"condition.altitude=0"}, {"--format", "csv"});
+    EXPECT_EQ(lines(r.out).at(0), std::string("condition.altitude,") + all_sweep_columns_after_name);
+}
+
+TEST(SweepCommand, RowsComeInOrderTheFirstVaryOutermost) {
+    const Result r = sweep({"condition.altitude=0:12000:3000", "condition.speed=150:299.85:0.15"},
+                           {"--format", "csv", "--columns", "condition.altitude,condition.speed,altitude_m,speed_mps"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::vector<std::string> rows = lines(r.out);
+    ASSERT_EQ(rows.size(), 1u + 5 * 1000);
+    EXPECT_EQ(rows[0], "condition.altitude,condition.speed,altitude_m,speed_mps");
+    EXPECT_EQ(rows[1], "0,150,0,150");
+    EXPECT_EQ(rows[2], "0,150.15,0,150.15");
+    EXPECT_EQ(fields(rows[1000])[1], io::format_roundtrip(150.0 + 999 * 0.15));
+    EXPECT_EQ(rows[1001], "3000,150,3000,150");
+    EXPECT_EQ(fields(rows.back())[0], "12000");
+    EXPECT_NEAR(std::stod(fields(rows.back())[1]), 299.85, 1e-12);
+}
+
+// The heart of the issue: a sweep row is the analyze row of the same point, string for string.
+void expect_rows_equal_analyze(const std::vector<std::string>& vary,
+                               const std::vector<std::vector<std::string>>& sets_per_row,
+                               std::vector<std::string> extra = {}, io::CsvOptions csv = {},
+                               const std::string& file = "mirage-iii.yaml") {
+    extra.insert(extra.end(), {"--format", "csv"});
+    const Result r = sweep(vary, extra, file);
+    const std::vector<std::string> rows = lines(r.out);
+    ASSERT_EQ(rows.size(), sets_per_row.size() + 1) << r.err;
+    const char separator = csv.decimal_comma ? ';' : ',';
+    for (std::size_t i = 0; i < sets_per_row.size(); ++i) {
+        EXPECT_EQ(without_varied(rows[i + 1], vary.size(), separator), analyze_row(sets_per_row[i], csv, file))
+            << "row " << i + 1 << " of sweep vs analyze --set " << ::testing::PrintToString(sets_per_row[i]);
+    }
+}
+
+TEST(SweepCommand, EachRowEqualsAnalyzeOfTheSamePoint) {
+    std::vector<std::vector<std::string>> sets;
+    for (double h : {0.0, 3000.0, 12000.0})
+        for (int i = 0; i <= 5; ++i)
+            for (const char* engine : {"rocket", "subsonic_jet"}) {
+                const double v = 40.0 + i * 42.3;  // 40 m/s cannot be trimmed below alpha_max
+                sets.push_back({"condition.altitude=" + io::format_roundtrip(h),
+                                "condition.speed=" + io::format_roundtrip(v), std::string("aircraft.engine=") + engine});
+            }
+    expect_rows_equal_analyze({"condition.altitude=0,3000,12000", "condition.speed=40:251.5:42.3",
+                               "aircraft.engine=rocket,subsonic_jet"},
+                              sets);
+}
+
+TEST(SweepCommand, RowsEqualAnalyzeWithUnitsInTheSpec) {
+    std::vector<std::vector<std::string>> sets;
+    for (int i = 0; i <= 4; ++i)
+        for (int j = 0; j <= 3; ++j)
+            sets.push_back({"condition.altitude=" + io::format_roundtrip(i * 10000.0) + " ft",
+                            "condition.speed=" + io::format_roundtrip(300.0 + j * 33.3) + " kt"});
+    expect_rows_equal_analyze({"condition.altitude=0:40000:10000 ft", "condition.speed=300:400:33.3 kt"}, sets);
+}
+
+TEST(SweepCommand, RowsEqualAnalyzeForAircraftKeysAndIsaOffset) {
+    std::vector<std::vector<std::string>> sets;
+    for (const char* mass : {"6000 kg", "9000 kg"})
+        for (const char* cd0 : {"0.015", "0.6"})  // CD0 = 0.6 splits the pair into real roots at 80 m/s
+            for (const char* slope : {"0.0384615 /deg", "2.5 /rad"})
+                for (const char* angle : {"0 deg", "3 deg"})
+                    for (const char* offset : {"-20 K", "15 K"})
+                        sets.push_back({std::string("aircraft.mass=") + mass, std::string("aircraft.CD0=") + cd0,
+                                        std::string("aircraft.CL_alpha=") + slope,
+                                        std::string("aircraft.thrust_angle=") + angle,
+                                        std::string("condition.isa_offset=") + offset, "condition.speed=80"});
+    expect_rows_equal_analyze({"aircraft.mass=6000,9000 kg", "aircraft.CD0=0.015,0.6",
+                               "aircraft.CL_alpha=0.0384615 /deg,2.5 /rad", "aircraft.thrust_angle=0,3 deg",
+                               "condition.isa_offset=-20:15:35 K"},
+                              sets, {"--set", "condition.speed=80"});
+}
+
+TEST(SweepCommand, RowsEqualAnalyzeWithPrecisionDecimalCommaAndAtmosphere) {
+    std::vector<std::vector<std::string>> sets;
+    for (const char* atmosphere : {"isa", "constant_density"})
+        for (const char* k : {"0.3", "0.45"})
+            sets.push_back({std::string("condition.atmosphere=") + atmosphere, std::string("aircraft.k=") + k});
+    io::CsvOptions csv;
+    csv.precision = 7;
+    expect_rows_equal_analyze({"condition.atmosphere=isa,constant_density", "aircraft.k=0.3,0.45"}, sets,
+                              {"--precision", "7"}, csv);
+    csv.decimal_comma = true;
+    expect_rows_equal_analyze({"condition.atmosphere=isa,constant_density", "aircraft.k=0.3,0.45"}, sets,
+                              {"--precision", "7", "--decimal-comma"}, csv);
+    csv.precision.reset();
+    expect_rows_equal_analyze({"condition.atmosphere=isa,constant_density", "aircraft.k=0.3,0.45"}, sets,
+                              {"--decimal-comma"}, csv);
+}
+
+TEST(SweepCommand, RowsEqualAnalyzeForALinearModel) {
+    std::vector<std::vector<std::string>> sets;
+    for (int i = 0; i <= 2; ++i) sets.push_back({"linear_model.Gamma_H=" + io::format_roundtrip(-6e-6 + i * 5e-7)});
+    expect_rows_equal_analyze({"linear_model.Gamma_H=-6e-6:-5e-6:5e-7"}, sets, {}, {}, "airbus-linear.yaml");
+}
+
+TEST(SweepCommand, FailedPointsKeepTheirRowAndExitFour) {
+    const Result r = sweep({"condition.speed=50,200,45"}, {"--format", "csv"});
+    EXPECT_EQ(r.code, 4);
+    const std::vector<std::string> rows = lines(r.out);
+    ASSERT_EQ(rows.size(), 4u);
+    const std::vector<std::string> failed = fields(rows[1]);
+    ASSERT_EQ(failed.size(), 29u);
+    EXPECT_EQ(failed[0], "50");
+    EXPECT_EQ(failed[1], "Mirage III");
+    EXPECT_EQ(failed.back().rfind("no_trim: alpha ", 0), 0u) << failed.back();
+    EXPECT_NE(failed.back().find("> alpha_max 26 deg"), std::string::npos);
+    EXPECT_TRUE(failed[8].empty() && failed[17].empty()) << rows[1];  // CL, s1
+    EXPECT_EQ(fields(rows[2]).back(), "ok");  // the sweep goes on
+    EXPECT_EQ(fields(rows[3]).back().rfind("no_trim", 0), 0u);
+    EXPECT_NE(r.err.find("2 of 3 points"), std::string::npos) << r.err;
+}
+
+std::string sweep_text(const std::string& format, const std::string& threads) {
+    // 4 * 700 = 2800 points: three chunks of 1024, with failed points (the low speeds at altitude).
+    const Result r = sweep({"condition.altitude=0:12000:4000", "condition.speed=60:269.7:0.3"},
+                           {"--format", format, "--threads", threads});
+    EXPECT_EQ(r.code, 4) << r.err;
+    return r.out;
+}
+
+TEST(SweepCommand, OutputIsIdenticalForAnyNumberOfThreads) {
+    for (const std::string format : {"csv", "json", "table"}) {
+        const std::string one = sweep_text(format, "1");
+        EXPECT_GT(one.size(), 100000u);
+        EXPECT_EQ(sweep_text(format, "2"), one) << format;
+        EXPECT_EQ(sweep_text(format, "3"), one) << format;
+    }
+}
+
+TEST(SweepCommand, ColumnsNoHeaderAndPrecision) {
+    const Result r = sweep({"condition.speed=200,250"},
+                           {"--format", "csv", "--columns", "s1,condition.speed,status", "--no-header", "--precision", "4"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out, "-0.003508,200,ok\n-0.005801,250,ok\n");
+}
+
+TEST(SweepCommand, UnknownColumnIsSuggested) {
+    const Result r = sweep({"condition.speed=200"}, {"--columns", "s1,perod_s"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_NE(r.err.find("--columns: unknown column \"perod_s\"; did you mean \"period_s\"?"), std::string::npos)
+        << r.err;
+}
+
+TEST(SweepCommand, TooManyPointsAndRepeatedKeysAreRejected) {
+    const Result many = sweep({"condition.altitude=0:9999:1", "condition.speed=100:299.99:0.01"});
+    EXPECT_EQ(many.code, 2);
+    EXPECT_TRUE(many.out.empty());
+    EXPECT_NE(many.err.find("the sweep has 2e+08 points, more than the limit of 100000000"), std::string::npos)
+        << many.err;
+    EXPECT_NE(many.err.find("\"condition.speed=100:299.99:0.01\" (20000)"), std::string::npos) << many.err;
+    const Result twice = sweep({"condition.speed=100", "condition.speed=200"});
+    EXPECT_EQ(twice.code, 2);
+    EXPECT_NE(twice.err.find("condition.speed: varied twice"), std::string::npos) << twice.err;
+}
+
+TEST(SweepCommand, DecimalCommaIsForCsv) {
+    const Result r = sweep({"condition.speed=200"}, {"--format", "json", "--decimal-comma"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--decimal-comma"), std::string::npos) << r.err;
+    const Result csv = sweep({"condition.speed=200.5"}, {"--format", "csv", "--decimal-comma", "--columns",
+                                                         "condition.speed,name,alpha_deg"});
+    std::string alpha = fields(analyze_row({"condition.speed=200.5"}))[6];
+    std::replace(alpha.begin(), alpha.end(), '.', ',');
+    EXPECT_EQ(csv.out, "condition.speed;name;alpha_deg\n200,5;Mirage III;" + alpha + "\n");
+}
+
+TEST(SweepCommand, JsonLinesHaveOneObjectPerPointWithNulls) {
+    const Result r = sweep({"condition.speed=50,200", "aircraft.engine=rocket,turbofan"}, {"--format", "json"});
+    EXPECT_EQ(r.code, 4);
+    const std::vector<std::string> rows = lines(r.out);
+    ASSERT_EQ(rows.size(), 4u);
+    const nlohmann::json failed = nlohmann::json::parse(rows[0]);
+    EXPECT_EQ(failed["condition.speed"], 50);
+    EXPECT_EQ(failed["aircraft.engine"], "rocket");
+    EXPECT_TRUE(failed["s1"].is_null());
+    EXPECT_EQ(failed["status"].get<std::string>().rfind("no_trim", 0), 0u);
+    const nlohmann::json ok = nlohmann::json::parse(rows[3]);
+    EXPECT_EQ(ok["name"], "Mirage III");
+    EXPECT_EQ(ok["n_V"], -0.5);
+    EXPECT_EQ(ok["status"], "ok");
+    EXPECT_EQ(ok.size(), 30u);  // two varied keys and the 28 columns
+}
+
+TEST(SweepCommand, TableIsAligned) {
+    const Result r = sweep({"condition.speed=50,200"}, {"--format", "table", "--columns", "condition.speed,s1,status"});
+    EXPECT_EQ(r.code, 4);
+    const std::vector<std::string> rows = lines(r.out);
+    ASSERT_EQ(rows.size(), 3u) << r.out;
+    EXPECT_NE(rows[0].find("condition.speed"), std::string::npos);
+    EXPECT_NE(rows[2].find("-0.00350827"), std::string::npos) << r.out;
+    EXPECT_EQ(rows[1].find('-'), rows[2].find('-') + 10);  // the empty s1 is "-", right-aligned
+}
+
+TEST(SweepCommand, OutputFileIsAtomicAndWhole) {
+    const fs::path dir = fs::temp_directory_path() / "phugoid-test-sweep-output";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path file = dir / "sweep.csv";
+    std::ofstream(file) << "previous\n";
+    const Result bad = sweep({"condition.speed=0:10:0"}, {"--output", file.string()});
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_EQ(std::ifstream(file).rdbuf() != nullptr, true);
+    {
+        std::ifstream in(file);
+        std::stringstream s;
+        s << in.rdbuf();
+        EXPECT_EQ(s.str(), "previous\n");
+    }
+    const Result r = sweep({"condition.altitude=0:12000:4000", "condition.speed=60:269.7:0.3"},
+                           {"--output", file.string(), "--threads", "2"});
+    EXPECT_EQ(r.code, 4);
+    EXPECT_TRUE(r.out.empty());
+    std::ifstream in(file);
+    std::stringstream s;
+    s << in.rdbuf();
+    EXPECT_EQ(s.str(), sweep_text("csv", "1"));  // CSV from the extension
+    std::size_t entries = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+    EXPECT_EQ(entries, 1u);  // no temporary file left behind
+    const Result unwritable = sweep({"condition.speed=200"}, {"--output", "/nonexistent-dir/sweep.csv"});
+    EXPECT_EQ(unwritable.code, 1);
+    EXPECT_NE(unwritable.err.find("cannot write /nonexistent-dir/sweep.csv"), std::string::npos) << unwritable.err;
+}
+
+TEST(SweepCommand, FailingStdoutExitsOne) {
+    std::ostringstream out, err;
+    out.setstate(std::ios::badbit);
+    const int code = cli::run({"phugoid", "sweep", config("mirage-iii.yaml"), "--vary", "condition.speed=200,250"},
+                              {out, err, false});
+    EXPECT_EQ(code, 1);
+    EXPECT_NE(err.str().find("cannot write to standard output"), std::string::npos) << err.str();
+}
+
+TEST(SweepCommand, AnalyzeSummaryMatchesAnalyze) {
+    // analyze_summary() is analyze() without the mode shapes and responses: same numbers.
+    Case c = mirage_case();
+    Analysis reused;
+    for (const double v : {50.0, 200.0, 80.0}) {
+        c.condition->speed_mps = v;
+        const Analysis full = analyze(c);
+        analyze_summary(c, reused);
+        for (const io::SummaryColumn& column : io::summary_columns()) {
+            EXPECT_EQ(io::to_csv(io::summary_table({&full})), io::to_csv(io::summary_table({&reused})))
+                << column.name;
+        }
+        EXPECT_FALSE(reused.shapes.phugoid.has_value());
+        EXPECT_TRUE(reused.responses.empty());
+    }
+}
+
+}  // namespace
