@@ -95,6 +95,19 @@ TEST_P(StepOf, HistoryMatchesTheAugmentedExponential) {
     }
 }
 
+TEST_P(StepOf, HistoryIsSteadyStatePlusTheExponentialOfTheTransient) {
+    // X(t) = X_ss + v t + e^{At} (X0 - X_ss): the analytic modal sum against Eigen's e^{At}.
+    const Prepared p = prepare(GetParam());
+    const Eigen::Matrix3d A = p.analysis.model->A();
+    const Eigen::Vector3d d0 = GetParam().x0 - p.step.steady_state;
+    for (double t : {0.0, 5.0, 42.0, 300.0, 1200.0, 5000.0}) {
+        const Eigen::Vector3d expected = p.step.steady_state + p.step.rates * t + (A * t).exp() * d0;
+        const Eigen::Vector3d x = phugoid::evaluate(p.step, t);
+        const Eigen::Vector3d scale = expected.cwiseAbs().cwiseMax(d0.cwiseAbs()) + Eigen::Vector3d::Constant(1e-12);
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(x(i), expected(i), 1e-9 * scale(i)) << "t = " << t << ", variable " << i;
+    }
+}
+
 TEST_P(StepOf, SteadyStateAndRatesSolveTheLinearSystem) {
     // Regular A: A X_ss + B U = 0. Singular A: A v = 0 and A X_a + B U = v (the asymptote X_a + v t).
     const Prepared p = prepare(GetParam());
