@@ -2,7 +2,8 @@
 # The test command of the README and CI: installs the dependencies, builds with warnings as
 # errors, runs every test (GoogleTest and the binary's CLI tests) through CTest, then does the
 # same in a build with AddressSanitizer and UndefinedBehaviorSanitizer, then fuzzes the case
-# loader for a minute (PHUGOID_FUZZ_SECONDS, 0 to skip). Fails if no test ran.
+# loader for about a minute: PHUGOID_FUZZ_RUNS executions from a fixed seed (default 40000, 0 to
+# skip), reproducible from one machine to the next. Fails if no test ran.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -23,7 +24,8 @@ if [ "${PHUGOID_SKIP_SANITIZERS:-0}" != 1 ]; then
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     run_suite build-sanitize -DCMAKE_BUILD_TYPE=Debug -DPHUGOID_SANITIZE=ON
 fi
-if [ "${PHUGOID_FUZZ_SECONDS:-60}" != 0 ]; then
-  echo "== fuzz: ${PHUGOID_FUZZ_SECONDS:-60} s"
-  scripts/fuzz.sh "${PHUGOID_FUZZ_SECONDS:-60}"
+export PHUGOID_FUZZ_RUNS=${PHUGOID_FUZZ_RUNS:-40000}
+if [ "$PHUGOID_FUZZ_RUNS" != 0 ]; then
+  echo "== fuzz: $PHUGOID_FUZZ_RUNS runs"
+  scripts/fuzz.sh
 fi

@@ -54,3 +54,4 @@ phugoid_cli_test(hazard.output_dev_full 1 "cannot write /dev/full: No space left
 add_test(NAME cli.hazard.stdout_dev_full
          COMMAND bash -c "msg=$($<TARGET_FILE:phugoid> analyze configs/mirage-iii.yaml --format csv 2>&1 >/dev/full); code=$?; echo \"$msg\"; test $code -eq 1 && [[ $msg == *'cannot write to standard output: No space left on device'* ]]"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+phugoid_cli_test(bad.recursive_alias 2 "recursive-alias.yaml:2:11: name[2][2]" analyze ${B}/recursive-alias.yaml)

@@ -92,7 +92,13 @@ struct Origin {
     // Nodes converted so far. Aliases are expanded into the tree, so a "billion laughs" file of a
     // few lines would otherwise expand without bound.
     mutable std::size_t nodes = 0;
+    // Nesting depth of the conversion: an alias inside its own anchor makes yaml-cpp build a cyclic
+    // graph, which would otherwise recurse until the stack overflows.
+    mutable int depth = 0;
 };
+
+// A case file nests four levels deep; yaml-cpp itself stops parsing at 2000.
+constexpr int max_depth = 64;
 
 // Far more than any case file needs (a few dozen nodes), far less than would exhaust memory.
 constexpr std::size_t max_nodes = 100000;
@@ -155,6 +161,18 @@ void add_entry(Node& map, const YAML::Node& key, const YAML::Node& value, const 
 Node to_tree(const YAML::Node& yaml, const Origin& origin, const std::string& path) {
     Node node;
     node.where = locate(origin, yaml.Mark());
+    struct DepthGuard {
+        const Origin& o;
+        explicit DepthGuard(const Origin& origin_) : o(origin_) { ++o.depth; }
+        ~DepthGuard() { --o.depth; }
+        DepthGuard(const DepthGuard&) = delete;
+        DepthGuard& operator=(const DepthGuard&) = delete;
+    } guard(origin);
+    if (origin.depth > max_depth) {
+        fail(node.where, path,
+             fmt::format("nested more than {} levels deep (an alias inside its own anchor?); a case file needs 4",
+                         max_depth));
+    }
     if (++origin.nodes > max_nodes) {
         fail(node.where, path,
              fmt::format("the document expands to more than {} YAML nodes (aliases of aliases?); a case file "
