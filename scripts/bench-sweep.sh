@@ -23,6 +23,7 @@ for threads in 1 2; do
   rss_max=0
   for ((run = 1; run <= runs; run++)); do
     rm -f "$dir/sweep.csv"
+    sync  # the previous run's 234 MB is written back now, not during this run
     /usr/bin/time -v -o "$dir/time" "$exe" sweep configs/mirage-iii.yaml \
       --vary condition.altitude=0:14985:15 --vary condition.speed=150:299.85:0.15 \
       --columns "$columns" --precision 9 --threads "$threads" --output "$dir/sweep.csv"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Produces every figure for the shipped configs (SVG, gnuplot from Debian's gnuplot-nox):
 #   the free response of each case (speed and γ, height, the two modes; linear and nonlinear),
-#   the responses to a thrust step and an angle-of-attack step (linear and nonlinear).
+#   the responses to a thrust step and an angle-of-attack step (linear and nonlinear),
+#   and the parameter studies of §10.4 from phugoid sweep.
 # usage: scripts/plots.sh [--phugoid PATH] [--out DIR] [--readme]
 #   defaults: build/phugoid, build/plots; --readme also copies the README's figures to scripts/figures/.
 # Other plotting scripts add their lines below (one section each).
@@ -57,11 +58,26 @@ step_plot() {  # step_plot NAME TITLE ARGS...
 step_plot mirage-iii-step-thrust "Mirage III, sea level: thrust +10 % (dotted: the linear X_ss)" --dthrust 0.1
 step_plot mirage-iii-step-alpha "Mirage III, sea level: angle of attack +0.5 deg (dotted: the linear X_ss)" --dalpha "0.5 deg"
 
+# ---- phugoid sweep (notes §10.4): s1 against V at several altitudes, a and T per engine, periods ----
+# Exit code 4 is expected: the lowest speeds cannot be trimmed below alpha_max = 26 deg, and those
+# rows are left out of the curves.
+sweep() {  # sweep OUTPUT ARGS...
+  local csv=$1
+  shift
+  "$phugoid" sweep configs/mirage-iii.yaml "$@" --format csv --output "$csv" 2>/dev/null || [ $? -eq 4 ]
+}
+sweep "$data/altitudes.csv" --vary condition.altitude=0,3000,6000,9000,12000 --vary condition.speed=60:250:1
+sweep "$data/engines.csv" --set condition.altitude=6000 \
+  --vary aircraft.engine=rocket,ramjet,supersonic_jet,subsonic_jet,turbofan,turboprop --vary condition.speed=80:250:1
+gnuplot -e "data='$data/altitudes.csv'; output='$out/sweep-s1-vs-speed.svg'" scripts/plot-sweep-s1.gp
+gnuplot -e "data='$data/engines.csv'; output='$out/sweep-engines.svg'" scripts/plot-sweep-engines.gp
+gnuplot -e "data='$data/altitudes.csv'; output='$out/sweep-period.svg'" scripts/plot-sweep-period.gp
+
 # ---- the figures the README shows ----
 if [ "$readme" = 1 ]; then
   mkdir -p scripts/figures
   for f in mirage-iii-response-speed-gamma mirage-iii-response-height mirage-iii-response-modes \
-           mirage-iii-step-thrust mirage-iii-step-alpha; do
+           mirage-iii-step-thrust mirage-iii-step-alpha sweep-s1-vs-speed sweep-engines sweep-period; do
     cp "$out/$f.svg" scripts/figures/
   done
 fi

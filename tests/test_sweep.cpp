@@ -347,10 +347,40 @@ constexpr const char* all_sweep_columns_after_name =
 TEST(SweepCommand, EveryAnalyzeColumnHasADirectExtractor) {
     for (const io::SummaryColumn& c : io::summary_columns()) {
         if (c.name == "name" || c.name == "status") continue;
-        EXPECT_NE(io::summary_value(c.name), nullptr) << c.name << " would be missing from sweep";
+        EXPECT_TRUE(io::summary_number_index(c.name).has_value()) << c.name << " would be missing from sweep";
     }
     const Result r = sweep({"condition.altitude=0"}, {"--format", "csv"});
     EXPECT_EQ(lines(r.out).at(0), std::string("condition.altitude,") + all_sweep_columns_after_name);
+}
+
+TEST(SweepCommand, SummaryNumbersEqualTheSummaryColumnsCellByCell) {
+    std::vector<Analysis> analyses;
+    for (const char* speed : {"200", "45", "80"})  // ok, alpha above alpha_max, and at CD0 0.6 real roots
+        for (const char* cd0 : {"0.015", "0.6"})
+            for (const char* engine : {"rocket", "ramjet", "turbofan"})
+                analyses.push_back(analyze(io::load_case(
+                    {{config("mirage-iii.yaml")}}, {{std::string("condition.speed=") + speed},
+                                                    {std::string("aircraft.CD0=") + cd0},
+                                                    {std::string("aircraft.engine=") + engine}})));
+    analyses.push_back(analyze(io::load_case({{config("mirage-iii.yaml")}}, {{"condition.speed=2 m/s"}})));
+    analyses.push_back(analyze(io::load_case({{config("airbus-linear.yaml")}}, {})));
+    analyses.push_back(analyze(io::load_case({{config("mirage-iii-constant-density.yaml")}}, {})));
+    for (const Analysis& an : analyses) {
+        io::SummaryNumbers numbers;
+        io::read_summary_numbers(an, numbers);
+        for (const io::SummaryColumn& c : io::summary_columns()) {
+            const auto index = io::summary_number_index(c.name);
+            if (!index) continue;
+            const io::Cell expected = c.value(an);
+            const std::optional<double> actual = numbers[*index];
+            if (const double* x = std::get_if<double>(&expected)) {
+                ASSERT_TRUE(actual.has_value()) << c.name << ", " << io::status_text(an);
+                EXPECT_EQ(std::bit_cast<std::uint64_t>(*actual), std::bit_cast<std::uint64_t>(*x)) << c.name;
+            } else {
+                EXPECT_FALSE(actual.has_value()) << c.name << " should be empty, " << io::status_text(an);
+            }
+        }
+    }
 }
 
 TEST(SweepCommand, RowsComeInOrderTheFirstVaryOutermost) {
@@ -439,6 +469,23 @@ TEST(SweepCommand, RowsEqualAnalyzeWithPrecisionDecimalCommaAndAtmosphere) {
     csv.precision.reset();
     expect_rows_equal_analyze({"condition.atmosphere=isa,constant_density", "aircraft.k=0.3,0.45"}, sets,
                               {"--decimal-comma"}, csv);
+}
+
+TEST(SweepCommand, RowsEqualAnalyzeWhateverTheLoopOrderOfTheAtmosphereInputs) {
+    // The sweep keeps atmosphere_at() while altitude, isa_offset and the model stay the same: a
+    // row after a change of any of them (inner or outer loop) must still equal analyze.
+    std::vector<std::vector<std::string>> sets;
+    for (const char* gravity : {"9.7", "9.81"})
+        for (const char* offset : {"0", "25"})
+            for (const char* altitude : {"0", "11000", "15000"})
+                for (const char* atmosphere : {"constant_density", "isa"})
+                    sets.push_back({std::string("condition.gravity=") + gravity,
+                                    std::string("condition.isa_offset=") + offset,
+                                    std::string("condition.altitude=") + altitude,
+                                    std::string("condition.atmosphere=") + atmosphere});
+    expect_rows_equal_analyze({"condition.gravity=9.7,9.81", "condition.isa_offset=0,25",
+                               "condition.altitude=0,11000,15000", "condition.atmosphere=constant_density,isa"},
+                              sets);
 }
 
 TEST(SweepCommand, RowsEqualAnalyzeForALinearModel) {
@@ -577,6 +624,18 @@ TEST(SweepCommand, OutputFileIsAtomicAndWhole) {
     EXPECT_NE(unwritable.err.find("cannot write /nonexistent-dir/sweep.csv"), std::string::npos) << unwritable.err;
 }
 
+TEST(SweepCommand, DevicesAreWrittenInPlaceAndAFullDiskExitsOne) {
+    // Regression guard: renaming a temporary file over /dev/null (as root) would replace the device.
+    const Result null = sweep({"condition.speed=100:200:10"}, {"--output", "/dev/null"});
+    EXPECT_EQ(null.code, 0) << null.err;
+    EXPECT_TRUE(fs::is_character_file("/dev/null"));
+    if (fs::exists("/dev/full")) {
+        const Result full = sweep({"condition.speed=100:200:10"}, {"--output", "/dev/full"});
+        EXPECT_EQ(full.code, 1);
+        EXPECT_NE(full.err.find("cannot write /dev/full"), std::string::npos) << full.err;
+    }
+}
+
 TEST(SweepCommand, FailingStdoutExitsOne) {
     std::ostringstream out, err;
     out.setstate(std::ios::badbit);
@@ -586,21 +645,26 @@ TEST(SweepCommand, FailingStdoutExitsOne) {
     EXPECT_NE(err.str().find("cannot write to standard output"), std::string::npos) << err.str();
 }
 
-TEST(SweepCommand, AnalyzeSummaryMatchesAnalyze) {
-    // analyze_summary() is analyze() without the mode shapes and responses: same numbers.
+TEST(SweepCommand, AnalyzeSummaryMatchesAnalyzeWhenReused) {
+    // analyze_summary() is analyze() without the mode shapes and responses, and one Analysis is
+    // reused from point to point: a failed point after a good one must not keep stale values.
     Case c = mirage_case();
-    Analysis reused;
-    for (const double v : {50.0, 200.0, 80.0}) {
+    Analysis reused = analyze(c);  // with mode shapes and a response, to be cleared
+    for (const double v : {200.0, 50.0, 80.0, 45.0, 250.0}) {
         c.condition->speed_mps = v;
         const Analysis full = analyze(c);
         analyze_summary(c, reused);
-        for (const io::SummaryColumn& column : io::summary_columns()) {
-            EXPECT_EQ(io::to_csv(io::summary_table({&full})), io::to_csv(io::summary_table({&reused})))
-                << column.name;
-        }
+        EXPECT_EQ(io::to_csv(io::summary_table({&reused})), io::to_csv(io::summary_table({&full}))) << v << " m/s";
         EXPECT_FALSE(reused.shapes.phugoid.has_value());
+        EXPECT_FALSE(reused.shapes.aperiodic.H_over_V.has_value());
         EXPECT_TRUE(reused.responses.empty());
+        EXPECT_EQ(reused.ok(), full.ok());
     }
+    const Case airbus = io::load_case({{config("airbus-linear.yaml")}}, {});
+    analyze_summary(airbus, reused);
+    const Analysis full = analyze(airbus);
+    EXPECT_EQ(io::to_csv(io::summary_table({&reused})), io::to_csv(io::summary_table({&full})));
+    EXPECT_FALSE(reused.trim.has_value());
 }
 
 }  // namespace

@@ -11,8 +11,11 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <ostream>
+#include <system_error>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <fcntl.h>
@@ -24,6 +27,7 @@
 #include <fmt/format.h>
 
 #include "core/analysis.hpp"
+#include "core/atmosphere.hpp"
 #include "core/sweep.hpp"
 #include "io/case_loader.hpp"
 #include "io/input_error.hpp"
@@ -70,11 +74,28 @@ private:
     std::ostream& out_;
 };
 
-// The --output file, streamed into a temporary file beside it and renamed over it once complete
-// (as write_output does for a whole text), so a failed run never leaves a partial file.
+// The --output file, streamed into a temporary file beside it and renamed over it once complete,
+// with the rules of write_output (output.cpp) for a whole text: a failed run leaves the previous
+// file as it was; the new file gets the old file's mode, or the umask's; something that is not a
+// regular file (/dev/null, a FIFO) is written in place, never replaced.
 class AtomicFileSink final : public Sink {
 public:
     explicit AtomicFileSink(std::string path) : path_(std::move(path)) {
+        struct stat target {};
+        const bool exists = ::stat(path_.c_str(), &target) == 0;
+        if (exists && !S_ISREG(target.st_mode)) {
+            fd_ = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC);
+            if (fd_ < 0) fail();
+            return;
+        }
+        mode_ = 0666;
+        if (exists) {
+            mode_ = target.st_mode & 07777;
+        } else {
+            const mode_t mask = ::umask(0);
+            ::umask(mask);
+            mode_ &= ~mask;
+        }
         std::string name = path_ + ".tmp-XXXXXX";
         fd_ = ::mkstemp(name.data());
         if (fd_ < 0) fail();
@@ -99,9 +120,16 @@ public:
         }
     }
     void finish() override {
-        if (::fchmod(fd_, 0644) != 0) fail();
-        const int fd = fd_;
-        fd_ = -1;
+        if (temp_.empty()) {  // written in place
+            const int fd = std::exchange(fd_, -1);
+            if (::close(fd) != 0) fail();
+            return;
+        }
+        if (::fchmod(fd_, mode_) != 0) fail();
+        // Unlike write_output, no fsync() before the rename: the rename alone makes the file atomic
+        // for a failed run (the contract), and an fsync of a 234 MB sweep waits for the disk for
+        // 0.2-0.3 s, a third of the whole run on our machines.
+        const int fd = std::exchange(fd_, -1);
         if (::close(fd) != 0) fail();
         if (std::rename(temp_.c_str(), path_.c_str()) != 0) fail();
         temp_.clear();
@@ -109,8 +137,9 @@ public:
 
 private:
     [[noreturn]] void fail() const { throw io::IoError("cannot write " + path_ + ": " + std::strerror(errno)); }
-    std::string path_, temp_;
+    std::string path_, temp_;  // temp_ empty: written in place
     int fd_ = -1;
+    mode_t mode_ = 0644;
 };
 
 // "\r45% (450000 of 1000000 points)" on a terminal's standard error, at most every 0.5 s.
@@ -137,11 +166,36 @@ private:
     bool shown_ = false;
 };
 
+// atmosphere_at() of the last condition, kept while its inputs stay the same (the inner loops of a
+// sweep over speed or aircraft keys): the same function of the same inputs, so the same values.
+class AtmosphereCache {
+public:
+    const AtmosphereState* at(const Case& c) {
+        if (!c.condition) return nullptr;
+        const Condition& k = *c.condition;
+        if (!state_ || k.altitude_m != altitude_m_ || k.isa_offset_K != isa_offset_K_ || k.atmosphere != model_) {
+            state_ = atmosphere_at(k);
+            altitude_m_ = k.altitude_m;
+            isa_offset_K_ = k.isa_offset_K;
+            model_ = k.atmosphere;
+        }
+        return &*state_;
+    }
+
+private:
+    std::optional<AtmosphereState> state_;
+    double altitude_m_ = 0.0, isa_offset_K_ = 0.0;
+    AtmosphereModel model_ = AtmosphereModel::isa;
+};
+
+// Threads compute and format whole chunks of points; a finished chunk waits in a window of
+// slots until every chunk before it is written, so the order of the rows never depends on the
+// threads, and a thread moves on to its next chunk instead of waiting for its turn to write.
 struct Sweep {
     Sweep(const Case& base_, const std::vector<io::SweepAxis>& axes_, const Grid& grid_,
-          const io::SweepFormatter& formatter_, Sink& sink_, Progress& progress_)
+          const io::SweepFormatter& formatter_, Sink& sink_, Progress& progress_, std::size_t threads)
         : base(base_), axes(axes_), grid(grid_), formatter(formatter_), sink(sink_), progress(progress_),
-          chunks((grid_.size() + chunk_points - 1) / chunk_points) {}
+          chunks((grid_.size() + chunk_points - 1) / chunk_points), slots(4 * threads) {}
 
     const Case& base;
     const std::vector<io::SweepAxis>& axes;
@@ -150,18 +204,24 @@ struct Sweep {
     Sink& sink;
     Progress& progress;
 
+    struct alignas(64) Slot {  // a cache line each: threads mark their slots ready concurrently
+        io::TextBuffer text;
+        std::size_t end_point = 0;  // one past the chunk's last point
+        bool ready = false;
+    };
     std::size_t chunks = 0;
     std::atomic<std::size_t> next_chunk{0};
     std::atomic<std::size_t> failed{0};
     std::mutex mutex;
-    std::condition_variable turn;
+    std::condition_variable changed;
+    std::vector<Slot> slots;  // chunk k in slots[k % size]; guarded by mutex, but for the text of
+                              // a slot while its chunk is computed or written
     std::size_t written = 0;  // chunks written, in order
+    bool writing = false;     // a thread is writing the ready chunks from `written` on
     bool stop = false;
     std::exception_ptr error;
     bool broken_pipe = false;
 
-    // Each thread computes and formats whole chunks into its own buffer, then writes them when
-    // every chunk before has been written: the order of the rows does not depend on the threads.
     void work() {
         try {
             compute_and_write();
@@ -169,7 +229,7 @@ struct Sweep {
             const std::lock_guard lock(mutex);
             if (!error) error = std::current_exception();
             stop = true;
-            turn.notify_all();
+            changed.notify_all();
         }
     }
 
@@ -177,42 +237,68 @@ struct Sweep {
         Case point = base;
         Analysis analysis;
         io::SweepFormatter rows = formatter;
-        io::TextBuffer buffer;
+        io::TextBuffer text;  // this thread's, swapped with the slot's once the chunk is done
+        AtmosphereCache atmospheres;
         std::vector<std::size_t> indices;
         std::size_t failed_here = 0;
         for (;;) {
             const std::size_t k = next_chunk.fetch_add(1);
             if (k >= chunks) break;
+            Slot* slot = nullptr;
+            {
+                std::unique_lock lock(mutex);
+                changed.wait(lock, [&] { return k < written + slots.size() || stop; });
+                if (stop) break;
+                slot = &slots[k % slots.size()];  // free: chunk k - slots.size() is written
+            }
             const std::size_t first = k * chunk_points, last = std::min(first + chunk_points, grid.size());
-            buffer.clear();
+            text.clear();
             grid.indices(first, indices);
             for (std::size_t p = first; p < last; ++p) {
                 for (std::size_t a = 0; a < axes.size(); ++a) axes[a].set(point, indices[a]);
-                analyze_summary(point, analysis);
+                analyze_summary(point, analysis, atmospheres.at(point));
                 if (analysis.trim && analysis.trim->status != TrimStatus::ok) ++failed_here;
-                rows.row(buffer, analysis, indices);
+                rows.row(text, analysis, indices);
                 grid.next(indices);
             }
-            rows.end_block(buffer, k == 0);
+            rows.end_block(text, k == 0);
 
             std::unique_lock lock(mutex);
-            turn.wait(lock, [&] { return written == k || stop; });
-            if (stop) break;
-            lock.unlock();  // the turn is this thread's until `written` moves on
+            std::swap(text, slot->text);  // and this thread reuses the slot's written buffer
+            slot->end_point = last;
+            slot->ready = true;
+            if (!writing) write_ready(lock);
+        }
+        failed += failed_here;
+    }
+
+    // Writes the ready chunks from `written` on, in order (the lock is held on entry and exit).
+    void write_ready(std::unique_lock<std::mutex>& lock) {
+        writing = true;
+        while (!stop) {
+            Slot& next = slots[written % slots.size()];
+            if (!next.ready) break;
+            lock.unlock();
             try {
-                sink.write(buffer.data(), buffer.size());
-                progress.update(last);
+                sink.write(next.text.data(), next.text.size());
+                progress.update(next.end_point);
             } catch (const BrokenPipe&) {
                 lock.lock();
                 broken_pipe = stop = true;
-                turn.notify_all();
+                break;
+            } catch (...) {
+                lock.lock();
+                if (!error) error = std::current_exception();
+                stop = true;
                 break;
             }
             lock.lock();
-            written = k + 1;
-            turn.notify_all();
+            next.ready = false;
+            ++written;
+            changed.notify_all();
         }
-        failed += failed_here;
+        writing = false;
+        changed.notify_all();
     }
 };
 
@@ -324,16 +410,24 @@ int run_sweep(const SweepOptions& o, Streams s) {
         sink = std::make_unique<StreamSink>(s.out);
     else
         sink = std::make_unique<AtomicFileSink>(o.output.path);
-    Progress progress(stderr_is_terminal(s.err) ? &s.err : nullptr, grid.size());
-    Sweep sweep(base, axes, grid, formatter, *sink, progress);
+    // Progress only where someone watches it and the rows do not already show it (they go to a
+    // file or a pipe, not to the same terminal).
+    const bool watched = stderr_is_terminal(s.err) && (!o.output.path.empty() || !s.stdout_is_terminal);
+    Progress progress(watched ? &s.err : nullptr, grid.size());
+    const std::size_t chunks = (grid.size() + chunk_points - 1) / chunk_points;
+    const std::size_t threads =
+        std::min<std::size_t>(static_cast<std::size_t>(o.threads > 0 ? o.threads : available_cores()), chunks);
+    Sweep sweep(base, axes, grid, formatter, *sink, progress, threads);
     try {
         io::TextBuffer header;
         formatter.header(header);
         sink->write(header.data(), header.size());
-        const std::size_t threads =
-            std::min<std::size_t>(static_cast<std::size_t>(o.threads > 0 ? o.threads : available_cores()), sweep.chunks);
         std::vector<std::thread> helpers;
-        for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back([&] { sweep.work(); });
+        try {
+            for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back([&] { sweep.work(); });
+        } catch (const std::system_error&) {
+            // No more threads to be had: the ones running share the work.
+        }
         sweep.work();
         for (std::thread& t : helpers) t.join();
         progress.clear();

@@ -21,7 +21,9 @@ Eigen::Vector3d perturbation_state(const Perturbation& p, double speed_mps) {
     return {V_hat, p.dH_m, p.gamma_rad};
 }
 
-void analyze_summary(const Case& c, Analysis& an) {
+void analyze_summary(const Case& c, Analysis& an) { analyze_summary(c, an, nullptr); }
+
+void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosphere) {
     // Every member is assigned or reset, once (a sweep calls this a million times).
     an.name = c.name;
     if (an.shapes.phugoid || an.shapes.aperiodic.H_over_V || an.shapes.aperiodic.H_over_gamma ||
@@ -39,7 +41,7 @@ void analyze_summary(const Case& c, Analysis& an) {
     const Aircraft& ac = *c.aircraft;
     const Condition& cond = *c.condition;
     an.engine = ac.engine;
-    an.atmosphere = atmosphere_at(cond);
+    an.atmosphere = atmosphere != nullptr ? *atmosphere : atmosphere_at(cond);
     an.trim = trim(ac, *an.atmosphere, condition_speed(cond, *an.atmosphere), cond.gravity_mps2);
     if (an.trim->status != TrimStatus::ok) {
         an.model.reset();

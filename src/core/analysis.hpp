@@ -43,5 +43,8 @@ Analysis analyze(const Case& c);
 // empty), by the same functions in the same order, so every value is bit-identical to analyze()'s.
 // Overwrites `out` in place, so that a sweep reuses one Analysis per thread without allocating.
 void analyze_summary(const Case& c, Analysis& out);
+// The same with `atmosphere` = atmosphere_at(*c.condition) already computed (a sweep keeps it while
+// only the speed or the aircraft varies); null computes it.
+void analyze_summary(const Case& c, Analysis& out, const AtmosphereState* atmosphere);
 
 }  // namespace phugoid

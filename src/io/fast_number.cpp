@@ -52,30 +52,48 @@ char* fallback(char* out, double x, int digits, char decimal_mark) {
 // negative int is an arithmetic shift in C++20.
 constexpr int floor_log10_pow2(int e2) { return (e2 * 78913) >> 18; }
 
-enum class Tail { below_half, half, above_half };
+enum class Tail { exact, below_half, half, above_half };  // the fraction: 0, < 1/2, 1/2, > 1/2
 
 // y = m 2^e 10^q split into its integer part and how its fraction compares with 1/2, exactly.
 // False when out of reach (then the caller falls back).
 bool scale(std::uint64_t m, int e, int q, std::uint64_t& integer, Tail& tail) {
     if (q < 0 || q > max_pow5) return false;
     const uint128 p = static_cast<uint128>(m) * powers_of_5[static_cast<std::size_t>(q)];
+    const auto high = static_cast<std::uint64_t>(p >> 64), low = static_cast<std::uint64_t>(p);
     const int s = e + q;  // y = p 2^s
     if (s >= 0) {
-        if (s > 63) return false;
-        const uint128 y = p << s;
-        if ((y >> 64) != 0) return false;
-        integer = static_cast<std::uint64_t>(y);
-        tail = Tail::below_half;  // no fraction
+        if (s > 63 || high != 0 || (low >> (63 - s)) > 1) return false;  // y >= 2^64 cannot be
+        integer = low << s;
+        tail = Tail::exact;
         return true;
     }
+    // The fraction is the low `shift` bits of p: compare them with 1/2 = bit shift - 1. Split at
+    // 64 so that every shift is of a 64-bit word (by 1..63).
     const int shift = -s;
-    if (shift >= 128) return false;
-    const uint128 y = p >> shift;
-    if ((y >> 64) != 0) return false;
-    integer = static_cast<std::uint64_t>(y);
-    const uint128 rest = p - (y << shift);
-    const uint128 half = static_cast<uint128>(1) << (shift - 1);
-    tail = rest < half ? Tail::below_half : rest > half ? Tail::above_half : Tail::half;
+    std::uint64_t fraction_high = 0, fraction_low = 0, half_high = 0, half_low = 0;
+    if (shift < 64) {
+        if ((high >> shift) != 0) return false;
+        integer = high << (64 - shift) | low >> shift;
+        fraction_low = low & ((std::uint64_t{1} << shift) - 1);
+        half_low = std::uint64_t{1} << (shift - 1);
+    } else if (shift == 64) {
+        integer = high;
+        fraction_low = low;
+        half_low = std::uint64_t{1} << 63;
+    } else if (shift < 128) {
+        integer = high >> (shift - 64);
+        fraction_high = high & ((std::uint64_t{1} << (shift - 64)) - 1);
+        fraction_low = low;
+        half_high = std::uint64_t{1} << (shift - 65);
+    } else {
+        return false;
+    }
+    if ((fraction_high | fraction_low) == 0)
+        tail = Tail::exact;
+    else if (fraction_high != half_high)
+        tail = fraction_high < half_high ? Tail::below_half : Tail::above_half;
+    else
+        tail = fraction_low < half_low ? Tail::below_half : fraction_low > half_low ? Tail::above_half : Tail::half;
     return true;
 }
 
@@ -90,6 +108,17 @@ void write_8_digits(char* out, std::uint32_t v) {
     write_pair(out + 2, high % 100);
     write_pair(out + 4, low / 100);
     write_pair(out + 6, low % 100);
+}
+
+// The 8 digits of v < 10^8 as characters in a register, the first one in the lowest byte.
+std::uint64_t eight_digits(std::uint32_t v) {
+    auto pair = [](std::uint32_t two_digits) {
+        std::uint16_t p = 0;
+        std::memcpy(&p, &digit_pairs[2 * static_cast<std::size_t>(two_digits)], 2);
+        return static_cast<std::uint64_t>(p);
+    };
+    const std::uint32_t high = v / 10000, low = v % 10000;
+    return pair(high / 100) | pair(high % 100) << 16 | pair(low / 100) << 32 | pair(low % 100) << 48;
 }
 
 // The `count` (1..17) decimal digits of n < 10^count, with leading zeros; returns where they
@@ -143,44 +172,14 @@ char* write_shortest(char* out, double x, char decimal_mark) {
 
 namespace {
 
-// write_significant for a digit count known at compile time (the divisions by powers of ten and
-// the choice of digit blocks are then constants).
-template <int digits>
-char* significant(char* out, double x, char decimal_mark) {
-    if (x == 0.0) {
-        *out = '0';
-        return out + 1;
-    }
-    const auto bits = std::bit_cast<std::uint64_t>(x);
-    const int biased = static_cast<int>((bits >> 52) & 0x7FF);
-    if (biased == 0 || biased == 0x7FF) return fallback(out, x, digits, decimal_mark);
-    const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1} << 52);
-    const int e = biased - 1075;  // |x| = m 2^e
-
-    // |x| = y 10^(exponent - digits + 1) with 10^(digits-1) <= y < 10^digits; exponent is the
-    // estimate or one more, since |x| lies in [2^(biased-1023), 2^(biased-1022)).
-    int exponent = floor_log10_pow2(biased - 1023);
-    std::uint64_t n = 0;
-    Tail tail = Tail::below_half;
-    constexpr auto P = static_cast<std::size_t>(digits);
-    if (!scale(m, e, digits - 1 - exponent, n, tail)) return fallback(out, x, digits, decimal_mark);
-    if (n >= powers_of_10[P]) {
-        ++exponent;
-        if (!scale(m, e, digits - 1 - exponent, n, tail)) return fallback(out, x, digits, decimal_mark);
-    }
-    if (n < powers_of_10[P - 1] || n >= powers_of_10[P]) return fallback(out, x, digits, decimal_mark);
-    if (tail == Tail::above_half || (tail == Tail::half && (n & 1U) != 0)) ++n;  // ties to even
-    if (n == powers_of_10[P]) {  // 9.995 -> 10.0
-        n = powers_of_10[P - 1];
-        ++exponent;
-    }
-
+// The %g text of n (exactly `digits` digits) times 10^(exponent - digits + 1), through a buffer.
+char* layout_in_memory(char* out, std::uint64_t n, int digits, int exponent, bool negative, char decimal_mark) {
     // Copies below move a fixed 17 characters (inlined, no call), of which `count` are kept: the
     // buffer and the caller's max_number_chars leave room for the rest.
     char buffer[40];
     const char* first = write_digits(buffer, n, digits);
     const int count = without_trailing_zeros(first, digits);
-    if ((bits >> 63) != 0) *out++ = '-';
+    if (negative) *out++ = '-';
 
     if (exponent < -4 || exponent >= digits) {  // %e form: d.ddde+XX
         *out++ = first[0];
@@ -216,6 +215,97 @@ char* significant(char* out, double x, char decimal_mark) {
     return out + count;
 }
 
+// The same for up to 9 digits without a buffer: the digits are made in 64-bit registers and
+// stored straight to `out`, the fraction stored again one place further where the point goes in
+// (reading digits back from a buffer at other offsets would stall store-to-load forwarding).
+template <int digits>
+char* layout_small(char* out, std::uint64_t n, int exponent, bool negative, char decimal_mark) {
+    static_assert(digits >= 1 && digits <= 9 && std::endian::native == std::endian::little);
+    // head: the first digit when there are 9 (else none); word: the other digits as characters,
+    // the first of them in the lowest byte.
+    constexpr int in_word = digits == 9 ? 8 : digits;
+    const char head = digits == 9 ? static_cast<char>('0' + n / 100000000) : '\0';
+    const std::uint64_t word = eight_digits(static_cast<std::uint32_t>(digits == 9 ? n % 100000000 : n)) >>
+                               (8 * (8 - in_word));
+    // %g drops trailing zeros: they are the zero bytes at the top of word ^ "000...".
+    constexpr std::uint64_t zeros = 0x3030303030303030U >> (8 * (8 - in_word));
+    const std::uint64_t marks = word ^ zeros;
+    const int count = marks == 0 ? digits - in_word : digits - (std::countl_zero(marks) / 8 - (8 - in_word));
+    auto store = [](char* at, std::uint64_t v) { std::memcpy(at, &v, 8); };
+
+    if (negative) *out++ = '-';
+    const bool scientific = exponent < -4 || exponent >= digits;
+    if (!scientific && exponent < 0) {  // 0.000ddd
+        const int zeros_after_point = -exponent - 1;
+        store(out, 0x0000003030300030U | static_cast<std::uint64_t>(static_cast<unsigned char>(decimal_mark)) << 8);
+        char* at = out + 2 + zeros_after_point;
+        if constexpr (digits == 9) *at++ = head;
+        store(at, word);
+        return out + 2 + zeros_after_point + count;
+    }
+    const int integer_digits = scientific ? 1 : exponent + 1;
+    // The digits, then the point and the fraction over them from integer_digits on.
+    char* at = out;
+    if constexpr (digits == 9) *at++ = head;
+    store(at, word);
+    int length = integer_digits;
+    if (count > integer_digits) {
+        const int in_head = digits == 9 ? 1 : 0;  // digits before `word`
+        out[integer_digits] = decimal_mark;
+        store(out + integer_digits + 1, word >> (8 * (integer_digits - in_head)));
+        length = count + 1;
+    }
+    out += length;
+    if (!scientific) return out;
+    *out++ = 'e';
+    *out++ = exponent < 0 ? '-' : '+';
+    const int magnitude = exponent < 0 ? -exponent : exponent;
+    if (magnitude >= 100) *out++ = static_cast<char>('0' + magnitude / 100);
+    write_pair(out, static_cast<std::uint32_t>(magnitude % 100));
+    return out + 2;
+}
+
+// write_significant for a digit count known at compile time (the divisions by powers of ten and
+// the choice of digit blocks are then constants).
+template <int digits>
+char* significant(char* out, double x, char decimal_mark) {
+    if (x == 0.0) {
+        *out = '0';
+        return out + 1;
+    }
+    const auto bits = std::bit_cast<std::uint64_t>(x);
+    const int biased = static_cast<int>((bits >> 52) & 0x7FF);
+    if (biased == 0 || biased == 0x7FF) return fallback(out, x, digits, decimal_mark);
+    const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1} << 52);
+    const int e = biased - 1075;  // |x| = m 2^e
+
+    // |x| = y 10^(exponent - digits + 1) with 10^(digits-1) <= y < 10^digits; exponent is the
+    // estimate or one more, since |x| lies in [2^(biased-1023), 2^(biased-1022)).
+    int exponent = floor_log10_pow2(biased - 1023);
+    std::uint64_t n = 0;
+    Tail tail = Tail::below_half;
+    constexpr auto P = static_cast<std::size_t>(digits);
+    if (!scale(m, e, digits - 1 - exponent, n, tail)) return fallback(out, x, digits, decimal_mark);
+    if (n >= powers_of_10[P]) {  // the estimate was one short: y/10, its tail from the last digit
+        ++exponent;
+        const auto last = static_cast<unsigned>(n % 10);
+        n /= 10;
+        tail = last < 5 ? Tail::below_half
+               : last > 5 || tail != Tail::exact ? Tail::above_half
+                                                 : Tail::half;
+    }
+    if (n < powers_of_10[P - 1] || n >= powers_of_10[P]) return fallback(out, x, digits, decimal_mark);
+    if (tail == Tail::above_half || (tail == Tail::half && (n & 1U) != 0)) ++n;  // ties to even
+    if (n == powers_of_10[P]) {  // 9.995 -> 10.0
+        n = powers_of_10[P - 1];
+        ++exponent;
+    }
+
+    if constexpr (digits <= 9 && std::endian::native == std::endian::little)
+        return layout_small<digits>(out, n, exponent, (bits >> 63) != 0, decimal_mark);
+    else
+        return layout_in_memory(out, n, digits, exponent, (bits >> 63) != 0, decimal_mark);
+}
 
 template <std::size_t... I>
 constexpr std::array<SignificantWriter, sizeof...(I)> make_writers(std::index_sequence<I...>) {

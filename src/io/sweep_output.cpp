@@ -19,60 +19,15 @@ namespace {
 
 constexpr double rad_to_deg = 180.0 / std::numbers::pi;
 
-using Value = std::optional<double>;
-
-bool trim_ok(const Analysis& a) { return a.trim && a.trim->status == TrimStatus::ok; }
-Value when_ok(const Analysis& a, double x) { return a.ok() ? Value(x) : Value(); }
-Value when_ok(const Analysis& a, const Value& x) { return a.ok() ? x : Value(); }
-Value when_trim_ok(const Analysis& a, double x) { return trim_ok(a) ? Value(x) : Value(); }
-Value pair_value(const Analysis& a, double x) {
-    return a.ok() && a.roots.kind == RootsKind::oscillatory ? Value(x) : Value();
-}
-
-// The numeric columns of summary_columns() (render_analysis.cpp), each giving the same value, or
-// the same emptiness, as its extractor there; test_sweep.cpp compares the two on every column.
-struct NamedValue {
-    std::string_view name;
-    SummaryValue value;
-};
-const std::array summary_values{
-    NamedValue{"altitude_m", [](const Analysis& a) { return a.atmosphere ? Value(a.atmosphere->altitude_m) : Value(); }},
-    NamedValue{"speed_mps",
-               [](const Analysis& a) {
-                   if (a.trim) return Value(a.trim->speed_mps);
-                   if (a.model) return Value(a.model->speed_mps);
-                   return Value();
-               }},
-    NamedValue{"mach", [](const Analysis& a) { return a.trim ? Value(a.trim->mach) : Value(); }},
-    NamedValue{"density_kg_m3", [](const Analysis& a) { return a.atmosphere ? Value(a.atmosphere->density_kg_m3) : Value(); }},
-    NamedValue{"rho_H_per_m", [](const Analysis& a) { return a.atmosphere ? Value(a.atmosphere->rho_H_per_m) : Value(); }},
-    NamedValue{"alpha_deg",
-               [](const Analysis& a) {
-                   const bool shown = a.trim && (a.trim->status == TrimStatus::ok ||
-                                                 a.trim->status == TrimStatus::alpha_above_max);
-                   return shown ? Value(a.trim->alpha_rad * rad_to_deg) : Value();
-               }},
-    NamedValue{"CL", [](const Analysis& a) { return when_trim_ok(a, a.trim ? a.trim->CL : 0.0); }},
-    NamedValue{"CD", [](const Analysis& a) { return when_trim_ok(a, a.trim ? a.trim->CD : 0.0); }},
-    NamedValue{"thrust_N", [](const Analysis& a) { return when_trim_ok(a, a.trim ? a.trim->thrust_N : 0.0); }},
-    NamedValue{"E_prime", [](const Analysis& a) { return when_trim_ok(a, a.trim ? a.trim->E_prime : 0.0); }},
-    NamedValue{"n_V", [](const Analysis& a) { return a.engine ? Value(a.engine->n_V) : Value(); }},
-    NamedValue{"n_rho", [](const Analysis& a) { return a.engine ? Value(a.engine->n_rho) : Value(); }},
-    NamedValue{"A1", [](const Analysis& a) { return when_ok(a, a.characteristic.A1); }},
-    NamedValue{"A2", [](const Analysis& a) { return when_ok(a, a.characteristic.A2); }},
-    NamedValue{"A3", [](const Analysis& a) { return when_ok(a, a.characteristic.A3); }},
-    NamedValue{"s1", [](const Analysis& a) { return when_ok(a, a.roots.s1); }},
-    NamedValue{"a", [](const Analysis& a) { return pair_value(a, a.roots.a); }},
-    NamedValue{"b", [](const Analysis& a) { return pair_value(a, a.roots.b); }},
-    NamedValue{"period_s", [](const Analysis& a) { return when_ok(a, a.modes.period_s); }},
-    NamedValue{"damping_ratio", [](const Analysis& a) { return when_ok(a, a.modes.damping_ratio); }},
-    NamedValue{"time_to_half_s", [](const Analysis& a) { return when_ok(a, a.modes.time_to_half_s); }},
-    NamedValue{"s1_approx", [](const Analysis& a) { return when_ok(a, a.approximations.s1.approx); }},
-    NamedValue{"a_approx", [](const Analysis& a) { return when_ok(a, a.approximations.a.approx); }},
-    NamedValue{"b_approx", [](const Analysis& a) { return when_ok(a, a.approximations.b.approx); }},
-    NamedValue{"period_approx_s", [](const Analysis& a) { return when_ok(a, a.approximations.period_s.approx); }},
-    NamedValue{"period_lanchester_s",
-               [](const Analysis& a) { return when_ok(a, a.approximations.period_lanchester_s.approx); }},
+// The numeric columns of summary_columns(), in its order.
+constexpr std::array<std::string_view, SummaryNumbers::count> number_names{
+    "altitude_m", "speed_mps", "mach", "density_kg_m3", "rho_H_per_m", "alpha_deg", "CL", "CD", "thrust_N",
+    "E_prime", "n_V", "n_rho", "A1", "A2", "A3", "s1", "a", "b", "period_s", "damping_ratio", "time_to_half_s",
+    "s1_approx", "a_approx", "b_approx", "period_approx_s", "period_lanchester_s"};
+enum Number : std::size_t {
+    altitude_m, speed_mps, mach, density_kg_m3, rho_H_per_m, alpha_deg, CL, CD, thrust_N, E_prime, n_V, n_rho,
+    A1, A2, A3, s1, a, b, period_s, damping_ratio, time_to_half_s, s1_approx, a_approx, b_approx,
+    period_approx_s, period_lanchester_s
 };
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -116,22 +71,79 @@ void TextBuffer::grow(std::size_t n) {
     capacity_ = capacity;
 }
 
-SummaryValue summary_value(std::string_view column) {
-    for (const NamedValue& v : summary_values) {
-        if (v.name == column) return v.value;
+// Mirrors the extractors of summary_columns() (render_analysis.cpp), column by column.
+void read_summary_numbers(const Analysis& an, SummaryNumbers& out) {
+    out.present = 0;
+    auto set = [&](Number i, double x) {
+        out.value[i] = x;
+        out.present |= std::uint32_t{1} << i;
+    };
+    auto set_if = [&](Number i, const std::optional<double>& x) {
+        if (x) set(i, *x);
+    };
+    if (an.atmosphere) {
+        set(altitude_m, an.atmosphere->altitude_m);
+        set(density_kg_m3, an.atmosphere->density_kg_m3);
+        set(rho_H_per_m, an.atmosphere->rho_H_per_m);
     }
-    return nullptr;
+    if (an.trim) {
+        const TrimResult& t = *an.trim;
+        set(speed_mps, t.speed_mps);
+        set(mach, t.mach);
+        if (t.status == TrimStatus::ok || t.status == TrimStatus::alpha_above_max) set(alpha_deg, t.alpha_rad * rad_to_deg);
+        if (t.status == TrimStatus::ok) {
+            set(CL, t.CL);
+            set(CD, t.CD);
+            set(thrust_N, t.thrust_N);
+            set(E_prime, t.E_prime);
+        }
+    } else if (an.model) {
+        set(speed_mps, an.model->speed_mps);
+    }
+    if (an.engine) {
+        set(n_V, an.engine->n_V);
+        set(n_rho, an.engine->n_rho);
+    }
+    if (!an.ok()) return;
+    set(A1, an.characteristic.A1);
+    set(A2, an.characteristic.A2);
+    set(A3, an.characteristic.A3);
+    set(s1, an.roots.s1);
+    if (an.roots.kind == RootsKind::oscillatory) {
+        set(a, an.roots.a);
+        set(b, an.roots.b);
+    }
+    set_if(period_s, an.modes.period_s);
+    set_if(damping_ratio, an.modes.damping_ratio);
+    set_if(time_to_half_s, an.modes.time_to_half_s);
+    set_if(s1_approx, an.approximations.s1.approx);
+    set_if(a_approx, an.approximations.a.approx);
+    set_if(b_approx, an.approximations.b.approx);
+    set_if(period_approx_s, an.approximations.period_s.approx);
+    set_if(period_lanchester_s, an.approximations.period_lanchester_s.approx);
+}
+
+std::optional<std::size_t> summary_number_index(std::string_view column) {
+    for (std::size_t i = 0; i < number_names.size(); ++i) {
+        if (number_names[i] == column) return i;
+    }
+    return std::nullopt;
 }
 
 std::vector<SweepColumn> sweep_columns(const std::vector<SweepAxis>& axes, const std::vector<std::string>& selection) {
     std::vector<SweepColumn> all;
-    for (std::size_t k = 0; k < axes.size(); ++k) all.push_back({axes[k].key.path(), SweepColumn::Kind::varied, k, nullptr});
+    for (std::size_t k = 0; k < axes.size(); ++k) all.push_back({axes[k].key.path(), SweepColumn::Kind::varied, k, 0});
     for (const SummaryColumn& c : summary_columns()) {
-        SweepColumn column{std::string(c.name), SweepColumn::Kind::number, 0, summary_value(c.name)};
-        if (c.name == "name") column.kind = SweepColumn::Kind::name;
-        if (c.name == "status") column.kind = SweepColumn::Kind::status;
-        // A column added to summary_columns() needs its direct extractor here (the tests check).
-        if (column.kind == SweepColumn::Kind::number && column.value == nullptr) continue;
+        SweepColumn column{std::string(c.name), SweepColumn::Kind::number, 0, 0};
+        if (c.name == "name") {
+            column.kind = SweepColumn::Kind::name;
+        } else if (c.name == "status") {
+            column.kind = SweepColumn::Kind::status;
+        } else if (const auto index = summary_number_index(c.name)) {
+            column.index = *index;
+        } else {
+            continue;  // a column added to summary_columns() needs its reader above (the tests check)
+        }
         all.push_back(std::move(column));
     }
     if (selection.empty()) return all;
@@ -198,11 +210,12 @@ void SweepFormatter::row(TextBuffer& out, const Analysis& analysis, std::span<co
         case SweepFormat::json_lines: json_row(out, analysis, indices); return;
         case SweepFormat::table: break;
     }
+    read_summary_numbers(analysis, numbers_);
     std::vector<Cell>& cells = block_.rows.emplace_back();
     for (const SweepColumn& c : columns_) {
         switch (c.kind) {
             case SweepColumn::Kind::varied: cells.push_back(axes_[c.axis].column(indices[c.axis])); break;
-            case SweepColumn::Kind::number: cells.push_back(cell(c.value(analysis))); break;
+            case SweepColumn::Kind::number: cells.push_back(cell(numbers_[c.index])); break;
             case SweepColumn::Kind::name: cells.emplace_back(analysis.name); break;
             case SweepColumn::Kind::status: cells.emplace_back(status_text(analysis)); break;
         }
@@ -210,13 +223,15 @@ void SweepFormatter::row(TextBuffer& out, const Analysis& analysis, std::span<co
 }
 
 void SweepFormatter::csv_row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices) {
+    read_summary_numbers(analysis, numbers_);
     bool first = true;
     for (const SweepColumn& c : columns_) {
         if (!first) out.push_back(separator_);
         first = false;
         switch (c.kind) {
             case SweepColumn::Kind::number:
-                if (const Value v = c.value(analysis)) out.commit(number(out.reserve(max_number_chars), *v));
+                if ((numbers_.present >> c.index & 1U) != 0)
+                    out.commit(number(out.reserve(max_number_chars), numbers_.value[c.index]));
                 break;
             case SweepColumn::Kind::varied: {
                 const SweepAxis& axis = axes_[c.axis];
@@ -248,6 +263,7 @@ void SweepFormatter::csv_row(TextBuffer& out, const Analysis& analysis, std::spa
 }
 
 void SweepFormatter::json_row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices) {
+    read_summary_numbers(analysis, numbers_);
     auto json_number = [&](double x) {
         if (std::isfinite(x))
             out.commit(number(out.reserve(max_number_chars), x));
@@ -261,7 +277,7 @@ void SweepFormatter::json_row(TextBuffer& out, const Analysis& analysis, std::sp
         out.append(json_keys_[j]);
         switch (c.kind) {
             case SweepColumn::Kind::number:
-                if (const Value v = c.value(analysis))
+                if (const std::optional<double> v = numbers_[c.index])
                     json_number(*v);
                 else
                     out.append("null");

@@ -4,7 +4,9 @@
 // Cell, and numbers formatted without allocating (fast_number.hpp).
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
@@ -48,18 +50,29 @@ private:
     std::size_t capacity_ = 0;
 };
 
-// The value of a numeric summary column, read straight from an Analysis: empty where
-// summary_columns()'s extractor gives an empty cell, else the same double.
-using SummaryValue = std::optional<double> (*)(const Analysis&);
-// The extractor for a numeric column of summary_columns() (not name or status), or null.
-SummaryValue summary_value(std::string_view column);
+// The numeric columns of summary_columns() (all but name and status), read from an Analysis in
+// one pass rather than through its std::function extractors: value[i] is column i's number when
+// bit i of `present` is set, else the column is empty (exactly where summary_columns() gives an
+// empty cell; the tests compare the two on every column).
+struct SummaryNumbers {
+    static constexpr std::size_t count = 26;
+    std::array<double, count> value{};
+    std::uint32_t present = 0;
+
+    std::optional<double> operator[](std::size_t i) const {
+        return (present >> i & 1U) != 0 ? std::optional(value[i]) : std::nullopt;
+    }
+};
+void read_summary_numbers(const Analysis& analysis, SummaryNumbers& out);
+// The index in SummaryNumbers of a numeric column of summary_columns(), or empty.
+std::optional<std::size_t> summary_number_index(std::string_view column);
 
 struct SweepColumn {
     enum class Kind { varied, number, name, status };
     std::string name;
     Kind kind = Kind::number;
-    std::size_t axis = 0;          // Kind::varied: the index of its --vary
-    SummaryValue value = nullptr;  // Kind::number
+    std::size_t axis = 0;  // Kind::varied: the index of its --vary
+    std::size_t index = 0; // Kind::number: its index in SummaryNumbers
 };
 
 // The columns of a sweep: one per varied key (named by the key), then those of summary_columns(),
@@ -103,6 +116,7 @@ private:
     char separator_ = ',';
     char decimal_mark_ = '.';
     std::vector<std::string> json_keys_;  // "\"name\":" for each column
+    SummaryNumbers numbers_;              // of the current row
     std::string name_raw_, name_field_;   // the last name seen and its CSV or JSON form
     Table block_;                         // table: the rows of the current block
 };
