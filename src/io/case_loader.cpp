@@ -405,50 +405,6 @@ Node parse_override(const Override& override_) {
 
 // ---- Validation against the schema ----
 
-std::string lowercase(std::string_view s) {
-    std::string out(s);
-    std::transform(out.begin(), out.end(), out.begin(),
-                   [](char ch) { return static_cast<char>(std::tolower(static_cast<unsigned char>(ch))); });
-    return out;
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j < row.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
-            diagonal = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
-        }
-    }
-    return row[b.size()];
-}
-
-// The name closest to `word` (Levenshtein, ignoring case), when close enough to be a likely typo.
-std::optional<std::string_view> nearest(std::string_view word, const std::vector<std::string_view>& names) {
-    const std::string lowered = lowercase(word);
-    std::optional<std::string_view> best;
-    std::size_t best_distance = 0;
-    for (const std::string_view name : names) {
-        const std::size_t d = edit_distance(lowered, lowercase(name));
-        if (!best || d < best_distance) {
-            best = name;
-            best_distance = d;
-        }
-    }
-    const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
-    if (!best || best_distance > limit || best_distance >= std::max(word.size(), best->size())) return std::nullopt;
-    return best;
-}
-
-std::string did_you_mean(std::string_view word, const std::vector<std::string_view>& names) {
-    const auto suggestion = nearest(word, names);
-    return suggestion ? fmt::format("; did you mean \"{}\"?", *suggestion) : std::string();
-}
-
 std::string list(const std::vector<std::string_view>& names) {
     return fmt::format("{}", fmt::join(names, ", "));
 }

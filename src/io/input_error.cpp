@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <cstddef>
+#include <vector>
+#include <cctype>
+#include <algorithm>
 #include <optional>
 #include <utility>
 
@@ -86,6 +89,55 @@ std::string format_error(const Location& where, const std::string& key_path, con
 }
 
 }  // namespace
+
+namespace {
+
+std::string lowercase(std::string_view s) {
+    std::string out(s);
+    std::transform(out.begin(), out.end(), out.begin(),
+                   [](char ch) { return static_cast<char>(std::tolower(static_cast<unsigned char>(ch))); });
+    return out;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j < row.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
+            diagonal = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
+        }
+    }
+    return row[b.size()];
+}
+
+// The name closest to `word` (Levenshtein, ignoring case), when close enough to be a likely typo.
+std::optional<std::string_view> nearest(std::string_view word, const std::vector<std::string_view>& names) {
+    const std::string lowered = lowercase(word);
+    std::optional<std::string_view> best;
+    std::size_t best_distance = 0;
+    for (const std::string_view name : names) {
+        const std::size_t d = edit_distance(lowered, lowercase(name));
+        if (!best || d < best_distance) {
+            best = name;
+            best_distance = d;
+        }
+    }
+    const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
+    if (!best || best_distance > limit || best_distance >= std::max(word.size(), best->size())) return std::nullopt;
+    return best;
+}
+
+}  // namespace
+
+std::string did_you_mean(std::string_view word, const std::vector<std::string_view>& names) {
+    const auto suggestion = nearest(word, names);
+    return suggestion ? fmt::format("; did you mean \"{}\"?", *suggestion) : std::string();
+}
+
 
 std::optional<std::size_t> first_invalid_utf8(std::string_view text) {
     for (std::size_t i = 0; i < text.size();) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace phugoid::io {
 
@@ -37,6 +38,10 @@ private:
 std::string printable(std::string_view text);
 // The same in double quotes, with quotes and backslashes escaped: got "-36 m^2".
 std::string in_quotes(std::string_view text);
+
+// "; did you mean \"name\"?" for the name closest to `word` (Levenshtein distance, ignoring
+// case) when it is close enough to be a likely typo, else empty.
+std::string did_you_mean(std::string_view word, const std::vector<std::string_view>& names);
 
 // The offset of the first byte that is not part of well-formed UTF-8, if any.
 std::optional<std::size_t> first_invalid_utf8(std::string_view text);

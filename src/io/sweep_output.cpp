@@ -30,33 +30,8 @@ enum Number : std::size_t {
     period_approx_s, period_lanchester_s
 };
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j < row.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
-            diagonal = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
-        }
-    }
-    return row[b.size()];
-}
-
 std::string suggestion(std::string_view word, const std::vector<std::string>& names) {
-    const std::string* best = nullptr;
-    std::size_t best_distance = 0;
-    for (const std::string& name : names) {
-        const std::size_t d = edit_distance(word, name);
-        if (best == nullptr || d < best_distance) {
-            best = &name;
-            best_distance = d;
-        }
-    }
-    if (best == nullptr || best_distance > std::max<std::size_t>(2, word.size() / 3)) return {};
-    return fmt::format("; did you mean \"{}\"?", *best);
+    return did_you_mean(word, std::vector<std::string_view>(names.begin(), names.end()));
 }
 
 std::string json_string(std::string_view text) { return nlohmann::json(std::string(text)).dump(); }
