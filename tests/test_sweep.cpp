@@ -161,7 +161,7 @@ void expect_same_as_to_chars(std::size_t count, Next next) {
 }
 
 #ifdef NDEBUG
-constexpr std::size_t random_doubles = 4'000'000;  // per distribution: 16 million in all
+constexpr std::size_t random_doubles = 4'000'000;  // per distribution: 12 million in all
 #else
 constexpr std::size_t random_doubles = 300'000;  // debug and sanitizer builds are ~20x slower
 #endif
@@ -363,6 +363,10 @@ TEST(SweepCommand, SummaryNumbersEqualTheSummaryColumnsCellByCell) {
                                                     {std::string("aircraft.CD0=") + cd0},
                                                     {std::string("aircraft.engine=") + engine}})));
     analyses.push_back(analyze(io::load_case({{config("mirage-iii.yaml")}}, {{"condition.speed=2 m/s"}})));
+    // No level-flight solution (the thrust line at 89 deg), and an overflowing cubic (numerical failure).
+    analyses.push_back(analyze(io::load_case({{config("mirage-iii.yaml")}},
+                                             {{"aircraft.thrust_angle=89 deg"}, {"condition.speed=250"}})));
+    analyses.push_back(analyze(io::load_case({{config("mirage-iii.yaml")}}, {{"aircraft.mass=1e-300 kg"}})));
     analyses.push_back(analyze(io::load_case({{config("airbus-linear.yaml")}}, {})));
     analyses.push_back(analyze(io::load_case({{config("mirage-iii-constant-density.yaml")}}, {})));
     for (const Analysis& an : analyses) {
@@ -517,6 +521,23 @@ std::string sweep_text(const std::string& format, const std::string& threads) {
                            {"--format", format, "--threads", threads});
     EXPECT_EQ(r.code, 4) << r.err;
     return r.out;
+}
+
+TEST(SweepCommand, RowsEqualAnalyzeForEveryKindOfFailedPoint) {
+    // alpha above alpha_max (45 m/s), no level-flight solution (thrust line at 89 deg), and a
+    // numerical failure (a mass of 1e-300 kg overflows the cubic): each row as analyze writes it.
+    std::vector<std::vector<std::string>> sets;
+    for (const char* mass : {"1e-300 kg", "7400 kg"})
+        for (const char* angle : {"0 deg", "89 deg"})
+            for (const char* speed : {"45", "250"})
+                sets.push_back({std::string("aircraft.mass=") + mass, std::string("aircraft.thrust_angle=") + angle,
+                                std::string("condition.speed=") + speed});
+    expect_rows_equal_analyze({"aircraft.mass=1e-300 kg,7400 kg", "aircraft.thrust_angle=0,89 deg",
+                               "condition.speed=45,250"},
+                              sets);
+    const Result r = sweep({"aircraft.thrust_angle=0,89 deg"}, {"--set", "condition.speed=250", "--format", "csv"});
+    EXPECT_EQ(r.code, 4);
+    EXPECT_EQ(fields(lines(r.out).at(2)).back(), "no_trim: no level-flight solution");
 }
 
 TEST(SweepCommand, OutputIsIdenticalForAnyNumberOfThreads) {

@@ -128,7 +128,7 @@ public:
         if (::fchmod(fd_, mode_) != 0) fail();
         // Unlike write_output, no fsync() before the rename: the rename alone makes the file atomic
         // for a failed run (the contract), and an fsync of a 234 MB sweep waits for the disk for
-        // 0.2-0.3 s, a third of the whole run on our machines.
+        // about 0.2 s, 40 % of the whole run on our machines.
         const int fd = std::exchange(fd_, -1);
         if (::close(fd) != 0) fail();
         if (std::rename(temp_.c_str(), path_.c_str()) != 0) fail();

@@ -1,7 +1,7 @@
 // The rows of phugoid sweep as CSV, aligned text or JSON lines, written block by block into a
 // caller's buffer: the columns of summary_columns() (so a row equals the CSV row of
-// `phugoid analyze` at the same point), read by direct extractors instead of std::function and
-// Cell, and numbers formatted without allocating (fast_number.hpp).
+// `phugoid analyze` at the same point), read in one pass (read_summary_numbers) instead of through
+// std::function and Cell, and numbers formatted without allocating (fast_number.hpp).
 #pragma once
 
 #include <array>

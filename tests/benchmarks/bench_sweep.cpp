@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/analysis.hpp"
+#include "core/atmosphere.hpp"
 #include "core/sweep.hpp"
 #include "io/case_loader.hpp"
 #include "io/fast_number.hpp"
@@ -50,6 +51,25 @@ void PointComputation(benchmark::State& state) {
     state.SetLabel("points/s = items_per_second");
 }
 BENCHMARK(PointComputation);
+
+// The same in the sweep's order (speed fastest), with the atmosphere computed once per altitude
+// as phugoid sweep does.
+void PointComputationSweepOrder(benchmark::State& state) {
+    Case c = mirage();
+    Analysis an;
+    const IssueGrid grid;
+    std::size_t point = 0;
+    AtmosphereState atmosphere = atmosphere_at(*c.condition);
+    for (auto _ : state) {
+        grid.set(c, point);
+        if (point % 1000 == 0) atmosphere = atmosphere_at(*c.condition);
+        point = (point + 1) % 1000000;
+        analyze_summary(c, an, &atmosphere);
+        benchmark::DoNotOptimize(an.roots.s1);
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(PointComputationSweepOrder);
 
 // The whole analyze() (mode shapes and free response too), for comparison.
 void FullAnalyze(benchmark::State& state) {
