@@ -10,24 +10,13 @@
 #include <gtest/gtest.h>
 
 #include "cli/app.hpp"
+#include "test_support.hpp"
 
 namespace {
 
+using namespace phugoid::test;
+
 namespace fs = std::filesystem;
-
-struct Result {
-    int code;
-    std::string out, err;
-};
-
-Result run(std::vector<std::string> args, bool terminal = false) {
-    args.insert(args.begin(), "phugoid");
-    std::ostringstream out, err;
-    const int code = phugoid::cli::run(args, {out, err, terminal});
-    return {code, out.str(), err.str()};
-}
-
-std::string config(const std::string& name) { return std::string(PHUGOID_SOURCE_DIR) + "/configs/" + name; }
 
 std::string read_file(const fs::path& p) {
     std::ifstream in(p);

@@ -22,20 +22,6 @@ namespace {
 
 using namespace phugoid::test;
 
-struct Result {
-    int code;
-    std::string out, err;
-};
-
-Result run(std::vector<std::string> args) {
-    args.insert(args.begin(), "phugoid");
-    std::ostringstream out, err;
-    const int code = phugoid::cli::run(args, {out, err, false});
-    return {code, out.str(), err.str()};
-}
-
-std::string config(const std::string& name) { return std::string(PHUGOID_SOURCE_DIR) + "/configs/" + name; }
-
 std::vector<std::string> lines(const std::string& text) {
     std::vector<std::string> out;
     std::istringstream in(text);

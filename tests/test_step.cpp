@@ -295,20 +295,6 @@ TEST(Step, ImpossibleRetrimIsReportedNotSilent) {
 
 // ---- the command ----
 
-struct Result {
-    int code;
-    std::string out, err;
-};
-
-Result run(std::vector<std::string> args) {
-    args.insert(args.begin(), "phugoid");
-    std::ostringstream out, err;
-    const int code = phugoid::cli::run(args, {out, err, false});
-    return {code, out.str(), err.str()};
-}
-
-std::string config(const std::string& name) { return std::string(PHUGOID_SOURCE_DIR) + "/configs/" + name; }
-
 void expect_all_finite(const nlohmann::json& j, const std::string& path = "") {
     if (j.is_number()) {
         EXPECT_TRUE(std::isfinite(j.get<double>())) << path;

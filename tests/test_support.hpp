@@ -1,4 +1,5 @@
-// Helpers shared by the core tests: relative comparisons that print both values on failure.
+// Helpers shared by the tests: the notes' aircraft and cases, relative comparisons that print both
+// values on failure, and the in-process command runner.
 #pragma once
 
 #include <cmath>
@@ -6,6 +7,7 @@
 #include <cstddef>
 #include <iomanip>
 #include <optional>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -14,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cli/app.hpp"
 #include "core/case.hpp"
 #include "core/linear_model.hpp"
 
@@ -179,6 +182,21 @@ struct PrintedNear {
         return (*this)(actual_expr, printed_expr, *actual, printed);
     }
 };
+
+// `phugoid ARGS...` run in-process: its exit code and what it wrote to stdout and stderr.
+struct Result {
+    int code;
+    std::string out, err;
+};
+inline Result run(std::vector<std::string> args, bool terminal = false) {
+    args.insert(args.begin(), "phugoid");
+    std::ostringstream out, err;
+    const int code = phugoid::cli::run(args, {out, err, terminal});
+    return {code, out.str(), err.str()};
+}
+
+// The path of a shipped config.
+inline std::string config(const std::string& name) { return std::string(PHUGOID_SOURCE_DIR) + "/configs/" + name; }
 
 }  // namespace phugoid::test
 

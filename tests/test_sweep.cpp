@@ -25,25 +25,14 @@
 #include "io/render.hpp"
 #include "io/sweep_output.hpp"
 #include "io/sweep_spec.hpp"
+#include "test_support.hpp"
 
 namespace {
 
+using namespace phugoid::test;
+
 using namespace phugoid;
 namespace fs = std::filesystem;
-
-std::string config(const std::string& name) { return std::string(PHUGOID_SOURCE_DIR) + "/configs/" + name; }
-
-struct Result {
-    int code;
-    std::string out, err;
-};
-
-Result run(std::vector<std::string> args) {
-    args.insert(args.begin(), "phugoid");
-    std::ostringstream out, err;
-    const int code = cli::run(args, {out, err, false});
-    return {code, out.str(), err.str()};
-}
 
 // `phugoid sweep configs/mirage-iii.yaml --vary ... extra...`
 Result sweep(const std::vector<std::string>& vary, std::vector<std::string> extra = {},
