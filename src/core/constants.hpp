@@ -44,5 +44,8 @@ inline constexpr double lb_kg = 0.45359237;
 inline constexpr double lbf_N = lb_kg * g0_mps2;  // 4.4482216152605 N
 inline constexpr double mile_m = 1609.344;
 inline constexpr double deg_rad = std::numbers::pi / 180.0;
+// One radian in degrees: the factor every degree output uses (written as 180/pi, not 1/deg_rad,
+// so that outputs stay bit-identical).
+inline constexpr double rad_deg = 180.0 / std::numbers::pi;
 
 }  // namespace phugoid::constants
