@@ -19,6 +19,7 @@ add_executable(phugoid_tests
   test_fuzz_regressions.cpp
   test_sweep.cpp
   test_hazards.cpp
+  test_readme.cpp
   fuzz/harness.cpp)
 target_include_directories(phugoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phugoid_tests PRIVATE phugoid_cli GTest::gtest GTest::gtest_main phugoid_warnings)
@@ -47,3 +48,6 @@ add_test(NAME cli.stdin
 add_test(NAME cli.closed_pipe
          COMMAND bash -c "err=$(mktemp); $<TARGET_FILE:phugoid> atmosphere --step 1 --to 84852 --format csv 2>$err | head -c 10 >/dev/null; test ! -s $err; s=$?; rm -f $err; exit $s"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Every shell example of the README runs (test_readme.cpp compares the outputs it shows).
+add_test(NAME cli.readme_commands
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_commands.sh $<TARGET_FILE:phugoid> ${PROJECT_SOURCE_DIR})
