@@ -109,3 +109,34 @@ if(PHUGOID_BUILD_BENCHMARKS)
   target_link_libraries(bench_sweep PRIVATE phugoid_cli benchmark::benchmark phugoid_warnings)
   target_compile_definitions(bench_sweep PRIVATE PHUGOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The man page phugoid(1), made from the binary's own --help texts (scripts/make-manpage.sh).
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/phugoid.1
+                   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/make-manpage.sh $<TARGET_FILE:phugoid> ${PROJECT_VERSION}
+                           > ${PROJECT_BINARY_DIR}/phugoid.1
+                   DEPENDS phugoid ${PROJECT_SOURCE_DIR}/scripts/make-manpage.sh
+                   COMMENT "Generating the man page phugoid(1)")
+add_custom_target(phugoid_manpage ALL DEPENDS ${PROJECT_BINARY_DIR}/phugoid.1)
+
+# `cmake --install build --prefix P`: the binary, its man page, bash and zsh completion, and under
+# share/phugoid the example cases and the gnuplot scripts.
+include(GNUInstallDirs)
+install(TARGETS phugoid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_BINARY_DIR}/phugoid.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES scripts/completion/phugoid.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME phugoid)
+install(FILES scripts/completion/_phugoid DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/phugoid/configs FILES_MATCHING PATTERN "*.yaml")
+install(FILES scripts/plots.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/phugoid/scripts
+        PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/phugoid/scripts FILES_MATCHING PATTERN "*.gp")
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} OPTIONAL FILES_MATCHING PATTERN "*.md")
+
+# `cpack -G DEB` in the build directory makes a Debian package of the same files.
+set(CPACK_PACKAGE_NAME phugoid)
+set(CPACK_PACKAGE_CONTACT "phugoid developers")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+include(CPack)

@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libboost-dev
   clang libclang-rt-14-dev
-  gnuplot-nox hyperfine
+  gnuplot-nox hyperfine man-db
 )
 
 missing=()

@@ -51,3 +51,5 @@ add_test(NAME cli.closed_pipe
 # Every shell example of the README runs (test_readme.cpp compares the outputs it shows).
 add_test(NAME cli.readme_commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_commands.sh $<TARGET_FILE:phugoid> ${PROJECT_SOURCE_DIR})
+# cmake --install into a scratch prefix: the installed binary, man page and completion work.
+add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/install.sh ${PROJECT_BINARY_DIR})

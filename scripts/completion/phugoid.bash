@@ -1,0 +1,39 @@
+# bash completion for phugoid. The commands, options and case-file keys are asked of phugoid itself
+# (`phugoid --help`, `phugoid COMMAND --help`, `phugoid keys`), so they always match the binary.
+_phugoid() {
+    local cur prev cmd i
+    cur=${COMP_WORDS[COMP_CWORD]}
+    prev=${COMP_WORDS[COMP_CWORD - 1]}
+    cmd=""
+    for ((i = 1; i < COMP_CWORD; i++)); do
+        case ${COMP_WORDS[i]} in -*) ;; *) cmd=${COMP_WORDS[i]}; break ;; esac
+    done
+    local bin=${COMP_WORDS[0]}
+    if [[ -z $cmd ]]; then
+        local commands
+        commands=$("$bin" --help 2>/dev/null | awk '/^Subcommands:/ {on = 1; next} on && /^  [a-z]/ {print $1}')
+        mapfile -t COMPREPLY < <(compgen -W "$commands --help --version" -- "$cur")
+        return
+    fi
+    case $prev in
+        --format) mapfile -t COMPREPLY < <(compgen -W "table csv json" -- "$cur"); return ;;
+        --model) mapfile -t COMPREPLY < <(compgen -W "cg full" -- "$cur"); return ;;
+        --table) mapfile -t COMPREPLY < <(compgen -W "summary responses" -- "$cur"); return ;;
+        --set | --vary)
+            local keys
+            keys=$("$bin" keys --names 2>/dev/null)
+            compopt -o nospace 2>/dev/null
+            mapfile -t COMPREPLY < <(compgen -W "$keys" -S = -- "$cur")
+            return ;;
+        -o | --output) mapfile -t COMPREPLY < <(compgen -f -- "$cur"); return ;;
+    esac
+    if [[ $cur == -* ]]; then
+        local options
+        options=$("$bin" "$cmd" --help 2>/dev/null | grep -oE '^ +-[-a-zA-Z0-9,]+' | tr ',' '\n' | tr -d ' ')
+        mapfile -t COMPREPLY < <(compgen -W "$options" -- "$cur")
+        return
+    fi
+    compopt -o filenames 2>/dev/null
+    mapfile -t COMPREPLY < <(compgen -f -X '!*.@(yaml|yml)' -- "$cur"; compgen -d -- "$cur")
+}
+complete -F _phugoid phugoid

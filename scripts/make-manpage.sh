@@ -1,0 +1,104 @@
+#!/usr/bin/env bash
+# Writes the man page phugoid(1) to stdout from the binary's own texts: `phugoid --help`, each
+# command's `--help`, and `phugoid keys` (the case-file reference) when the binary has it. So the
+# page says exactly what --help says, and cannot drift from it.
+# usage: scripts/make-manpage.sh PHUGOID_BINARY [VERSION]
+set -euo pipefail
+bin=$1
+version=${2:-$("$bin" --version | head -n 1 | awk '{print $NF}')}
+
+# roff-escape a text: backslashes, and a leading . or ' that roff would take for a request.
+esc() { sed -e 's/\\/\\e/g' -e "s/^\\([.']\\)/\\\\\\&\\1/"; }
+# A help text verbatim (no filling), indented as printed.
+verbatim() { printf '.nf\n'; esc; printf '.fi\n'; }
+# A command's --help as man text: its description and usage as paragraphs, each option of the
+# "Positionals:"/"Options:" lists as a tagged paragraph (name, then its filled description; CLI11
+# puts a long name's description on the next, deeper-indented line), examples verbatim.
+command_help() {
+  esc | awk '
+    function flush() { if (tag != "") { printf ".TP\n.B %s\n%s\n", tag, desc; tag = ""; desc = "" } }
+    /^(Positionals|Options):$/ { flush(); printf ".PP\n%s\n", $0; list = 1; next }
+    /^Examples:$/ { flush(); list = 0; printf ".PP\nExamples:\n.nf\n"; ex = 1; next }
+    ex && /^  / { sub(/^  /, ""); print; next }
+    ex { printf ".fi\n"; ex = 0 }
+    list && /^  [^ ]/ {
+      flush(); line = $0; sub(/^  /, "", line)
+      n = match(line, /   +/)
+      if (n) { tag = substr(line, 1, n - 1); desc = substr(line, n + RLENGTH) } else { tag = line; desc = "" }
+      next
+    }
+    list && /^     +[^ ]/ { line = $0; sub(/^ +/, "", line); desc = desc (desc == "" ? "" : " ") line; next }
+    /^$/ { flush(); list = 0; next }
+    { flush(); list = 0; printf ".PP\n%s\n", $0 }
+    END { flush(); if (ex) printf ".fi\n" }'
+}
+
+top=$("$bin" --help)
+commands=$(printf '%s\n' "$top" | awk '/^Subcommands:/ {on = 1; next} on && /^  [a-z]/ {print $1} on && /^$/ {on = 0}')
+summary=$(printf '%s\n' "$top" | head -n 1 | sed 's/^phugoid: //')
+
+cat <<ROFF
+.TH PHUGOID 1 "" "phugoid $version" "User Commands"
+.SH NAME
+phugoid \\- quantitative study of an airplane's phugoid (long-period) motion
+.SH SYNOPSIS
+.B phugoid
+.I COMMAND
+.RI [ OPTIONS ]
+.I FILE...
+.SH DESCRIPTION
+ROFF
+printf '%s\n' "$summary" | esc
+cat <<'ROFF'
+.PP
+A case is an aircraft and a level-flight condition written in YAML (several files are merged in
+order; \fB\-\-set\fR KEY=VALUE overrides a key). Quantities are SI numbers or strings with a unit,
+such as "7400 kg" or "30000 ft". Output is a table on a terminal, CSV when piped or redirected, or
+JSON (\fB\-\-format\fR).
+ROFF
+printf '.SH COMMANDS\n'
+for c in $commands; do
+  printf '.SS %s\n' "$c"
+  "$bin" "$c" --help | command_help
+done
+if "$bin" keys --format table >/dev/null 2>&1; then
+  printf '.SH CASE FILE KEYS\n'
+  "$bin" keys --format table | verbatim
+fi
+if "$bin" units >/dev/null 2>&1; then
+  printf '.SH UNITS\n'
+  "$bin" units | verbatim
+fi
+cat <<'ROFF'
+.SH EXIT STATUS
+.TP
+.B 0
+success
+.TP
+.B 1
+a run-time failure: a file cannot be read or written
+.TP
+.B 2
+bad command line or bad input (a message on standard error, with file:line:col and the key)
+.TP
+.B 3
+the case has no trim (infeasible flight condition); the CSV or JSON record is still written
+.TP
+.B 4
+\fBphugoid sweep\fR finished with some points failed; every row is still written
+.SH FILES
+.TP
+.I share/phugoid/configs/
+example cases: the Mirage III and the Airbus of the course notes
+.TP
+.I share/phugoid/scripts/
+gnuplot scripts for the figures (\fBplots.sh\fR draws them all)
+.SH EXAMPLES
+.nf
+phugoid analyze share/phugoid/configs/mirage-iii.yaml
+phugoid analyze mirage.yaml \-\-set condition.altitude="30000 ft" \-\-format json
+phugoid sweep mirage.yaml \-\-vary condition.speed=100:300:10 \-\-output sweep.csv
+.fi
+.SH SEE ALSO
+.BR gnuplot (1)
+ROFF
