@@ -1,7 +1,7 @@
 # Airbus at 9000 m, 200 m/s, given directly by its A matrix: the course notes' "Aplicação: Airbus"
 # (§10.3). Gamma_H is the corrected value (g/V_e) rho_H(9000 m) = -5.90646e-6 that the printed roots
 # belong to; the notes' matrix prints -5.190645e-6 (errata #10). The three initial conditions are the
-# notes' cases (a), (b) and (c). Reference values: theory-and-errata.md §3.3.
+# notes' cases (a), (b) and (c). Reference values: docs/model.md §3.3.
 name: Airbus (linear model)
 linear_model:
   speed: 200 m/s

@@ -1,6 +1,6 @@
 # Mirage III at sea level, 200 m/s, in an atmosphere of constant density (rho_H = 0): the course
 # notes' Application 2. A3 = 0, so s1 = 0: the aperiodic mode vanishes and the phugoid is more damped
-# with a longer period (T = 92.05 s). Reference values: theory-and-errata.md §3.2.
+# with a longer period (T = 92.05 s). Reference values: docs/model.md §3.2.
 name: Mirage III, constant density
 aircraft:
   mass: 7400 kg

@@ -1,5 +1,5 @@
 # Mirage III at sea level, 200 m/s: the course notes' Application 1 (§10.2) and the free response
-# to a 2 m/s speed perturbation. Reference values: theory-and-errata.md §3.1.
+# to a 2 m/s speed perturbation. Reference values: docs/model.md §3.1.
 name: Mirage III
 aircraft:
   mass: 7400 kg

@@ -1,5 +1,5 @@
 // ISA (ISO 2533 / ICAO Doc 7488) against published table points, the hydrostatic and gas laws,
-// and rho_H against theory-and-errata.md §1 and finite differences of the density.
+// and rho_H against docs/model.md §1 and finite differences of the density.
 #include <cmath>
 #include <limits>
 

@@ -1,6 +1,6 @@
 // The trim and the linear model: A and B against central finite differences of the nonlinear
 // equations (phugoid::nonlinear_rates) at many conditions, the trim identities, A1..A3 against
-// det(sI - A) and the physical closed forms of theory-and-errata.md §1, and trim failures.
+// det(sI - A) and the physical closed forms of docs/model.md §1, and trim failures.
 #include <algorithm>
 #include <cmath>
 #include <ostream>
@@ -151,7 +151,7 @@ TEST_P(LinearModelAt, TrimSatisfiesTheNonlinearEquations) {
 }
 
 TEST_P(LinearModelAt, TrimIdentities) {
-    // theory-and-errata.md §1: F_e cos(alpha_e + alpha_F) = q S C_D = m g/E', q S C_L = m g (1 - tan/E').
+    // docs/model.md §1: F_e cos(alpha_e + alpha_F) = q S C_D = m g/E', q S C_L = m g (1 - tan/E').
     const FlightCase& fc = GetParam();
     const Trimmed t = trim_and_linearize(fc);
     const phugoid::Aircraft& ac = fc.aircraft;
@@ -239,7 +239,7 @@ TEST_P(LinearModelAt, CharacteristicMatchesPhysicalClosedForms) {
 }
 
 TEST_P(LinearModelAt, EntriesMatchClosedForms) {
-    // theory-and-errata.md §1, written out independently.
+    // docs/model.md §1, written out independently.
     const FlightCase& fc = GetParam();
     const Trimmed t = trim_and_linearize(fc);
     const phugoid::Aircraft& ac = fc.aircraft;

@@ -370,7 +370,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, ModeShapesOf, testing::ValuesIn(shape_cases()),
 
 TEST(ModeShapes, AirbusPhaseOfHeightOverSpeed) {
     // Sine-form psi_H - psi_V = -90.8852 - 93.4854 = -184.371 deg, wrapped to (-180, 180]: 175.629 deg.
-    // (The cosine-form difference mod 360 is 184.371 deg, theory-and-errata.md §3.3.)
+    // (The cosine-form difference mod 360 is 184.371 deg, docs/model.md §3.3.)
     const phugoid::Analysis an = phugoid::analyze(linear_case(airbus()));
     ASSERT_TRUE(an.shapes.phugoid.has_value());
     EXPECT_PRINTED(*an.shapes.phugoid->phase_H_minus_V_deg, 175.629);

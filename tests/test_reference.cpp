@@ -1,4 +1,4 @@
-// The reference cases of theory-and-errata.md §3, through phugoid::analyze, and guards against
+// The reference cases of docs/model.md §3, through phugoid::analyze, and guards against
 // each misprint of the notes (§2). Printed values are compared to half a unit in their last digit.
 #include <cmath>
 
@@ -146,7 +146,7 @@ TEST(ReferenceMirageSeaLevel, RelativeErrorsAreSignedApproxMinusExactOverExact) 
 }
 
 TEST(ReferenceMirageSeaLevel, PhysicalParameterApproximations) {
-    // theory-and-errata.md §1 written out with the spec's E' and rho_H (not printed in §3.1).
+    // docs/model.md §1 written out with the spec's E' and rho_H (not printed in §3.1).
     const double speed = 200.0, E = 4.65769799701, rho_H = -9.60028415e-5;
     const double stiffness = 2.0 * g0 / (speed * speed) - rho_H;
     const phugoid::Approximations& ap = mirage_sea_level().approximations;

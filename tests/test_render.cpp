@@ -1,4 +1,4 @@
-// Output formats: number formatting, CSV quoting, the interface.md names, and that what is
+// Output formats: number formatting, CSV quoting, the README's output names, and that what is
 // written reads back to the very numbers computed.
 #include <algorithm>
 #include <cmath>
@@ -104,7 +104,7 @@ TEST(Text, AlignsColumnsCountingCodePoints) {
 }
 
 TEST(Summary, ColumnsAreThoseOfTheInterfaceInOrder) {
-    // interface.md, "CSV of analyze and sweep".
+    // README, "Output": the CSV of analyze and sweep.
     const std::string expected =
         "name,altitude_m,speed_mps,mach,density_kg_m3,rho_H_per_m,alpha_deg,CL,CD,thrust_N,E_prime,"
         "n_V,n_rho,A1,A2,A3,s1,a,b,period_s,damping_ratio,time_to_half_s,s1_approx,a_approx,b_approx,"
@@ -131,7 +131,7 @@ TEST(Summary, CsvReadsBackToTheComputedNumbers) {
     EXPECT_EQ(std::strtod(field("thrust_N").c_str(), nullptr), an.trim->thrust_N);
     EXPECT_EQ(field("status"), "ok");
     EXPECT_EQ(field("name"), "Mirage III");
-    // And these are the spec's numbers (theory-and-errata.md §3.1).
+    // And these are the spec's numbers (docs/model.md §3.1).
     EXPECT_NEAR(std::strtod(field("s1").c_str(), nullptr), -3.50827e-3, 0.5e-8);
     EXPECT_NEAR(std::strtod(field("period_s").c_str(), nullptr), 84.1642, 0.5e-4);
 }
@@ -215,7 +215,7 @@ TEST(Responses, TableHasOneRowPerPerturbationAndVariable) {
     const auto row = split(l[2], ',');  // case (a), H_m
     EXPECT_EQ(row[1], "1");
     EXPECT_EQ(row[2], "H_m");
-    EXPECT_NEAR(std::strtod(row[3].c_str(), nullptr), 32.7580, 0.5e-4);   // theory-and-errata §3.3
+    EXPECT_NEAR(std::strtod(row[3].c_str(), nullptr), 32.7580, 0.5e-4);   // docs/model.md §3.3
     EXPECT_NEAR(std::strtod(row[8].c_str(), nullptr), -179.115, 0.5e-3);
 }
 
@@ -226,7 +226,7 @@ TEST(Report, TextShowsEverySectionWithUnits) {
                           "Approximations", "Mode shapes", "Free response 1", "-0.00350827",
                           "-0.00877322 ± 0.0746539i", "-1.078 %", "+0.215 %"})
         EXPECT_NE(text.find(s), std::string::npos) << s;
-    // A value and its unit on one line (theory-and-errata.md §3.1).
+    // A value and its unit on one line (docs/model.md §3.1).
     const std::vector<std::pair<std::string, std::string>> with_units = {
         {"angle of attack", " 2.12221  deg"}, {"thrust F_e", " 15591.2  N"}, {"period T", " 84.1642  s"}};
     const auto l = lines(text);

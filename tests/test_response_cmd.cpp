@@ -157,7 +157,7 @@ TEST(TimeGrid, DefaultMirageSeaLevelDecaysToOnePercent) {
 }
 
 TEST(TimeGrid, DefaultConstantDensityIsTenPeriods) {
-    // s1 = 0: T = 92.04774 s (theory-and-errata.md §3.2), 10 T = 920.48 s, dt = 2 s.
+    // s1 = 0: T = 92.04774 s (docs/model.md §3.2), 10 T = 920.48 s, dt = 2 s.
     phugoid::Condition constant = level_flight(0.0, 200.0);
     constant.atmosphere = phugoid::AtmosphereModel::constant_density;
     const phugoid::DefaultTimeGrid d = phugoid::default_time_grid(analysis_of(aircraft_case(mirage(), constant)).roots);
@@ -233,7 +233,7 @@ TEST(ResponseCommand, NonlinearAddsTheNonlinearColumns) {
     EXPECT_DOUBLE_EQ(first[18], 30.0);  // dH
     EXPECT_EQ(last[0], 1200.0);
     // 12 km, ΔV = 10 m/s, ΔH = 30 m: ΔH(t) = 178.1615 e^{s1 t} + e^{at}(-148.1615 cos bt - 2.337944 sin bt)
-    // (theory-and-errata.md §3.4), at t = 1200 s.
+    // (docs/model.md §3.4), at t = 1200 s.
     const double s1 = -4.16034e-3, a = -6.23982e-3, b = 0.0783973, t = 1200.0;
     const double dH = 178.1615 * std::exp(s1 * t) + std::exp(a * t) * (-148.1615 * std::cos(b * t) - 2.337944 * std::sin(b * t));
     EXPECT_NEAR(last[3], dH, 1e-3);
@@ -258,7 +258,7 @@ TEST(ResponseCommand, JsonHasSummaryAndSeries) {
     EXPECT_EQ(j["summary"]["peaks_linear"]["dH_m"]["value"], 100.0);
     EXPECT_TRUE(j["nonlinear"].is_null());
     EXPECT_EQ(j["series"]["t_s"].size(), j["series"]["dH_m_aperiodic"].size());
-    // Case (b): A_H = 80.2191 (theory-and-errata.md §3.3) is the aperiodic share at t = 0.
+    // Case (b): A_H = 80.2191 (docs/model.md §3.3) is the aperiodic share at t = 0.
     EXPECT_REL(j["series"]["dH_m_aperiodic"][0].get<double>(), 80.2191, 1e-5);
 }
 

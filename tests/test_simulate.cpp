@@ -185,7 +185,7 @@ TEST(Simulate, ControlsChangeTheRatesAsB) {
     const phugoid::Simulation sim = phugoid::simulate(*p.c.aircraft, *p.c.condition, *p.analysis.trim,
                                                       Eigen::Vector3d::Zero(), u, {0.0, 0.01});
     ASSERT_EQ(sim.states.size(), 2u);
-    // U_F = g/(V E') = 0.01052736 (theory-and-errata.md §3.1).
+    // U_F = g/(V E') = 0.01052736 (docs/model.md §3.1).
     EXPECT_REL(sim.states[1](0) / 0.01, 0.01052736e-3, 1e-3);
 }
 

@@ -183,7 +183,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, StepOf, testing::ValuesIn(step_cases()),
 
 TEST(Step, ThrustStepClimbsToANewHeightAtFivePercentSpeed) {
     // n_rho = 1, n_V = 0 at sea level: U_H = 0, so dV/V_e = U_F/(-U_V) dF = dF/2, and the lift
-    // equation gives dH = -dF/rho_H = 0.1/9.60028e-5 m (rho_H from ISO 2533, theory-and-errata.md §1).
+    // equation gives dH = -dF/rho_H = 0.1/9.60028e-5 m (rho_H from ISO 2533, docs/model.md §1).
     const Prepared p = prepare({"Thrust", mirage(), level_flight(0.0, 200.0), {0.0, 0.1}, Eigen::Vector3d::Zero()});
     ASSERT_FALSE(p.step.singular);
     EXPECT_REL(p.step.steady_state(0), 0.05, 1e-12);

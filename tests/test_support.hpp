@@ -63,7 +63,7 @@ inline Case aircraft_case(const Aircraft& ac, const Condition& c, std::vector<Pe
     return k;
 }
 
-// The notes' Airbus, given as a matrix (theory-and-errata.md §3.3).
+// The notes' Airbus, given as a matrix (docs/model.md §3.3).
 inline constexpr double airbus_Gamma_H = -5.90646e-6;          // the value the printed roots need
 inline constexpr double airbus_Gamma_H_printed = -5.190645e-6;  // the notes' misprint #10
 inline LinearModelInput airbus(double Gamma_H = airbus_Gamma_H) {

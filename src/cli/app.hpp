@@ -7,7 +7,7 @@
 
 namespace phugoid::cli {
 
-// Exit codes of interface.md.
+// Exit codes of the README, "Exit status".
 enum ExitCode : int {
     exit_ok = 0,
     exit_io_error = 1,

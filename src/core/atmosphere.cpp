@@ -75,7 +75,7 @@ AtmosphereState isa(double altitude_m, double isa_offset_K) {
     s.pressure_Pa = pressure_in_layer(base, layer.lapse_K_per_m, dH);
     s.density_kg_m3 = s.pressure_Pa / (R_air_J_kgK * T);
     // rho = p/(R T): (1/rho) d(rho)/dz = (1/p) dp/dz - (1/T) dT/dz, with dp/dz = -rho g and a real
-    // height dz = (T/T_isa) dH, so dT/dz = L T_isa/T (theory-and-errata.md §1).
+    // height dz = (T/T_isa) dH, so dT/dz = L T_isa/T (docs/model.md §1).
     s.rho_H_per_m = -(g0_mps2 / R_air_J_kgK + layer.lapse_K_per_m * T_isa / T) / T;
     s.speed_of_sound_mps = std::sqrt(constants::gamma_air * R_air_J_kgK * T);
     return s;

@@ -19,7 +19,7 @@ struct AtmosphereState {
 bool isa_altitude_in_range(double altitude_m);
 
 // ISA at a geopotential altitude. With isa_offset_K the altitude is a pressure altitude:
-// p = p_ISA(H), T = T_ISA(H) + offset, rho = p/(R T) (theory-and-errata.md §1). At a layer
+// p = p_ISA(H), T = T_ISA(H) + offset, rho = p/(R T) (docs/model.md §1). At a layer
 // boundary the layer above is used for rho_H. Precondition: isa_altitude_in_range(altitude_m).
 AtmosphereState isa(double altitude_m, double isa_offset_K = 0.0);
 

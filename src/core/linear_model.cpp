@@ -65,7 +65,7 @@ LinearModel linear_model_from_input(const LinearModelInput& in) {
 
 double pressure_altitude_at(const Condition& cond, double dz_m) {
     if (cond.isa_offset_K == 0.0) return cond.altitude_m + dz_m;
-    // dz = (T/T_isa) dH_p (theory-and-errata.md §1), integrated by the midpoint rule: the error is
+    // dz = (T/T_isa) dH_p (docs/model.md §1), integrated by the midpoint rule: the error is
     // O(dz^3), far below what a phugoid excursion of a few hundred metres needs.
     double H = cond.altitude_m + dz_m;
     for (int i = 0; i < 4; ++i) {

@@ -1,5 +1,5 @@
 // The linearized point-mass equations dX/dt = A X + B U, X = (dV/V_e, dH [m], gamma [rad]),
-// U = (dalpha [rad], dF/F_e) (notes §10.1, corrected in theory-and-errata.md §1).
+// U = (dalpha [rad], dF/F_e) (notes §10.1, corrected in docs/model.md §1).
 #pragma once
 
 #include <optional>
@@ -29,7 +29,7 @@ struct Characteristic {
     double A1 = 0.0, A2 = 0.0, A3 = 0.0;
 };
 
-// A and B at a trimmed level-flight condition, by the closed forms of theory-and-errata.md §1.
+// A and B at a trimmed level-flight condition, by the closed forms of docs/model.md §1.
 LinearModel linearize(const Aircraft& aircraft, const AtmosphereState& atmosphere, const TrimResult& trim,
                       double gravity_mps2);
 

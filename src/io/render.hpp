@@ -1,4 +1,4 @@
-// Renders analyses as text tables, CSV and JSON with the names of interface.md. Pure: returns
+// Renders analyses as text tables, CSV and JSON with the names of the README, "Output". Pure: returns
 // text or JSON; the command layer decides where it goes.
 #pragma once
 
@@ -19,12 +19,12 @@ namespace phugoid::io {
 // "ok", or a short reason such as "no_trim: alpha 31.2 deg > alpha_max 26 deg".
 std::string status_text(const Analysis& analysis);
 
-// One column of the summary CSV (analyze and sweep): its interface.md name and its value.
+// One column of the summary CSV (analyze and sweep): its README ("Output") name and its value.
 struct SummaryColumn {
     std::string_view name;
     std::function<Cell(const Analysis&)> value;
 };
-// The columns of interface.md, in order, from name to status.
+// The columns of the README ("Output"), in order, from name to status.
 const std::vector<SummaryColumn>& summary_columns();
 const SummaryColumn* find_summary_column(std::string_view name);
 

@@ -1,5 +1,5 @@
 // Renders the histories of `phugoid response` and `phugoid step` as CSV tables, JSON and a human
-// summary, with the names of interface.md. Pure: returns text or JSON.
+// summary, with the names of the README, "Time histories". Pure: returns text or JSON.
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,4 @@
-// Quantities with units, the grammar of interface.md: a bare number is SI, or "<number> <unit>".
+// Quantities with units, the grammar of the README, "Case files": a bare number is SI, or "<number> <unit>".
 #pragma once
 
 #include <optional>

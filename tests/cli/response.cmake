@@ -1,5 +1,5 @@
 # phugoid response and phugoid step as a user runs them: exit codes, the interface's columns and
-# values the spec or the physics give (theory-and-errata.md §3.1, notes App. 1 with errata #5/#6).
+# values the spec or the physics give (docs/model.md §3.1, notes App. 1 with errata #5/#6).
 phugoid_cli_test(response.CsvColumns 0 "t_s,dV_hat,dV_mps,dH_m,gamma_rad,gamma_deg,dV_hat_aperiodic,dV_hat_oscillatory"
                  response configs/mirage-iii.yaml --format csv)
 phugoid_cli_test(response.NonlinearColumns 0 ",dV_hat_nonlinear,dV_mps_nonlinear,dH_m_nonlinear,gamma_rad_nonlinear,gamma_deg_nonlinear"

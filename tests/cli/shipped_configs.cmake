@@ -1,5 +1,5 @@
 # Every shipped config runs, and its output carries a value the spec gives for it
-# (theory-and-errata.md §3), as a user sees it.
+# (docs/model.md §3), as a user sees it.
 phugoid_cli_test(config.mirage_iii 0 "-0.00350826" analyze configs/mirage-iii.yaml --format csv)
 phugoid_cli_test(config.mirage_iii_table 0 "84.1642" analyze configs/mirage-iii.yaml --format table)
 phugoid_cli_test(config.mirage_iii_constant_density 0 "-0.0105273" analyze configs/mirage-iii-constant-density.yaml --format csv)

@@ -1,7 +1,7 @@
 # Mirage III at 12 000phugoid m, 200 m/s: the course notes' last application ("MIRAGE; 12km, 200m/s"),
 # free response to dV = 10 m/s, dH = 30 m, gamma = 0. The notes' printed coefficients contain a
 # units slip (dV_hat0 = 10 instead of 0.05, errata #14) and roots from an unknown atmosphere
-# (errata #15); with ISA the tool gives theory-and-errata.md §3.4.
+# (errata #15); with ISA the tool gives docs/model.md §3.4.
 name: Mirage �III, 12 km
 aircraft:
   mass: 7400 kg
