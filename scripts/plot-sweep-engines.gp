@@ -1,23 +1,21 @@
-# The phugoid's damping a and period T against the speed for each engine type (notes §10.4), from
-#   phugoid sweep configs/mirage-iii.yaml --set condition.altitude=6000
-#     --vary aircraft.engine=rocket,ramjet,supersonic_jet,subsonic_jet,turbofan,turboprop
-#     --vary condition.speed=80:250:1 --format csv
-# usage: gnuplot -e "data='sweep.csv'; output='engines.svg'" scripts/plot-sweep-engines.gp
-set terminal svg size 860,720 dynamic noenhanced font "sans,12" background rgb "white"
-set output output
-set datafile separator comma
-engines = "rocket ramjet supersonic_jet subsonic_jet turbofan turboprop"
-set multiplot layout 2,1 title "Mirage III at 6000 m: the phugoid a ± ib for each thrust law F ∝ V^n_V ρ^n_ρ"
-set grid
-set key outside right top box
+# The phugoid's damping a and period T = 2π/b against a varied key, one curve per value of the other
+# varied keys, e.g. per engine type (notes §10.4), from a `phugoid sweep --format csv` file; columns
+# are taken by header name. The variables are those of plot-sweep-s1.gp; by hand:
+#   gnuplot -e "data='sweep.csv'; out='engines'" scripts/plot-sweep-engines.gp
+if (!exists("data") || !exists("out")) { print "usage: gnuplot -e \"data='sweep.csv'; out='prefix'\" plot-sweep-engines.gp"; exit status 2 }
+dir = ""
+do for [i = strlen(ARG0):1:-1] { if (dir eq "" && ARG0[i:i] eq "/") { dir = ARG0[1:i] } }
+W = 900; H = 760
+load dir . "plot-sweep-common.gp"
+load dir . "plot-terminal.gp"
+set output out . "." . fmt
+
+set multiplot layout 2,1 title figtitle("the phugoid a ± ib")
 set ylabel "damping a [1/s]"
-set format x ""
-plot for [e in engines] data using "speed_mps":(strcol("aircraft.engine") eq e ? column("a") : NaN) \
-     with lines linewidth 2 title e
-set format x "%g"
-set xlabel "speed Vₑ [m/s]"
+set xlabel ""
+plot for [i = 1:ng] data index (i - 1) using (X(0)):(column("a")) @xt with @style linewidth 2 linecolor i title T(i)
+set xlabel xlabel
 set ylabel "period T = 2π/b [s]"
-set key outside right top box
-plot for [e in engines] data using "speed_mps":(strcol("aircraft.engine") eq e ? column("period_s") : NaN) \
-     with lines linewidth 2 title e
+plot for [i = 1:ng] data index (i - 1) using (X(0)):(column("period_s")) @xt with @style linewidth 2 linecolor i title T(i)
 unset multiplot
+unset output

@@ -1,17 +1,23 @@
-# The aperiodic root s1 against the speed for several altitudes (notes §10.4), from the CSV of
-#   phugoid sweep configs/mirage-iii.yaml --vary condition.altitude=0,3000,6000,9000,12000
-#     --vary condition.speed=60:250:1 --format csv
-# The low-speed end of each curve is where the trim reaches alpha_max (rows with status no_trim
-# have empty fields, which gnuplot skips).
-# usage: gnuplot -e "data='sweep.csv'; output='s1.svg'" scripts/plot-sweep-s1.gp
-set terminal svg size 860,480 dynamic noenhanced font "sans,12" background rgb "white"
-set output output
-set datafile separator comma
-set title "Mirage III, subsonic jet: the aperiodic root s1 against the speed"
-set xlabel "speed Vₑ [m/s]"
+# The aperiodic root s1 against a varied key, one curve per value of the other varied keys (notes
+# §10.4), from a `phugoid sweep --format csv` file; columns are taken by header name.
+# scripts/plots.sh --sweep CSV works out the variables below from the file (and groups its rows);
+# by hand, any sweep CSV plots against the speed as one curve:
+#   gnuplot -e "data='sweep.csv'; out='s1'" scripts/plot-sweep-s1.gp
+# Variables: data, out (path without extension), fmt (svg, png, pdf), xcol (the x column's header,
+# default speed_mps), xlabel, xcat (1: x is text, one tic per value), ng (curves: data's blocks,
+# `index` 0..ng-1), titles (their legend entries, separated by "|"), name (the case, engine and fixed
+# values, for the title), note (a second line of the title).
+# Rows without a trim (status no_trim) have empty fields, which gnuplot skips.
+if (!exists("data") || !exists("out")) { print "usage: gnuplot -e \"data='sweep.csv'; out='prefix'\" plot-sweep-s1.gp"; exit status 2 }
+dir = ""
+do for [i = strlen(ARG0):1:-1] { if (dir eq "" && ARG0[i:i] eq "/") { dir = ARG0[1:i] } }
+W = 900; H = 520
+load dir . "plot-sweep-common.gp"
+load dir . "plot-terminal.gp"
+set output out . "." . fmt
+
+set title figtitle("the aperiodic root s1")
+set xlabel xlabel
 set ylabel "s1 [1/s]"
-set grid
-set key outside right top box
-plot for [h in "0 3000 6000 9000 12000"] data \
-     using "speed_mps":(column("condition.altitude") == real(h) ? column("s1") : NaN) \
-     with lines linewidth 2 title sprintf("H = %s m", h)
+plot for [i = 1:ng] data index (i - 1) using (X(0)):(column("s1")) @xt with @style linewidth 2 linecolor i title T(i)
+unset output

@@ -1,62 +1,352 @@
 #!/usr/bin/env bash
-# Produces every figure for the shipped configs (SVG, gnuplot from Debian's gnuplot-nox):
+# Produces every figure for the shipped configs (gnuplot from Debian's gnuplot-nox; SVG, PNG and PDF):
 #   the free response of each case (speed and γ, height, the two modes; linear and nonlinear),
 #   the responses to a thrust step and an angle-of-attack step (linear and nonlinear),
-#   and the parameter studies of §10.4 from phugoid sweep.
-# usage: scripts/plots.sh [--phugoid PATH] [--out DIR] [--readme]
-#   defaults: build/phugoid, build/plots; --readme also copies the README's figures to scripts/figures/.
-# Other plotting scripts add their lines below (one section each).
+#   and the parameter studies of the notes' §10.4 from phugoid sweep.
+# usage: scripts/plots.sh [--phugoid PATH] [--out DIR] [--formats svg,png,pdf] [--readme]
+#        scripts/plots.sh [--out DIR] [--formats ...] --sweep CSV [--sweep CSV ...]
+#   defaults: build/phugoid, build/plots, all three formats; --readme also copies the README's
+#   figures (SVG) to scripts/figures/. --sweep plots only the given `phugoid sweep --format csv`
+#   files, whatever keys they vary: <out>/<file>-s1, -a-T and -period, one curve per value of the
+#   varied keys other than the x axis (the numeric key with the most values).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 phugoid=build/phugoid
 out=build/plots
 readme=0
+formats="svg,png,pdf"
+sweeps=()
 while [ $# -gt 0 ]; do
   case $1 in
     --phugoid) phugoid=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
+    --formats) formats=$2; shift 2 ;;
     --readme) readme=1; shift ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    --sweep) sweeps+=("$2"); shift 2 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) echo "plots.sh: unknown argument $1 (try --help)" >&2; exit 2 ;;
   esac
 done
 command -v gnuplot >/dev/null || { echo "plots.sh: gnuplot is not installed (scripts/install-deps.sh installs gnuplot-nox)" >&2; exit 1; }
-[ -x "$phugoid" ] || { echo "plots.sh: no phugoid binary at $phugoid (build it with scripts/build.sh, or pass --phugoid)" >&2; exit 1; }
+for f in ${formats//,/ }; do
+  case $f in
+    svg) ;;
+    png|pdf) gnuplot -e "set terminal" 2>&1 | grep -q "${f}cairo" ||
+      { echo "plots.sh: this gnuplot has no ${f}cairo terminal (gnuplot-nox has it on Debian 12)" >&2; exit 1; } ;;
+    *) echo "plots.sh: unknown format $f (svg, png, pdf)" >&2; exit 2 ;;
+  esac
+done
+[ "$readme" = 0 ] || [[ ",$formats," == *,svg,* ]] || { echo "plots.sh: --readme needs svg in --formats" >&2; exit 2; }
+[ ${#sweeps[@]} -gt 0 ] || [ -x "$phugoid" ] ||
+  { echo "plots.sh: no phugoid binary at $phugoid (build it with scripts/build.sh, or pass --phugoid)" >&2; exit 1; }
 mkdir -p "$out"
 data=$(mktemp -d)
 trap 'rm -rf "$data"' EXIT
 
+# gp SCRIPT VARIABLES: runs a plotting script once per format. VARIABLES is gnuplot code (-e).
+gp() {
+  local f
+  for f in ${formats//,/ }; do gnuplot -e "fmt='$f'; $2" "scripts/$1"; done
+}
+# A text as a gnuplot single-quoted string ('' is a quote inside one).
+gq() { printf "'%s'" "${1//\'/\'\'}"; }
+
 # A value of the JSON object "steady_state": { ... } (keys one per line), or nothing when null.
 steady() { sed -n '/"steady_state": {/,/}/p' "$1" | sed -n "s/.*\"$2\": \([-0-9.eE+]*\).*/\1/p"; }
+# The tool's own heading of a run (the case and its initial condition or step), without the command.
+heading() { "$phugoid" "$@" --format table --t-end 10 --dt 1 | head -n 1 | sed 's/^phugoid [a-z]*: //'; }
+
+# ---- phugoid sweep figures from any sweep CSV ----
+# The CSV's fields, quoted or not (RFC 4180), into f[1..n]; returns n.
+csv_awk='
+function csvsplit(line, f,    n, i, c, q, cur) {
+  if (index(line, "\"") == 0) return split(line, f, ",")
+  n = 0; cur = ""; q = 0
+  for (i = 1; i <= length(line); i++) {
+    c = substr(line, i, 1)
+    if (q) { if (c == "\"") { if (substr(line, i + 1, 1) == "\"") { cur = cur c; i++ } else q = 0 } else cur = cur c }
+    else if (c == "\"") q = 1
+    else if (c == ",") { f[++n] = cur; cur = "" }
+    else cur = cur c
+  }
+  f[++n] = cur
+  return n
+}
+function numeric(s) { return s ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ }
+'
+# describe CSV: one line per varied key, "V<TAB>key<TAB>number of values<TAB>1 if all numeric", its
+# values "D<TAB>key<TAB>value" in order, "F<TAB>column<TAB>value<TAB>1 if constant" for the columns
+# of a title, and "N<TAB>rows<TAB>rows whose status is not ok". The varied keys are the columns
+# before "name" (or, without a name column, those whose header has a dot).
+describe() {
+  awk -v OFS='\t' "$csv_awk"'
+    NR == 1 {
+      nh = csvsplit($0, h); first = 0
+      for (i = 1; i <= nh; i++) if (h[i] == "name") { first = i; break }
+      for (i = 1; i <= nh; i++) {
+        if (first ? i < first : index(h[i], ".") > 0) { vary[i] = 1; isnum[i] = 1; nv[i] = 0 }
+        if (h[i] ~ /^(name|n_V|n_rho|altitude_m|speed_mps|mach|status)$/) { fix[i] = 1; const[i] = 1 }
+      }
+      next
+    }
+    $0 == "" { next }
+    {
+      csvsplit($0, f); rows++
+      for (i in vary) {
+        if (!((i, f[i]) in seen)) { seen[i, f[i]] = 1; val[i, ++nv[i]] = f[i]; if (!numeric(f[i])) isnum[i] = 0 }
+      }
+      for (i in fix) {
+        if (rows == 1) fv[i] = f[i]
+        else if (f[i] != fv[i]) const[i] = 0
+        if (h[i] == "status" && f[i] != "ok") failed++
+      }
+    }
+    END {
+      for (i = 1; i <= nh; i++) if (i in vary) {
+        print "V", h[i], nv[i], isnum[i]
+        for (j = 1; j <= nv[i]; j++) print "D", h[i], val[i, j]
+      }
+      for (i = 1; i <= nh; i++) if (i in fix) print "F", h[i], fv[i], const[i]
+      print "N", rows + 0, failed + 0
+    }' "$1"
+}
+# group CSV OUT XKEY GROUPKEYS: writes OUT, the rows of CSV in blocks (two blank lines apart, each
+# with the header, for gnuplot's `index`), one block per combination of the GROUPKEYS (tab-separated
+# column names) in order of first appearance; quoted fields lose their quotes and their commas
+# become semicolons. Prints "G<TAB>values of the group keys" per block and "L<TAB>1" when
+# Lanchester's period differs between blocks at the same x.
+group() {
+  awk -v OFS='\t' -v out="$2" -v xkey="$3" -v gkeys="$4" "$csv_awk"'
+    function clean(n, f,    i, s) { s = f[1]; for (i = 2; i <= n; i++) s = s "," f[i]; return s }
+    NR == 1 {
+      nh = csvsplit($0, h); ng = split(gkeys, gk, "\t")
+      for (i = 1; i <= nh; i++) col[h[i]] = i
+      header = clean(nh, h)
+      next
+    }
+    $0 == "" { next }
+    {
+      n = csvsplit($0, f)
+      for (i = 1; i <= n; i++) gsub(/,/, ";", f[i])
+      key = ""
+      for (j = 1; j <= ng; j++) key = key (j > 1 ? "\t" : "") f[col[gk[j]]]
+      if (!(key in block)) { block[key] = ++nb; label[nb] = key; nrow[nb] = 0 }
+      b = block[key]; rowtext[b, ++nrow[b]] = clean(n, f)
+      x = f[col[xkey]]; l = ("period_lanchester_s" in col) ? f[col["period_lanchester_s"]] : ""
+      if (l != "") { if ((x in lan) && lan[x] != l) differs = 1; else lan[x] = l }
+    }
+    END {
+      for (b = 1; b <= nb; b++) {
+        if (b > 1) printf "\n\n" > out
+        print header > out
+        for (r = 1; r <= nrow[b]; r++) print rowtext[b, r] > out
+        print "G", label[b]
+      }
+      if (nb == 0) print header > out
+      if (differs) print "L", 1
+    }' "$1"
+}
+# The legend entry of KEY=VALUE, a varied key's axis label, and what the axis is ("the speed").
+label_of() {
+  local k=$1 v=${2//|//}
+  case $k in
+    condition.altitude) echo "H = $v m" ;;
+    condition.speed) echo "V = $v m/s" ;;
+    condition.mach) echo "M = $v" ;;
+    condition.isa_offset) echo "ISA $( [[ $v == -* ]] && echo "$v" || echo "+$v") K" ;;
+    condition.gravity) echo "g = $v m/s²" ;;
+    condition.atmosphere|aircraft.engine) [[ $v =~ ^[a-z_]+$ ]] && echo "${v//_/ }" || echo "$v" ;;
+    aircraft.mass) echo "m = $v kg" ;;
+    aircraft.wing_area) echo "S = $v m²" ;;
+    aircraft.CD0) echo "C_D0 = $v" ;;
+    aircraft.CL0) echo "C_L0 = $v" ;;
+    aircraft.CL_alpha) echo "C_Lα = $v /rad" ;;
+    aircraft.k) echo "k = $v" ;;
+    aircraft.thrust_angle) echo "α_F = $v rad" ;;
+    aircraft.alpha_max) echo "α_max = $v rad" ;;
+    aircraft.engine.n_V) echo "n_V = $v" ;;
+    aircraft.engine.n_rho) echo "n_ρ = $v" ;;
+    name) echo "$v" ;;
+    *) echo "${k##*.} = $v" ;;
+  esac
+}
+axis_of() {  # axis_of KEY: "label|what"
+  case $1 in
+    condition.altitude) echo "altitude H [m]|the altitude" ;;
+    condition.speed) echo "speed Vₑ [m/s]|the speed" ;;
+    condition.mach) echo "Mach number M|the Mach number" ;;
+    condition.isa_offset) echo "ISA temperature offset ΔT [K]|the ISA offset" ;;
+    condition.gravity) echo "g [m/s²]|g" ;;
+    condition.atmosphere) echo "atmosphere|the atmosphere" ;;
+    aircraft.engine) echo "engine|the engine" ;;
+    aircraft.mass) echo "mass m [kg]|the mass" ;;
+    aircraft.wing_area) echo "wing area S [m²]|the wing area" ;;
+    aircraft.CD0) echo "C_D0|C_D0" ;;
+    aircraft.CL0) echo "C_L0|C_L0" ;;
+    aircraft.CL_alpha) echo "C_Lα [1/rad]|C_Lα" ;;
+    aircraft.k) echo "induced-drag factor k|k" ;;
+    aircraft.thrust_angle) echo "thrust angle α_F [rad]|α_F" ;;
+    aircraft.alpha_max) echo "α_max [rad]|α_max" ;;
+    aircraft.engine.n_V) echo "n_V|n_V" ;;
+    aircraft.engine.n_rho) echo "n_ρ|n_ρ" ;;
+    speed_mps) echo "speed Vₑ [m/s]|the speed" ;;
+    altitude_m) echo "altitude H [m]|the altitude" ;;
+    mach) echo "Mach number M|the Mach number" ;;
+    *) echo "$1|$1" ;;
+  esac
+}
+engine_of() {  # engine_of N_V N_RHO: the preset's name, or the exponents
+  case "$1 $2" in
+    "0 0") echo "rocket" ;;
+    "2 1") echo "ramjet" ;;
+    "1 1") echo "supersonic jet" ;;
+    "0 1") echo "subsonic jet" ;;
+    "-0.5 1") echo "turbofan" ;;
+    "-1 1") echo "turboprop or piston" ;;
+    *) echo "n_V = $1, n_ρ = $2" ;;
+  esac
+}
+
+# sweep_figure KIND CSV OUT: KIND s1 (s1), engines (a and T) or period (exact and approximate T).
+sweep_figure() {
+  local kind=$1 csv=$2 dest=$3 line tag k n num v c
+  local -a keys=() numeric=() count=() gkeys=()
+  local -A fixed=() isconst=() values=()
+  local rows=0 failed=0
+  while IFS=$'\t' read -r tag k n num; do
+    case $tag in
+      V) keys+=("$k"); count+=("$n"); numeric+=("$num") ;;
+      D) values[$k]+="${values[$k]:+$'\n'}$n" ;;
+      F) fixed[$k]=$n; isconst[$k]=$num ;;
+      N) rows=$k; failed=$n ;;
+    esac
+  done < <(describe "$csv")
+  local header
+  header=$(head -n 1 "$csv")
+  case $kind in
+    s1) need="s1" ;;
+    engines) need="a period_s" ;;
+    period) need="period_s period_approx_s period_lanchester_s" ;;
+  esac
+  for c in $need; do
+    [[ ",$header," == *",$c,"* ]] || { echo "plots.sh: $csv has no column $c: no $kind figure" >&2; return 0; }
+  done
+  # x: the numeric varied key with the most values (the last of equals: it varies fastest);
+  # without one, a text key (one tic per value); without varied keys, the speed, altitude or Mach.
+  local x="" xcat=0 best=1 i
+  for i in "${!keys[@]}"; do
+    if [ "${numeric[$i]}" = 1 ] && [ "${count[$i]}" -ge "$best" ] && [ "${count[$i]}" -gt 1 ]; then
+      x=${keys[$i]}; best=${count[$i]}
+    fi
+  done
+  if [ -z "$x" ]; then
+    for i in "${!keys[@]}"; do [ "${count[$i]}" -gt 1 ] && { x=${keys[$i]}; xcat=1; break; }; done
+  fi
+  if [ -z "$x" ]; then
+    for c in speed_mps altitude_m mach; do
+      [ -n "${isconst[$c]:-}" ] && [ "${isconst[$c]}" = 0 ] && { x=$c; break; }
+    done
+  fi
+  [ -n "$x" ] || { echo "plots.sh: $csv: no varied column to plot against: no $kind figure" >&2; return 0; }
+  # Curves: one per value of the other varied keys; keys with one value go to the title.
+  local title_parts=()
+  [ "${isconst[name]:-0}" = 1 ] && [ -n "${fixed[name]}" ] && title_parts+=("${fixed[name]}")
+  local varies_engine=0
+  for k in "${keys[@]}"; do [[ $k == aircraft.engine* ]] && varies_engine=1; done
+  if [ $varies_engine = 0 ] && [ "${isconst[n_V]:-0}" = 1 ] && [ "${isconst[n_rho]:-0}" = 1 ] && [ -n "${fixed[n_V]}" ]; then
+    title_parts+=("$(engine_of "${fixed[n_V]}" "${fixed[n_rho]}")")
+  fi
+  local varies_h=0 varies_v=0
+  for k in "${keys[@]}"; do
+    [ "$k" = condition.altitude ] && varies_h=1
+    [[ $k == condition.speed || $k == condition.mach ]] && varies_v=1
+  done
+  [ $varies_h = 0 ] && [ "${isconst[altitude_m]:-0}" = 1 ] && [ -n "${fixed[altitude_m]}" ] && [ "$x" != altitude_m ] &&
+    title_parts+=("H = ${fixed[altitude_m]} m")
+  [ $varies_v = 0 ] && [ "${isconst[speed_mps]:-0}" = 1 ] && [ -n "${fixed[speed_mps]}" ] && [ "$x" != speed_mps ] &&
+    title_parts+=("V = ${fixed[speed_mps]} m/s")
+  for i in "${!keys[@]}"; do
+    k=${keys[$i]}
+    [ "$k" = "$x" ] && continue
+    if [ "${count[$i]}" -gt 1 ]; then gkeys+=("$k"); else title_parts+=("$(label_of "$k" "${values[$k]}")"); fi
+  done
+  local name="" part
+  for part in "${title_parts[@]}"; do name+="${name:+, }$part"; done
+  local gk_tab lanchester_each=0 titles="" ng=0 gv keychars=8
+  gk_tab=$(IFS=$'\t'; echo "${gkeys[*]}")
+  local grouped="$data/grouped-$kind-$(basename "$csv")"
+  while IFS=$'\t' read -r -a line; do
+    case ${line[0]} in
+      G) ng=$((ng + 1))
+         local entry=""
+         for i in "${!gkeys[@]}"; do
+           gv=${line[$((i + 1))]:-}
+           entry+="${entry:+, }$(label_of "${gkeys[$i]}" "$gv")"
+         done
+         titles+="${titles:+|}$entry"
+         [ ${#entry} -gt "$keychars" ] && keychars=${#entry}
+         [ ${#gkeys[@]} -eq 0 ] && titles="" ;;
+      L) lanchester_each=1 ;;
+    esac
+  done < <(group "$csv" "$grouped" "$x" "$gk_tab")
+  [ "$ng" -ge 1 ] || { echo "plots.sh: $csv has no rows: no $kind figure" >&2; return 0; }
+  local axis xlabel xwhat note=""
+  axis=$(axis_of "$x"); xlabel=${axis%%|*}; xwhat=${axis#*|}
+  [ "$failed" -gt 0 ] && note="$failed of $rows points have no trim (status in the CSV) and are left out"
+  local script=plot-sweep-s1.gp
+  [ "$kind" = engines ] && script=plot-sweep-engines.gp
+  [ "$kind" = period ] && script=plot-sweep-period.gp
+  gp "$script" "data=$(gq "$grouped"); out=$(gq "$dest"); xcol=$(gq "$x"); xcat=$xcat; xlabel=$(gq "$xlabel"); \
+xwhat=$(gq "$xwhat"); ng=$ng; titles=$(gq "$titles"); keychars=$keychars; name=$(gq "$name"); note=$(gq "$note"); lanchester_each=$lanchester_each"
+}
+
+if [ ${#sweeps[@]} -gt 0 ]; then
+  for csv in "${sweeps[@]}"; do
+    [ -r "$csv" ] || { echo "plots.sh: cannot read $csv" >&2; exit 1; }
+    base=$(basename "$csv" .csv)
+    sweep_figure s1 "$csv" "$out/$base-s1"
+    sweep_figure engines "$csv" "$out/$base-a-T"
+    sweep_figure period "$csv" "$out/$base-period"
+  done
+  ls "$out"/*.*
+  exit 0
+fi
 
 # ---- phugoid response: one set of figures per case with an aircraft (nonlinear too) ----
 for case in mirage-iii mirage-iii-12km mirage-iii-constant-density; do
   "$phugoid" response "configs/$case.yaml" --nonlinear --format csv --output "$data/$case.csv"
-  name=$("$phugoid" response "configs/$case.yaml" --format json --t-end 1 | sed -n 's/^  "name": "\(.*\)",$/\1/p')
-  gnuplot -e "csv='$data/$case.csv'; out='$out/$case-response'; name='$name'" scripts/plot-response.gp
+  name=$(heading response "configs/$case.yaml")
+  note=""
+  [ "$case" = mirage-iii ] && note=" (the notes' Figure 1)"
+  gp plot-response.gp "csv=$(gq "$data/$case.csv"); out=$(gq "$out/$case-response"); name=$(gq "$name"); note=$(gq "$note")"
 done
 # The Airbus is given as a matrix: linear only, its three initial conditions (a), (b), (c).
 for n in 1 2 3; do
   "$phugoid" response configs/airbus-linear.yaml --perturbation $n --format csv --output "$data/airbus-$n.csv"
-  gnuplot -e "csv='$data/airbus-$n.csv'; out='$out/airbus-linear-$n-response'; name='Airbus (linear model), initial condition $n'" \
-    scripts/plot-response.gp
+  name=$(heading response configs/airbus-linear.yaml --perturbation $n)
+  gp plot-response.gp "csv=$(gq "$data/airbus-$n.csv"); out=$(gq "$out/airbus-linear-$n-response"); name=$(gq "$name")"
 done
 
 # ---- phugoid step: +10 % thrust and +0.5 deg of angle of attack, Mirage III at sea level ----
-step_plot() {  # step_plot NAME TITLE ARGS...
-  local name=$1 title=$2
-  shift 2
+step_plot() {  # step_plot NAME ARGS...
+  local name=$1
+  shift
   "$phugoid" step configs/mirage-iii.yaml "$@" --nonlinear --format csv --output "$data/$name.csv"
-  "$phugoid" step configs/mirage-iii.yaml "$@" --format json --t-end 1 --output "$data/$name.json"
-  local v h ss=""
+  "$phugoid" step configs/mirage-iii.yaml "$@" --format json --t-end 10 --dt 1 --output "$data/$name.json"
+  local v h g ss="" title ve
+  ve=$("$phugoid" analyze configs/mirage-iii.yaml --format csv |
+       awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "speed_mps") c = i } NR == 2 { print $c }')
   v=$(steady "$data/$name.json" V_hat)
   h=$(steady "$data/$name.json" H_m)
-  [ -n "$v" ] && ss="$ss Vss=$v*200;"
+  g=$(steady "$data/$name.json" gamma_rad)
+  [ -n "$v" ] && ss="$ss Vss=($v)*($ve);"
   [ -n "$h" ] && ss="$ss Hss=$h;"
-  gnuplot -e "csv='$data/$name.csv'; out='$out/$name'; name='$title';$ss" scripts/plot-step.gp
+  [ -n "$g" ] && ss="$ss Gss=($g)*180/pi;"
+  title="$(heading step configs/mirage-iii.yaml "$@")"$'\n'"step response (dotted: the linear new equilibrium X_ss = −A⁻¹BU)"
+  gp plot-step.gp "csv=$(gq "$data/$name.csv"); out=$(gq "$out/$name"); name=$(gq "$title");$ss"
 }
-step_plot mirage-iii-step-thrust "Mirage III, sea level: thrust +10 % (dotted: the linear X_ss)" --dthrust 0.1
-step_plot mirage-iii-step-alpha "Mirage III, sea level: angle of attack +0.5 deg (dotted: the linear X_ss)" --dalpha "0.5 deg"
+step_plot mirage-iii-step-thrust --dthrust 0.1
+step_plot mirage-iii-step-alpha --dalpha "0.5 deg"
 
 # ---- phugoid sweep (notes §10.4): s1 against V at several altitudes, a and T per engine, periods ----
 # Exit code 4 is expected: the lowest speeds cannot be trimmed below alpha_max = 26 deg, and those
@@ -69,9 +359,10 @@ sweep() {  # sweep OUTPUT ARGS...
 sweep "$data/altitudes.csv" --vary condition.altitude=0,3000,6000,9000,12000 --vary condition.speed=60:250:1
 sweep "$data/engines.csv" --set condition.altitude=6000 \
   --vary aircraft.engine=rocket,ramjet,supersonic_jet,subsonic_jet,turbofan,turboprop --vary condition.speed=80:250:1
-gnuplot -e "data='$data/altitudes.csv'; output='$out/sweep-s1-vs-speed.svg'" scripts/plot-sweep-s1.gp
-gnuplot -e "data='$data/engines.csv'; output='$out/sweep-engines.svg'" scripts/plot-sweep-engines.gp
-gnuplot -e "data='$data/altitudes.csv'; output='$out/sweep-period.svg'" scripts/plot-sweep-period.gp
+sweep "$data/periods.csv" --vary condition.altitude=0,12000 --vary condition.speed=60:250:1
+sweep_figure s1 "$data/altitudes.csv" "$out/sweep-s1-vs-speed"
+sweep_figure engines "$data/engines.csv" "$out/sweep-engines"
+sweep_figure period "$data/periods.csv" "$out/sweep-period"
 
 # ---- the figures the README shows ----
 if [ "$readme" = 1 ]; then
@@ -82,4 +373,4 @@ if [ "$readme" = 1 ]; then
   done
 fi
 
-ls "$out"/*.svg
+ls "$out"/*.*

@@ -28,8 +28,9 @@ phugoid_cli_test(step.BadDalpha 2 "--dalpha" step configs/mirage-iii.yaml --dalp
 phugoid_cli_test(step.BadDthrust 2 "--dthrust" step configs/mirage-iii.yaml --dthrust -2)
 phugoid_cli_test(step.NoBMatrix 2 "U_alpha" step configs/airbus-linear.yaml --dthrust 0.1)
 
-# The plotting scripts run and write non-empty SVGs (skipped, with a message, without gnuplot).
+# The plotting scripts draw every figure (SVG, PNG, PDF) and any sweep's figures without a gnuplot
+# message (skipped, with a message, without gnuplot).
 add_test(NAME scripts.Plots
-         COMMAND bash -c "command -v gnuplot >/dev/null || { echo 'SKIPPED: gnuplot is not installed (scripts/install-deps.sh installs gnuplot-nox)'; exit 77; }; dir=$(mktemp -d) && scripts/plots.sh --phugoid $<TARGET_FILE:phugoid> --out \"$dir\" && n=$(ls \"$dir\"/*.svg | wc -l) && echo \"$n SVG files\" && test \"$n\" -ge 8 && for f in \"$dir\"/*.svg; do test -s \"$f\" && grep -q '</svg>' \"$f\" || { echo \"empty or truncated: $f\"; exit 1; }; done; s=$?; rm -rf \"$dir\"; exit $s"
+         COMMAND bash tests/cli/plots-test.sh $<TARGET_FILE:phugoid>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts.Plots PROPERTIES SKIP_RETURN_CODE 77)

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# scripts.Plots: scripts/plots.sh draws every figure of the shipped configs in SVG, PNG and PDF, and
+# the figures of sweeps over other keys (three altitudes, the speed alone, engines against Mach with
+# --columns), each without a gnuplot error or warning, one curve per value of the other varied key.
+# usage: tests/cli/plots-test.sh PHUGOID (from the source tree); exit 77 (skipped) without gnuplot.
+set -euo pipefail
+phugoid=$1
+command -v gnuplot >/dev/null || { echo "SKIPPED: gnuplot is not installed (scripts/install-deps.sh installs gnuplot-nox)"; exit 77; }
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+# Runs plots.sh with ARGS; fails on a non-zero exit or any message from gnuplot.
+plots() {
+  scripts/plots.sh "$@" >"$dir/log" 2>&1 || { cat "$dir/log"; fail "plots.sh $* exited non-zero"; }
+  if grep -Ei "warning|error|line [0-9]+:" "$dir/log"; then fail "gnuplot complained (above)"; fi
+}
+# A complete figure: an SVG ends with </svg>, a PNG starts with its signature, a PDF ends with %%EOF.
+complete() {
+  case $1 in
+    *.svg) grep -q '</svg>' "$1" ;;
+    *.png) [ "$(head -c 4 "$1" | od -An -c | tr -d ' ')" = "211PNG" ] ;;
+    *.pdf) head -c 5 "$1" | grep -q '%PDF-' && tail -c 64 "$1" | grep -q '%%EOF' ;;
+  esac || fail "empty or truncated: $1"
+}
+
+plots --phugoid "$phugoid" --out "$dir/all"
+for ext in svg png pdf; do
+  n=$(find "$dir/all" -name "*.$ext" | wc -l)
+  echo "$n $ext figures"
+  [ "$n" -eq 23 ] || fail "expected 23 $ext figures (6 cases x 3, 2 steps, 3 sweeps), got $n"
+done
+for f in "$dir"/all/*; do complete "$f"; done
+# Titles from the data: only the notes' case is the notes' Figure 1.
+grep -q "Figure 1" "$dir/all/mirage-iii-response-height.svg" || fail "the notes' case lost its Figure 1 title"
+if grep -l "Figure 1" "$dir"/all/*-height.svg | grep -v "/mirage-iii-response-height.svg"; then fail "Figure 1 on another case"; fi
+
+"$phugoid" sweep configs/mirage-iii.yaml --vary condition.altitude=0,5000,10000 --vary condition.speed=100:250:5 \
+  --format csv --output "$dir/altitudes.csv" || [ $? -eq 4 ]
+"$phugoid" sweep configs/mirage-iii.yaml --vary condition.altitude=0,5000,10000 --format csv --output "$dir/only-altitude.csv"
+"$phugoid" sweep configs/mirage-iii.yaml --vary condition.speed=120:250:10 --format csv --output "$dir/only-speed.csv"
+"$phugoid" sweep configs/mirage-iii.yaml --vary aircraft.engine=rocket,turbofan --vary condition.mach=0.4:0.8:0.1 \
+  --columns condition.mach,aircraft.engine,s1,a,period_s --format csv --output "$dir/no-altitude.csv"
+plots --out "$dir/sweeps" --formats svg --sweep "$dir/altitudes.csv" --sweep "$dir/only-altitude.csv" \
+  --sweep "$dir/only-speed.csv" --sweep "$dir/no-altitude.csv"
+for f in altitudes-s1 altitudes-a-T altitudes-period only-altitude-s1 only-altitude-a-T only-altitude-period \
+         only-speed-s1 only-speed-a-T only-speed-period no-altitude-s1 no-altitude-a-T; do
+  [ -s "$dir/sweeps/$f.svg" ] || fail "no figure $f.svg"
+  complete "$dir/sweeps/$f.svg"
+done
+# One legend entry per altitude of the sweep, and no other.
+for h in 0 5000 10000; do grep -q ">H = $h m<" "$dir/sweeps/altitudes-s1.svg" || fail "no curve for H = $h m"; done
+n=$(grep -c ">H = [0-9]* m<" "$dir/sweeps/altitudes-s1.svg")
+[ "$n" -eq 3 ] || fail "altitudes-s1.svg has $n altitude legend entries, not 3"
+grep -q ">turbofan<" "$dir/sweeps/no-altitude-a-T.svg" || fail "no turbofan curve"
+grep -q "against the altitude" "$dir/sweeps/only-altitude-s1.svg" || fail "only-altitude-s1.svg is not against the altitude"
+echo "all figures complete, no gnuplot messages"
