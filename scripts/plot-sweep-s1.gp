@@ -1,7 +1,7 @@
 # The aperiodic root s1 against a varied key, one curve per value of the other varied keys (notes
 # §10.4), from a `phugoid sweep --format csv` file; columns are taken by header name.
 # scripts/plots.sh --sweep CSV works out the variables below from the file (and groups its rows);
-# by hand, any sweep CSV plots against the speed as one curve:
+# by hand, a sweep over the speed alone (its rows are one curve) plots as it is:
 #   gnuplot -e "data='sweep.csv'; out='s1'" scripts/plot-sweep-s1.gp
 # Variables: data, out (path without extension), fmt (svg, png, pdf), xcol (the x column's header,
 # default speed_mps), xlabel, xcat (1: x is text, one tic per value), ng (curves: data's blocks,
