@@ -223,6 +223,7 @@ sweep_figure() {
   done < <(describe "$csv")
   local header
   header=$(head -n 1 "$csv")
+  [[ $header == *,* ]] || { echo "plots.sh: $csv has no comma-separated header (--decimal-comma or --no-header?): no $kind figure" >&2; return 0; }
   case $kind in
     s1) need="s1" ;;
     engines) need="a period_s" ;;
@@ -308,7 +309,7 @@ if [ ${#sweeps[@]} -gt 0 ]; then
     sweep_figure engines "$csv" "$out/$base-a-T"
     sweep_figure period "$csv" "$out/$base-period"
   done
-  ls "$out"/*.*
+  ls "$out"/*.* 2>/dev/null || true
   exit 0
 fi
 
