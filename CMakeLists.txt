@@ -56,6 +56,7 @@ add_library(phugoid_core STATIC
   src/core/simulate.cpp
   src/core/step.cpp
   src/core/sweep.cpp)
+target_sources(phugoid_core PRIVATE src/core/sweep_runner.cpp)
 target_include_directories(phugoid_core PUBLIC src)
 target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE Boost::headers phugoid_warnings)
 
@@ -72,6 +73,7 @@ add_library(phugoid_io STATIC
   src/io/fast_number.cpp
   src/io/sweep_spec.cpp
   src/io/sweep_output.cpp)
+target_sources(phugoid_io PRIVATE src/io/atomic_file.cpp src/io/sweep_sink.cpp)
 target_include_directories(phugoid_io PUBLIC src)
 target_link_libraries(phugoid_io PUBLIC phugoid_core fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp phugoid_warnings)

@@ -18,6 +18,8 @@ add_executable(phugoid_tests
   test_step.cpp
   test_fuzz_regressions.cpp
   test_sweep.cpp
+  test_sweep_runner.cpp
+  test_atomic_file.cpp
   test_hazards.cpp
   fuzz/harness.cpp)
 target_include_directories(phugoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -48,18 +48,10 @@ int run_analyze(const AnalyzeOptions& o, Streams s) {
     const Case c = io::load_case(sources, overrides);
     const Analysis an = analyze(c);
 
-    std::string text;
-    switch (resolve_format(o.output, s.stdout_is_terminal)) {
-        case Format::table: text = io::analysis_text(c, an); break;
-        case Format::json: text = io::analysis_json(an).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n'; break;
-        case Format::csv: {
-            io::CsvOptions csv;
-            if (o.precision > 0) csv.precision = o.precision;
-            text = io::to_csv(o.table == "responses" ? io::responses_table(an) : io::summary_table({&an}), csv);
-            break;
-        }
-    }
-    write_output(text, o.output, s.out);
+    write_rendered({[&] { return io::analysis_text(c, an); },
+                    [&] { return o.table == "responses" ? io::responses_table(an) : io::summary_table({&an}); },
+                    [&] { return io::analysis_json(an); }},
+                   o.precision, o.output, s);
     if (!an.ok()) {
         s.err << fmt::format("phugoid: error: {}: no trim at H = {} m, V = {} m/s: {}\n", fmt::join(o.files, " + "),
                              io::format_significant(an.atmosphere->altitude_m, 6),

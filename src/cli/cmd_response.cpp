@@ -120,20 +120,10 @@ int run_response(const ResponseOptions& o, Streams s) {
     request.integrator.tolerance = o.tolerance;
     const ResponseRun run = response_run(l.c, l.analysis, request);
 
-    std::string text;
-    switch (resolve_format(o.output, s.stdout_is_terminal)) {
-        case Format::table: text = io::response_text(l.analysis, run, o.perturbation); break;
-        case Format::json:
-            text = io::response_json(l.analysis, run, o.perturbation).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
-            break;
-        case Format::csv: {
-            io::CsvOptions csv;
-            if (o.precision > 0) csv.precision = o.precision;
-            text = io::to_csv(io::response_table(l.analysis, run), csv);
-            break;
-        }
-    }
-    write_output(text, o.output, s.out);
+    write_rendered({[&] { return io::response_text(l.analysis, run, o.perturbation); },
+                    [&] { return io::response_table(l.analysis, run); },
+                    [&] { return io::response_json(l.analysis, run, o.perturbation); }},
+                   o.precision, o.output, s);
     return exit_ok;
 }
 

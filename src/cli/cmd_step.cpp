@@ -83,20 +83,9 @@ int run_step(const StepOptions& o, Streams s) {
     request.integrator.tolerance = o.tolerance;
     const StepRun run = step_run(l.c, l.analysis, request);
 
-    std::string text;
-    switch (resolve_format(o.output, s.stdout_is_terminal)) {
-        case Format::table: text = io::step_text(l.c, l.analysis, run); break;
-        case Format::json:
-            text = io::step_json(l.analysis, run).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
-            break;
-        case Format::csv: {
-            io::CsvOptions csv;
-            if (o.precision > 0) csv.precision = o.precision;
-            text = io::to_csv(io::step_table(l.analysis, run), csv);
-            break;
-        }
-    }
-    write_output(text, o.output, s.out);
+    write_rendered({[&] { return io::step_text(l.c, l.analysis, run); }, [&] { return io::step_table(l.analysis, run); },
+                    [&] { return io::step_json(l.analysis, run); }},
+                   o.precision, o.output, s);
     return exit_ok;
 }
 

@@ -1,10 +1,15 @@
 // Where a command's output goes, and in which format.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "cli/app.hpp"
+#include "io/number_format.hpp"
 #include "io/units.hpp"
 
 namespace CLI {
@@ -34,5 +39,16 @@ double option_quantity(const std::string& option, const std::string& text, io::D
 // Writes text to the --output file atomically (a temporary file in the same directory, renamed
 // over the target only once complete), or to `out`. Throws io::IoError on failure.
 void write_output(const std::string& text, const OutputOptions& options, std::ostream& out);
+
+// A command's result in each format: a table's text, the io::Table of its CSV, its JSON.
+struct Renderers {
+    std::function<std::string()> table;
+    std::function<io::Table()> csv;
+    std::function<nlohmann::json()> json;
+};
+
+// Renders in the format resolve_format picks (CSV with `precision` significant digits, 0: the
+// shortest round-trip; JSON indented by 2) and writes the text as write_output does.
+void write_rendered(const Renderers& renderers, int precision, const OutputOptions& options, Streams streams);
 
 }  // namespace phugoid::cli

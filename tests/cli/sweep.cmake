@@ -19,3 +19,9 @@ add_test(NAME cli.sweep_closed_pipe
 add_test(NAME cli.sweep_closed_pipe_sigpipe_ignored
          COMMAND bash -c "trap '' PIPE; err=$(mktemp); $<TARGET_FILE:phugoid> sweep ${M} --vary condition.altitude=0:14985:15 --vary condition.speed=150:299.85:0.15 --format csv 2>$err | head -n 3 >/dev/null; codes=(\${PIPESTATUS[@]}); status=0; test \${codes[0]} -eq 0 || { echo \"exit code \${codes[0]}\"; status=1; }; test ! -s $err || { cat $err; status=1; }; rm -f $err; exit $status"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Regression guard: an interrupted 4-million-point `sweep --output` left a 313 MB temporary file.
+foreach(signal INT TERM HUP)
+  add_test(NAME cli.sweep_interrupted_${signal}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_interrupt.sh $<TARGET_FILE:phugoid> ${signal}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()

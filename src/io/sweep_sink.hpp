@@ -1,0 +1,80 @@
+// Where the rows of a sweep stream to (standard output or an --output file), and the progress
+// shown on a terminal meanwhile.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <iosfwd>
+#include <span>
+#include <string>
+#include <utility>
+
+#include "core/case.hpp"
+#include "core/sweep.hpp"
+#include "io/atomic_file.hpp"
+
+namespace phugoid::io {
+
+// The reader of standard output has gone (`phugoid sweep ... | head`): the sweep stops quietly.
+struct BrokenPipe {};
+
+class SweepSink {
+public:
+    virtual ~SweepSink() = default;
+    // Throws IoError on failure, BrokenPipe when the reader has gone.
+    virtual void write(const char* data, std::size_t size) = 0;
+    // The output is complete (the file renamed over the target).
+    virtual void finish() = 0;
+};
+
+class StreamSink final : public SweepSink {
+public:
+    explicit StreamSink(std::ostream& out) : out_(out) {}
+    void write(const char* data, std::size_t size) override;
+    void finish() override;
+
+private:
+    void check();
+    std::ostream& out_;
+};
+
+// The --output file, through an AtomicFile: a failed or interrupted sweep leaves the previous file.
+class FileSink final : public SweepSink {
+public:
+    explicit FileSink(std::string path) : file_(std::move(path)) {}
+    void write(const char* data, std::size_t size) override { file_.write(data, size); }
+    // No fsync(): the rename alone makes the file atomic for a failed run (the contract), and an
+    // fsync of a 234 MB sweep waits for the disk for about 0.2 s, 40 % of the whole run.
+    void finish() override { file_.commit(false); }
+
+private:
+    AtomicFile file_;
+};
+
+// "\r45% (450000 of 1000000 points)" on a terminal's standard error, at most every 0.5 s; err
+// null: nothing shown.
+class Progress {
+public:
+    Progress(std::ostream* err, std::size_t total) : err_(err), total_(total) {}
+    void update(std::size_t done);
+    // Erases the line, if one was shown.
+    void clear();
+
+private:
+    std::ostream* err_;
+    std::size_t total_;
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+    bool shown_ = false;
+};
+
+struct SweepAxis;
+class SweepFormatter;
+
+// The sweep of base over the axes (the points of grid), its rows formatted by copies of formatter
+// on up to `threads` threads and written to sink in order, the header first; then the progress
+// line cleared and the sink finished. Returns the number of points without trim. Throws what the
+// sink throws (IoError, BrokenPipe) and what a point throws.
+std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, const Grid& grid,
+                         const SweepFormatter& formatter, std::size_t threads, SweepSink& sink, Progress& progress);
+
+}  // namespace phugoid::io
