@@ -22,12 +22,6 @@
 #include "io/sweep_spec.hpp"
 
 namespace phugoid::cli {
-namespace {
-
-bool stderr_is_terminal(const std::ostream& err) { return &err == &std::cerr && ::isatty(STDERR_FILENO) == 1; }
-
-}  // namespace
-
 int available_cores() {
     cpu_set_t set;
     CPU_ZERO(&set);
@@ -127,18 +121,15 @@ int run_sweep(const SweepOptions& o, Streams s) {
     format.decimal_comma = o.decimal_comma;
     const io::SweepFormatter formatter(io::sweep_columns(axes, o.columns), format, axes);
 
-    std::unique_ptr<io::SweepSink> sink;
-    if (o.output.path.empty())
-        sink = std::make_unique<io::StreamSink>(s.out);
-    else
-        sink = std::make_unique<io::FileSink>(o.output.path);
+    const std::unique_ptr<io::SweepSink> sink = io::sweep_sink(o.output.path, s.out);
     // Progress only where someone watches it and the rows do not already show it (they go to a
     // file or a pipe, not to the same terminal).
-    const bool watched = stderr_is_terminal(s.err) && (!o.output.path.empty() || !s.stdout_is_terminal);
+    const bool watched = &s.err == &std::cerr && ::isatty(STDERR_FILENO) == 1 &&
+                         (!o.output.path.empty() || !s.stdout_is_terminal);
     io::Progress progress(watched ? &s.err : nullptr, grid.size());
-    const auto threads = static_cast<std::size_t>(o.threads > 0 ? o.threads : available_cores());
     std::size_t failed = 0;
     try {
+        const auto threads = static_cast<std::size_t>(o.threads > 0 ? o.threads : available_cores());
         failed = io::stream_sweep(base, axes, grid, formatter, threads, *sink, progress);
     } catch (const io::BrokenPipe&) {
         return exit_ok;

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <memory>
 #include <ostream>
 #include <vector>
 
@@ -32,6 +33,11 @@ void StreamSink::check() {
     if (out_) return;
     if (errno == EPIPE) throw BrokenPipe{};
     throw IoError("cannot write to standard output" + (errno != 0 ? ": " + std::string(std::strerror(errno)) : ""));
+}
+
+std::unique_ptr<SweepSink> sweep_sink(const std::string& path, std::ostream& out) {
+    if (path.empty()) return std::make_unique<StreamSink>(out);
+    return std::make_unique<FileSink>(path);
 }
 
 void Progress::update(std::size_t done) {

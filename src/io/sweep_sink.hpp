@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstddef>
 #include <iosfwd>
+#include <memory>
 #include <span>
 #include <string>
 #include <utility>
@@ -50,6 +51,9 @@ public:
 private:
     AtomicFile file_;
 };
+
+// The --output file, or `out` for an empty path.
+std::unique_ptr<SweepSink> sweep_sink(const std::string& path, std::ostream& out);
 
 // "\r45% (450000 of 1000000 points)" on a terminal's standard error, at most every 0.5 s; err
 // null: nothing shown.
