@@ -29,9 +29,6 @@ ChunkSchedule::ChunkSchedule(std::size_t points, std::size_t slots) : state_(std
 
 ChunkSchedule::~ChunkSchedule() = default;
 
-std::size_t ChunkSchedule::chunks() const { return state_->chunks; }
-std::size_t ChunkSchedule::slots() const { return state_->ready.size(); }
-
 std::optional<SweepChunk> ChunkSchedule::next() {
     State& s = *state_;
     std::unique_lock lock(s.mutex);

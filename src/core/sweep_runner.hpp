@@ -38,8 +38,6 @@ public:
     ChunkSchedule(const ChunkSchedule&) = delete;
     ChunkSchedule& operator=(const ChunkSchedule&) = delete;
 
-    std::size_t chunks() const;
-    std::size_t slots() const;
     // The next chunk to compute, once its slot (index % slots()) is free; nullopt when every
     // chunk is taken or the run has stopped.
     std::optional<SweepChunk> next();
