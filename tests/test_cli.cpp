@@ -101,6 +101,37 @@ TEST(Cli, FailedOutputLeavesThePreviousFileUntouched) {
     EXPECT_EQ(read_file(file), "previous\n");
 }
 
+TEST(Cli, EveryCommandKeepsTheOutputFilesModeAndWritesDevicesInPlace) {
+    // One writer for all: response, step and atmosphere as analyze and sweep.
+    const fs::path dir = scratch_dir("output-mode");
+    const fs::path file = dir / "out.csv";
+    const std::vector<std::vector<std::string>> commands = {
+        {"analyze", config("mirage-iii.yaml")},
+        {"response", config("mirage-iii.yaml")},
+        {"atmosphere", "--to", "1000", "--step", "500"},
+        {"sweep", config("mirage-iii.yaml"), "--vary", "condition.speed=200,250"}};
+    for (std::vector<std::string> args : commands) {
+        std::ofstream(file) << "previous\n";
+        fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+        args.insert(args.end(), {"--output", file.string()});
+        const Result r = run(args);
+        EXPECT_EQ(r.code, 0) << args[0] << ": " << r.err;
+        EXPECT_NE(read_file(file), "previous\n") << args[0];
+        EXPECT_EQ(fs::status(file).permissions(), fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read)
+            << args[0];
+        std::size_t entries = 0;
+        for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+        EXPECT_EQ(entries, 1u) << args[0] << ": no temporary file left behind";
+        if (fs::exists("/dev/full")) {
+            args.back() = "/dev/full";
+            const Result full = run(args);
+            EXPECT_EQ(full.code, 1) << args[0];
+            EXPECT_NE(full.err.find("cannot write /dev/full: No space left on device"), std::string::npos) << full.err;
+            EXPECT_TRUE(fs::is_character_file("/dev/full"));
+        }
+    }
+}
+
 TEST(Cli, UnwritableOutputExitsOne) {
     const Result r = run({"analyze", config("mirage-iii.yaml"), "--output", "/nonexistent-dir/out.csv"});
     EXPECT_EQ(r.code, 1);
