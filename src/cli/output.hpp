@@ -36,8 +36,8 @@ Format resolve_format(const OutputOptions& options, bool stdout_is_terminal);
 // case files' grammar (io/units.hpp). Throws io::InputError naming the option.
 double option_quantity(const std::string& option, const std::string& text, io::Dimension dimension);
 
-// Writes text to the --output file atomically (a temporary file in the same directory, renamed
-// over the target only once complete), or to `out`. Throws io::IoError on failure.
+// Writes text to the --output file through io::AtomicFile (a temporary file in the same directory,
+// renamed over the target only once complete), or to `out`. Throws io::IoError on failure.
 void write_output(const std::string& text, const OutputOptions& options, std::ostream& out);
 
 // A command's result in each format: a table's text, the io::Table of its CSV, its JSON.
