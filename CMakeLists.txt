@@ -55,6 +55,8 @@ add_library(phugoid_core STATIC
   src/core/history.cpp
   src/core/simulate.cpp
   src/core/step.cpp
+  src/core/settling.cpp
+  src/core/retrim.cpp
   src/core/sweep.cpp)
 target_include_directories(phugoid_core PUBLIC src)
 target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE Boost::headers phugoid_warnings)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace phugoid {
 
@@ -60,35 +59,35 @@ DecayTables decay_tables(const Roots& r) {
     for (double minutes : {1.0, 2.0, 3.0, 4.0, 10.0, 20.0})
         d.aperiodic.push_back({60.0 * minutes, 0.0, std::exp(r.s1 * 60.0 * minutes)});
     if (r.kind == RootsKind::oscillatory && r.b > 0.0) {
-        const double T = 2.0 * std::numbers::pi / r.b;
+        const double T = reference_time(r);
         for (double n : {1.0, 2.0, 3.0, 5.0}) d.phugoid.push_back({n * T, n, std::exp(r.a * n * T)});
     }
     return d;
 }
 
+Simulation nonlinear_history(const Case& c, const Analysis& an, const Eigen::Vector3d& x0, const Eigen::Vector2d& control,
+                             const std::vector<double>& times, const std::vector<Eigen::Vector3d>& linear,
+                             IntegratorOptions options) {
+    const LinearModel& model = *an.model;
+    if (!(options.motion_scale > 0.0)) {
+        double scale = 0.0;
+        for (const Eigen::Vector3d& x : linear) scale = std::max(scale, scaled_size(x, model.speed_mps, model.gravity_mps2));
+        options.motion_scale = scale;
+    }
+    return simulate(*c.aircraft, *c.condition, *an.trim, x0, control, times, options);
+}
+
 ResponseRun response_run(const Case& c, const Analysis& an, const ResponseRequest& req) {
     ResponseRun run;
-    const LinearModel& model = *an.model;
-    const Eigen::Matrix3d A = model.A();
-    run.x0 = perturbation_state(c.perturbations[req.perturbation], model.speed_mps);
-    run.response = free_response(A, an.roots, run.x0);
-    run.default_grid = default_time_grid(an.roots);
-    run.default_used = !req.grid.has_value();
-    run.grid = req.grid.value_or(run.default_grid.grid);
-    run.times = grid_times(run.grid);
+    static_cast<HistoryGrid&>(run) = history_grid(an.roots, req.grid);
+    run.x0 = perturbation_state(c.perturbations[req.perturbation], an.model->speed_mps);
+    run.response = free_response(an.model->A(), an.roots, run.x0);
     run.linear = linear_history(run.response, run.times);
     run.linear_peaks = peaks(run.linear.total, run.times);
     run.decay = decay_tables(an.roots);
     if (!req.nonlinear) return run;
 
-    IntegratorOptions integrator = req.integrator;
-    if (!(integrator.motion_scale > 0.0)) {
-        double scale = 0.0;
-        for (const Eigen::Vector3d& x : run.linear.total)
-            scale = std::max(scale, scaled_size(x, model.speed_mps, model.gravity_mps2));
-        integrator.motion_scale = scale;
-    }
-    run.nonlinear = simulate(*c.aircraft, *c.condition, *an.trim, run.x0, Eigen::Vector2d::Zero(), run.times, integrator);
+    run.nonlinear = nonlinear_history(c, an, run.x0, Eigen::Vector2d::Zero(), run.times, run.linear.total, req.integrator);
     const std::vector<Eigen::Vector3d>& nl = run.nonlinear->states;
     run.nonlinear_peaks = peaks(nl, run.times);
     std::vector<Eigen::Vector3d> difference(nl.size());

@@ -53,20 +53,28 @@ struct DecayTables {
 };
 DecayTables decay_tables(const Roots& roots);
 
-struct ResponseRequest {
-    std::size_t perturbation = 0;  // 0-based index into the case's perturbations
+// What a history run (phugoid response, phugoid step) is asked for besides its initial state.
+struct HistoryOptions {
     std::optional<TimeGrid> grid;  // default_time_grid when absent
     bool nonlinear = false;
     IntegratorOptions integrator;  // motion_scale is set from the linear history when 0
 };
 
-struct ResponseRun {
+// The nonlinear equations (1) integrated from x0 with the control held, sampled at `times`; a
+// motion scale of 0 in the options becomes the largest scaled size of the linear history.
+// Precondition: c.aircraft, c.condition and analysis.trim are set (not a linear-model case).
+Simulation nonlinear_history(const Case& c, const Analysis& analysis, const Eigen::Vector3d& x0,
+                             const Eigen::Vector2d& control, const std::vector<double>& times,
+                             const std::vector<Eigen::Vector3d>& linear, IntegratorOptions options);
+
+struct ResponseRequest : HistoryOptions {
+    std::size_t perturbation = 0;  // 0-based index into the case's perturbations
+};
+
+// The grid's fields (default_grid, grid, default_used, times) come from HistoryGrid.
+struct ResponseRun : HistoryGrid {
     Eigen::Vector3d x0 = Eigen::Vector3d::Zero();
     FreeResponse response;
-    DefaultTimeGrid default_grid;  // what the default would be (and its rule)
-    TimeGrid grid;                 // what was used
-    bool default_used = true;
-    std::vector<double> times;
     LinearHistory linear;
     std::array<Peak, 3> linear_peaks;
     std::optional<Simulation> nonlinear;  // with request.nonlinear

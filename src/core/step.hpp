@@ -18,9 +18,12 @@
 
 #include "core/analysis.hpp"
 #include "core/case.hpp"
+#include "core/history.hpp"
 #include "core/linear_model.hpp"
 #include "core/modes.hpp"
 #include "core/response.hpp"
+#include "core/retrim.hpp"
+#include "core/settling.hpp"
 #include "core/simulate.hpp"
 #include "core/time_grid.hpp"
 #include "core/trim.hpp"
@@ -51,58 +54,24 @@ StepResponse step_response(const LinearModel& model, const Roots& roots, const E
 // X(t) = steady_state + rates t + transient(t).
 Eigen::Vector3d evaluate(const StepResponse& response, double t_s);
 
-// Per variable: how it gets to its new value. The reference size of a variable is its change
-// |x_ss - x0| or, when that is 0 (gamma from a level trim), its largest excursion |x - x_ss|.
-struct StepMetrics {
-    double change = 0.0;           // x_ss - x0 (0 for a ramping component)
-    double reference = 0.0;        // |change|, or the largest excursion when the change is 0
-    // The extreme value in the direction of the change (of |x - x_ss| when the change is 0) and
-    // when; absent for a ramp, and when x approaches x_ss without passing it (the peak is x_ss at
-    // t -> infinity).
-    std::optional<double> peak_value, peak_time_s;
-    // (peak - x_ss)/change when the peak passes x_ss, else 0; absent when the change is 0.
-    std::optional<double> overshoot;
-    // The last time |x - x_ss| exceeds 5 % of the reference: after it the variable stays within 5 %.
-    // Absent when it does not settle (a ramp, an unstable or neutral transient mode).
-    std::optional<double> settling_time_s;
-};
-inline constexpr double settling_band = 0.05;
+// The metrics (settling.hpp) of the step response's variables that settle.
 std::array<StepMetrics, 3> step_metrics(const StepResponse& response);
 
-// The nonlinear equilibrium at the new settings (alpha_e + dalpha, thrust x (1 + dF_hat)):
-// dV/dt = 0 and dgamma/dt = 0 at gamma = 0 solved for the speed and the height (2-D Newton from
-// the linear X_ss, damped by backtracking, kept within V > 5 % V_e and the ISA's range). With
-// constant density (no equilibrium height) it solves for the steady climb (speed and gamma) instead.
-enum class RetrimStatus { ok, not_converged, no_equilibrium };
-struct Retrim {
-    RetrimStatus status = RetrimStatus::no_equilibrium;
-    std::string message;
-    Eigen::Vector3d state = Eigen::Vector3d::Zero();  // (dV/V_e, dH [m], gamma) at the new equilibrium
-    bool climb = false;       // constant density: a steady climb (state(1) is 0, rates below)
-    double climb_rate_mps = 0.0;
-    int iterations = 0;
-    double residual = 0.0;    // max(|dV/dt|, V |dgamma/dt|)/g at the solution
-};
+// The nonlinear re-trim (retrim.hpp) from the linear steady state: a level re-trim when A is
+// regular, a steady climb when only the height ramps (constant density), else no equilibrium.
 Retrim nonlinear_retrim(const Aircraft& aircraft, const Condition& condition, const TrimResult& trim,
                         const Eigen::Vector2d& control, const StepResponse& linear);
 
-struct StepRequest {
+struct StepRequest : HistoryOptions {
     Eigen::Vector2d control = Eigen::Vector2d::Zero();  // (dalpha [rad], dF/F_e)
     std::optional<std::size_t> perturbation;            // 0-based; absent: start at trim
-    std::optional<TimeGrid> grid;                       // default_time_grid when absent
-    bool nonlinear = false;
-    IntegratorOptions integrator;  // motion_scale is set from the linear history when 0
 };
 
-struct StepRun {
+// The grid's fields (default_grid, grid, default_used, times) come from HistoryGrid.
+struct StepRun : HistoryGrid {
     StepResponse response;
     std::array<StepMetrics, 3> metrics{};
-    // The largest settling time of the components that settle; absent if one of them never does.
-    std::optional<double> settling_time_s;
-    DefaultTimeGrid default_grid;
-    TimeGrid grid;
-    bool default_used = true;
-    std::vector<double> times;
+    std::optional<double> settling_time_s;  // settling_time(): every variable that settles
     std::vector<Eigen::Vector3d> history;  // linear X(t)
     std::optional<Simulation> nonlinear;
     std::optional<Retrim> retrim;

@@ -5,18 +5,20 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/sweep.hpp"
+
 namespace phugoid {
 namespace {
 
 constexpr double ln100 = 4.605170185988091;  // ln(100): an amplitude down to 1 %
+
+}  // namespace
 
 double reference_time(const Roots& r) {
     if (r.kind == RootsKind::oscillatory && r.b > 0.0) return 2.0 * std::numbers::pi / r.b;
     const double fastest = std::max({std::abs(r.s1), std::abs(r.s2), std::abs(r.s3)});
     return fastest > 0.0 ? 2.0 * std::numbers::pi / fastest : 100.0;
 }
-
-}  // namespace
 
 double nice_step_below(double x) {
     const double decade = std::pow(10.0, std::floor(std::log10(x)));
@@ -58,7 +60,11 @@ DefaultTimeGrid default_time_grid(const Roots& r) {
     return d;
 }
 
-double grid_point_count(const TimeGrid& g) { return std::ceil(g.t_end_s / g.dt_s - 1e-9) + 1.0; }
+double grid_point_count(const TimeGrid& g) {
+    const double on_grid = range_count(0.0, g.t_end_s, g.dt_s);
+    // Within a billionth of a step of the last grid point, t_end is that point.
+    return g.t_end_s - (on_grid - 1.0) * g.dt_s > 1e-9 * g.dt_s ? on_grid + 1.0 : on_grid;
+}
 
 std::vector<double> grid_times(const TimeGrid& g) {
     const auto n = static_cast<std::size_t>(grid_point_count(g));
@@ -66,6 +72,15 @@ std::vector<double> grid_times(const TimeGrid& g) {
     for (std::size_t k = 0; k + 1 < n; ++k) t[k] = static_cast<double>(k) * g.dt_s;
     t[n - 1] = g.t_end_s;
     return t;
+}
+
+HistoryGrid history_grid(const Roots& roots, const std::optional<TimeGrid>& requested) {
+    HistoryGrid h;
+    h.default_grid = default_time_grid(roots);
+    h.default_used = !requested.has_value();
+    h.grid = requested.value_or(h.default_grid.grid);
+    h.times = grid_times(h.grid);
+    return h;
 }
 
 std::string describe(const DefaultTimeGrid& d) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,10 @@ inline constexpr double default_steps_per_period = 40.0;
 // The most samples a grid may have (CLI input beyond it is rejected).
 inline constexpr std::size_t max_grid_points = 1'000'000;
 
+// The reference time of a set of roots: the period T = 2 pi/b, or with three real roots 2 pi over
+// the largest |root|; 100 s when every root is 0.
+double reference_time(const Roots& roots);
+
 // The largest 1, 2, 2.5 or 5 x 10^k not above x (x > 0): a step that reads well in a table.
 double nice_step_below(double x);
 
@@ -54,8 +59,19 @@ DefaultTimeGrid default_time_grid(const Roots& roots);
 // that no rounding accumulates). Precondition: 0 < dt, 0 < t_end, t_end/dt < max_grid_points.
 std::vector<double> grid_times(const TimeGrid& grid);
 
-// Number of samples grid_times would return (for validation before allocating).
+// Number of samples grid_times would return (for validation before allocating): the points of
+// 0:dt:t_end (range_count), and t_end itself when it falls between two of them.
 double grid_point_count(const TimeGrid& grid);
+
+// The time grid of a history run (phugoid response, phugoid step): the one asked for, or the
+// default for the roots.
+struct HistoryGrid {
+    DefaultTimeGrid default_grid;  // what the default would be (and its rule)
+    TimeGrid grid;                 // what was used
+    bool default_used = true;
+    std::vector<double> times;
+};
+HistoryGrid history_grid(const Roots& roots, const std::optional<TimeGrid>& requested);
 
 // A short human description of the rule, e.g. "both modes decay to 1 %: ln(100)/|s1| = 1313 s".
 std::string describe(const DefaultTimeGrid& grid);

@@ -4,12 +4,13 @@
 
 #include <fmt/format.h>
 
+#include "core/constants.hpp"
 #include "io/render.hpp"
 
 namespace phugoid::io {
 namespace {
 
-constexpr double rad_to_deg = 180.0 / std::numbers::pi;
+constexpr double rad_to_deg = constants::rad_deg;
 constexpr int digits = 6;
 
 using Row = std::vector<Cell>;

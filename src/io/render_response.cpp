@@ -3,17 +3,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+#include <functional>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
+
+#include "core/constants.hpp"
 
 namespace phugoid::io {
 namespace {
 
 using nlohmann::json;
-constexpr double rad_to_deg = 180.0 / std::numbers::pi;
+using constants::rad_deg;
 constexpr int digits = 6;
 
 // One output form of a state variable: dV_hat, dV_mps, dH_m, gamma_rad, gamma_deg.
@@ -22,17 +25,51 @@ struct Form {
     Eigen::Index var;
     double factor;
     const char* label;  // for the human table
+    bool read;          // a form a person reads (m/s, m and degrees): in the sampled history
+    bool summary;       // in the step's tables
 };
 
 std::vector<Form> forms(double speed_mps) {
-    return {{"dV_hat", 0, 1.0, "ΔV/V_e"},
-            {"dV_mps", 0, speed_mps, "ΔV [m/s]"},
-            {"dH_m", 1, 1.0, "ΔH [m]"},
-            {"gamma_rad", 2, 1.0, "γ [rad]"},
-            {"gamma_deg", 2, rad_to_deg, "γ [deg]"}};
+    return {{"dV_hat", 0, 1.0, "ΔV/V_e", false, true},
+            {"dV_mps", 0, speed_mps, "ΔV [m/s]", true, true},
+            {"dH_m", 1, 1.0, "ΔH [m]", true, true},
+            {"gamma_rad", 2, 1.0, "γ [rad]", false, false},
+            {"gamma_deg", 2, rad_deg, "γ [deg]", true, true}};
 }
-// The forms a person reads: m/s, m and degrees.
-const std::size_t human_forms[] = {1, 2, 4};
+
+// A column of a history table: its name and its cell at sample k.
+struct Column {
+    std::string name;
+    std::function<Cell(std::size_t)> at;
+};
+
+Table history_table(const std::vector<Column>& columns, std::size_t samples) {
+    Table t;
+    for (const Column& c : columns) t.header.push_back(c.name);
+    t.rows.resize(samples);
+    for (std::size_t k = 0; k < samples; ++k) {
+        t.rows[k].reserve(columns.size());
+        for (const Column& c : columns) t.rows[k].push_back(c.at(k));
+    }
+    return t;
+}
+
+// Form f of the history x: empty cells where x has no sample k (after an early stop, or no shares).
+Column form_column(std::string name, const std::vector<Eigen::Vector3d>& x, const Form& f) {
+    return {std::move(name), [&x, f](std::size_t k) { return k < x.size() ? Cell(x[k](f.var) * f.factor) : Cell(); }};
+}
+
+// t_s, then each form of the linear history x.
+std::vector<Column> linear_columns(const std::vector<Form>& fs, const std::vector<double>& times,
+                                   const std::vector<Eigen::Vector3d>& x) {
+    std::vector<Column> columns{{"t_s", [&times](std::size_t k) { return Cell(times[k]); }}};
+    for (const Form& f : fs) columns.push_back(form_column(f.name, x, f));
+    return columns;
+}
+
+void add_nonlinear_columns(std::vector<Column>& columns, const std::vector<Form>& fs, const Simulation& sim) {
+    for (const Form& f : fs) columns.push_back(form_column(std::string(f.name) + "_nonlinear", sim.states, f));
+}
 
 std::string number(double x) { return format_significant(x, digits); }
 
@@ -54,19 +91,20 @@ json columns_json(const Table& t) {
 
 json state_json(const Eigen::Vector3d& x) { return {{"V_hat", x(0)}, {"H_m", x(1)}, {"gamma_rad", x(2)}}; }
 
-json grid_json(const TimeGrid& grid, const DefaultTimeGrid& d, bool default_used, std::size_t samples) {
-    return {{"t_end_s", grid.t_end_s},
-            {"dt_s", grid.dt_s},
-            {"samples", samples},
-            {"default", default_used},
-            {"default_t_end_s", d.grid.t_end_s},
-            {"default_dt_s", d.grid.dt_s},
-            {"default_rule", describe(d)}};
+json grid_json(const HistoryGrid& h) {
+    return {{"t_end_s", h.grid.t_end_s},
+            {"dt_s", h.grid.dt_s},
+            {"samples", h.times.size()},
+            {"default", h.default_used},
+            {"default_t_end_s", h.default_grid.grid.t_end_s},
+            {"default_dt_s", h.default_grid.grid.dt_s},
+            {"default_rule", describe(h.default_grid)}};
 }
 
-std::string grid_text(const TimeGrid& grid, const DefaultTimeGrid& d, bool default_used, std::size_t samples) {
-    std::string text = fmt::format("Time grid: 0 to {} s by {} s, {} samples", number(grid.t_end_s), number(grid.dt_s), samples);
-    if (default_used) text += fmt::format(" (default horizon: {})", describe(d));
+std::string grid_text(const HistoryGrid& h) {
+    std::string text =
+        fmt::format("Time grid: 0 to {} s by {} s, {} samples", number(h.grid.t_end_s), number(h.grid.dt_s), h.times.size());
+    if (h.default_used) text += fmt::format(" (default horizon: {})", describe(h.default_grid));
     return text + '\n';
 }
 
@@ -101,14 +139,6 @@ std::string integrator_text(const Simulation& sim) {
     return text;
 }
 
-// Appends the *_nonlinear cells of sample k (empty after an early stop).
-void append_nonlinear(std::vector<Cell>& row, const std::vector<Form>& fs, const Simulation& sim, std::size_t k) {
-    for (const Form& f : fs) {
-        if (k < sim.states.size()) row.emplace_back(sim.states[k](f.var) * f.factor);
-        else row.emplace_back(std::monostate{});
-    }
-}
-
 // Every `stride`-th sample and the last one, at most about 20 rows: the history a person reads.
 std::vector<std::size_t> sampled_rows(std::size_t n) {
     std::vector<std::size_t> rows;
@@ -119,9 +149,26 @@ std::vector<std::size_t> sampled_rows(std::size_t n) {
     return rows;
 }
 
-Table sampled_history(const Table& full, const std::vector<std::string>& headings, const std::vector<std::size_t>& columns) {
+// The history a person reads: t and the forms marked `read`, linear then (from a run with the
+// nonlinear columns) nonlinear, taken from the full table by column name.
+Table sampled_history(const Table& full, const std::vector<Form>& fs, bool nonlinear) {
+    std::vector<std::string> names{"t_s"};
     Table t;
-    t.header = headings;
+    t.header.emplace_back("t [s]");
+    for (const Form& f : fs)
+        if (f.read) {
+            names.emplace_back(f.name);
+            t.header.emplace_back(f.label);
+        }
+    if (nonlinear)
+        for (const Form& f : fs)
+            if (f.read) {
+                names.push_back(std::string(f.name) + "_nonlinear");
+                t.header.push_back(std::string(f.label) + " nonlinear");
+            }
+    std::vector<std::size_t> columns;
+    for (const std::string& name : names)
+        columns.push_back(static_cast<std::size_t>(std::find(full.header.begin(), full.header.end(), name) - full.header.begin()));
     for (std::size_t k : sampled_rows(full.rows.size())) {
         auto& row = t.rows.emplace_back();
         for (std::size_t j : columns) row.push_back(full.rows[k][j]);
@@ -131,7 +178,7 @@ Table sampled_history(const Table& full, const std::vector<std::string>& heading
 
 std::string initial_text(const Eigen::Vector3d& x0, double V) {
     return fmt::format("ΔV = {} m/s (ΔV/V_e = {}), ΔH = {} m, γ = {} deg", number(x0(0) * V), number(x0(0)), number(x0(1)),
-                       number(x0(2) * rad_to_deg));
+                       number(x0(2) * rad_deg));
 }
 
 // A share as a percentage, 3 significant digits, without an exponent: "0.271 %", "1897 %".
@@ -148,33 +195,13 @@ std::string four(double x) { return fmt::format("{:#.4g}", x); }
 
 Table response_table(const Analysis& an, const ResponseRun& run) {
     const std::vector<Form> fs = forms(an.model->speed_mps);
-    Table t;
-    t.header.emplace_back("t_s");
-    for (const Form& f : fs) t.header.emplace_back(f.name);
+    std::vector<Column> columns = linear_columns(fs, run.times, run.linear.total);
     for (const Form& f : fs) {
-        t.header.push_back(std::string(f.name) + "_aperiodic");
-        t.header.push_back(std::string(f.name) + "_oscillatory");
+        columns.push_back(form_column(std::string(f.name) + "_aperiodic", run.linear.aperiodic, f));
+        columns.push_back(form_column(std::string(f.name) + "_oscillatory", run.linear.oscillatory, f));
     }
-    if (run.nonlinear)
-        for (const Form& f : fs) t.header.push_back(std::string(f.name) + "_nonlinear");
-    const bool shares = !run.linear.aperiodic.empty();
-    for (std::size_t k = 0; k < run.times.size(); ++k) {
-        auto& row = t.rows.emplace_back();
-        row.reserve(t.header.size());
-        row.emplace_back(run.times[k]);
-        for (const Form& f : fs) row.emplace_back(run.linear.total[k](f.var) * f.factor);
-        for (const Form& f : fs) {
-            if (shares) {
-                row.emplace_back(run.linear.aperiodic[k](f.var) * f.factor);
-                row.emplace_back(run.linear.oscillatory[k](f.var) * f.factor);
-            } else {
-                row.emplace_back(std::monostate{});
-                row.emplace_back(std::monostate{});
-            }
-        }
-        if (run.nonlinear) append_nonlinear(row, fs, *run.nonlinear, k);
-    }
-    return t;
+    if (run.nonlinear) add_nonlinear_columns(columns, fs, *run.nonlinear);
+    return history_table(columns, run.times.size());
 }
 
 json response_json(const Analysis& an, const ResponseRun& run, std::size_t perturbation) {
@@ -183,7 +210,7 @@ json response_json(const Analysis& an, const ResponseRun& run, std::size_t pertu
     j["name"] = an.name;
     j["perturbation"] = perturbation;
     j["initial"] = state_json(run.x0);
-    j["time_grid"] = grid_json(run.grid, run.default_grid, run.default_used, run.times.size());
+    j["time_grid"] = grid_json(run);
     const Roots& r = an.roots;
     const bool osc = r.kind == RootsKind::oscillatory;
     j["roots"] = {{"kind", osc ? "oscillatory" : "real"},
@@ -218,13 +245,13 @@ std::string response_text(const Analysis& an, const ResponseRun& run, std::size_
     const double V = an.model->speed_mps;
     const std::vector<Form> fs = forms(V);
     std::string out = fmt::format("phugoid response: {}, perturbation {}: {}\n", an.name, perturbation, initial_text(run.x0, V));
-    out += grid_text(run.grid, run.default_grid, run.default_used, run.times.size()) + '\n';
+    out += grid_text(run) + '\n';
 
     Table p{"Peak excursions (the largest |x| over the history, and when)", {"", "linear", "at [s]"}, {}, {}};
     if (run.nonlinear)
         p.header.insert(p.header.end(), {"nonlinear", "at [s]", "max |nonlinear − linear|", "at [s]", "of the peak"});
-    for (std::size_t f : human_forms) {
-        const Form& form = fs[f];
+    for (const Form& form : fs) {
+        if (!form.read) continue;
         const auto v = static_cast<std::size_t>(form.var);
         const Peak& lin = run.linear_peaks[v];
         std::vector<Cell> row{std::string(form.label), lin.value * form.factor, lin.t_s};
@@ -267,20 +294,7 @@ std::string response_text(const Analysis& an, const ResponseRun& run, std::size_
     }
 
     const Table full = response_table(an, run);
-    std::vector<std::string> headings{"t [s]"};
-    std::vector<std::size_t> columns{0};
-    for (std::size_t f : human_forms) {
-        headings.emplace_back(fs[f].label);
-        columns.push_back(1 + f);
-    }
-    if (run.nonlinear) {
-        const std::size_t first_nonlinear = 1 + fs.size() * 3;
-        for (std::size_t f : human_forms) {
-            headings.push_back(std::string(fs[f].label) + " nonlinear");
-            columns.push_back(first_nonlinear + f);
-        }
-    }
-    Table h = sampled_history(full, headings, columns);
+    Table h = sampled_history(full, fs, run.nonlinear.has_value());
     h.title = fmt::format("History ({} of the {} samples; --format csv for all of them, with each mode's share)",
                           h.rows.size(), full.rows.size());
     out += to_text(h, digits);
@@ -291,18 +305,9 @@ std::string response_text(const Analysis& an, const ResponseRun& run, std::size_
 
 Table step_table(const Analysis& an, const StepRun& run) {
     const std::vector<Form> fs = forms(an.model->speed_mps);
-    Table t;
-    t.header.emplace_back("t_s");
-    for (const Form& f : fs) t.header.emplace_back(f.name);
-    if (run.nonlinear)
-        for (const Form& f : fs) t.header.push_back(std::string(f.name) + "_nonlinear");
-    for (std::size_t k = 0; k < run.times.size(); ++k) {
-        auto& row = t.rows.emplace_back();
-        row.emplace_back(run.times[k]);
-        for (const Form& f : fs) row.emplace_back(run.history[k](f.var) * f.factor);
-        if (run.nonlinear) append_nonlinear(row, fs, *run.nonlinear, k);
-    }
-    return t;
+    std::vector<Column> columns = linear_columns(fs, run.times, run.history);
+    if (run.nonlinear) add_nonlinear_columns(columns, fs, *run.nonlinear);
+    return history_table(columns, run.times.size());
 }
 
 namespace {
@@ -325,7 +330,7 @@ json step_json(const Analysis& an, const StepRun& run) {
     const double V = an.model->speed_mps;
     json j;
     j["name"] = an.name;
-    j["control"] = {{"dalpha_rad", s.control(0)}, {"dalpha_deg", s.control(0) * rad_to_deg}, {"dthrust", s.control(1)}};
+    j["control"] = {{"dalpha_rad", s.control(0)}, {"dalpha_deg", s.control(0) * rad_deg}, {"dthrust", s.control(1)}};
     j["initial"] = state_json(s.x0);
     j["singular"] = s.singular;
     json steady, rates;
@@ -335,7 +340,7 @@ json step_json(const Analysis& an, const StepRun& run) {
     }
     j["steady_state"] = steady;
     j["steady_state_V_mps"] = s.settles[0] ? json(s.steady_state(0) * V) : json(nullptr);
-    j["steady_state_gamma_deg"] = s.settles[2] ? json(s.steady_state(2) * rad_to_deg) : json(nullptr);
+    j["steady_state_gamma_deg"] = s.settles[2] ? json(s.steady_state(2) * rad_deg) : json(nullptr);
     if (s.singular) {
         j["steady_rates"] = {{"V_hat_per_s", s.rates(0)}, {"H_mps", s.rates(1)}, {"gamma_rad_per_s", s.rates(2)}};
         j["asymptote_at_t0"] = state_json(s.steady_state);
@@ -366,7 +371,7 @@ json step_json(const Analysis& an, const StepRun& run) {
                                {"settling_time_s", optional_json(m.settling_time_s)}};
     }
     j["variables"] = vars;
-    j["time_grid"] = grid_json(run.grid, run.default_grid, run.default_used, run.times.size());
+    j["time_grid"] = grid_json(run);
     if (run.nonlinear) {
         json nl = integrator_json(*run.nonlinear);
         const Simulation& sim = *run.nonlinear;
@@ -404,21 +409,20 @@ std::string step_text(const Case& c, const Analysis& an, const StepRun& run) {
     const StepResponse& s = run.response;
     const double V = an.model->speed_mps;
     const std::vector<Form> fs = forms(V);
-    std::string out = fmt::format("phugoid step: {}: Δα = {} deg, ΔF/F_e = {:+}, ", an.name, number(s.control(0) * rad_to_deg),
+    std::string out = fmt::format("phugoid step: {}: Δα = {} deg, ΔF/F_e = {:+}, ", an.name, number(s.control(0) * rad_deg),
                                   s.control(1));
     out += s.x0 == Eigen::Vector3d::Zero() ? std::string("from trim\n") : "from " + initial_text(s.x0, V) + '\n';
     if (c.aircraft && c.aircraft->alpha_max_rad && an.trim &&
         an.trim->alpha_rad + s.control(0) > *c.aircraft->alpha_max_rad)
         out += fmt::format("WARNING: α_e + Δα = {} deg is above alpha_max = {} deg\n",
-                           number((an.trim->alpha_rad + s.control(0)) * rad_to_deg), number(*c.aircraft->alpha_max_rad * rad_to_deg));
-    out += grid_text(run.grid, run.default_grid, run.default_used, run.times.size()) + '\n';
+                           number((an.trim->alpha_rad + s.control(0)) * rad_deg), number(*c.aircraft->alpha_max_rad * rad_deg));
+    out += grid_text(run) + '\n';
 
-    const std::size_t step_forms[] = {0, 1, 2, 4};
     Table t{s.singular ? std::string("No new equilibrium: A is singular (A3 = 0)") : std::string("New equilibrium X_ss = −A⁻¹ B U"),
             {"", "start", "steady state", "change", "peak", "at [s]", "overshoot", "within 5 % after [s]"}, {}, {}};
     if (s.singular) t.header.insert(t.header.begin() + 3, "steady rate [/s]");
-    for (std::size_t f : step_forms) {
-        const Form& form = fs[f];
+    for (const Form& form : fs) {
+        if (!form.summary) continue;
         const auto i = static_cast<std::size_t>(form.var);
         const StepMetrics& m = run.metrics[i];
         auto scaled = [&](const std::optional<double>& x) -> Cell { return x ? Cell(*x * form.factor) : Cell(); };
@@ -437,7 +441,7 @@ std::string step_text(const Case& c, const Analysis& an, const StepRun& run) {
         note += "  " + s.explanation + ".\n";
         note += fmt::format("  Steady rates: dH/dt = {} m/s, d(ΔV)/dt = {} m/s², dγ/dt = {} deg/s; 'steady state' of a "
                             "ramping variable is blank.\n",
-                            number(s.rates(1)), number(s.rates(0) * V), number(s.rates(2) * rad_to_deg));
+                            number(s.rates(1)), number(s.rates(0) * V), number(s.rates(2) * rad_deg));
     }
     if (run.settling_time_s)
         note += fmt::format("  Time to within 5 % of the new state, every variable that settles: {} s\n", number(*run.settling_time_s));
@@ -456,8 +460,8 @@ std::string step_text(const Case& c, const Analysis& an, const StepRun& run) {
                 {"", "linear X_ss", "nonlinear re-trim", "linear − re-trim", fmt::format("nonlinear at {} s", number(run.times.back()))},
                 {}, {}};
         const bool ended = sim.states.size() == run.times.size();
-        for (std::size_t f : step_forms) {
-            const Form& form = fs[f];
+        for (const Form& form : fs) {
+            if (!form.summary) continue;
             const auto i = static_cast<std::size_t>(form.var);
             std::vector<Cell> row{std::string(form.label)};
             row.push_back(s.settles[i] ? Cell(s.steady_state(form.var) * form.factor) : Cell());
@@ -483,18 +487,7 @@ std::string step_text(const Case& c, const Analysis& an, const StepRun& run) {
     }
 
     const Table full = step_table(an, run);
-    std::vector<std::string> headings{"t [s]"};
-    std::vector<std::size_t> columns{0};
-    for (std::size_t f : human_forms) {
-        headings.emplace_back(fs[f].label);
-        columns.push_back(1 + f);
-    }
-    if (run.nonlinear)
-        for (std::size_t f : human_forms) {
-            headings.push_back(std::string(fs[f].label) + " nonlinear");
-            columns.push_back(1 + fs.size() + f);
-        }
-    Table h = sampled_history(full, headings, columns);
+    Table h = sampled_history(full, fs, run.nonlinear.has_value());
     h.title = fmt::format("History ({} of the {} samples; --format csv for all of them)", h.rows.size(), full.rows.size());
     out += to_text(h, digits);
     return out;

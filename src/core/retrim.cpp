@@ -1,0 +1,99 @@
+#include "core/retrim.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include <Eigen/Dense>
+
+#include "core/atmosphere.hpp"
+#include "core/linear_model.hpp"
+
+namespace phugoid {
+namespace {
+
+struct RetrimProblem {
+    const Aircraft& ac;
+    const Condition& cond;
+    const TrimResult& tr;
+    Eigen::Vector2d u;
+    bool climb;       // unknowns (V_hat, gamma) instead of (V_hat, dH)
+    double L;         // V_e^2/g: the height scale
+
+    Eigen::Vector3d state(const Eigen::Vector2d& y) const {
+        return climb ? Eigen::Vector3d(y(0), 0.0, y(1)) : Eigen::Vector3d(y(0), y(1) * L, 0.0);
+    }
+    bool feasible(const Eigen::Vector2d& y) const {
+        if (!std::isfinite(y(0)) || !std::isfinite(y(1)) || y(0) <= -0.95) return false;
+        if (climb) return std::abs(y(1)) < 1.5;
+        return cond.atmosphere != AtmosphereModel::isa || isa_altitude_in_range(pressure_altitude_at(cond, y(1) * L));
+    }
+    // (dV/dt, V dgamma/dt)/g at the state: zero at an equilibrium.
+    Eigen::Vector2d residual(const Eigen::Vector2d& y) const {
+        const Eigen::Vector3d r = nonlinear_rates(ac, cond, tr, state(y), u);
+        const double k = tr.speed_mps / cond.gravity_mps2;
+        return {r(0) * k, r(2) * k};
+    }
+};
+
+}  // namespace
+
+Retrim nonlinear_retrim(const Aircraft& ac, const Condition& cond, const TrimResult& tr, const Eigen::Vector2d& u,
+                        const Eigen::Vector3d& guess, RetrimKind kind) {
+    Retrim out;
+    const bool climb = kind == RetrimKind::climb;
+    const RetrimProblem p{ac, cond, tr, u, climb, tr.speed_mps * tr.speed_mps / cond.gravity_mps2};
+    out.climb = climb;
+    Eigen::Vector2d y = climb ? Eigen::Vector2d(guess(0), guess(2)) : Eigen::Vector2d(guess(0), guess(1) / p.L);
+    if (!p.feasible(y)) y.setZero();
+    Eigen::Vector2d F = p.residual(y);
+    constexpr double tolerance = 1e-13;
+    constexpr int max_iterations = 60;
+    for (out.iterations = 0; out.iterations < max_iterations && F.cwiseAbs().maxCoeff() > tolerance; ++out.iterations) {
+        Eigen::Matrix2d J;
+        for (int j = 0; j < 2; ++j) {
+            const double h = 1e-6 * (1.0 + std::abs(y(j)));
+            Eigen::Vector2d yp = y, ym = y;
+            yp(j) += h;
+            ym(j) -= h;
+            // Central differences; one-sided where a side leaves the feasible region.
+            if (p.feasible(yp) && p.feasible(ym)) J.col(j) = (p.residual(yp) - p.residual(ym)) / (2.0 * h);
+            else if (p.feasible(yp)) J.col(j) = (p.residual(yp) - F) / h;
+            else J.col(j) = (F - p.residual(ym)) / h;
+        }
+        if (!(std::abs(J.determinant()) > 0.0)) break;
+        const Eigen::Vector2d delta = J.partialPivLu().solve(-F);
+        // Backtracking: halve the step until it stays feasible and reduces the residual.
+        double lambda = 1.0;
+        bool accepted = false;
+        for (int k = 0; k < 40; ++k, lambda *= 0.5) {
+            const Eigen::Vector2d trial = y + lambda * delta;
+            if (!p.feasible(trial)) continue;
+            const Eigen::Vector2d Ft = p.residual(trial);
+            if (Ft.cwiseAbs().maxCoeff() < (1.0 - 1e-4 * lambda) * F.cwiseAbs().maxCoeff()) {
+                y = trial;
+                F = Ft;
+                accepted = true;
+                break;
+            }
+        }
+        if (!accepted) break;
+    }
+    out.residual = F.cwiseAbs().maxCoeff();
+    out.state = p.state(y);
+    if (climb) out.climb_rate_mps = tr.speed_mps * (1.0 + y(0)) * std::sin(y(1));
+    // Rounding can stall the last digits: 1e-11 of g is still an equilibrium to any use.
+    if (out.residual <= 1e-11) {
+        out.status = RetrimStatus::ok;
+    } else {
+        out.status = RetrimStatus::not_converged;
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      "the nonlinear re-trim did not converge (residual %.3g g after %d iterations): the step may "
+                      "be too large for a nearby equilibrium to exist",
+                      out.residual, out.iterations);
+        out.message = text;
+    }
+    return out;
+}
+
+}  // namespace phugoid
