@@ -16,6 +16,11 @@ add_executable(phugoid_tests
   test_simulate.cpp
   test_response_cmd.cpp
   test_step.cpp
+  test_step_cmd.cpp
+  test_settling.cpp
+  test_retrim.cpp
+  test_history.cpp
+  test_time_grid.cpp
   test_fuzz_regressions.cpp
   test_sweep.cpp
   test_hazards.cpp

@@ -10,28 +10,14 @@
 #include "core/analysis.hpp"
 #include "io/case_loader.hpp"
 #include "io/render.hpp"
+#include "test_support.hpp"
 
 namespace {
 
 using namespace phugoid;
 
-Case mirage() {
-    Case c;
-    c.name = "Mirage III";
-    Aircraft ac;
-    ac.mass_kg = 7400.0;
-    ac.wing_area_m2 = 36.0;
-    ac.CL_alpha_per_rad = (180.0 / 26.0) / std::numbers::pi;
-    ac.CD0 = 0.015;
-    ac.k = 0.4;
-    ac.engine = {0.0, 1.0, "subsonic_jet"};
-    Condition cond;
-    cond.altitude_m = 0.0;
-    cond.speed_mps = 200.0;
-    c.aircraft = ac;
-    c.condition = cond;
-    return c;
-}
+// The notes' Mirage III at sea level and 200 m/s.
+Case mirage_case() { return test::aircraft_case(test::mirage(), test::level_flight(0.0, 200.0)); }
 
 // A model with the phugoid's structure whose cubic is (s - s1)((s - a)^2 + b^2), g = 9.80665.
 LinearModel model_with_roots(double s1, double a, double b) {
@@ -117,7 +103,7 @@ TEST(NearCoincidentRoots, RepeatedRealRootsStillHaveAHistory) {
 
 TEST(ExtremeInputs, TinyMassIsNoTrimNotNaN) {
     for (double mass : {1e-300, 1e-310}) {
-        Case c = mirage();
+        Case c = mirage_case();
         c.aircraft->mass_kg = mass;
         const Analysis an = analyze(c);
         EXPECT_FALSE(an.ok()) << mass;
@@ -126,7 +112,7 @@ TEST(ExtremeInputs, TinyMassIsNoTrimNotNaN) {
 }
 
 TEST(ExtremeInputs, HugeMassIsNoTrim) {
-    Case c = mirage();
+    Case c = mirage_case();
     c.aircraft->mass_kg = 1e308;
     const Analysis an = analyze(c);
     EXPECT_FALSE(an.ok());
@@ -134,7 +120,7 @@ TEST(ExtremeInputs, HugeMassIsNoTrim) {
 }
 
 TEST(ExtremeInputs, DenormalDragIsNoTrimNotInfinity) {
-    Case c = mirage();
+    Case c = mirage_case();
     c.aircraft->CD0 = 1e-310;
     c.aircraft->k = 0.0;
     const Analysis an = analyze(c);
@@ -144,7 +130,7 @@ TEST(ExtremeInputs, DenormalDragIsNoTrimNotInfinity) {
 
 TEST(ExtremeInputs, AlphaNearNinetyDegreesStillSatisfiesTheTrim) {
     // Without alpha_max, 10 m/s needs the thrust to carry most of the weight: alpha_e > 80 deg.
-    Case c = mirage();
+    Case c = mirage_case();
     c.condition->speed_mps = 10.0;
     const Analysis an = analyze(c);
     ASSERT_TRUE(an.ok());
@@ -159,7 +145,7 @@ TEST(ExtremeInputs, AlphaNearNinetyDegreesStillSatisfiesTheTrim) {
 }
 
 TEST(ExtremeInputs, AlphaMaxBelowTheTrimIsNoTrim) {
-    Case c = mirage();
+    Case c = mirage_case();
     c.aircraft->alpha_max_rad = 2.0 * std::numbers::pi / 180.0;  // trim needs 2.12221 deg
     const Analysis an = analyze(c);
     EXPECT_FALSE(an.ok());
@@ -168,7 +154,7 @@ TEST(ExtremeInputs, AlphaMaxBelowTheTrimIsNoTrim) {
 
 TEST(ExtremeInputs, LayerBoundaryUsesTheLayerAbove) {
     // rho_H jumps at 11 km (the lapse rate does): at the boundary the model is the stratosphere's.
-    Case c = mirage();
+    Case c = mirage_case();
     c.condition->altitude_m = 11000.0;
     const Analysis at = analyze(c);
     c.condition->altitude_m = 11000.0 + 1e-6;
