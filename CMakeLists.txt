@@ -55,6 +55,8 @@ add_library(phugoid_core STATIC
   src/core/history.cpp
   src/core/simulate.cpp
   src/core/step.cpp
+  src/core/settling.cpp
+  src/core/retrim.cpp
   src/core/sweep.cpp)
 target_sources(phugoid_core PRIVATE src/core/sweep_runner.cpp)
 target_include_directories(phugoid_core PUBLIC src)
