@@ -45,6 +45,7 @@ endif()
 # Pure computation: Eigen (and the header-only Boost.Odeint), no I/O.
 add_library(phugoid_core STATIC
   src/core/atmosphere.cpp
+  src/core/engine.cpp
   src/core/trim.cpp
   src/core/linear_model.cpp
   src/core/modes.cpp
@@ -63,6 +64,10 @@ target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE 
 add_library(phugoid_io STATIC
   src/io/input_error.cpp
   src/io/units.cpp
+  src/io/yaml_tree.cpp
+  src/io/case_schema.cpp
+  src/io/case_merge.cpp
+  src/io/case_key.cpp
   src/io/case_loader.cpp
   src/io/number_format.cpp
   src/io/render_analysis.cpp

@@ -10,6 +10,11 @@ add_executable(phugoid_tests
   test_modes.cpp
   test_response.cpp
   test_units.cpp
+  test_engine.cpp
+  test_yaml_tree.cpp
+  test_case_schema.cpp
+  test_case_merge.cpp
+  test_case_key.cpp
   test_case_loader.cpp
   test_render.cpp
   test_cli.cpp

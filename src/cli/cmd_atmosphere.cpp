@@ -35,7 +35,7 @@ int run_atmosphere(const AtmosphereOptions& o, Streams s) {
     if (!(step > 0.0)) throw io::InputError({"--step", 0, 0}, "", "the step must be > 0");
     if (!(to >= from)) throw io::InputError({"--to", 0, 0}, "", "--to must not be below --from");
     if ((to - from) / step > 1e6) throw io::InputError({"--step", 0, 0}, "", "more than a million altitudes");
-    if (!(std::abs(offset) <= 150.0)) throw io::InputError({"--isa-offset", 0, 0}, "", "must be within ±150 K");
+    if (!isa_offset_in_range(offset)) throw io::InputError({"--isa-offset", 0, 0}, "", "must be within ±150 K");
 
     const io::Table t = io::atmosphere_table(from, to, step, offset);
     std::string text;

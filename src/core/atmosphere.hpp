@@ -1,7 +1,10 @@
 // International Standard Atmosphere (ISO 2533 / ICAO Doc 7488), geopotential altitude.
 #pragma once
 
+#include <cmath>
+
 #include "core/case.hpp"
+#include "core/constants.hpp"
 
 namespace phugoid {
 
@@ -17,6 +20,8 @@ struct AtmosphereState {
 
 // True when the altitude lies in the range the ISA is defined on here (-5 km to 84 852 m).
 bool isa_altitude_in_range(double altitude_m);
+// True when a temperature deviation from the ISA is within +-constants::isa_offset_max_K (false for NaN).
+inline bool isa_offset_in_range(double isa_offset_K) { return std::abs(isa_offset_K) <= constants::isa_offset_max_K; }
 
 // ISA at a geopotential altitude. With isa_offset_K the altitude is a pressure altitude:
 // p = p_ISA(H), T = T_ISA(H) + offset, rho = p/(R T) (theory-and-errata.md §1). At a layer

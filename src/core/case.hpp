@@ -6,15 +6,9 @@
 #include <vector>
 
 #include "core/constants.hpp"
+#include "core/engine.hpp"
 
 namespace phugoid {
-
-// Thrust at fixed throttle: F/F_e = (V/V_e)^n_V (rho/rho_e)^n_rho (notes §10.1, item 3).
-struct Engine {
-    double n_V = 0.0;
-    double n_rho = 1.0;
-    std::string preset;  // the preset name it came from, or empty for explicit exponents
-};
 
 struct Aircraft {
     double mass_kg = 0.0;

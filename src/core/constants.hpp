@@ -36,6 +36,8 @@ inline constexpr std::array<IsaLayer, 7> isa_layers{{
 inline constexpr double isa_top_m = 84852.0;
 // Below sea level the first layer is extended down to -5 km (ICAO Doc 7488 tabulates to -5 km).
 inline constexpr double isa_bottom_m = -5000.0;
+// The largest temperature deviation from the ISA accepted (|isa_offset|), far beyond any real day.
+inline constexpr double isa_offset_max_K = 150.0;
 
 // Exact unit factors (international yard and pound agreement, 1959; nautical mile 1852 m).
 inline constexpr double ft_m = 0.3048;

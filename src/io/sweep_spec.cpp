@@ -83,9 +83,7 @@ void parse_range(SweepAxis& axis, Piece spec, const std::string& key) {
     if (!axis.key.dimension()) {
         throw InputError(at(spec.offset), key,
                          "takes no range start:stop:step (it is not a number); give a comma list such as " +
-                             std::string(key == "aircraft.engine" ? "rocket,ramjet,subsonic_jet"
-                                         : key == "condition.atmosphere" ? "isa,constant_density"
-                                                                         : "\"A\",\"B\""));
+                             std::string(axis.key.example_list()));
     }
     const Dimension dimension = *axis.key.dimension();
     // The step may carry the unit of the whole range: "1000 ft".
@@ -159,14 +157,14 @@ void parse_list(SweepAxis& axis, Piece spec, const std::string& key) {
         const std::string text =
             unit.empty() || i + 1 == items.size() ? std::string(items[i].text) : fmt::format("{} {}", items[i].text, unit);
         CaseValue value = axis.key.parse(text, at(items[i].offset));
-        if (axis.key.dimension())
-            axis.shown.emplace_back(value.number);
-        else if (key == "name")
-            axis.shown.emplace_back(value.text);
-        else if (key == "aircraft.engine" && !value.engine.preset.empty())
-            axis.shown.emplace_back(value.engine.preset);
-        else
-            axis.shown.emplace_back(text);  // an engine {n_V: ..., n_rho: ...}, an atmosphere model
+        switch (axis.key.kind()) {
+            case CaseKey::Kind::quantity: axis.shown.emplace_back(value.number); break;
+            case CaseKey::Kind::name: axis.shown.emplace_back(value.text); break;
+            case CaseKey::Kind::engine:  // a preset's name, or the {n_V: ..., n_rho: ...} as written
+                axis.shown.emplace_back(value.engine.preset.empty() ? text : value.engine.preset);
+                break;
+            case CaseKey::Kind::atmosphere: axis.shown.emplace_back(text); break;
+        }
         axis.values.push_back(std::move(value));
     }
 }

@@ -1,6 +1,6 @@
 // The --vary KEY=SPEC arguments of phugoid sweep: SPEC is a range start:stop:step (the stop
 // included, an optional unit after it) or a comma list, each value validated by the case loader's
-// schema (case_loader.hpp's CaseKey) before the sweep starts.
+// schema (case_key.hpp's CaseKey) before the sweep starts.
 #pragma once
 
 #include <cstddef>
@@ -11,6 +11,7 @@
 
 #include "core/case.hpp"
 #include "core/sweep.hpp"
+#include "io/case_key.hpp"
 #include "io/case_loader.hpp"
 #include "io/number_format.hpp"
 

@@ -1,0 +1,338 @@
+#include "io/case_schema.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <initializer_list>
+#include <utility>
+
+#include "core/atmosphere.hpp"
+#include "core/constants.hpp"
+#include "core/engine.hpp"
+
+namespace phugoid::io {
+
+std::string list(const std::vector<std::string_view>& names) {
+    return fmt::format("{}", fmt::join(names, ", "));
+}
+
+namespace {
+
+// A mapping whose keys have been checked against the schema.
+class MapView {
+public:
+    MapView(const Node& node, std::string path, std::vector<std::string_view> keys)
+        : node_(node), path_(std::move(path)), keys_(std::move(keys)) {
+        if (node_.kind != Node::Kind::map) {
+            fail(node_.where, path_, fmt::format("expected a mapping (keys: {}), got {}", list(keys_), found(node_)));
+        }
+        for (const Entry& entry : node_.entries) {
+            if (std::find(keys_.begin(), keys_.end(), entry.key) != keys_.end()) continue;
+            fail(entry.key_where, join(path_, entry.key),
+                 fmt::format("unknown key{} (valid keys: {})", did_you_mean(entry.key, keys_), list(keys_)));
+        }
+    }
+
+    const Entry* entry(std::string_view key) const {
+        const auto it =
+            std::find_if(node_.entries.begin(), node_.entries.end(), [&](const Entry& e) { return e.key == key; });
+        return it == node_.entries.end() ? nullptr : &*it;
+    }
+    const Node* find(std::string_view key) const {
+        const Entry* e = entry(key);
+        return e == nullptr ? nullptr : &e->value;
+    }
+    std::string path_of(std::string_view key) const { return join(path_, key); }
+    const Location& where() const { return node_.where; }
+
+    [[noreturn]] void missing(std::string_view key, std::string_view what) const {
+        fail(node_.where, path_, fmt::format("missing required key \"{}\" ({})", key, what));
+    }
+
+    // For a pair of keys of which at most one may be given (speed or mach, dV or dV_hat).
+    void check_exclusive(std::string_view first, std::string_view second) const {
+        const Entry* a = entry(first);
+        const Entry* b = entry(second);
+        if (a == nullptr || b == nullptr) return;
+        fail(b->key_where, path_of(second),
+             fmt::format("give either \"{}\" or \"{}\", not both (\"{}\" is given at {})", first, second, first,
+                         describe_location(a->key_where, b->key_where)));
+    }
+
+private:
+    const Node& node_;
+    std::string path_;
+    std::vector<std::string_view> keys_;
+};
+
+std::string_view any_value(double) {
+    return {};
+}
+std::string_view positive(double v) {
+    return v > 0.0 ? "" : "must be > 0";
+}
+// A linear model's entries: a phugoid's are 1e-6 to 1e2 in SI; the bound keeps A1..A3 and the
+// roots far from overflow.
+std::string_view plausible_model_entry(double v) {
+    return std::abs(v) <= 1e6 ? "" : "must be within +-1e6 (SI units: 1/s or 1/(m s))";
+}
+std::string_view plausible_model_speed(double v) {
+    return v > 0.0 && v <= 1e5 ? "" : "must be > 0 and at most 1e5 m/s";
+}
+std::string_view non_negative(double v) {
+    return v >= 0.0 ? "" : "must be >= 0";
+}
+std::string_view within_right_angle(double v_rad) {
+    return std::abs(v_rad) < 90.0 * constants::deg_rad ? "" : "must be strictly between -90 deg and 90 deg";
+}
+std::string_view within_isa(double h_m) {
+    return isa_altitude_in_range(h_m) ? "" : "the ISA is defined from -5 000 m to 84 852 m geopotential, i.e. 86 km geometric";
+}
+std::string_view plausible_isa_offset(double dT_K) {
+    return isa_offset_in_range(dT_K) ? "" : "must be between -150 K and 150 K";
+}
+
+template <class T, std::size_t N>
+std::vector<std::string_view> keys_of(const std::array<Field<T>, N>& fields,
+                                      std::initializer_list<std::string_view> others = {}) {
+    std::vector<std::string_view> keys;
+    for (const Field<T>& f : fields) keys.push_back(f.key);
+    keys.insert(keys.end(), others);
+    return keys;
+}
+
+template <class T, std::size_t N>
+void read_fields(const MapView& map, const std::array<Field<T>, N>& fields, T& out) {
+    for (const Field<T>& f : fields) {
+        const Node* node = map.find(f.key);
+        if (node == nullptr) {
+            if (f.presence == Presence::required) map.missing(f.key, describe(f.dimension));
+            continue;
+        }
+        const double value = read_quantity(*node, map.path_of(f.key), f.dimension, f.check);
+        std::visit([&](auto member) { out.*member = value; }, f.member);
+    }
+}
+
+using D = Dimension;
+using P = Presence;
+
+const std::array aircraft_table{
+    Field<Aircraft>{"mass", D::mass, P::required, positive, &Aircraft::mass_kg},
+    Field<Aircraft>{"wing_area", D::area, P::required, positive, &Aircraft::wing_area_m2},
+    Field<Aircraft>{"thrust_angle", D::angle, P::optional, within_right_angle, &Aircraft::thrust_angle_rad},
+    Field<Aircraft>{"CL0", D::dimensionless, P::optional, any_value, &Aircraft::CL0},
+    Field<Aircraft>{"CL_alpha", D::per_angle, P::required, positive, &Aircraft::CL_alpha_per_rad},
+    Field<Aircraft>{"CD0", D::dimensionless, P::required, positive, &Aircraft::CD0},
+    Field<Aircraft>{"k", D::dimensionless, P::required, non_negative, &Aircraft::k},
+    Field<Aircraft>{"alpha_max", D::angle, P::optional, within_right_angle, &Aircraft::alpha_max_rad},
+};
+
+const std::array engine_table{
+    Field<Engine>{"n_V", D::dimensionless, P::required, any_value, &Engine::n_V},
+    Field<Engine>{"n_rho", D::dimensionless, P::required, any_value, &Engine::n_rho},
+};
+
+// speed and mach are both optional here; exactly one of them is required (read_condition).
+const std::array condition_table{
+    Field<Condition>{"altitude", D::length, P::required, within_isa, &Condition::altitude_m},
+    Field<Condition>{"speed", D::speed, P::optional, positive, &Condition::speed_mps},
+    Field<Condition>{"mach", D::dimensionless, P::optional, positive, &Condition::mach},
+    Field<Condition>{"isa_offset", D::temperature, P::optional, plausible_isa_offset, &Condition::isa_offset_K},
+    Field<Condition>{"gravity", D::acceleration, P::optional, positive, &Condition::gravity_mps2},
+};
+
+// The entries of A in SI units (1/s, 1/(m s)), notes' Airbus example.
+const std::array linear_model_table{
+    Field<LinearModelInput>{"speed", D::speed, P::required, plausible_model_speed, &LinearModelInput::speed_mps},
+    Field<LinearModelInput>{"U_V", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::U_V},
+    Field<LinearModelInput>{"U_H", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::U_H},
+    Field<LinearModelInput>{"U_gamma", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::U_gamma},
+    Field<LinearModelInput>{"Gamma_V", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::Gamma_V},
+    Field<LinearModelInput>{"Gamma_H", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::Gamma_H},
+    Field<LinearModelInput>{"U_alpha", D::dimensionless, P::optional, plausible_model_entry, &LinearModelInput::U_alpha},
+    Field<LinearModelInput>{"U_F", D::dimensionless, P::optional, plausible_model_entry, &LinearModelInput::U_F},
+    Field<LinearModelInput>{"Gamma_alpha", D::dimensionless, P::optional, plausible_model_entry, &LinearModelInput::Gamma_alpha},
+    Field<LinearModelInput>{"Gamma_F", D::dimensionless, P::optional, plausible_model_entry, &LinearModelInput::Gamma_F},
+    Field<LinearModelInput>{"gravity", D::acceleration, P::optional, positive, &LinearModelInput::gravity_mps2},
+};
+
+const std::array perturbation_table{
+    Field<Perturbation>{"dV", D::speed, P::optional, any_value, &Perturbation::dV_mps},
+    Field<Perturbation>{"dV_hat", D::dimensionless, P::optional, any_value, &Perturbation::dV_hat},
+    Field<Perturbation>{"dH", D::length, P::optional, any_value, &Perturbation::dH_m},
+    Field<Perturbation>{"gamma", D::angle, P::optional, any_value, &Perturbation::gamma_rad},
+};
+
+// Keys that stand for each other in one mapping.
+constexpr std::array<std::pair<std::string_view, std::string_view>, 4> alternatives{
+    {{"speed", "mach"}, {"mach", "speed"}, {"dV", "dV_hat"}, {"dV_hat", "dV"}}};
+
+constexpr std::string_view engine_description = "a preset name such as \"subsonic_jet\", or {n_V: 0, n_rho: 1}";
+
+}  // namespace
+
+std::span<const Field<Aircraft>> aircraft_fields() {
+    return aircraft_table;
+}
+std::span<const Field<Engine>> engine_fields() {
+    return engine_table;
+}
+std::span<const Field<Condition>> condition_fields() {
+    return condition_table;
+}
+std::span<const Field<LinearModelInput>> linear_model_fields() {
+    return linear_model_table;
+}
+
+std::vector<std::string_view> top_level_keys() {
+    return {keys::name, keys::aircraft, keys::condition, keys::perturbations, keys::linear_model};
+}
+std::vector<std::string_view> aircraft_keys() {
+    return keys_of(aircraft_table, {keys::engine});
+}
+std::vector<std::string_view> engine_keys() {
+    return keys_of(engine_table);
+}
+std::vector<std::string_view> condition_keys() {
+    return keys_of(condition_table, {keys::atmosphere});
+}
+std::vector<std::string_view> linear_model_keys() {
+    return keys_of(linear_model_table);
+}
+
+std::optional<std::string_view> alternative_to(std::string_view key) {
+    for (const auto& [name, other] : alternatives) {
+        if (key == name) return other;
+    }
+    return std::nullopt;
+}
+
+double read_quantity(const Node& node, const std::string& path, Dimension dimension, RangeCheck check) {
+    const std::string expected = "expected " + describe(dimension);
+    if (node.kind != Node::Kind::scalar) fail(node.where, path, fmt::format("{}, got {}", expected, found(node)));
+    const QuantityResult parsed = parse_quantity(node.text, dimension);
+    if (!parsed.quantity) fail(node.where, path, parsed.error);
+    const double value = parsed.quantity->value_si;
+    if (const std::string_view reason = check(value); !reason.empty()) {
+        fail(node.where, path, fmt::format("{}, got {} ({})", expected, in_quotes(node.text), reason));
+    }
+    return value;
+}
+
+std::string read_string(const Node& node, const std::string& path, std::string_view expected) {
+    if (node.kind != Node::Kind::scalar || node.text.empty()) {
+        fail(node.where, path, fmt::format("expected {}, got {}", expected, found(node)));
+    }
+    return node.text;
+}
+
+Engine read_engine(const Node& node, const std::string& path) {
+    if (node.kind == Node::Kind::map) {
+        Engine engine;
+        read_fields(MapView(node, path, engine_keys()), engine_table, engine);
+        return engine;
+    }
+    const std::string name = read_string(node, path, engine_description);
+    if (std::optional<Engine> preset = engine_preset(name)) return *std::move(preset);
+    const std::vector<std::string_view> names = engine_preset_names();
+    fail(node.where, path,
+         fmt::format("unknown engine preset {}{} (presets: {}; or give {{n_V: ..., n_rho: ...}})", in_quotes(name),
+                     did_you_mean(name, names), list(names)));
+}
+
+AtmosphereModel read_atmosphere(const Node& node, const std::string& path) {
+    const std::string name = read_string(node, path, "an atmosphere model, isa or constant_density");
+    if (name == "isa") return AtmosphereModel::isa;
+    if (name == "constant_density") return AtmosphereModel::constant_density;
+    const std::vector<std::string_view> names{"isa", "constant_density"};
+    fail(node.where, path,
+         fmt::format("unknown atmosphere model {}{} (models: {})", in_quotes(name), did_you_mean(name, names),
+                     list(names)));
+}
+
+namespace {
+
+Aircraft read_aircraft(const Node& node, const std::string& path) {
+    const MapView map(node, path, aircraft_keys());
+    Aircraft aircraft;
+    read_fields(map, aircraft_table, aircraft);
+    const Node* engine = map.find(keys::engine);
+    if (engine == nullptr) map.missing(keys::engine, engine_description);
+    aircraft.engine = read_engine(*engine, map.path_of(keys::engine));
+    return aircraft;
+}
+
+Condition read_condition(const Node& node, const std::string& path) {
+    const MapView map(node, path, condition_keys());
+    map.check_exclusive("speed", "mach");
+    Condition condition;
+    read_fields(map, condition_table, condition);
+    if (!condition.speed_mps && !condition.mach) {
+        fail(map.where(), path,
+             "missing required key \"speed\" or \"mach\" (a speed such as \"200 m/s\", or a Mach number such as 0.6)");
+    }
+    if (const Node* atmosphere = map.find(keys::atmosphere)) {
+        condition.atmosphere = read_atmosphere(*atmosphere, map.path_of(keys::atmosphere));
+    }
+    return condition;
+}
+
+LinearModelInput read_linear_model(const Node& node, const std::string& path) {
+    LinearModelInput model;
+    read_fields(MapView(node, path, linear_model_keys()), linear_model_table, model);
+    return model;
+}
+
+std::vector<Perturbation> read_perturbations(const Node& node, const std::string& path) {
+    if (node.kind != Node::Kind::sequence) {
+        fail(node.where, path,
+             fmt::format("expected a list of perturbations such as [{{dV: 2 m/s}}, {{gamma: 1 deg}}], got {}",
+                         found(node)));
+    }
+    std::vector<Perturbation> perturbations;
+    for (std::size_t i = 0; i < node.items.size(); ++i) {
+        const MapView map(node.items[i], item_path(path, i), keys_of(perturbation_table));
+        map.check_exclusive("dV", "dV_hat");
+        Perturbation p;
+        read_fields(map, perturbation_table, p);
+        if (!p.dV_mps && !p.dV_hat) p.dV_hat = 0.0;
+        perturbations.push_back(p);
+    }
+    return perturbations;
+}
+
+}  // namespace
+
+Case to_case(const Node& root, std::string default_name) {
+    const MapView top(root, "", top_level_keys());
+    Case result;
+    const Node* name = top.find("name");
+    result.name = name != nullptr ? read_string(*name, "name", name_description) : std::move(default_name);
+
+    const Node* aircraft = top.find("aircraft");
+    const Node* condition = top.find("condition");
+    const Node* linear_model = top.find("linear_model");
+    if (linear_model != nullptr) {
+        if (aircraft != nullptr || condition != nullptr) {
+            fail(root.where, "", std::string(either_form));
+        }
+        result.linear_model = read_linear_model(*linear_model, "linear_model");
+    } else {
+        if (aircraft == nullptr && condition == nullptr) {
+            fail(root.where, "", "missing required keys \"aircraft\" and \"condition\" (or \"linear_model\")");
+        }
+        if (aircraft == nullptr) top.missing("aircraft", "the airplane: mass, wing_area, CL_alpha, CD0, k, engine");
+        if (condition == nullptr) top.missing("condition", "the flight condition: altitude, and speed or mach");
+        result.aircraft = read_aircraft(*aircraft, "aircraft");
+        result.condition = read_condition(*condition, "condition");
+    }
+    if (const Node* perturbations = top.find("perturbations")) {
+        result.perturbations = read_perturbations(*perturbations, "perturbations");
+    }
+    return result;
+}
+
+}  // namespace phugoid::io

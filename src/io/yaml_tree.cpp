@@ -1,0 +1,265 @@
+#include "io/yaml_tree.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <optional>
+#include <utility>
+
+namespace phugoid::io {
+
+std::string join(std::string_view path, std::string_view key) {
+    return path.empty() ? std::string(key) : fmt::format("{}.{}", path, key);
+}
+
+std::string item_path(std::string_view path, std::size_t index) {
+    return fmt::format("{}[{}]", path, index + 1);
+}
+
+std::string describe_location(const Location& there, const Location& here) {
+    if (there.line == 0) return there.file;
+    if (there.file == here.file) return fmt::format("line {}, column {}", there.line, there.column);
+    return fmt::format("{}:{}:{}", there.file, there.line, there.column);
+}
+
+std::string found(const Node& node) {
+    switch (node.kind) {
+        case Node::Kind::null:
+        case Node::Kind::scalar:
+            return node.text.empty() ? "an empty value" : in_quotes(node.text);
+        case Node::Kind::sequence:
+            return "a list";
+        case Node::Kind::map:
+            return "a mapping";
+    }
+    return "a value";
+}
+
+[[noreturn]] void fail(const Location& where, const std::string& key_path, std::string message) {
+    throw InputError(where, key_path, std::move(message));
+}
+
+Entry* find_entry(Node& map, std::string_view key) {
+    const auto it = std::find_if(map.entries.begin(), map.entries.end(), [&](const Entry& e) { return e.key == key; });
+    return it == map.entries.end() ? nullptr : &*it;
+}
+
+namespace {
+
+// The text being converted: a file, or the VALUE of a --set (which starts at a column offset).
+struct Origin {
+    std::string file;
+    std::string_view text;  // to tell an explicit "null" from an empty value
+    int column_offset = 0;  // added to the columns of the first line
+    int line_offset = 0;    // lines before `text` in the file (a document after the first)
+    // Nodes converted so far. Aliases are expanded into the tree, so a "billion laughs" file of a
+    // few lines would otherwise expand without bound.
+    mutable std::size_t nodes = 0;
+    // Nesting depth of the conversion: an alias inside its own anchor makes yaml-cpp build a cyclic
+    // graph, which would otherwise recurse until the stack overflows.
+    mutable int depth = 0;
+};
+
+// A case file nests four levels deep; yaml-cpp itself stops parsing at 2000.
+constexpr int max_depth = 64;
+
+// Far more than any case file needs (a few dozen nodes), far less than would exhaust memory.
+constexpr std::size_t max_nodes = 100000;
+
+// yaml-cpp's Mark is 0-based and has no file name.
+Location locate(const Origin& origin, const YAML::Mark& mark) {
+    if (mark.is_null()) return {origin.file, 0, 0};
+    return {origin.file, mark.line + 1 + origin.line_offset,
+            mark.column + 1 + (mark.line == 0 ? origin.column_offset : 0)};
+}
+
+// yaml-cpp gives no text for a null: recover "null" or "~" from the source, else it was empty.
+std::string null_text(const Origin& origin, const YAML::Mark& mark) {
+    if (mark.is_null() || mark.pos < 0 || static_cast<std::size_t>(mark.pos) >= origin.text.size()) return {};
+    const std::string_view rest = origin.text.substr(static_cast<std::size_t>(mark.pos));
+    for (const std::string_view word : {"null", "Null", "NULL", "~"}) {
+        if (!rest.starts_with(word)) continue;
+        const std::string_view after = rest.substr(word.size());
+        if (after.empty() || std::string_view(" \t\r\n,]}#").find(after.front()) != std::string_view::npos) {
+            return std::string(word);
+        }
+    }
+    return {};
+}
+
+std::string yaml_kind(const YAML::Node& node) {
+    switch (node.Type()) {
+        case YAML::NodeType::Sequence:
+            return "a list";
+        case YAML::NodeType::Map:
+            return "a mapping";
+        case YAML::NodeType::Scalar:
+            return in_quotes(node.Scalar());
+        default:
+            return "an empty key";
+    }
+}
+
+Node to_tree(const YAML::Node& yaml, const Origin& origin, const std::string& path);
+
+void add_entry(Node& map, const YAML::Node& key, const YAML::Node& value, const Origin& origin,
+               const std::string& path) {
+    const Location key_where = locate(origin, key.Mark());
+    if (!key.IsScalar() || key.Scalar().empty()) {
+        fail(key_where, path, "expected a key name, got " + yaml_kind(key));
+    }
+    const std::string name = key.Scalar();
+    const std::string key_path = join(path, name);
+    for (const Entry& earlier : map.entries) {
+        if (earlier.key == name) {
+            fail(key_where, key_path,
+                 fmt::format("duplicate key (first given at {})", describe_location(earlier.key_where, key_where)));
+        }
+    }
+    Node child = to_tree(value, origin, key_path);
+    if (child.kind == Node::Kind::null && child.text.empty()) child.where = key_where;  // nothing to point at
+    map.entries.push_back(Entry{name, key_where, std::move(child)});
+}
+
+Node to_tree(const YAML::Node& yaml, const Origin& origin, const std::string& path) {
+    Node node;
+    node.where = locate(origin, yaml.Mark());
+    struct DepthGuard {
+        const Origin& o;
+        explicit DepthGuard(const Origin& origin_) : o(origin_) { ++o.depth; }
+        ~DepthGuard() { --o.depth; }
+        DepthGuard(const DepthGuard&) = delete;
+        DepthGuard& operator=(const DepthGuard&) = delete;
+    } guard(origin);
+    if (origin.depth > max_depth) {
+        fail(node.where, path,
+             fmt::format("nested more than {} levels deep (an alias inside its own anchor?); a case file needs 4",
+                         max_depth));
+    }
+    if (++origin.nodes > max_nodes) {
+        fail(node.where, path,
+             fmt::format("the document expands to more than {} YAML nodes (aliases of aliases?); a case file "
+                         "needs a few dozen", max_nodes));
+    }
+    switch (yaml.Type()) {
+        case YAML::NodeType::Scalar:
+            node.kind = Node::Kind::scalar;
+            node.text = yaml.Scalar();
+            break;
+        case YAML::NodeType::Sequence:
+            node.kind = Node::Kind::sequence;
+            for (const YAML::Node& item : yaml) {
+                node.items.push_back(to_tree(item, origin, item_path(path, node.items.size())));
+            }
+            break;
+        case YAML::NodeType::Map:
+            node.kind = Node::Kind::map;
+            for (const auto& pair : yaml) add_entry(node, pair.first, pair.second, origin, path);
+            break;
+        case YAML::NodeType::Null:
+        case YAML::NodeType::Undefined:
+            node.text = null_text(origin, yaml.Mark());
+            break;
+    }
+    return node;
+}
+
+[[noreturn]] void fail_malformed(const Origin& origin, const YAML::Exception& e, const std::string& key_path) {
+    const bool too_deep = dynamic_cast<const YAML::DeepRecursion*>(&e) != nullptr;
+    fail(locate(origin, e.mark), key_path,
+         "malformed YAML: " + (too_deep ? std::string("nested too deeply") : printable(e.msg)));
+}
+
+bool is_marker(std::string_view line, std::string_view marker) {
+    return line.starts_with(marker) &&
+           (line.size() == marker.size() || std::string_view(" \t\r").find(line[marker.size()]) != std::string_view::npos);
+}
+
+// Where the first line that is neither blank, a comment, a directive nor a bare document marker
+// starts, if any.
+std::optional<std::size_t> first_content(std::string_view text) {
+    for (std::size_t pos = 0; pos < text.size();) {
+        const std::size_t end = std::min(text.find('\n', pos), text.size());
+        const std::string_view line = text.substr(pos, end - pos);
+        const std::size_t start = line.find_first_not_of(" \t\r");
+        const bool bare_marker = (is_marker(line, "---") || is_marker(line, "...")) &&
+                                 line.find_first_not_of(" \t\r", 3) == std::string_view::npos;
+        if (start != std::string_view::npos && line[start] != '#' && line[start] != '%' && !bare_marker)
+            return pos + start;
+        pos = end + 1;
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+void reject_invalid_utf8(const std::string& name, std::string_view text, int column_offset) {
+    const std::optional<std::size_t> bad = first_invalid_utf8(text);
+    if (!bad) return;
+    const std::string_view before = text.substr(0, *bad);
+    const std::size_t line_start = before.rfind('\n');
+    const int line = 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
+    const int column = 1 + static_cast<int>(*bad - (line_start == std::string_view::npos ? 0 : line_start + 1)) +
+                       (line == 1 ? column_offset : 0);
+    fail({name, line, column}, "",
+         fmt::format("invalid UTF-8 byte 0x{:02X}: case files must be UTF-8 text",
+                     static_cast<unsigned>(static_cast<unsigned char>(text[*bad]))));
+}
+
+Node parse_yaml(const YamlText& source, const std::string& key_path) {
+    const Origin origin{source.file, source.text, source.column_offset, source.line_offset};
+    try {
+        return to_tree(YAML::Load(std::string(source.text)), origin, key_path);
+    } catch (const YAML::Exception& e) {
+        fail_malformed(origin, e, key_path);
+    }
+}
+
+// The stream cut at its document markers ("---" and "..." at the start of a line, which YAML 1.2
+// forbids inside any scalar), so that each document is parsed alone by YAML::Load: yaml-cpp 0.7's
+// LoadAll loops forever, allocating, on some malformed streams such as ",  A:" (fixed upstream in
+// 2024, after Debian 12's package).
+std::vector<DocumentText> split_documents(std::string_view text) {
+    std::vector<DocumentText> docs;
+    std::size_t start = 0;
+    int start_line = 0;
+    int line_number = 0;
+    auto close = [&](std::size_t end) {
+        if (first_content(text.substr(start, end - start))) docs.push_back({text.substr(start, end - start), start_line});
+    };
+    for (std::size_t pos = 0; pos < text.size(); ++line_number) {
+        const std::size_t end = std::min(text.find('\n', pos), text.size());
+        const std::string_view line = text.substr(pos, end - pos);
+        const std::size_t next = std::min(end + 1, text.size());
+        if (is_marker(line, "---") && first_content(text.substr(start, pos - start))) {
+            close(pos);
+            start = pos;
+            start_line = line_number;
+        } else if (is_marker(line, "...")) {
+            close(pos);
+            start = next;
+            start_line = line_number + 1;
+        }
+        pos = next;
+    }
+    close(text.size());
+    return docs;
+}
+
+Node parse_document(const std::string& file, const DocumentText& doc) {
+    Node tree = parse_yaml({file, doc.text, 0, doc.first_line}, "");
+    if (tree.kind == Node::Kind::null && tree.text.empty()) {
+        const std::size_t at = *first_content(doc.text);
+        const std::string_view before = doc.text.substr(0, at);
+        const std::size_t line_start = before.rfind('\n');
+        tree.where = {file, doc.first_line + 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n')),
+                      1 + static_cast<int>(at - (line_start == std::string_view::npos ? 0 : line_start + 1))};
+        const std::string_view rest = doc.text.substr(at);
+        tree.text = rest.substr(0, rest.find('\n'));
+    }
+    return tree;
+}
+
+}  // namespace phugoid::io

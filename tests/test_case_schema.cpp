@@ -1,0 +1,332 @@
+// The schema of case files: values in SI from exact unit definitions written here as literals,
+// and each kind of invalid value with its exact file:line:col, key path, expectation and finding.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "case_text.hpp"
+
+namespace {
+
+using namespace case_text;
+
+TEST(CaseLoader, LoadsMirageInSi) {
+    const Case c = Load(kMirage + kCondition + "perturbations:\n  - {dV: 2 m/s, dH: 10 m, gamma: 1 deg}\n");
+    EXPECT_EQ(c.name, "Mirage III");
+    ASSERT_TRUE(c.aircraft && c.condition);
+    EXPECT_FALSE(c.linear_model);
+    EXPECT_DOUBLE_EQ(c.aircraft->mass_kg, 7400.0);
+    EXPECT_DOUBLE_EQ(c.aircraft->wing_area_m2, 36.0);
+    EXPECT_DOUBLE_EQ(c.aircraft->CL_alpha_per_rad, 0.0384615 / deg);
+    EXPECT_NEAR(c.aircraft->CL_alpha_per_rad, 2.20368, 1e-5);
+    EXPECT_DOUBLE_EQ(c.aircraft->CD0, 0.015);
+    EXPECT_DOUBLE_EQ(c.aircraft->k, 0.4);
+    ASSERT_TRUE(c.aircraft->alpha_max_rad);
+    EXPECT_DOUBLE_EQ(*c.aircraft->alpha_max_rad, 26.0 * deg);
+    EXPECT_EQ(c.aircraft->engine.preset, "subsonic_jet");
+    EXPECT_DOUBLE_EQ(c.aircraft->engine.n_V, 0.0);
+    EXPECT_DOUBLE_EQ(c.aircraft->engine.n_rho, 1.0);
+    EXPECT_DOUBLE_EQ(c.condition->altitude_m, 0.0);
+    ASSERT_TRUE(c.condition->speed_mps);
+    EXPECT_DOUBLE_EQ(*c.condition->speed_mps, 200.0);
+    EXPECT_FALSE(c.condition->mach);
+    ASSERT_EQ(c.perturbations.size(), 1u);
+    ASSERT_TRUE(c.perturbations[0].dV_mps);
+    EXPECT_DOUBLE_EQ(*c.perturbations[0].dV_mps, 2.0);
+    EXPECT_FALSE(c.perturbations[0].dV_hat);
+    EXPECT_DOUBLE_EQ(c.perturbations[0].dH_m, 10.0);
+    EXPECT_DOUBLE_EQ(c.perturbations[0].gamma_rad, 1.0 * deg);
+}
+
+TEST(CaseLoader, DefaultsForOptionalKeys) {
+    const Case c = Load(kMirage + kCondition);
+    EXPECT_DOUBLE_EQ(c.aircraft->thrust_angle_rad, 0.0);
+    EXPECT_DOUBLE_EQ(c.aircraft->CL0, 0.0);
+    EXPECT_EQ(c.condition->atmosphere, phugoid::AtmosphereModel::isa);
+    EXPECT_DOUBLE_EQ(c.condition->isa_offset_K, 0.0);
+    EXPECT_DOUBLE_EQ(c.condition->gravity_mps2, 9.80665);
+    EXPECT_TRUE(c.perturbations.empty());
+    EXPECT_FALSE(Load(Replace(kMirage, "  alpha_max: 26 deg\n", "") + kCondition).aircraft->alpha_max_rad);
+}
+
+TEST(CaseLoader, ImperialUnitsConvertExactly) {
+    std::string text = Replace(kMirage + kCondition, "7400 kg", "16000 lb");
+    text = Replace(text, "36 m^2", "375 ft^2");
+    text = Replace(text, "altitude: 0 m", "altitude: 30000 ft");
+    text = Replace(text, "speed: 200 m/s", "speed: 250 kt");
+    const Case c = Load(text);
+    EXPECT_DOUBLE_EQ(c.aircraft->mass_kg, 16000.0 * 0.45359237);
+    EXPECT_DOUBLE_EQ(c.aircraft->wing_area_m2, 375.0 * 0.3048 * 0.3048);
+    EXPECT_DOUBLE_EQ(c.condition->altitude_m, 9144.0);
+    EXPECT_DOUBLE_EQ(*c.condition->speed_mps, 250.0 * 1852.0 / 3600.0);
+}
+
+TEST(CaseLoader, AllConditionKeys) {
+    const Case c = Load(kMirage + R"(  thrust_angle: 2 deg
+  CL0: 0.1
+condition:
+  altitude: 11 km
+  mach: 0.85
+  atmosphere: constant_density
+  isa_offset: -15 K
+  gravity: 9.81 m/s^2
+)");
+    EXPECT_DOUBLE_EQ(c.aircraft->thrust_angle_rad, 2.0 * deg);
+    EXPECT_DOUBLE_EQ(c.aircraft->CL0, 0.1);
+    EXPECT_DOUBLE_EQ(c.condition->altitude_m, 11000.0);
+    EXPECT_FALSE(c.condition->speed_mps);
+    ASSERT_TRUE(c.condition->mach);
+    EXPECT_DOUBLE_EQ(*c.condition->mach, 0.85);
+    EXPECT_EQ(c.condition->atmosphere, phugoid::AtmosphereModel::constant_density);
+    EXPECT_DOUBLE_EQ(c.condition->isa_offset_K, -15.0);
+    EXPECT_DOUBLE_EQ(c.condition->gravity_mps2, 9.81);
+}
+
+TEST(CaseLoader, EnginePresetsHaveTheNotesExponents) {
+    struct Expected {
+        const char* name;
+        double n_V, n_rho;
+    };
+    for (const Expected& e : {Expected{"rocket", 0, 0}, Expected{"ramjet", 2, 1}, Expected{"supersonic_jet", 1, 1},
+                              Expected{"subsonic_jet", 0, 1}, Expected{"turbofan", -0.5, 1},
+                              Expected{"turboprop", -1, 1}, Expected{"piston", -1, 1}}) {
+        const Case c = Load(Replace(kMirage, "subsonic_jet", e.name) + kCondition);
+        EXPECT_EQ(c.aircraft->engine.preset, e.name);
+        EXPECT_EQ(c.aircraft->engine.n_V, e.n_V) << e.name;
+        EXPECT_EQ(c.aircraft->engine.n_rho, e.n_rho) << e.name;
+    }
+}
+
+TEST(CaseLoader, EngineAsExplicitExponents) {
+    const Case c = Load(Replace(kMirage, "engine: subsonic_jet", "engine: {n_V: -0.25, n_rho: 0.75}") + kCondition);
+    EXPECT_DOUBLE_EQ(c.aircraft->engine.n_V, -0.25);
+    EXPECT_DOUBLE_EQ(c.aircraft->engine.n_rho, 0.75);
+    EXPECT_EQ(c.aircraft->engine.preset, "");
+}
+
+TEST(CaseLoader, LinearModelCase) {
+    const Case c = Load(R"(name: Airbus
+linear_model:
+  speed: 200 m/s
+  U_V: -5.88707e-3
+  U_H: 0
+  U_gamma: -4.90333e-2
+  Gamma_V: 9.74698e-2
+  Gamma_H: -5.90646e-6
+  U_F: 0.5
+  gravity: 9.81 m/s^2
+)");
+    ASSERT_TRUE(c.linear_model);
+    EXPECT_FALSE(c.aircraft);
+    EXPECT_FALSE(c.condition);
+    EXPECT_DOUBLE_EQ(c.linear_model->speed_mps, 200.0);
+    EXPECT_DOUBLE_EQ(c.linear_model->U_V, -5.88707e-3);
+    EXPECT_DOUBLE_EQ(c.linear_model->U_gamma, -4.90333e-2);
+    EXPECT_DOUBLE_EQ(c.linear_model->Gamma_V, 9.74698e-2);
+    EXPECT_DOUBLE_EQ(c.linear_model->Gamma_H, -5.90646e-6);
+    EXPECT_DOUBLE_EQ(c.linear_model->U_F.value_or(0.0), 0.5);
+    EXPECT_FALSE(c.linear_model->U_alpha);
+    EXPECT_DOUBLE_EQ(c.linear_model->gravity_mps2, 9.81);
+}
+
+TEST(CaseLoader, PerturbationWithoutSpeedHasZeroDVHat) {
+    const Case c = Load(kMirage + kCondition + "perturbations:\n  - {dH: 10 m}\n  - {dV_hat: 0.01, gamma: 0.02}\n");
+    ASSERT_EQ(c.perturbations.size(), 2u);
+    EXPECT_FALSE(c.perturbations[0].dV_mps);
+    EXPECT_EQ(c.perturbations[0].dV_hat, 0.0);
+    EXPECT_DOUBLE_EQ(c.perturbations[1].dV_hat.value_or(0.0), 0.01);
+    EXPECT_DOUBLE_EQ(c.perturbations[1].gamma_rad, 0.02);
+    EXPECT_TRUE(Load(kMirage + kCondition + "perturbations: []\n").perturbations.empty());
+}
+
+TEST(CaseLoader, IsaLimitsAreAccepted) {
+    EXPECT_DOUBLE_EQ(Load(Replace(kMirage + kCondition, "altitude: 0 m", "altitude: -5000 m")).condition->altitude_m,
+                     -5000.0);
+    EXPECT_DOUBLE_EQ(Load(Replace(kMirage + kCondition, "altitude: 0 m", "altitude: 84852 m")).condition->altitude_m,
+                     84852.0);
+    EXPECT_DOUBLE_EQ(Load(Replace(kMirage, "k: 0.4", "k: 0") + kCondition).aircraft->k, 0.0);
+}
+
+// ---- Errors: exact file:line:col, key path, what was expected and what was found ----
+
+TEST(CaseLoaderErrors, NegativeValuePointsAtTheValue) {
+    EXPECT_EQ(
+        ErrorOf(Replace(kMirage + kCondition, "36 m^2", "-36 m^2")),
+        "mirage.yaml:4:14: aircraft.wing_area: expected an area such as \"36 m^2\", got \"-36 m^2\" (must be > 0)");
+}
+
+TEST(CaseLoaderErrors, UnknownKeyPointsAtTheKeyAndSuggests) {
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "wing_area", "wing_aera")),
+              "mirage.yaml:4:3: aircraft.wing_aera: unknown key; did you mean \"wing_area\"? " + kValidKeys);
+}
+
+TEST(CaseLoaderErrors, SuggestionIgnoresCase) {
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "CL_alpha", "cl_alpha")),
+              "mirage.yaml:5:3: aircraft.cl_alpha: unknown key; did you mean \"CL_alpha\"? " + kValidKeys);
+}
+
+TEST(CaseLoaderErrors, UnknownKeyFarFromAnyHasNoSuggestion) {
+    EXPECT_EQ(ErrorOf(kMirage + "  colour: red\n" + kCondition),
+              "mirage.yaml:10:3: aircraft.colour: unknown key " + kValidKeys);
+}
+
+TEST(CaseLoaderErrors, UnknownTopLevelKey) {
+    EXPECT_EQ(ErrorOf(kMirage + Replace(kCondition, "condition:", "conditon:")),
+              "mirage.yaml:10:1: conditon: unknown key; did you mean \"condition\"? "
+              "(valid keys: name, aircraft, condition, perturbations, linear_model)");
+}
+
+TEST(CaseLoaderErrors, MissingKeyPointsAtTheEnclosingMap) {
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "  mass: 7400 kg\n", "")),
+              "mirage.yaml:3:3: aircraft: missing required key \"mass\" (a mass such as \"7400 kg\")");
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "  engine: subsonic_jet\n", "")),
+              "mirage.yaml:3:3: aircraft: missing required key \"engine\" "
+              "(a preset name such as \"subsonic_jet\", or {n_V: 0, n_rho: 1})");
+}
+
+TEST(CaseLoaderErrors, WrongUnitKind) {
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "altitude: 0 m", "altitude: 200 m/s")),
+              "mirage.yaml:11:13: condition.altitude: expected a length such as \"12000 m\", got \"200 m/s\" "
+              "(m/s is a speed unit)");
+}
+
+TEST(CaseLoaderErrors, UnknownUnit) {
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "7400 kg", "7400 kgs")),
+              "mirage.yaml:3:9: aircraft.mass: expected a mass such as \"7400 kg\", got \"7400 kgs\" "
+              "(unknown unit \"kgs\"; use kg, t or lb)");
+}
+
+TEST(CaseLoaderErrors, NonFiniteNumbersAreRejected) {
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "CD0: 0.015", "CD0: .nan")),
+              "mirage.yaml:6:8: aircraft.CD0: expected a number, got \".nan\" (not a finite number)");
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "k: 0.4", "k: .inf")),
+              "mirage.yaml:7:6: aircraft.k: expected a number, got \".inf\" (not a finite number)");
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "36 m^2", "1e999 m^2")),
+              "mirage.yaml:4:14: aircraft.wing_area: expected an area such as \"36 m^2\", got \"1e999 m^2\" "
+              "(the number is out of range)");
+}
+
+TEST(CaseLoaderErrors, NullsBooleansAndEmptyValuesAreRejected) {
+    const std::string text = kMirage + kCondition;
+    EXPECT_EQ(ErrorOf(Replace(text, "mass: 7400 kg", "mass: null")),
+              "mirage.yaml:3:9: aircraft.mass: expected a mass such as \"7400 kg\", got \"null\"");
+    EXPECT_EQ(ErrorOf(Replace(text, "mass: 7400 kg", "mass: ~")),
+              "mirage.yaml:3:9: aircraft.mass: expected a mass such as \"7400 kg\", got \"~\"");
+    EXPECT_EQ(ErrorOf(Replace(text, "mass: 7400 kg", "mass:")),
+              "mirage.yaml:3:3: aircraft.mass: expected a mass such as \"7400 kg\", got an empty value");
+    EXPECT_EQ(ErrorOf(Replace(text, "mass: 7400 kg", "mass: \"\"")),
+              "mirage.yaml:3:9: aircraft.mass: expected a mass such as \"7400 kg\", got an empty value");
+    EXPECT_EQ(ErrorOf(Replace(text, "CD0: 0.015", "CD0: true")),
+              "mirage.yaml:6:8: aircraft.CD0: expected a number, got \"true\"");
+}
+
+TEST(CaseLoaderErrors, WordWhereANumberIsExpected) {
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "k: 0.4", "k: small")),
+              "mirage.yaml:7:6: aircraft.k: expected a number, got \"small\"");
+}
+
+TEST(CaseLoaderErrors, MapOrListWhereAQuantityIsExpected) {
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "mass: 7400 kg", "mass: {value: 7400}")),
+              "mirage.yaml:3:9: aircraft.mass: expected a mass such as \"7400 kg\", got a mapping");
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "mass: 7400 kg", "mass: [7400, kg]")),
+              "mirage.yaml:3:9: aircraft.mass: expected a mass such as \"7400 kg\", got a list");
+}
+
+TEST(CaseLoaderErrors, ScalarWhereAMapIsExpected) {
+    EXPECT_EQ(ErrorOf(kMirage + "condition: sea level\n"),
+              "mirage.yaml:10:12: condition: expected a mapping (keys: altitude, speed, mach, isa_offset, gravity, "
+              "atmosphere), got \"sea level\"");
+}
+
+TEST(CaseLoaderErrors, RangeChecks) {
+    const std::string text = kMirage + kCondition;
+    EXPECT_EQ(ErrorOf(Replace(text, "CL_alpha: 0.0384615 /deg", "CL_alpha: -0.0384615 /deg")),
+              "mirage.yaml:5:13: aircraft.CL_alpha: expected a lift-curve slope such as \"0.0384615 /deg\" or "
+              "\"2.20368 /rad\", got \"-0.0384615 /deg\" (must be > 0)");
+    EXPECT_EQ(ErrorOf(Replace(text, "k: 0.4", "k: -0.1")),
+              "mirage.yaml:7:6: aircraft.k: expected a number, got \"-0.1\" (must be >= 0)");
+    EXPECT_EQ(ErrorOf(Replace(text, "alpha_max: 26 deg", "alpha_max: 90 deg")),
+              "mirage.yaml:8:14: aircraft.alpha_max: expected an angle such as \"2 deg\", got \"90 deg\" "
+              "(must be strictly between -90 deg and 90 deg)");
+    EXPECT_EQ(ErrorOf(text + "  isa_offset: 200 K\n"),
+              "mirage.yaml:13:15: condition.isa_offset: expected a temperature difference such as \"15 K\", "
+              "got \"200 K\" (must be between -150 K and 150 K)");
+    EXPECT_EQ(ErrorOf(Replace(text, "speed: 200 m/s", "speed: 0 m/s")),
+              "mirage.yaml:12:10: condition.speed: expected a speed such as \"200 m/s\", got \"0 m/s\" (must be > 0)");
+}
+
+TEST(CaseLoaderErrors, AltitudeOutsideTheIsa) {
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "altitude: 0 m", "altitude: 90 km")),
+              "mirage.yaml:11:13: condition.altitude: expected a length such as \"12000 m\", got \"90 km\" "
+              "(the ISA is defined from -5 000 m to 84 852 m geopotential, i.e. 86 km geometric)");
+    EXPECT_NE(ErrorOf(Replace(kMirage + kCondition, "altitude: 0 m", "altitude: -5001 m")).find("ISA is defined"),
+              std::string::npos);
+}
+
+TEST(CaseLoaderErrors, BothSpeedAndMach) {
+    EXPECT_EQ(ErrorOf(kMirage + kCondition + "  mach: 0.6\n"),
+              "mirage.yaml:13:3: condition.mach: give either \"speed\" or \"mach\", not both "
+              "(\"speed\" is given at line 12, column 3)");
+}
+
+TEST(CaseLoaderErrors, NeitherSpeedNorMach) {
+    EXPECT_EQ(ErrorOf(kMirage + "condition:\n  altitude: 0 m\n"),
+              "mirage.yaml:11:3: condition: missing required key \"speed\" or \"mach\" "
+              "(a speed such as \"200 m/s\", or a Mach number such as 0.6)");
+}
+
+TEST(CaseLoaderErrors, UnknownEnginePresetSuggests) {
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "subsonic_jet", "turbofun")),
+              "mirage.yaml:9:11: aircraft.engine: unknown engine preset \"turbofun\"; did you mean \"turbofan\"? "
+              "(presets: rocket, ramjet, supersonic_jet, subsonic_jet, turbofan, turboprop, piston; "
+              "or give {n_V: ..., n_rho: ...})");
+}
+
+TEST(CaseLoaderErrors, EngineMapMissingAnExponent) {
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kCondition, "engine: subsonic_jet", "engine: {n_V: 0}")),
+              "mirage.yaml:9:11: aircraft.engine: missing required key \"n_rho\" (a number)");
+}
+
+TEST(CaseLoaderErrors, UnknownAtmosphereModel) {
+    EXPECT_EQ(ErrorOf(kMirage + kCondition + "  atmosphere: Isa\n"),
+              "mirage.yaml:13:15: condition.atmosphere: unknown atmosphere model \"Isa\"; did you mean \"isa\"? "
+              "(models: isa, constant_density)");
+}
+
+TEST(CaseLoaderErrors, PerturbationErrorsNameTheItem) {
+    const std::string text = kMirage + kCondition + "perturbations:\n  - {dV: 2 m/s}\n  - {dV: 2 m/s, dV_hat: 0.01}\n";
+    EXPECT_EQ(ErrorOf(text),
+              "mirage.yaml:15:17: perturbations[2].dV_hat: give either \"dV\" or \"dV_hat\", not both "
+              "(\"dV\" is given at line 15, column 6)");
+    EXPECT_EQ(ErrorOf(kMirage + kCondition + "perturbations:\n  - {dV: 2 m/s}\n  - {dh: 1 m}\n"),
+              "mirage.yaml:15:6: perturbations[2].dh: unknown key; did you mean \"dH\"? "
+              "(valid keys: dV, dV_hat, dH, gamma)");
+    EXPECT_EQ(ErrorOf(kMirage + kCondition + "perturbations:\n  - {gamma: 2 m}\n"),
+              "mirage.yaml:14:13: perturbations[1].gamma: expected an angle such as \"2 deg\", got \"2 m\" "
+              "(m is a length unit)");
+    EXPECT_EQ(
+        ErrorOf(kMirage + kCondition + "perturbations:\n  dV: 2 m/s\n"),
+        "mirage.yaml:14:3: perturbations: expected a list of perturbations such as [{dV: 2 m/s}, {gamma: 1 deg}], "
+        "got a mapping");
+}
+
+TEST(CaseLoaderErrors, AircraftAndConditionOrLinearModel) {
+    const std::string linear = "linear_model: {speed: 200, U_V: 0, U_H: 0, U_gamma: 0, Gamma_V: 0, Gamma_H: 0}\n";
+    EXPECT_EQ(ErrorOf(kMirage + kCondition + linear),
+              "mirage.yaml:1:1: give either `aircraft` and `condition`, or `linear_model`, not both");
+    EXPECT_EQ(
+        ErrorOf(kMirage),
+        "mirage.yaml:1:1: missing required key \"condition\" (the flight condition: altitude, and speed or mach)");
+    EXPECT_EQ(ErrorOf(kCondition),
+              "mirage.yaml:1:1: missing required key \"aircraft\" "
+              "(the airplane: mass, wing_area, CL_alpha, CD0, k, engine)");
+    EXPECT_EQ(ErrorOf("name: nothing\n"),
+              "mirage.yaml:1:1: missing required keys \"aircraft\" and \"condition\" (or \"linear_model\")");
+}
+
+TEST(CaseLoaderErrors, LinearModelMissingKey) {
+    EXPECT_EQ(ErrorOf("linear_model:\n  speed: 200 m/s\n  U_V: 0\n  U_H: 0\n  U_gamma: 0\n  Gamma_V: 0\n"),
+              "mirage.yaml:2:3: linear_model: missing required key \"Gamma_H\" (a number)");
+}
+
+}  // namespace
