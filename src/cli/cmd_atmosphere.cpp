@@ -2,9 +2,11 @@
 #include <ostream>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "cli/commands.hpp"
 #include "core/atmosphere.hpp"
+#include "core/constants.hpp"
 #include "io/input_error.hpp"
 #include "io/render.hpp"
 
@@ -30,12 +32,16 @@ int run_atmosphere(const AtmosphereOptions& o, Streams s) {
     const double offset = option_quantity("--isa-offset", o.isa_offset, io::Dimension::temperature);
     for (const auto& [name, h] : {std::pair{"--from", from}, std::pair{"--to", to}})
         if (!isa_altitude_in_range(h))
-            throw io::InputError({name, 0, 0}, "",
-                                 "the ISA is defined here from -5000 m to 84852 m geopotential (86 km geometric)");
+            throw io::InputError(
+                {name, 0, 0}, "",
+                fmt::format("the ISA is defined here from {:g} m to {:g} m geopotential (86 km geometric)",
+                            constants::isa_bottom_m, constants::isa_top_m));
     if (!(step > 0.0)) throw io::InputError({"--step", 0, 0}, "", "the step must be > 0");
     if (!(to >= from)) throw io::InputError({"--to", 0, 0}, "", "--to must not be below --from");
     if ((to - from) / step > 1e6) throw io::InputError({"--step", 0, 0}, "", "more than a million altitudes");
-    if (!isa_offset_in_range(offset)) throw io::InputError({"--isa-offset", 0, 0}, "", "must be within ±150 K");
+    if (!isa_offset_in_range(offset))
+        throw io::InputError({"--isa-offset", 0, 0}, "",
+                             fmt::format("must be within ±{:g} K", constants::isa_offset_max_K));
 
     const io::Table t = io::atmosphere_table(from, to, step, offset);
     std::string text;

@@ -114,7 +114,9 @@ CaseKey compile_key(const Case& base, std::string_view key_path, const Location&
     } else if (top == keys::linear_model) {
         const std::vector<std::string_view> keys = linear_model_keys();
         expect_mapping(0, keys);
-        if (!base.linear_model) fail(at(0), path_to(0), fmt::format("the case is given as aircraft and condition ({})", either_form));
+        if (!base.linear_model) {
+            fail(at(0), path_to(0), fmt::format("the case is given as aircraft and condition ({})", either_form));
+        }
         const std::optional<std::size_t> index = field_index(linear_model_fields(), parts[1].first);
         if (!index) unknown(1, keys);
         expect_value(1);
@@ -148,7 +150,7 @@ std::string_view CaseKey::example_list() const {
         case Kind::engine: return "rocket,ramjet,subsonic_jet";
         case Kind::atmosphere: return "isa,constant_density";
         case Kind::name: return "\"A\",\"B\"";
-        case Kind::quantity: return "0,1000,2000";
+        case Kind::quantity: break;  // a quantity takes a range
     }
     return {};
 }

@@ -34,7 +34,8 @@ public:
     Kind kind() const;
     // The dimension of a quantity key; empty for aircraft.engine, condition.atmosphere and name.
     const std::optional<Dimension>& dimension() const { return dimension_; }
-    // A comma list of values the key takes, for a message: "rocket,ramjet,subsonic_jet".
+    // For a key that is not a quantity, a comma list of values it takes, for a message:
+    // "rocket,ramjet,subsonic_jet". Empty for a quantity.
     std::string_view example_list() const;
 
     // A value given as YAML text, as the VALUE of --set KEY=VALUE; `where` is the text's start.

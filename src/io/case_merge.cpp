@@ -40,7 +40,9 @@ Node parse_source(const std::string& name, std::string_view text) {
     std::optional<Node> merged;
     for (const DocumentText& doc : split_documents(text)) {
         Node tree = parse_document(name, doc);
-        if (tree.kind != Node::Kind::map) fail(tree.where, "", fmt::format("{}, got {}", expected_top_level, found(tree)));
+        if (tree.kind != Node::Kind::map) {
+            fail(tree.where, "", fmt::format("{}, got {}", expected_top_level, found(tree)));
+        }
         if (merged)
             merge(*merged, std::move(tree));
         else

@@ -88,10 +88,14 @@ std::string_view within_right_angle(double v_rad) {
     return std::abs(v_rad) < 90.0 * constants::deg_rad ? "" : "must be strictly between -90 deg and 90 deg";
 }
 std::string_view within_isa(double h_m) {
-    return isa_altitude_in_range(h_m) ? "" : "the ISA is defined from -5 000 m to 84 852 m geopotential, i.e. 86 km geometric";
+    if (isa_altitude_in_range(h_m)) return {};
+    return "the ISA is defined from -5 000 m to 84 852 m geopotential, i.e. 86 km geometric";
 }
 std::string_view plausible_isa_offset(double dT_K) {
-    return isa_offset_in_range(dT_K) ? "" : "must be between -150 K and 150 K";
+    static const std::string reason =
+        fmt::format("must be between -{0:g} K and {0:g} K", constants::isa_offset_max_K);
+    if (isa_offset_in_range(dT_K)) return {};
+    return reason;
 }
 
 template <class T, std::size_t N>
@@ -255,6 +259,16 @@ AtmosphereModel read_atmosphere(const Node& node, const std::string& path) {
 
 namespace {
 
+// "mass, wing_area, CL_alpha, CD0, k, engine", for the message when the aircraft is missing.
+std::string required_aircraft_keys() {
+    std::vector<std::string_view> required;
+    for (const Field<Aircraft>& f : aircraft_table) {
+        if (f.presence == Presence::required) required.push_back(f.key);
+    }
+    required.push_back(keys::engine);
+    return list(required);
+}
+
 Aircraft read_aircraft(const Node& node, const std::string& path) {
     const MapView map(node, path, aircraft_keys());
     Aircraft aircraft;
@@ -309,12 +323,12 @@ std::vector<Perturbation> read_perturbations(const Node& node, const std::string
 Case to_case(const Node& root, std::string default_name) {
     const MapView top(root, "", top_level_keys());
     Case result;
-    const Node* name = top.find("name");
+    const Node* name = top.find(keys::name);
     result.name = name != nullptr ? read_string(*name, "name", name_description) : std::move(default_name);
 
-    const Node* aircraft = top.find("aircraft");
-    const Node* condition = top.find("condition");
-    const Node* linear_model = top.find("linear_model");
+    const Node* aircraft = top.find(keys::aircraft);
+    const Node* condition = top.find(keys::condition);
+    const Node* linear_model = top.find(keys::linear_model);
     if (linear_model != nullptr) {
         if (aircraft != nullptr || condition != nullptr) {
             fail(root.where, "", std::string(either_form));
@@ -324,12 +338,12 @@ Case to_case(const Node& root, std::string default_name) {
         if (aircraft == nullptr && condition == nullptr) {
             fail(root.where, "", "missing required keys \"aircraft\" and \"condition\" (or \"linear_model\")");
         }
-        if (aircraft == nullptr) top.missing("aircraft", "the airplane: mass, wing_area, CL_alpha, CD0, k, engine");
-        if (condition == nullptr) top.missing("condition", "the flight condition: altitude, and speed or mach");
+        if (aircraft == nullptr) top.missing(keys::aircraft, "the airplane: " + required_aircraft_keys());
+        if (condition == nullptr) top.missing(keys::condition, "the flight condition: altitude, and speed or mach");
         result.aircraft = read_aircraft(*aircraft, "aircraft");
         result.condition = read_condition(*condition, "condition");
     }
-    if (const Node* perturbations = top.find("perturbations")) {
+    if (const Node* perturbations = top.find(keys::perturbations)) {
         result.perturbations = read_perturbations(*perturbations, "perturbations");
     }
     return result;
