@@ -334,12 +334,40 @@ constexpr const char* all_sweep_columns_after_name =
     "period_lanchester_s,status";
 
 TEST(SweepCommand, EveryAnalyzeColumnHasADirectExtractor) {
-    for (const io::SummaryColumn& c : io::summary_columns()) {
-        if (c.name == "name" || c.name == "status") continue;
-        EXPECT_TRUE(io::summary_number_index(c.name).has_value()) << c.name << " would be missing from sweep";
-    }
+    for (const io::Column& c : io::columns())
+        EXPECT_NE(c.number == nullptr, c.text == nullptr) << c.name << " needs exactly one reader";
     const Result r = sweep({"condition.altitude=0"}, {"--format", "csv"});
     EXPECT_EQ(lines(r.out).at(0), std::string("condition.altitude,") + all_sweep_columns_after_name);
+}
+
+// The fields of an RFC 4180 record (quoted fields unquoted).
+std::vector<std::string> csv_fields(const std::string& line) {
+    std::vector<std::string> out(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+            out.back() += '"';
+            ++i;
+        } else if (c == '"') {
+            quoted = !quoted;
+        } else if (c == ',' && !quoted) {
+            out.emplace_back();
+        } else {
+            out.back() += c;
+        }
+    }
+    return out;
+}
+
+// The sweep's CSV and JSON-lines row of one analysis, with no varied key.
+std::string sweep_row(const Analysis& an, io::SweepFormat format) {
+    io::SweepFormatOptions options;
+    options.format = format;
+    io::SweepFormatter formatter(io::sweep_columns({}, {}), options, {});
+    io::TextBuffer out;
+    formatter.row(out, an, {});
+    return std::string(out.data(), out.size());
 }
 
 TEST(SweepCommand, SummaryNumbersEqualTheSummaryColumnsCellByCell) {
@@ -358,19 +386,30 @@ TEST(SweepCommand, SummaryNumbersEqualTheSummaryColumnsCellByCell) {
     analyses.push_back(analyze(io::load_case({{config("mirage-iii.yaml")}}, {{"aircraft.mass=1e-300 kg"}})));
     analyses.push_back(analyze(io::load_case({{config("airbus-linear.yaml")}}, {})));
     analyses.push_back(analyze(io::load_case({{config("mirage-iii-constant-density.yaml")}}, {})));
+    const auto registry = io::columns();
     for (const Analysis& an : analyses) {
-        io::SummaryNumbers numbers;
-        io::read_summary_numbers(an, numbers);
-        for (const io::SummaryColumn& c : io::summary_columns()) {
-            const auto index = io::summary_number_index(c.name);
-            if (!index) continue;
-            const io::Cell expected = c.value(an);
-            const std::optional<double> actual = numbers[*index];
-            if (const double* x = std::get_if<double>(&expected)) {
-                ASSERT_TRUE(actual.has_value()) << c.name << ", " << io::status_text(an);
-                EXPECT_EQ(std::bit_cast<std::uint64_t>(*actual), std::bit_cast<std::uint64_t>(*x)) << c.name;
+        const std::string analyzed = lines(io::to_csv(io::summary_table({&an}))).at(1);
+        EXPECT_EQ(lines(sweep_row(an, io::SweepFormat::csv)).at(0), analyzed);
+        const std::vector<std::string> expected = csv_fields(analyzed);
+        const std::vector<std::string> csv = csv_fields(lines(sweep_row(an, io::SweepFormat::csv)).at(0));
+        const nlohmann::json json = nlohmann::json::parse(sweep_row(an, io::SweepFormat::json_lines));
+        ASSERT_EQ(expected.size(), registry.size()) << io::status_text(an);
+        ASSERT_EQ(csv.size(), registry.size()) << io::status_text(an);
+        ASSERT_EQ(json.size(), registry.size());
+        for (std::size_t j = 0; j < registry.size(); ++j) {
+            const io::Column& c = registry[j];
+            const std::string& want = expected[j];
+            EXPECT_EQ(csv[j], want) << c.name << ", " << io::status_text(an);
+            const nlohmann::json& v = json.at(std::string(c.name));
+            if (want.empty()) {
+                EXPECT_TRUE(v.is_null()) << c.name << " should be null, " << io::status_text(an);
+            } else if (c.number != nullptr) {
+                ASSERT_TRUE(v.is_number()) << c.name;
+                EXPECT_EQ(std::bit_cast<std::uint64_t>(v.get<double>()),
+                          std::bit_cast<std::uint64_t>(std::strtod(want.c_str(), nullptr)))
+                    << c.name;
             } else {
-                EXPECT_FALSE(actual.has_value()) << c.name << " should be empty, " << io::status_text(an);
+                EXPECT_EQ(v.get<std::string>(), want) << c.name;
             }
         }
     }

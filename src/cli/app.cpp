@@ -42,6 +42,8 @@ int run(const std::vector<std::string>& args, Streams s) {
     CLI::App* step_cmd = setup_step(app, step);
     SweepOptions sweep;
     CLI::App* sweep_cmd = setup_sweep(app, sweep);
+    ColumnsOptions columns;
+    CLI::App* columns_cmd = setup_columns(app, columns);
 
     std::vector<const char*> argv;
     for (const std::string& a : args) argv.push_back(a.c_str());
@@ -58,6 +60,7 @@ int run(const std::vector<std::string>& args, Streams s) {
         if (response_cmd->parsed()) return run_response(response, s);
         if (step_cmd->parsed()) return run_step(step, s);
         if (sweep_cmd->parsed()) return run_sweep(sweep, s);
+        if (columns_cmd->parsed()) return run_columns(columns, s);
     } catch (const io::InputError& e) {
         s.err << "phugoid: error: " << e.what() << '\n';
         return exit_bad_input;

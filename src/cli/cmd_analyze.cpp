@@ -60,13 +60,20 @@ int run_analyze(const AnalyzeOptions& o, Streams s) {
         }
     }
     write_output(text, o.output, s.out);
-    if (!an.ok()) {
+    if (an.status != AnalysisStatus::ok)
         s.err << fmt::format("phugoid: error: {}: no trim at H = {} m, V = {} m/s: {}\n", fmt::join(o.files, " + "),
                              io::format_significant(an.atmosphere->altitude_m, 6),
-                             io::format_significant(an.trim->speed_mps, 6), an.trim->message);
-        return exit_no_trim;
+                             io::format_significant(an.trim->speed_mps, 6), failure_message(an));
+    return exit_code(an.status);
+}
+
+ExitCode exit_code(AnalysisStatus status) {
+    switch (status) {
+        case AnalysisStatus::ok: return exit_ok;
+        case AnalysisStatus::no_trim:
+        case AnalysisStatus::overflow: return exit_no_trim;
     }
-    return exit_ok;
+    return exit_no_trim;
 }
 
 }  // namespace phugoid::cli

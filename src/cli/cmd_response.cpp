@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli/commands.hpp"
 #include "core/history.hpp"
 #include "io/case_loader.hpp"
 #include "io/input_error.hpp"
@@ -58,8 +59,8 @@ LoadedCase load_and_analyze(const std::vector<std::string>& files, const std::ve
 int report_no_trim(const LoadedCase& l, const std::vector<std::string>& files, Streams s) {
     s.err << fmt::format("phugoid: error: {}: no trim at H = {} m, V = {} m/s: {}\n", files_label(files),
                          io::format_significant(l.analysis.atmosphere->altitude_m, 6),
-                         io::format_significant(l.analysis.trim->speed_mps, 6), l.analysis.trim->message);
-    return exit_no_trim;
+                         io::format_significant(l.analysis.trim->speed_mps, 6), failure_message(l.analysis));
+    return exit_code(l.analysis.status);
 }
 
 CLI::App* setup_response(CLI::App& app, ResponseOptions& o) {
@@ -99,7 +100,7 @@ CLI::App* setup_response(CLI::App& app, ResponseOptions& o) {
 
 int run_response(const ResponseOptions& o, Streams s) {
     const LoadedCase l = load_and_analyze(o.files, o.overrides);
-    if (!l.analysis.ok()) return report_no_trim(l, o.files, s);
+    if (l.analysis.status != AnalysisStatus::ok) return report_no_trim(l, o.files, s);
     const std::size_t count = l.c.perturbations.size();
     if (count == 0)
         throw io::InputError({files_label(o.files), 0, 0}, "perturbations",

@@ -60,7 +60,7 @@ int run_step(const StepOptions& o, Streams s) {
                              fmt::format("expected dF/F_e above -1 (no negative thrust) and at most 10, got \"{}\"", o.dthrust));
 
     const LoadedCase l = load_and_analyze(o.files, o.overrides);
-    if (!l.analysis.ok()) return report_no_trim(l, o.files, s);
+    if (l.analysis.status != AnalysisStatus::ok) return report_no_trim(l, o.files, s);
     if (!l.analysis.model->B())
         throw io::InputError({files_label(o.files), 0, 0}, "linear_model",
                              "a step needs the control derivatives U_alpha, U_F, Gamma_alpha and Gamma_F (B), which "

@@ -257,7 +257,7 @@ struct Sweep {
             for (std::size_t p = first; p < last; ++p) {
                 for (std::size_t a = 0; a < axes.size(); ++a) axes[a].set(point, indices[a]);
                 analyze_summary(point, analysis, atmospheres.at(point));
-                if (analysis.trim && analysis.trim->status != TrimStatus::ok) ++failed_here;
+                if (analysis.status != AnalysisStatus::ok) ++failed_here;
                 rows.row(text, analysis, indices);
                 grid.next(indices);
             }

@@ -6,6 +6,7 @@
 
 #include "cli/app.hpp"
 #include "cli/output.hpp"
+#include "core/analysis.hpp"
 
 namespace CLI {
 class App;
@@ -22,6 +23,8 @@ struct AnalyzeOptions {
 };
 CLI::App* setup_analyze(CLI::App& app, AnalyzeOptions& options);
 int run_analyze(const AnalyzeOptions& options, Streams streams);
+// The exit code of an analysis's outcome: exit_ok, or exit_no_trim for every failure.
+ExitCode exit_code(AnalysisStatus status);
 
 struct AtmosphereOptions {
     std::string from = "0 m";
@@ -32,5 +35,11 @@ struct AtmosphereOptions {
 };
 CLI::App* setup_atmosphere(CLI::App& app, AtmosphereOptions& options);
 int run_atmosphere(const AtmosphereOptions& options, Streams streams);
+
+struct ColumnsOptions {
+    OutputOptions output;
+};
+CLI::App* setup_columns(CLI::App& app, ColumnsOptions& options);
+int run_columns(const ColumnsOptions& options, Streams streams);
 
 }  // namespace phugoid::cli

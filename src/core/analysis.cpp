@@ -26,6 +26,7 @@ void analyze_summary(const Case& c, Analysis& an) { analyze_summary(c, an, nullp
 void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosphere) {
     // Every member is assigned or reset, once (a sweep calls this a million times).
     an.name = c.name;
+    an.status = AnalysisStatus::ok;
     if (an.shapes.phugoid || an.shapes.aperiodic.H_over_V || an.shapes.aperiodic.H_over_gamma ||
         an.shapes.aperiodic.V_over_gamma)
         an.shapes = {};
@@ -44,6 +45,7 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
     an.atmosphere = atmosphere != nullptr ? *atmosphere : atmosphere_at(cond);
     an.trim = trim(ac, *an.atmosphere, condition_speed(cond, *an.atmosphere), cond.gravity_mps2);
     if (an.trim->status != TrimStatus::ok) {
+        an.status = AnalysisStatus::no_trim;
         an.model.reset();
         an.characteristic = {};
         an.roots = {};
@@ -62,11 +64,18 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
           std::isfinite(an.characteristic.A3) && std::isfinite(r.s1) && std::isfinite(r.a) && std::isfinite(r.b) &&
           std::isfinite(r.s2) && std::isfinite(r.s3))) {
         an.model.reset();
-        an.trim->status = TrimStatus::no_solution;
-        an.trim->message =
-            "numerical failure: the characteristic equation overflows (weight, speed or aircraft data far outside "
-            "any physical range?)";
+        an.status = AnalysisStatus::overflow;
     }
+}
+
+std::string_view failure_message(const Analysis& an) {
+    switch (an.status) {
+        case AnalysisStatus::ok: return {};
+        case AnalysisStatus::no_trim: return an.trim->message;
+        case AnalysisStatus::overflow: break;
+    }
+    return "numerical failure: the characteristic equation overflows (weight, speed or aircraft data far outside "
+           "any physical range?)";
 }
 
 Analysis analyze(const Case& c) {

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/approximations.hpp"
@@ -16,7 +17,14 @@
 
 namespace phugoid {
 
+enum class AnalysisStatus {
+    ok,
+    no_trim,   // trim->status says why
+    overflow,  // trimmed, but the characteristic equation overflows (absurd but finite input)
+};
+
 struct Analysis {
+    AnalysisStatus status = AnalysisStatus::ok;
     std::string name;
     // Present for a case given as aircraft + condition.
     std::optional<AtmosphereState> atmosphere;
@@ -33,6 +41,9 @@ struct Analysis {
 
     bool ok() const { return model.has_value(); }
 };
+
+// Why the analysis stopped, for a person (status != ok): the trim's message, or the overflow's.
+std::string_view failure_message(const Analysis& analysis);
 
 // The state vector (dV/V_e, dH, gamma) of a perturbation at the trim speed.
 Eigen::Vector3d perturbation_state(const Perturbation& p, double speed_mps);

@@ -129,7 +129,7 @@ TrimResult trim(const Aircraft& ac, const AtmosphereState& atm, double speed_mps
     // E' > 0 by the trim identity F_e cos(alpha_e + alpha_F) = q S C_D = m g/E'; a weight so small (or a
     // speed so high) that E' underflows would make g/(V_e E') overflow in every entry of A.
     if (!(r.E_prime > 0.0 && std::isfinite(r.E_prime) && std::isfinite(r.thrust_N) && std::isfinite(gravity_mps2 / (speed_mps * r.E_prime))))
-        return fail(TrimStatus::no_solution,
+        return fail(TrimStatus::degenerate,
                     "degenerate trim: the lift-to-drag ratio E' is not a usable positive number (a weight too "
                     "small, or a speed too high, for this aircraft?)");
 
@@ -137,6 +137,7 @@ TrimResult trim(const Aircraft& ac, const AtmosphereState& atm, double speed_mps
         char text[160];
         std::snprintf(text, sizeof text, "alpha %.4g deg > alpha_max %.4g deg", alpha * rad_to_deg,
                       *ac.alpha_max_rad * rad_to_deg);
+        r.alpha_max_rad = *ac.alpha_max_rad;
         return fail(TrimStatus::alpha_above_max, text);
     }
     r.status = TrimStatus::ok;

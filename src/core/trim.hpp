@@ -12,6 +12,7 @@ enum class TrimStatus {
     ok,
     alpha_above_max,  // the trim exists but alpha_e > alpha_max
     no_solution,      // no positive-lift level flight at this speed and altitude
+    degenerate,       // a trim whose E' is not a usable positive number (absurd weight or speed)
     not_converged,
 };
 
@@ -28,6 +29,7 @@ struct TrimResult {
     double E_prime = 0.0;             // C_L/C_D + tan(alpha_e + alpha_F)
     double residual = 0.0;            // (q S [C_L + C_D tan] - m g) / (m g) at the solution
     int iterations = 0;
+    double alpha_max_rad = 0.0;       // the limit alpha_rad exceeds, when status is alpha_above_max
     std::string message;              // why, when status != ok
 };
 

@@ -2,7 +2,6 @@
 // text or JSON; the command layer decides where it goes.
 #pragma once
 
-#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -12,24 +11,17 @@
 
 #include "core/analysis.hpp"
 #include "core/case.hpp"
+#include "io/columns.hpp"
 #include "io/number_format.hpp"
 
 namespace phugoid::io {
 
-// "ok", or a short reason such as "no_trim: alpha 31.2 deg > alpha_max 26 deg".
-std::string status_text(const Analysis& analysis);
-
-// One column of the summary CSV (analyze and sweep): its interface.md name and its value.
-struct SummaryColumn {
-    std::string_view name;
-    std::function<Cell(const Analysis&)> value;
-};
-// The columns of interface.md, in order, from name to status.
-const std::vector<SummaryColumn>& summary_columns();
-const SummaryColumn* find_summary_column(std::string_view name);
-
-// One row per analysis, with the summary columns.
+// A column's value as a table cell (empty where the quantity does not exist).
+Cell column_cell(const Column& column, const Analysis& analysis);
+// One row per analysis, with the columns of columns.hpp.
 Table summary_table(const std::vector<const Analysis*>& analyses);
+// phugoid columns: name, unit, meaning, one row per column (unit empty for text).
+Table columns_table();
 // name,perturbation,variable,A,B,C,K,psi_deg,psi_cos_deg: one row per perturbation and variable.
 Table responses_table(const Analysis& analysis);
 

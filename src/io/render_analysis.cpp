@@ -1,15 +1,12 @@
-#include <cmath>
-#include <numbers>
-
 #include <fmt/format.h>
 
+#include "core/constants.hpp"
 #include "io/render.hpp"
 
 namespace phugoid::io {
 namespace {
 
 using nlohmann::json;
-constexpr double rad_to_deg = 180.0 / std::numbers::pi;
 
 std::optional<double> scaled(const std::optional<double>& x, double factor) {
     if (x) return *x * factor;
@@ -29,100 +26,28 @@ const char* stability_name(Stability s) {
     return "unstable";
 }
 
-// Pick a value out of an analysis only when the part it belongs to exists.
-template <typename F>
-Cell when_ok(const Analysis& an, F f) {
-    if (!an.ok()) return std::monostate{};
-    return f();
-}
-template <typename F>
-Cell when_trimmed(const Analysis& an, F f) {
-    if (!an.trim) return std::monostate{};
-    return f(*an.trim);
-}
-template <typename F>
-Cell when_atmosphere(const Analysis& an, F f) {
-    if (!an.atmosphere) return std::monostate{};
-    return f(*an.atmosphere);
-}
-bool trim_ok(const Analysis& an) { return an.trim && an.trim->status == TrimStatus::ok; }
-
-std::optional<double> pair_value(const Analysis& an, double x) {
-    if (an.roots.kind == RootsKind::oscillatory) return x;
-    return std::nullopt;
-}
-
 }  // namespace
 
-std::string status_text(const Analysis& an) {
-    if (!an.trim || an.trim->status == TrimStatus::ok) return "ok";
-    switch (an.trim->status) {
-        case TrimStatus::alpha_above_max: return "no_trim: " + an.trim->message;
-        case TrimStatus::no_solution:
-            if (an.trim->message.starts_with("degenerate")) return "no_trim: degenerate trim (E' not usable)";
-            if (an.trim->message.starts_with("numerical failure")) return "no_trim: numerical failure";
-            return "no_trim: no level-flight solution";
-        case TrimStatus::not_converged: return "no_trim: solver did not converge";
-        case TrimStatus::ok: break;
-    }
-    return "ok";
-}
-
-const std::vector<SummaryColumn>& summary_columns() {
-    static const std::vector<SummaryColumn> columns = {
-        {"name", [](const Analysis& a) -> Cell { return a.name; }},
-        {"altitude_m", [](const Analysis& a) { return when_atmosphere(a, [](const auto& s) -> Cell { return s.altitude_m; }); }},
-        {"speed_mps", [](const Analysis& a) -> Cell {
-             if (a.trim) return a.trim->speed_mps;
-             if (a.model) return a.model->speed_mps;
-             return std::monostate{};
-         }},
-        {"mach", [](const Analysis& a) { return when_trimmed(a, [](const TrimResult& t) -> Cell { return t.mach; }); }},
-        {"density_kg_m3", [](const Analysis& a) { return when_atmosphere(a, [](const auto& s) -> Cell { return s.density_kg_m3; }); }},
-        {"rho_H_per_m", [](const Analysis& a) { return when_atmosphere(a, [](const auto& s) -> Cell { return s.rho_H_per_m; }); }},
-        {"alpha_deg", [](const Analysis& a) -> Cell {
-             if (!trim_ok(a) && !(a.trim && a.trim->status == TrimStatus::alpha_above_max)) return std::monostate{};
-             return when_trimmed(a, [](const TrimResult& t) -> Cell { return t.alpha_rad * rad_to_deg; });
-         }},
-        {"CL", [](const Analysis& a) { return trim_ok(a) ? Cell(a.trim->CL) : Cell(); }},
-        {"CD", [](const Analysis& a) { return trim_ok(a) ? Cell(a.trim->CD) : Cell(); }},
-        {"thrust_N", [](const Analysis& a) { return trim_ok(a) ? Cell(a.trim->thrust_N) : Cell(); }},
-        {"E_prime", [](const Analysis& a) { return trim_ok(a) ? Cell(a.trim->E_prime) : Cell(); }},
-        {"n_V", [](const Analysis& a) { return a.engine ? Cell(a.engine->n_V) : Cell(); }},
-        {"n_rho", [](const Analysis& a) { return a.engine ? Cell(a.engine->n_rho) : Cell(); }},
-        {"A1", [](const Analysis& a) { return when_ok(a, [&]() -> Cell { return a.characteristic.A1; }); }},
-        {"A2", [](const Analysis& a) { return when_ok(a, [&]() -> Cell { return a.characteristic.A2; }); }},
-        {"A3", [](const Analysis& a) { return when_ok(a, [&]() -> Cell { return a.characteristic.A3; }); }},
-        {"s1", [](const Analysis& a) { return when_ok(a, [&]() -> Cell { return a.roots.s1; }); }},
-        {"a", [](const Analysis& a) { return when_ok(a, [&] { return cell(pair_value(a, a.roots.a)); }); }},
-        {"b", [](const Analysis& a) { return when_ok(a, [&] { return cell(pair_value(a, a.roots.b)); }); }},
-        {"period_s", [](const Analysis& a) { return when_ok(a, [&] { return cell(a.modes.period_s); }); }},
-        {"damping_ratio", [](const Analysis& a) { return when_ok(a, [&] { return cell(a.modes.damping_ratio); }); }},
-        {"time_to_half_s", [](const Analysis& a) { return when_ok(a, [&] { return cell(a.modes.time_to_half_s); }); }},
-        {"s1_approx", [](const Analysis& a) { return when_ok(a, [&] { return cell(a.approximations.s1.approx); }); }},
-        {"a_approx", [](const Analysis& a) { return when_ok(a, [&] { return cell(a.approximations.a.approx); }); }},
-        {"b_approx", [](const Analysis& a) { return when_ok(a, [&] { return cell(a.approximations.b.approx); }); }},
-        {"period_approx_s", [](const Analysis& a) { return when_ok(a, [&] { return cell(a.approximations.period_s.approx); }); }},
-        {"period_lanchester_s",
-         [](const Analysis& a) { return when_ok(a, [&] { return cell(a.approximations.period_lanchester_s.approx); }); }},
-        {"status", [](const Analysis& a) -> Cell { return status_text(a); }},
-    };
-    return columns;
-}
-
-const SummaryColumn* find_summary_column(std::string_view name) {
-    for (const SummaryColumn& c : summary_columns())
-        if (c.name == name) return &c;
-    return nullptr;
+Cell column_cell(const Column& c, const Analysis& an) {
+    if (c.number != nullptr) return cell(c.number(an));
+    std::string scratch;
+    return std::string(c.text(an, scratch));
 }
 
 Table summary_table(const std::vector<const Analysis*>& analyses) {
     Table t;
-    for (const SummaryColumn& c : summary_columns()) t.header.emplace_back(c.name);
+    for (const Column& c : columns()) t.header.emplace_back(c.name);
     for (const Analysis* an : analyses) {
         auto& row = t.rows.emplace_back();
-        for (const SummaryColumn& c : summary_columns()) row.push_back(c.value(*an));
+        for (const Column& c : columns()) row.push_back(column_cell(c, *an));
     }
+    return t;
+}
+
+Table columns_table() {
+    Table t;
+    t.header = {"name", "unit", "meaning"};
+    for (const Column& c : columns()) t.rows.push_back({std::string(c.name), std::string(c.unit), std::string(c.meaning)});
     return t;
 }
 
@@ -136,7 +61,7 @@ Table responses_table(const Analysis& an) {
         for (std::size_t i = 0; i < 3; ++i) {
             const VariableResponse& v = (*fr.variables)[i];
             t.rows.push_back({an.name, static_cast<double>(p + 1), std::string(names[i]), v.A, cell(v.B), cell(v.C),
-                              cell(v.K), cell(scaled(v.psi_rad, rad_to_deg)), cell(scaled(v.psi_cos_rad, rad_to_deg))});
+                              cell(v.K), cell(scaled(v.psi_rad, constants::rad_deg)), cell(scaled(v.psi_cos_rad, constants::rad_deg))});
         }
     }
     return t;
@@ -151,8 +76,8 @@ json variable_json(const VariableResponse& v, double factor) {
             {"B", value(scaled(v.B, factor))},
             {"C", value(scaled(v.C, factor))},
             {"K", value(scaled(v.K, factor))},
-            {"psi_deg", value(scaled(v.psi_rad, rad_to_deg))},
-            {"psi_cos_deg", value(scaled(v.psi_cos_rad, rad_to_deg))},
+            {"psi_deg", value(scaled(v.psi_rad, constants::rad_deg))},
+            {"psi_cos_deg", value(scaled(v.psi_cos_rad, constants::rad_deg))},
             {"A_s2", value(scaled(v.A2, factor))},
             {"A_s3", value(scaled(v.A3, factor))}};
 }
@@ -174,7 +99,7 @@ json response_json(const FreeResponse& fr, double speed_mps) {
     r["H"] = variable_json(v[1], 1.0);
     r["gamma"] = variable_json(v[2], 1.0);
     r["V_mps"] = variable_json(v[0], speed_mps);
-    r["gamma_deg"] = variable_json(v[2], rad_to_deg);
+    r["gamma_deg"] = variable_json(v[2], constants::rad_deg);
     return r;
 }
 
@@ -204,11 +129,11 @@ json analysis_json(const Analysis& an) {
     }
     if (an.trim) {
         const TrimResult& t = *an.trim;
-        const bool ok = t.status == TrimStatus::ok;
+        const bool ok = t.status == TrimStatus::ok && an.status != AnalysisStatus::overflow;
         auto ok_only = [&](double x) { return ok ? json(x) : json(nullptr); };
         j["trim"] = {{"speed_mps", t.speed_mps},
                      {"mach", t.mach},
-                     {"alpha_deg", (ok || t.status == TrimStatus::alpha_above_max) ? json(t.alpha_rad * rad_to_deg) : json(nullptr)},
+                     {"alpha_deg", value(find_column("alpha_deg")->number(an))},
                      {"CL", ok_only(t.CL)},
                      {"CD", ok_only(t.CD)},
                      {"CD_alpha_per_rad", ok_only(t.CD_alpha_per_rad)},

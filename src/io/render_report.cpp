@@ -64,9 +64,9 @@ std::string trim_text(const Analysis& an) {
     t.rows.push_back(quantity("speed V_e", r.speed_mps, "m/s"));
     t.rows.push_back(quantity("Mach", r.mach, ""));
     t.rows.push_back(quantity("dynamic pressure q", r.dynamic_pressure_Pa, "Pa"));
-    if (r.status != TrimStatus::ok) {
+    if (r.status != TrimStatus::ok || an.status == AnalysisStatus::overflow) {
         if (r.status == TrimStatus::alpha_above_max) t.rows.push_back(quantity("angle of attack α_e", r.alpha_rad * rad_to_deg, "deg"));
-        t.note = fmt::format("  NO TRIM: {}", r.message);
+        t.note = fmt::format("  NO TRIM: {}", failure_message(an));
         return section(t);
     }
     t.rows.push_back(quantity("angle of attack α_e", r.alpha_rad * rad_to_deg, "deg"));

@@ -1,12 +1,10 @@
 // The rows of phugoid sweep as CSV, aligned text or JSON lines, written block by block into a
-// caller's buffer: the columns of summary_columns() (so a row equals the CSV row of
-// `phugoid analyze` at the same point), read in one pass (read_summary_numbers) instead of through
-// std::function and Cell, and numbers formatted without allocating (fast_number.hpp).
+// caller's buffer: the columns of columns.hpp (so a row equals the CSV row of `phugoid analyze`
+// at the same point), each read by its function pointer, and numbers formatted without
+// allocating (fast_number.hpp).
 #pragma once
 
-#include <array>
 #include <cstddef>
-#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
@@ -15,6 +13,7 @@
 #include <vector>
 
 #include "core/analysis.hpp"
+#include "io/columns.hpp"
 #include "io/fast_number.hpp"
 #include "io/number_format.hpp"
 #include "io/sweep_spec.hpp"
@@ -50,32 +49,13 @@ private:
     std::size_t capacity_ = 0;
 };
 
-// The numeric columns of summary_columns() (all but name and status), read from an Analysis in
-// one pass rather than through its std::function extractors: value[i] is column i's number when
-// bit i of `present` is set, else the column is empty (exactly where summary_columns() gives an
-// empty cell; the tests compare the two on every column).
-struct SummaryNumbers {
-    static constexpr std::size_t count = 26;
-    std::array<double, count> value{};
-    std::uint32_t present = 0;
-
-    std::optional<double> operator[](std::size_t i) const {
-        return (present >> i & 1U) != 0 ? std::optional(value[i]) : std::nullopt;
-    }
-};
-void read_summary_numbers(const Analysis& analysis, SummaryNumbers& out);
-// The index in SummaryNumbers of a numeric column of summary_columns(), or empty.
-std::optional<std::size_t> summary_number_index(std::string_view column);
-
 struct SweepColumn {
-    enum class Kind { varied, number, name, status };
     std::string name;
-    Kind kind = Kind::number;
-    std::size_t axis = 0;  // Kind::varied: the index of its --vary
-    std::size_t index = 0; // Kind::number: its index in SummaryNumbers
+    const Column* column = nullptr;  // null for a varied key
+    std::size_t axis = 0;            // a varied key: the index of its --vary
 };
 
-// The columns of a sweep: one per varied key (named by the key), then those of summary_columns(),
+// The columns of a sweep: one per varied key (named by the key), then those of columns(),
 // or the ones `selection` names, in its order. Throws InputError (located at --columns) for a name
 // that is neither, with the nearest name suggested.
 std::vector<SweepColumn> sweep_columns(const std::vector<SweepAxis>& axes, const std::vector<std::string>& selection);
@@ -104,10 +84,16 @@ public:
     void end_block(TextBuffer& out, bool first);
 
 private:
+    // The CSV or JSON form of a text column's value, escaped once per distinct value.
+    struct TextCache {
+        std::string raw, field, scratch;
+        bool valid = false;
+    };
+
     char* number(char* p, double x) const;
+    std::string_view text_field(std::size_t j, const Analysis& analysis);
     void csv_row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices);
     void json_row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices);
-    const std::string& name_field(const Analysis& analysis);
 
     std::vector<SweepColumn> columns_;
     SweepFormatOptions options_;
@@ -116,8 +102,7 @@ private:
     char separator_ = ',';
     char decimal_mark_ = '.';
     std::vector<std::string> json_keys_;  // "\"name\":" for each column
-    SummaryNumbers numbers_;              // of the current row
-    std::string name_raw_, name_field_;   // the last name seen and its CSV or JSON form
+    std::vector<TextCache> text_;         // one per column (used by text columns)
     Table block_;                         // table: the rows of the current block
 };
 

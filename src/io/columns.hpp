@@ -1,0 +1,33 @@
+// The one registry of the summary columns (analyze --format csv, sweep, phugoid columns): each
+// column's name, unit, meaning and reader. Adding a column is one entry in columns.cpp.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "core/analysis.hpp"
+
+namespace phugoid::io {
+
+struct Column {
+    std::string_view name;
+    std::string_view unit;     // SI, "1" for a pure number, empty for text
+    std::string_view meaning;  // one line
+    // Exactly one reader is set. Empty where the quantity does not exist (no trim, no complex pair).
+    std::optional<double> (*number)(const Analysis&) = nullptr;
+    // Text: a view of the analysis, of a literal or of `scratch` (reused, so a row allocates nothing).
+    std::string_view (*text)(const Analysis&, std::string& scratch) = nullptr;
+};
+
+// In output order, from name to status.
+std::span<const Column> columns();
+const Column* find_column(std::string_view name);
+
+// "ok", or a short reason such as "no_trim: alpha 31.2 deg > alpha_max 26 deg": from the outcome's
+// enums and stored numbers only, never from a message.
+std::string_view status_text(const Analysis& analysis, std::string& scratch);
+std::string status_text(const Analysis& analysis);
+
+}  // namespace phugoid::io
