@@ -71,8 +71,8 @@ add_library(phugoid_io STATIC
   src/io/render_response.cpp
   src/io/fast_number.cpp
   src/io/sweep_spec.cpp
-  src/io/sweep_output.cpp
-  src/io/columns.cpp)
+  src/io/columns.cpp
+  src/io/sweep_output.cpp)
 target_include_directories(phugoid_io PUBLIC src)
 target_link_libraries(phugoid_io PUBLIC phugoid_core fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp phugoid_warnings)
@@ -85,8 +85,8 @@ add_library(phugoid_cli STATIC
   src/cli/cmd_atmosphere.cpp
   src/cli/cmd_response.cpp
   src/cli/cmd_step.cpp
-  src/cli/cmd_sweep.cpp
-  src/cli/cmd_columns.cpp)
+  src/cli/cmd_columns.cpp
+  src/cli/cmd_sweep.cpp)
 target_include_directories(phugoid_cli PUBLIC src)
 target_link_libraries(phugoid_cli PUBLIC phugoid_io CLI11::CLI11 PRIVATE phugoid_warnings)
 target_compile_definitions(phugoid_cli PRIVATE PHUGOID_VERSION="${PROJECT_VERSION}"

@@ -222,8 +222,8 @@ TEST(OutcomeStatus, OverflowHidesTheTrimNumbersAndExitsThree) {
     const Analysis an = mirage_with({"aircraft.mass=1e-300 kg"});
     ASSERT_EQ(an.status, AnalysisStatus::overflow);
     for (const char* name : {"alpha_deg", "CL", "CD", "thrust_N", "E_prime", "A1", "s1", "period_s"})
-        EXPECT_FALSE(io::find_column(name)->number(an).has_value()) << name;
-    EXPECT_TRUE(io::find_column("speed_mps")->number(an).has_value());
+        EXPECT_FALSE(io::find_column(name)->value(an).has_value()) << name;
+    EXPECT_TRUE(io::find_column("speed_mps")->value(an).has_value());
     const nlohmann::json j = io::analysis_json(an);
     EXPECT_TRUE(j.at("trim").at("alpha_deg").is_null());
     EXPECT_TRUE(j.at("trim").at("CL").is_null());

@@ -10,6 +10,16 @@ namespace {
 
 using Number = std::optional<double>;
 
+// A reader's result: the value into `out`, true when it exists.
+bool put(double& out, double x) {
+    out = x;
+    return true;
+}
+bool put(double& out, const Number& x) {
+    if (x) out = *x;
+    return x.has_value();
+}
+
 // The trim's numbers exist only for a usable trim (alpha_deg also when it exceeds alpha_max).
 bool trimmed(const Analysis& a) {
     return a.trim && a.trim->status == TrimStatus::ok && a.status != AnalysisStatus::overflow;
@@ -27,53 +37,52 @@ constexpr auto registry = std::to_array<Column>({
     {"name", "", "the case's name", nullptr,
      [](const Analysis& a, std::string&) -> std::string_view { return a.name; }},
     {"altitude_m", "m", "geopotential altitude H_e",
-     [](const Analysis& a) { return a.atmosphere ? Number(a.atmosphere->altitude_m) : std::nullopt; }},
+     [](const Analysis& a, double& v) { return put(v, a.atmosphere ? Number(a.atmosphere->altitude_m) : std::nullopt); }},
     {"speed_mps", "m/s", "true airspeed V_e",
-     [](const Analysis& a) -> Number {
-         if (a.trim) return a.trim->speed_mps;
-         if (a.model) return a.model->speed_mps;
-         return std::nullopt;
+     [](const Analysis& a, double& v) {
+         if (a.trim) return put(v, a.trim->speed_mps);
+         return a.model && put(v, a.model->speed_mps);
      }},
-    {"mach", "1", "Mach number V_e/a", [](const Analysis& a) { return a.trim ? Number(a.trim->mach) : std::nullopt; }},
+    {"mach", "1", "Mach number V_e/a", [](const Analysis& a, double& v) { return put(v, a.trim ? Number(a.trim->mach) : std::nullopt); }},
     {"density_kg_m3", "kg/m^3", "air density rho",
-     [](const Analysis& a) { return a.atmosphere ? Number(a.atmosphere->density_kg_m3) : std::nullopt; }},
+     [](const Analysis& a, double& v) { return put(v, a.atmosphere ? Number(a.atmosphere->density_kg_m3) : std::nullopt); }},
     {"rho_H_per_m", "1/m", "density gradient rho_H = (1/rho) drho/dH",
-     [](const Analysis& a) { return a.atmosphere ? Number(a.atmosphere->rho_H_per_m) : std::nullopt; }},
+     [](const Analysis& a, double& v) { return put(v, a.atmosphere ? Number(a.atmosphere->rho_H_per_m) : std::nullopt); }},
     {"alpha_deg", "deg", "trim angle of attack alpha_e (also when above alpha_max)",
-     [](const Analysis& a) -> Number {
-         if (!a.trim || a.status == AnalysisStatus::overflow) return std::nullopt;
-         if (a.trim->status != TrimStatus::ok && a.trim->status != TrimStatus::alpha_above_max) return std::nullopt;
-         return a.trim->alpha_rad * constants::rad_deg;
+     [](const Analysis& a, double& v) {
+         if (!a.trim || a.status == AnalysisStatus::overflow) return false;
+         if (a.trim->status != TrimStatus::ok && a.trim->status != TrimStatus::alpha_above_max) return false;
+         return put(v, a.trim->alpha_rad * constants::rad_deg);
      }},
-    {"CL", "1", "trim lift coefficient C_L", [](const Analysis& a) { return trim_value(a, &TrimResult::CL); }},
-    {"CD", "1", "trim drag coefficient C_D", [](const Analysis& a) { return trim_value(a, &TrimResult::CD); }},
-    {"thrust_N", "N", "trim thrust F_e", [](const Analysis& a) { return trim_value(a, &TrimResult::thrust_N); }},
+    {"CL", "1", "trim lift coefficient C_L", [](const Analysis& a, double& v) { return put(v, trim_value(a, &TrimResult::CL)); }},
+    {"CD", "1", "trim drag coefficient C_D", [](const Analysis& a, double& v) { return put(v, trim_value(a, &TrimResult::CD)); }},
+    {"thrust_N", "N", "trim thrust F_e", [](const Analysis& a, double& v) { return put(v, trim_value(a, &TrimResult::thrust_N)); }},
     {"E_prime", "1", "E' = C_L/C_D + tan(alpha_e + alpha_F)",
-     [](const Analysis& a) { return trim_value(a, &TrimResult::E_prime); }},
+     [](const Analysis& a, double& v) { return put(v, trim_value(a, &TrimResult::E_prime)); }},
     {"n_V", "1", "thrust exponent of speed, F ~ V^n_V",
-     [](const Analysis& a) { return a.engine ? Number(a.engine->n_V) : std::nullopt; }},
+     [](const Analysis& a, double& v) { return put(v, a.engine ? Number(a.engine->n_V) : std::nullopt); }},
     {"n_rho", "1", "thrust exponent of density, F ~ rho^n_rho",
-     [](const Analysis& a) { return a.engine ? Number(a.engine->n_rho) : std::nullopt; }},
+     [](const Analysis& a, double& v) { return put(v, a.engine ? Number(a.engine->n_rho) : std::nullopt); }},
     {"A1", "1/s", "characteristic cubic s^3 + A1 s^2 + A2 s + A3",
-     [](const Analysis& a) { return if_ok(a, a.characteristic.A1); }},
-    {"A2", "1/s^2", "characteristic cubic coefficient A2", [](const Analysis& a) { return if_ok(a, a.characteristic.A2); }},
-    {"A3", "1/s^3", "characteristic cubic coefficient A3", [](const Analysis& a) { return if_ok(a, a.characteristic.A3); }},
-    {"s1", "1/s", "the real root (height mode)", [](const Analysis& a) { return if_ok(a, a.roots.s1); }},
-    {"a", "1/s", "real part of the phugoid pair a +- ib", [](const Analysis& a) { return if_pair(a, a.roots.a); }},
-    {"b", "rad/s", "imaginary part of the phugoid pair (b > 0)", [](const Analysis& a) { return if_pair(a, a.roots.b); }},
-    {"period_s", "s", "phugoid period 2 pi/b", [](const Analysis& a) { return if_ok(a, a.modes.period_s); }},
+     [](const Analysis& a, double& v) { return put(v, if_ok(a, a.characteristic.A1)); }},
+    {"A2", "1/s^2", "characteristic cubic coefficient A2", [](const Analysis& a, double& v) { return put(v, if_ok(a, a.characteristic.A2)); }},
+    {"A3", "1/s^3", "characteristic cubic coefficient A3", [](const Analysis& a, double& v) { return put(v, if_ok(a, a.characteristic.A3)); }},
+    {"s1", "1/s", "the real root (height mode)", [](const Analysis& a, double& v) { return put(v, if_ok(a, a.roots.s1)); }},
+    {"a", "1/s", "real part of the phugoid pair a +- ib", [](const Analysis& a, double& v) { return put(v, if_pair(a, a.roots.a)); }},
+    {"b", "rad/s", "imaginary part of the phugoid pair (b > 0)", [](const Analysis& a, double& v) { return put(v, if_pair(a, a.roots.b)); }},
+    {"period_s", "s", "phugoid period 2 pi/b", [](const Analysis& a, double& v) { return put(v, if_ok(a, a.modes.period_s)); }},
     {"damping_ratio", "1", "phugoid damping ratio -a/sqrt(a^2 + b^2)",
-     [](const Analysis& a) { return if_ok(a, a.modes.damping_ratio); }},
-    {"time_to_half_s", "s", "phugoid time to half amplitude", [](const Analysis& a) { return if_ok(a, a.modes.time_to_half_s); }},
-    {"s1_approx", "1/s", "approximation -A3/A2 of s1", [](const Analysis& a) { return if_ok(a, a.approximations.s1.approx); }},
+     [](const Analysis& a, double& v) { return put(v, if_ok(a, a.modes.damping_ratio)); }},
+    {"time_to_half_s", "s", "phugoid time to half amplitude", [](const Analysis& a, double& v) { return put(v, if_ok(a, a.modes.time_to_half_s)); }},
+    {"s1_approx", "1/s", "approximation -A3/A2 of s1", [](const Analysis& a, double& v) { return put(v, if_ok(a, a.approximations.s1.approx)); }},
     {"a_approx", "1/s", "approximation (A3/A2 - A1)/2 of a",
-     [](const Analysis& a) { return if_ok(a, a.approximations.a.approx); }},
+     [](const Analysis& a, double& v) { return put(v, if_ok(a, a.approximations.a.approx)); }},
     {"b_approx", "rad/s", "approximation sqrt(A2 + 2a A3/A2 - a^2) of b",
-     [](const Analysis& a) { return if_ok(a, a.approximations.b.approx); }},
+     [](const Analysis& a, double& v) { return put(v, if_ok(a, a.approximations.b.approx)); }},
     {"period_approx_s", "s", "approximate period 2 pi/sqrt(g (2g/V^2 - rho_H))",
-     [](const Analysis& a) { return if_ok(a, a.approximations.period_s.approx); }},
+     [](const Analysis& a, double& v) { return put(v, if_ok(a, a.approximations.period_s.approx)); }},
     {"period_lanchester_s", "s", "Lanchester's period pi sqrt(2) V/g",
-     [](const Analysis& a) { return if_ok(a, a.approximations.period_lanchester_s.approx); }},
+     [](const Analysis& a, double& v) { return put(v, if_ok(a, a.approximations.period_lanchester_s.approx)); }},
     {"status", "", "ok, or no_trim: and the reason", nullptr,
      [](const Analysis& a, std::string& scratch) { return status_text(a, scratch); }},
 });

@@ -15,10 +15,17 @@ struct Column {
     std::string_view name;
     std::string_view unit;     // SI, "1" for a pure number, empty for text
     std::string_view meaning;  // one line
-    // Exactly one reader is set. Empty where the quantity does not exist (no trim, no complex pair).
-    std::optional<double> (*number)(const Analysis&) = nullptr;
+    // Exactly one reader is set. A number is written to `value`, and false returned where the
+    // quantity does not exist (no trim, no complex pair): no std::optional crosses the call, which
+    // the sweep makes for every column of every point.
+    bool (*number)(const Analysis&, double& value) = nullptr;
     // Text: a view of the analysis, of a literal or of `scratch` (reused, so a row allocates nothing).
     std::string_view (*text)(const Analysis&, std::string& scratch) = nullptr;
+
+    std::optional<double> value(const Analysis& analysis) const {
+        double x = 0.0;
+        return number != nullptr && number(analysis, x) ? std::optional(x) : std::nullopt;
+    }
 };
 
 // In output order, from name to status.

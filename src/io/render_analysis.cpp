@@ -29,7 +29,7 @@ const char* stability_name(Stability s) {
 }  // namespace
 
 Cell column_cell(const Column& c, const Analysis& an) {
-    if (c.number != nullptr) return cell(c.number(an));
+    if (c.number != nullptr) return cell(c.value(an));
     std::string scratch;
     return std::string(c.text(an, scratch));
 }
@@ -133,7 +133,7 @@ json analysis_json(const Analysis& an) {
         auto ok_only = [&](double x) { return ok ? json(x) : json(nullptr); };
         j["trim"] = {{"speed_mps", t.speed_mps},
                      {"mach", t.mach},
-                     {"alpha_deg", value(find_column("alpha_deg")->number(an))},
+                     {"alpha_deg", value(find_column("alpha_deg")->value(an))},
                      {"CL", ok_only(t.CL)},
                      {"CD", ok_only(t.CD)},
                      {"CD_alpha_per_rad", ok_only(t.CD_alpha_per_rad)},

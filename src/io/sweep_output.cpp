@@ -129,8 +129,7 @@ void SweepFormatter::csv_row(TextBuffer& out, const Analysis& analysis, std::spa
                 out.append(field);
             }
         } else if (c.column->number != nullptr) {
-            if (const std::optional<double> x = c.column->number(analysis))
-                out.commit(number(out.reserve(max_number_chars), *x));
+            if (double x = 0.0; c.column->number(analysis, x)) out.commit(number(out.reserve(max_number_chars), x));
         } else {
             out.append(text_field(j, analysis));
         }
@@ -160,8 +159,8 @@ void SweepFormatter::json_row(TextBuffer& out, const Analysis& analysis, std::sp
             else if (const std::string* s = std::get_if<std::string>(&axis.shown[i]))
                 out.append(json_string(*s));
         } else if (c.column->number != nullptr) {
-            if (const std::optional<double> x = c.column->number(analysis))
-                json_number(*x);
+            if (double x = 0.0; c.column->number(analysis, x))
+                json_number(x);
             else
                 out.append("null");
         } else {
