@@ -8,14 +8,12 @@
 namespace phugoid::io {
 namespace {
 
-using Number = std::optional<double>;
-
 // A reader's result: the value into `out`, true when it exists.
 bool put(double& out, double x) {
     out = x;
     return true;
 }
-bool put(double& out, const Number& x) {
+bool put(double& out, const std::optional<double>& x) {
     if (x) out = *x;
     return x.has_value();
 }
@@ -24,65 +22,69 @@ bool put(double& out, const Number& x) {
 bool trimmed(const Analysis& a) {
     return a.trim && a.trim->status == TrimStatus::ok && a.status != AnalysisStatus::overflow;
 }
-Number trim_value(const Analysis& a, double TrimResult::*member) {
-    return trimmed(a) ? Number((*a.trim).*member) : std::nullopt;
-}
-Number if_ok(const Analysis& a, double x) { return a.ok() ? Number(x) : std::nullopt; }
-Number if_ok(const Analysis& a, const Number& x) { return a.ok() ? x : std::nullopt; }
-Number if_pair(const Analysis& a, double x) {
-    return a.ok() && a.roots.kind == RootsKind::oscillatory ? Number(x) : std::nullopt;
-}
+bool pair(const Analysis& a) { return a.ok() && a.roots.kind == RootsKind::oscillatory; }
 
 constexpr auto registry = std::to_array<Column>({
     {"name", "", "the case's name", nullptr,
      [](const Analysis& a, std::string&) -> std::string_view { return a.name; }},
     {"altitude_m", "m", "geopotential altitude H_e",
-     [](const Analysis& a, double& v) { return put(v, a.atmosphere ? Number(a.atmosphere->altitude_m) : std::nullopt); }},
+     [](const Analysis& a, double& v) { return a.atmosphere && put(v, a.atmosphere->altitude_m); }},
     {"speed_mps", "m/s", "true airspeed V_e",
      [](const Analysis& a, double& v) {
          if (a.trim) return put(v, a.trim->speed_mps);
          return a.model && put(v, a.model->speed_mps);
      }},
-    {"mach", "1", "Mach number V_e/a", [](const Analysis& a, double& v) { return put(v, a.trim ? Number(a.trim->mach) : std::nullopt); }},
+    {"mach", "1", "Mach number V_e/a", [](const Analysis& a, double& v) { return a.trim && put(v, a.trim->mach); }},
     {"density_kg_m3", "kg/m^3", "air density rho",
-     [](const Analysis& a, double& v) { return put(v, a.atmosphere ? Number(a.atmosphere->density_kg_m3) : std::nullopt); }},
+     [](const Analysis& a, double& v) { return a.atmosphere && put(v, a.atmosphere->density_kg_m3); }},
     {"rho_H_per_m", "1/m", "density gradient rho_H = (1/rho) drho/dH",
-     [](const Analysis& a, double& v) { return put(v, a.atmosphere ? Number(a.atmosphere->rho_H_per_m) : std::nullopt); }},
+     [](const Analysis& a, double& v) { return a.atmosphere && put(v, a.atmosphere->rho_H_per_m); }},
     {"alpha_deg", "deg", "trim angle of attack alpha_e (also when above alpha_max)",
      [](const Analysis& a, double& v) {
          if (!a.trim || a.status == AnalysisStatus::overflow) return false;
          if (a.trim->status != TrimStatus::ok && a.trim->status != TrimStatus::alpha_above_max) return false;
          return put(v, a.trim->alpha_rad * constants::rad_deg);
      }},
-    {"CL", "1", "trim lift coefficient C_L", [](const Analysis& a, double& v) { return put(v, trim_value(a, &TrimResult::CL)); }},
-    {"CD", "1", "trim drag coefficient C_D", [](const Analysis& a, double& v) { return put(v, trim_value(a, &TrimResult::CD)); }},
-    {"thrust_N", "N", "trim thrust F_e", [](const Analysis& a, double& v) { return put(v, trim_value(a, &TrimResult::thrust_N)); }},
+    {"CL", "1", "trim lift coefficient C_L",
+     [](const Analysis& a, double& v) { return trimmed(a) && put(v, a.trim->CL); }},
+    {"CD", "1", "trim drag coefficient C_D",
+     [](const Analysis& a, double& v) { return trimmed(a) && put(v, a.trim->CD); }},
+    {"thrust_N", "N", "trim thrust F_e",
+     [](const Analysis& a, double& v) { return trimmed(a) && put(v, a.trim->thrust_N); }},
     {"E_prime", "1", "E' = C_L/C_D + tan(alpha_e + alpha_F)",
-     [](const Analysis& a, double& v) { return put(v, trim_value(a, &TrimResult::E_prime)); }},
+     [](const Analysis& a, double& v) { return trimmed(a) && put(v, a.trim->E_prime); }},
     {"n_V", "1", "thrust exponent of speed, F ~ V^n_V",
-     [](const Analysis& a, double& v) { return put(v, a.engine ? Number(a.engine->n_V) : std::nullopt); }},
+     [](const Analysis& a, double& v) { return a.engine && put(v, a.engine->n_V); }},
     {"n_rho", "1", "thrust exponent of density, F ~ rho^n_rho",
-     [](const Analysis& a, double& v) { return put(v, a.engine ? Number(a.engine->n_rho) : std::nullopt); }},
+     [](const Analysis& a, double& v) { return a.engine && put(v, a.engine->n_rho); }},
     {"A1", "1/s", "characteristic cubic s^3 + A1 s^2 + A2 s + A3",
-     [](const Analysis& a, double& v) { return put(v, if_ok(a, a.characteristic.A1)); }},
-    {"A2", "1/s^2", "characteristic cubic coefficient A2", [](const Analysis& a, double& v) { return put(v, if_ok(a, a.characteristic.A2)); }},
-    {"A3", "1/s^3", "characteristic cubic coefficient A3", [](const Analysis& a, double& v) { return put(v, if_ok(a, a.characteristic.A3)); }},
-    {"s1", "1/s", "the real root (height mode)", [](const Analysis& a, double& v) { return put(v, if_ok(a, a.roots.s1)); }},
-    {"a", "1/s", "real part of the phugoid pair a +- ib", [](const Analysis& a, double& v) { return put(v, if_pair(a, a.roots.a)); }},
-    {"b", "rad/s", "imaginary part of the phugoid pair (b > 0)", [](const Analysis& a, double& v) { return put(v, if_pair(a, a.roots.b)); }},
-    {"period_s", "s", "phugoid period 2 pi/b", [](const Analysis& a, double& v) { return put(v, if_ok(a, a.modes.period_s)); }},
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.characteristic.A1); }},
+    {"A2", "1/s^2", "characteristic cubic coefficient A2",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.characteristic.A2); }},
+    {"A3", "1/s^3", "characteristic cubic coefficient A3",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.characteristic.A3); }},
+    {"s1", "1/s", "the real root (height mode)",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.roots.s1); }},
+    {"a", "1/s", "real part of the phugoid pair a +- ib",
+     [](const Analysis& a, double& v) { return pair(a) && put(v, a.roots.a); }},
+    {"b", "rad/s", "imaginary part of the phugoid pair (b > 0)",
+     [](const Analysis& a, double& v) { return pair(a) && put(v, a.roots.b); }},
+    {"period_s", "s", "phugoid period 2 pi/b",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.modes.period_s); }},
     {"damping_ratio", "1", "phugoid damping ratio -a/sqrt(a^2 + b^2)",
-     [](const Analysis& a, double& v) { return put(v, if_ok(a, a.modes.damping_ratio)); }},
-    {"time_to_half_s", "s", "phugoid time to half amplitude", [](const Analysis& a, double& v) { return put(v, if_ok(a, a.modes.time_to_half_s)); }},
-    {"s1_approx", "1/s", "approximation -A3/A2 of s1", [](const Analysis& a, double& v) { return put(v, if_ok(a, a.approximations.s1.approx)); }},
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.modes.damping_ratio); }},
+    {"time_to_half_s", "s", "phugoid time to half amplitude",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.modes.time_to_half_s); }},
+    {"s1_approx", "1/s", "approximation -A3/A2 of s1",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.approximations.s1.approx); }},
     {"a_approx", "1/s", "approximation (A3/A2 - A1)/2 of a",
-     [](const Analysis& a, double& v) { return put(v, if_ok(a, a.approximations.a.approx)); }},
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.approximations.a.approx); }},
     {"b_approx", "rad/s", "approximation sqrt(A2 + 2a A3/A2 - a^2) of b",
-     [](const Analysis& a, double& v) { return put(v, if_ok(a, a.approximations.b.approx)); }},
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.approximations.b.approx); }},
     {"period_approx_s", "s", "approximate period 2 pi/sqrt(g (2g/V^2 - rho_H))",
-     [](const Analysis& a, double& v) { return put(v, if_ok(a, a.approximations.period_s.approx)); }},
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.approximations.period_s.approx); }},
     {"period_lanchester_s", "s", "Lanchester's period pi sqrt(2) V/g",
-     [](const Analysis& a, double& v) { return put(v, if_ok(a, a.approximations.period_lanchester_s.approx)); }},
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.approximations.period_lanchester_s.approx); }},
     {"status", "", "ok, or no_trim: and the reason", nullptr,
      [](const Analysis& a, std::string& scratch) { return status_text(a, scratch); }},
 });
