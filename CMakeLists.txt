@@ -79,6 +79,7 @@ add_library(phugoid_io STATIC
   src/io/render_response.cpp
   src/io/fast_number.cpp
   src/io/sweep_spec.cpp
+  src/io/columns.cpp
   src/io/sweep_output.cpp)
 target_sources(phugoid_io PRIVATE src/io/atomic_file.cpp src/io/sweep_sink.cpp)
 target_include_directories(phugoid_io PUBLIC src)
@@ -93,6 +94,7 @@ add_library(phugoid_cli STATIC
   src/cli/cmd_atmosphere.cpp
   src/cli/cmd_response.cpp
   src/cli/cmd_step.cpp
+  src/cli/cmd_columns.cpp
   src/cli/cmd_sweep.cpp)
 target_include_directories(phugoid_cli PUBLIC src)
 target_link_libraries(phugoid_cli PUBLIC phugoid_io CLI11::CLI11 PRIVATE phugoid_warnings)

@@ -32,6 +32,7 @@ add_executable(phugoid_tests
   test_atomic_file.cpp
   test_hazards.cpp
   test_readme.cpp
+  test_columns.cpp
   fuzz/harness.cpp)
 target_include_directories(phugoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phugoid_tests PRIVATE phugoid_cli GTest::gtest GTest::gtest_main phugoid_warnings)

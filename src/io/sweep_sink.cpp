@@ -66,7 +66,7 @@ std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, cons
             for (std::size_t p = chunk.begin; p < chunk.end; ++p) {
                 for (std::size_t a = 0; a < axes.size(); ++a) axes[a].set(point, indices[a]);
                 analyze_summary(point, analysis, atmospheres.at(point));
-                if (analysis.trim && analysis.trim->status != TrimStatus::ok) ++failed;
+                if (analysis.status != AnalysisStatus::ok) ++failed;
                 rows.row(text, analysis, indices);
                 grid.next(indices);
             }
