@@ -1,14 +1,18 @@
 #include "core/modes.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+
+#include "core/constants.hpp"
 
 namespace phugoid {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-constexpr double rad_to_deg = 180.0 / pi;
+using constants::rad_deg;
 
 template <typename T>
 T cubic(const Characteristic& c, T s) {
@@ -37,6 +41,117 @@ T polish(const Characteristic& c, T s) {
     return best;
 }
 
+// |x| within [2^-300, 2^300] or zero: products and quotients of a few such numbers neither
+// overflow nor underflow.
+bool tame(double x) {
+    const double m = std::abs(x);
+    return m == 0.0 || (m >= 0x1p-300 && m <= 0x1p300);
+}
+
+// sqrt(x^2 + y^2) as glibc's hypot computes it (2.35 and later, without FMA): the rounded sqrt
+// corrected by one Newton step on the exact residual; values outside [2^-511, 2^511] go to
+// std::hypot, whose scaling they need. Inlined because the pair's Newton steps call it per point.
+double modulus(double x, double y) {
+    double ax = std::abs(x), ay = std::abs(y);
+    if (ax < ay) std::swap(ax, ay);
+    if (!(ax <= 0x1p511 && ay >= 0x1p-511)) return std::hypot(x, y);
+    if (ay <= ax * 0x1p-54) return ax + ay;
+    double h = std::sqrt(ax * ax + ay * ay);
+    double t1, t2;
+    if (h <= 2.0 * ay) {
+        const double delta = h - ay;
+        t1 = ax * (2.0 * delta - ax);
+        t2 = (delta - 2.0 * (ax - ay)) * delta;
+    } else {
+        const double delta = h - ax;
+        t1 = 2.0 * delta * (ax - 2.0 * ay);
+        t2 = (4.0 * delta - ay) * ay + delta * delta;
+    }
+    h -= (t1 + t2) / (2.0 * h);
+    return h;
+}
+
+// (a + ib)/(c + id) by Smith's algorithm in the form of libgcc's __divdc3, which std::complex's
+// operator/ calls: for tame operands its scalings by powers of two are exact and change nothing,
+// so the quotient is the same to the bit; other operands go to operator/.
+std::complex<double> quotient(std::complex<double> num, std::complex<double> den) {
+    const double a = num.real(), b = num.imag(), c = den.real(), d = den.imag();
+    if (!(tame(a) && tame(b) && tame(c) && tame(d)) || (c == 0.0 && d == 0.0)) return num / den;
+    if (std::abs(c) < std::abs(d)) {
+        const double ratio = c / d;
+        const double denom = c * ratio + d;
+        if (std::abs(ratio) > 0x1p-1022) return {(a * ratio + b) / denom, (b * ratio - a) / denom};
+        return {(c * (a / d) + b) / denom, (c * (b / d) - a) / denom};
+    }
+    const double ratio = d / c;
+    const double denom = d * ratio + c;
+    if (std::abs(ratio) > 0x1p-1022) return {(b * ratio + a) / denom, (b - a * ratio) / denom};
+    return {(a + d * (b / c)) / denom, (b - d * (a / c)) / denom};
+}
+
+// polish() for the complex pair, with the products written out (x u - y v, x v + y u: what the
+// compiler's inline complex product gives for finite values) and the quotient and modulus above.
+std::complex<double> polish_pair(const Characteristic& c, std::complex<double> s0) {
+    auto cubic_at = [&](double x, double y) {
+        // ((s + A1) s + A2) s + A3
+        double re = x + c.A1, im = y;
+        double pr = re * x - im * y, pi_ = re * y + im * x;
+        re = pr + c.A2;
+        im = pi_;
+        pr = re * x - im * y;
+        pi_ = re * y + im * x;
+        return std::complex<double>(pr + c.A3, pi_);
+    };
+    auto derivative_at = [&](double x, double y) {
+        // (3 s + 2 A1) s + A2
+        const double re = 3.0 * x + 2.0 * c.A1, im = 3.0 * y;
+        return std::complex<double>(re * x - im * y + c.A2, re * y + im * x);
+    };
+    if (!(tame(s0.real()) && tame(s0.imag()) && tame(c.A1) && tame(c.A2) && tame(c.A3))) return polish(c, s0);
+    std::complex<double> s = s0, best = s0;
+    std::complex<double> f = cubic_at(s.real(), s.imag());
+    double best_residual = modulus(f.real(), f.imag());
+    for (int i = 0; i < 8 && best_residual > 0.0; ++i) {
+        const std::complex<double> d = derivative_at(s.real(), s.imag());
+        if (d == 0.0) break;
+        const std::complex<double> step = quotient(f, d);
+        s = {s.real() - step.real(), s.imag() - step.imag()};
+        f = cubic_at(s.real(), s.imag());
+        const double residual = modulus(f.real(), f.imag());
+        if (!(residual < best_residual)) break;
+        best = s;
+        best_residual = residual;
+    }
+    return best;
+}
+
+// cbrt(x) as glibc's cbrt computes it (a degree-6 polynomial start, one Halley step, the exponent
+// by thirds), with its exact frexp and ldexp done on the bits: the same value for normal x, which
+// is all that Cardano's formula passes here in practice; others go to std::cbrt.
+double cube_root(double x) {
+    const auto bits = std::bit_cast<std::uint64_t>(x);
+    const int biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
+    if (biased_exponent == 0 || biased_exponent == 0x7ff) return std::cbrt(x);
+    const int xe = biased_exponent - 1022;  // |x| = xm 2^xe, xm in [0.5, 1): frexp
+    const double xm = std::bit_cast<double>((bits & 0x000fffffffffffffU) | 0x3fe0000000000000U);
+    constexpr double cbrt2 = 1.2599210498948731648, sqr_cbrt2 = 1.5874010519681994748;
+    constexpr double factor[5] = {1.0 / sqr_cbrt2, 1.0 / cbrt2, 1.0, cbrt2, sqr_cbrt2};
+    const double u =
+        (0.354895765043919860 +
+         ((1.50819193781584896 +
+           ((-2.11499494167371287 +
+             ((2.44693122563534430 +
+               ((-1.83469277483613086 + (0.784932344976639262 - 0.145263899385486377 * xm) * xm) * xm)) *
+              xm)) *
+            xm)) *
+          xm));
+    const double t2 = u * u * u;
+    const double ym = u * (t2 + 2.0 * xm) / (2.0 * t2 + xm) * factor[2 + xe % 3];
+    // ldexp(+-ym, xe/3): ym is near 1 and |xe/3| <= 341, so the product by 2^(xe/3) is normal and exact.
+    const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(xe / 3 + 1023) << 52);
+    return (x > 0.0 ? ym : -ym) * scale;
+}
+
 // One real root of the cubic by Cardano's formula (any one, when there are three).
 double cardano_real_root(const Characteristic& c) {
     if (c.A3 == 0.0) return 0.0;
@@ -47,7 +162,7 @@ double cardano_real_root(const Characteristic& c) {
     double y = 0.0;
     if (discriminant > 0.0) {
         // u^3 = -q/2 - sign(q) sqrt(disc) adds magnitudes, avoiding cancellation.
-        const double u = std::cbrt(-0.5 * q - std::copysign(std::sqrt(discriminant), q));
+        const double u = cube_root(-0.5 * q - std::copysign(std::sqrt(discriminant), q));
         y = (u != 0.0) ? u - p / (3.0 * u) : 0.0;
     } else if (p < 0.0) {
         const double m = 2.0 * std::sqrt(-p / 3.0);
@@ -73,7 +188,7 @@ Roots solve_characteristic(const Characteristic& c) {
 
     Roots roots;
     if (disc < 0.0) {
-        const std::complex<double> z = polish(c, std::complex<double>(-0.5 * P, 0.5 * std::sqrt(-disc)));
+        const std::complex<double> z = polish_pair(c, std::complex<double>(-0.5 * P, 0.5 * std::sqrt(-disc)));
         roots.kind = RootsKind::oscillatory;
         roots.s1 = r;
         roots.a = z.real();
@@ -102,7 +217,7 @@ ModeCharacteristics characterize(const Roots& roots) {
     if (roots.kind == RootsKind::oscillatory) {
         max_real = std::max(max_real, roots.a);
         m.period_s = 2.0 * pi / roots.b;
-        m.natural_frequency_rad_s = std::hypot(roots.a, roots.b);
+        m.natural_frequency_rad_s = modulus(roots.a, roots.b);
         m.damping_ratio = -roots.a / *m.natural_frequency_rad_s;
         if (roots.a < 0.0) {
             m.time_to_half_s = ln2 / -roots.a;
@@ -151,7 +266,7 @@ std::optional<double> modulus_ratio(std::complex<double> num, std::complex<doubl
 
 std::optional<double> phase_difference_deg(std::complex<double> num, std::complex<double> den) {
     if (std::abs(num) == 0.0 || std::abs(den) == 0.0) return std::nullopt;
-    return std::arg(num / den) * rad_to_deg;
+    return std::arg(num / den) * rad_deg;
 }
 
 }  // namespace

@@ -7,11 +7,13 @@
 #include <numbers>
 #include <optional>
 
+#include "core/constants.hpp"
+
 namespace phugoid {
 namespace {
 
 constexpr double half_pi = std::numbers::pi / 2.0;
-constexpr double rad_to_deg = 180.0 / std::numbers::pi;
+using constants::rad_deg;
 
 // f(alpha) = C_L + C_D tan(alpha + alpha_F) - m g/(q S), zero at the trim, and its derivative.
 struct LevelFlightResidual {
@@ -31,6 +33,21 @@ struct LevelFlightResidual {
         const double c = std::cos(theta);
         const double CD_alpha = 2.0 * ac.k * CL(alpha) * ac.CL_alpha_per_rad;
         return ac.CL_alpha_per_rad + CD_alpha * std::tan(theta) + CD(alpha) / (c * c);
+    }
+    // f(hi) > 0 without the tangent, when a bound proves it: for alpha + alpha_F in [1.5, 1.5707963262]
+    // (below pi/2), tan >= tan(1.5) = 14.10 > 14, and with C_D >= 0 every rounded step of
+    // C_L + C_D tan - W is monotone in tan, so the value at 14 is a lower bound of f. False when the
+    // bound does not decide (then f itself is evaluated).
+    bool surely_positive_near_90_deg(double alpha) const {
+        const double theta = alpha + ac.thrust_angle_rad;
+        const double cd = CD(alpha);
+        return theta >= 1.5 && theta <= 1.5707963262 && cd >= 0.0 && CL(alpha) + cd * 14.0 - weight_coefficient > 0.0;
+    }
+    // f(lo) < 0 without the tangent, when a bound proves it: for alpha + alpha_F in [-1.5707963262, 0]
+    // (above -pi/2), tan <= 0, so with C_D >= 0 the rounded C_D tan is <= 0 and f <= C_L - W.
+    bool surely_negative_at_or_below_0_deg(double alpha) const {
+        const double theta = alpha + ac.thrust_angle_rad;
+        return theta >= -1.5707963262 && theta <= 0.0 && CD(alpha) >= 0.0 && CL(alpha) - weight_coefficient < 0.0;
     }
 };
 
@@ -82,7 +99,7 @@ TrimResult trim(const Aircraft& ac, const AtmosphereState& atm, double speed_mps
         r.message = why;
         return r;
     };
-    if (!(lo < hi) || !(f(hi) > 0.0))
+    if (!(lo < hi) || !(f.surely_positive_near_90_deg(hi) || f(hi) > 0.0))
         return fail(TrimStatus::no_solution,
                     "no level-flight trim: even at alpha near 90 deg the lift and thrust cannot carry the "
                     "weight at this speed and altitude");
@@ -92,7 +109,7 @@ TrimResult trim(const Aircraft& ac, const AtmosphereState& atm, double speed_mps
     // is scanned for the first sign change: the smallest positive-lift trim.
     const double monotone_from = std::max(lo, -ac.thrust_angle_rad);
     std::optional<Bracket> bracket;
-    if (f(lo) >= 0.0) {
+    if (!f.surely_negative_at_or_below_0_deg(lo) && f(lo) >= 0.0) {
         if (f(lo) > 0.0)
             return fail(TrimStatus::no_solution,
                         "no positive-lift trim: the thrust needed to balance drag already exceeds the "
@@ -135,8 +152,8 @@ TrimResult trim(const Aircraft& ac, const AtmosphereState& atm, double speed_mps
 
     if (ac.alpha_max_rad && alpha > *ac.alpha_max_rad) {
         char text[160];
-        std::snprintf(text, sizeof text, "alpha %.4g deg > alpha_max %.4g deg", alpha * rad_to_deg,
-                      *ac.alpha_max_rad * rad_to_deg);
+        std::snprintf(text, sizeof text, "alpha %.4g deg > alpha_max %.4g deg", alpha * rad_deg,
+                      *ac.alpha_max_rad * rad_deg);
         return fail(TrimStatus::alpha_above_max, text);
     }
     r.status = TrimStatus::ok;
