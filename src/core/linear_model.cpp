@@ -24,7 +24,8 @@ std::optional<Eigen::Matrix<double, 3, 2>> LinearModel::B() const {
 LinearModel linearize(const Aircraft& ac, const AtmosphereState& atm, const TrimResult& tr, double g) {
     const double V = tr.speed_mps;
     const double E = tr.E_prime;
-    const double t = std::tan(tr.alpha_rad + ac.thrust_angle_rad);
+    const double theta = tr.alpha_rad + ac.thrust_angle_rad;
+    const double t = theta == tr.theta_rad ? tr.tan_theta : std::tan(theta);  // the trim's, when it is the same angle
     const double n_V = ac.engine.n_V;
     const double n_rho = ac.engine.n_rho;
     const double rho_H = atm.rho_H_per_m;

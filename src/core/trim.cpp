@@ -139,7 +139,9 @@ TrimResult trim(const Aircraft& ac, const AtmosphereState& atm, double speed_mps
     r.CD = f.CD(alpha);
     r.CD_alpha_per_rad = 2.0 * ac.k * r.CL * ac.CL_alpha_per_rad;
     r.thrust_N = r.dynamic_pressure_Pa * ac.wing_area_m2 * r.CD / std::cos(theta);
-    r.E_prime = r.CL / r.CD + std::tan(theta);
+    r.theta_rad = theta;
+    r.tan_theta = std::tan(theta);
+    r.E_prime = r.CL / r.CD + r.tan_theta;
     r.residual = f(alpha) / f.weight_coefficient;
     if (!(std::abs(r.residual) < 1e-10))
         return fail(TrimStatus::not_converged, "the trim solver did not converge");

@@ -26,6 +26,8 @@ struct TrimResult {
     double CD_alpha_per_rad = 0.0;  // 2 k C_L C_L_alpha
     double thrust_N = 0.0;
     double E_prime = 0.0;             // C_L/C_D + tan(alpha_e + alpha_F)
+    double theta_rad = 0.0;           // alpha_e + alpha_F, and its tangent, for linearize() to reuse
+    double tan_theta = 0.0;
     double residual = 0.0;            // (q S [C_L + C_D tan] - m g) / (m g) at the solution
     int iterations = 0;
     std::string message;              // why, when status != ok
