@@ -412,3 +412,23 @@ TEST(ModeShapes, AbsentPhugoidForThreeRealRoots) {
 }
 
 }  // namespace
+
+TEST(Roots, CubicScaledFarOutOfRangeGivesTheScaledRoots) {
+    // Guards the range checks of the written-out complex quotient and modulus: at these scales the
+    // cubic's values in the pair's Newton steps leave their range (|f| ~ s^3 < 2^-300 or > 2^300)
+    // and must go to the library's scaled arithmetic, and still be right.
+    const double s1 = -0.0021, a = -0.0094, b = 0.0963;
+    const double w2 = a * a + b * b;
+    for (const double scale : {1.0, 0x1p-150, 0x1p150}) {
+        const phugoid::Characteristic c{-(s1 + 2.0 * a) * scale, (2.0 * a * s1 + w2) * scale * scale,
+                                        -s1 * w2 * scale * scale * scale};
+        const phugoid::Roots r = phugoid::solve_characteristic(c);
+        ASSERT_EQ(r.kind, phugoid::RootsKind::oscillatory);
+        EXPECT_REL(r.s1, s1 * scale, 1e-12);
+        EXPECT_REL(r.a, a * scale, 1e-12);
+        EXPECT_REL(r.b, b * scale, 1e-12);
+        const phugoid::ModeCharacteristics m = phugoid::characterize(r);
+        EXPECT_REL(m.natural_frequency_rad_s, std::sqrt(w2) * scale, 1e-12);
+        EXPECT_REL(m.damping_ratio, -a / std::sqrt(w2), 1e-12);
+    }
+}
