@@ -55,7 +55,15 @@ add_library(phugoid_core STATIC
   src/core/history.cpp
   src/core/simulate.cpp
   src/core/step.cpp
-  src/core/sweep.cpp)
+  src/core/sweep.cpp
+  src/core/full_model.cpp
+  src/core/full_nonlinear.cpp
+  src/core/full_modes.cpp
+  src/core/reduced_phugoid.cpp
+  src/core/flying_qualities.cpp
+  src/core/full_analysis.cpp
+  src/core/etkin.cpp
+  src/core/full_simulate.cpp)
 target_include_directories(phugoid_core PUBLIC src)
 target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE Boost::headers phugoid_warnings)
 
@@ -108,4 +116,6 @@ if(PHUGOID_BUILD_BENCHMARKS)
   add_executable(bench_sweep tests/benchmarks/bench_sweep.cpp)
   target_link_libraries(bench_sweep PRIVATE phugoid_cli benchmark::benchmark phugoid_warnings)
   target_compile_definitions(bench_sweep PRIVATE PHUGOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_executable(bench_full_model tests/benchmarks/bench_full_model.cpp)
+  target_link_libraries(bench_full_model PRIVATE phugoid_core benchmark::benchmark phugoid_warnings)
 endif()

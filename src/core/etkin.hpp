@@ -1,0 +1,70 @@
+// Etkin & Reid's stability-axis form of the longitudinal model (Etkin & Reid 1996, Table 4.4 and
+// eq. 4.9,18; the full-model section of docs/model.md): state x = (du [m/s], dw [m/s], q, dtheta),
+// no altitude state, X_q and X_wdot neglected. Its modes, the reduced phugoids with the slow states
+// (du, dgamma), Phillips's approximation with the mu-derivatives, and Lanchester's.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/flying_qualities.hpp"
+#include "core/full_modes.hpp"
+#include "core/pitch.hpp"
+#include "core/reduced_phugoid.hpp"
+
+namespace phugoid {
+
+// Dimensional derivatives [SI: N per m/s, N per rad/s, N m per m/s, ...].
+struct EtkinDimensional {
+    double C_W = 0.0;  // m g/(rho u0^2 S/2)
+    double X_u = 0.0, X_w = 0.0;
+    double Z_u = 0.0, Z_w = 0.0, Z_q = 0.0, Z_wdot = 0.0;
+    double M_u = 0.0, M_w = 0.0, M_q = 0.0, M_wdot = 0.0;
+    double mu = 0.0;       // 2m/(rho S c)
+    double m_prime = 0.0;  // m - Z_wdot [kg]
+};
+
+// A reduced phugoid in (du [m/s], dgamma [rad]).
+struct EtkinReduced {
+    Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
+    std::array<double, 2> characteristic{};  // s^2 + c[0] s + c[1]
+    Mode phugoid;
+};
+
+enum class EtkinStatus {
+    ok,
+    singular_descriptor,  // m' = 0: Cz_alpha_dot = 2mu
+};
+
+struct EtkinAnalysis {
+    EtkinStatus status = EtkinStatus::ok;
+    std::string message;
+    EtkinDimensional dimensional;
+    Eigen::Matrix4d A = Eigen::Matrix4d::Zero();        // x = (du, dw, q, dtheta)
+    Eigen::Matrix4d A_alpha = Eigen::Matrix4d::Zero();  // x = (du, dalpha, q, dtheta)
+    std::array<double, 4> characteristic{};             // s^4 + c[0] s^3 + ... + c[3]
+    std::array<Complex, 4> eigenvalues{};
+    FullModes modes;  // no height mode
+    std::optional<EtkinReduced> quasi_static, quasi_static_1;
+    Phillips phillips;
+    Lanchester lanchester;  // omega_n and period only
+    struct {
+        ComparisonRow full, quasi_static, quasi_static_1, lanchester, phillips;
+    } comparison;
+    PhugoidFlyingQualities flying_qualities;
+
+    bool ok() const { return status == EtkinStatus::ok; }
+};
+
+// The matrix A alone (the first part of etkin_analysis), and the whole analysis.
+EtkinDimensional etkin_dimensional(const StabilityDerivatives& d);
+EtkinAnalysis etkin_analysis(const StabilityDerivatives& d);
+
+// The slow-fast reduction of the Etkin A: y = (du, dgamma, dw, q), dtheta = dgamma + dw/u0, slow
+// (du, dgamma); `order` 0: the quasi-static A_ss - A_sf A_ff^-1 A_fs, 1: one slow-manifold step.
+std::optional<EtkinReduced> etkin_reduced(const Eigen::Matrix4d& A, double speed_mps, int order);
+
+}  // namespace phugoid

@@ -1,0 +1,46 @@
+#include "core/full_analysis.hpp"
+
+#include <vector>
+
+namespace phugoid {
+
+void full_analysis(const Aircraft& ac, const PitchData& p, const Condition& cond, const AtmosphereState& atm,
+                   const TrimResult& tr, FullAnalysis& out) {
+    out.trim = full_trim(ac, p, cond, atm, tr);
+    out.linearization = full_linearize(ac, p, cond, atm, tr);
+    if (!out.ok()) return;
+    const FullModel& f = *out.linearization.model;
+    out.characteristic = characteristic(f);
+    out.eigenvalues = quintic_roots(out.characteristic);
+    out.modes = classify_modes(std::vector<Complex>(out.eigenvalues.begin(), out.eigenvalues.end()));
+    out.quasi_static = quasi_static(f, p);
+    out.quasi_static_1 = quasi_static_1(f);
+    out.cg_linear = linearize(ac, atm, tr, cond.gravity_mps2);
+    out.cg = cubic_phugoid(out.cg_linear);
+    out.lanchester = lanchester(tr.speed_mps, cond.gravity_mps2, tr.CL, tr.CD);
+    out.phillips = phillips(ac, p, atm, tr, cond.gravity_mps2);
+
+    FullComparison& cmp = out.comparison;
+    const std::optional<double> s_h = out.modes.height ? std::optional(out.modes.height->eigenvalue) : std::nullopt;
+    cmp.full = comparison_row(out.modes.phugoid, s_h);
+    cmp.quasi_static = out.quasi_static ? comparison_row(out.quasi_static->model.phugoid, out.quasi_static->model.height.eigenvalue)
+                                        : ComparisonRow{};
+    cmp.quasi_static_1 = out.quasi_static_1 ? comparison_row(out.quasi_static_1->phugoid, out.quasi_static_1->height.eigenvalue)
+                                            : ComparisonRow{};
+    cmp.cg = comparison_row(out.cg.phugoid, out.cg.height.eigenvalue);
+    cmp.lanchester = comparison_row(out.lanchester);
+    cmp.phillips = comparison_row(out.phillips);
+    for (ComparisonRow* row : {&cmp.quasi_static, &cmp.quasi_static_1, &cmp.cg, &cmp.lanchester, &cmp.phillips})
+        compare_with(*row, cmp.full);
+    out.flying_qualities = phugoid_flying_qualities(out.modes.phugoid);
+    out.cg_flying_qualities = phugoid_flying_qualities(out.cg.phugoid);
+}
+
+FullAnalysis full_analysis(const Aircraft& ac, const PitchData& p, const Condition& cond, const AtmosphereState& atm,
+                           const TrimResult& tr) {
+    FullAnalysis out;
+    full_analysis(ac, p, cond, atm, tr, out);
+    return out;
+}
+
+}  // namespace phugoid

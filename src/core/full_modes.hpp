@@ -1,0 +1,74 @@
+// Roots of the full model's characteristic quintic (and of the Etkin form's quartic) and their
+// classification into short period, phugoid and height modes (the full-model section of
+// docs/model.md): real roots have |Im s| <= 1e-12 max|s|; the height root is the real root of
+// smallest modulus; the other real roots pair up in order of modulus; of the two units left the one
+// of larger characteristic frequency (|s| of a pair, sqrt|s_a s_b| of two reals) is the short period.
+#pragma once
+
+#include <array>
+#include <complex>
+#include <optional>
+#include <vector>
+
+#include "core/full_model.hpp"
+
+namespace phugoid {
+
+using Complex = std::complex<double>;
+
+// Roots of s^4 + c[0] s^3 + c[1] s^2 + c[2] s + c[3]: Ferrari's resolvent in complex arithmetic,
+// each root then polished by Newton's method on the quartic. Real roots have Im exactly 0 and
+// complex roots come in exact conjugate pairs.
+std::array<Complex, 4> quartic_roots(const std::array<double, 4>& c);
+
+// Roots of the quintic: the height root by Newton's method from -c5/c4 (exactly 0 when c5 = 0),
+// deflation to a quartic solved by quartic_roots, every root polished on the quintic; a companion
+// matrix eigenvalue solution when that fails (no real root found near -c5/c4).
+std::array<Complex, 5> quintic_roots(const Quintic& q);
+// The same by Eigen's EigenSolver on the companion matrix (the reference method, and the fallback).
+std::array<Complex, 5> quintic_roots_companion(const Quintic& q);
+
+enum class ModeKind {
+    oscillatory,  // a pair a +- ib, b > 0
+    real,         // two real roots s1 <= s2
+};
+
+// One second-order mode. Absent where a quantity does not exist (never a division by zero).
+struct Mode {
+    ModeKind kind = ModeKind::oscillatory;
+    std::array<Complex, 2> eigenvalues{};  // (a + ib, a - ib), or (s1, s2) with s1 <= s2
+    double characteristic_frequency_rad_s = 0.0;      // |s|, or sqrt|s1 s2|
+    std::optional<double> natural_frequency_rad_s;    // oscillatory; real: sqrt(s1 s2) when s1 s2 > 0
+    std::optional<double> damping_ratio;              // -a/omega_n; real: -(s1 + s2)/(2 omega_n)
+    std::optional<double> period_s;                   // 2 pi/b, oscillatory only
+    std::optional<double> time_to_half_s;             // ln 2/(-a) when a < 0 (oscillatory)
+    std::optional<double> time_to_double_s;           // ln 2/a when a > 0 (oscillatory)
+    std::optional<double> cycles_to_half;             // time_to_half/period
+    std::array<std::optional<double>, 2> root_time_to_half_s;    // real: each root's
+    std::array<std::optional<double>, 2> root_time_to_double_s;
+};
+// The mode of a pair of roots (conjugates, or two reals).
+Mode make_mode(Complex r1, Complex r2);
+
+// The aperiodic height mode.
+struct HeightMode {
+    double eigenvalue = 0.0;
+    std::optional<double> time_to_half_s, time_to_double_s;
+    bool neutral = false;  // s = 0 (constant density)
+};
+HeightMode make_height_mode(double s);
+
+struct FullModes {
+    Mode short_period;
+    Mode phugoid;
+    std::optional<HeightMode> height;  // absent for the Etkin form's quartic
+    double mode_separation = 0.0;      // omega_sp/omega_ph (characteristic frequencies)
+    // |s_h| < omega_ph < omega_sp/3 (quartic: omega_ph < omega_sp/3); false: the names are by
+    // convention only, the modes are not well separated.
+    bool conventional = false;
+};
+
+// Classifies 5 roots (a height root and two units) or 4 roots (two units).
+FullModes classify_modes(const std::vector<Complex>& roots);
+
+}  // namespace phugoid

@@ -1,0 +1,46 @@
+// The inputs of the full longitudinal model (the full-model section of docs/model.md): the pitch
+// data an aircraft may carry, and Etkin & Reid's nondimensional stability-axis derivatives.
+#pragma once
+
+#include <optional>
+
+#include "core/constants.hpp"
+
+namespace phugoid {
+
+// Pitch data of an aircraft, in SI; angles and derivatives per radian. q_hat = q c/(2V) and
+// alpha_dot_hat = alpha_dot c/(2V) are the nondimensional rates; the Mach derivatives are per unit
+// Mach about the trim Mach number. The lift curve CL0 + CL_alpha alpha of the Aircraft is that of
+// the aircraft with its elevator at the trim setting: lift sees only the elevator's increment.
+struct PitchData {
+    double chord_m = 0.0;              // mean aerodynamic chord, reference of q_hat, alpha_dot_hat, C_m
+    double pitch_inertia_kg_m2 = 0.0;  // I_y about the CG
+    double Cm_alpha = 0.0;             // dC_m/dalpha [1/rad]
+    double Cm_q = 0.0;                 // dC_m/dq_hat
+    double Cm0 = 0.0;                  // C_m at alpha = 0, delta = 0 (only with Cm_delta)
+    double Cm_alpha_dot = 0.0;         // dC_m/dalpha_dot_hat
+    double CL_q = 0.0;                 // dC_L/dq_hat
+    double CL_alpha_dot = 0.0;         // dC_L/dalpha_dot_hat
+    double CL_delta = 0.0;             // dC_L/ddelta_e [1/rad]
+    std::optional<double> Cm_delta;    // dC_m/ddelta_e [1/rad]; absent: the moment is taken as trimmed
+    double CL_M = 0.0, CD_M = 0.0, Cm_M = 0.0;  // d/dM at the trim Mach number
+};
+
+// Etkin & Reid's (1996, Table 4.4) nondimensional stability-axis derivatives with the reference
+// flight condition, SI. `_u` per u_hat = du/u0; `_q`, `_alpha_dot` per rad of q_hat, alpha_dot_hat
+// (reference c/(2 u0)); `_alpha` per rad.
+struct StabilityDerivatives {
+    double mass_kg = 0.0;
+    double wing_area_m2 = 0.0;
+    double chord_m = 0.0;
+    double pitch_inertia_kg_m2 = 0.0;
+    double speed_mps = 0.0;  // u0
+    double density_kg_m3 = 0.0;
+    double theta0_rad = 0.0;
+    double gravity_mps2 = constants::g0_mps2;
+    double Cx_u = 0.0, Cx_alpha = 0.0;
+    double Cz_u = 0.0, Cz_alpha = 0.0, Cz_q = 0.0, Cz_alpha_dot = 0.0;
+    double Cm_u = 0.0, Cm_alpha = 0.0, Cm_q = 0.0, Cm_alpha_dot = 0.0;
+};
+
+}  // namespace phugoid

@@ -1,0 +1,375 @@
+// Identities of the full longitudinal model at many conditions (ISA and constant density, Mach
+// input, ISA offsets, the stratosphere, Mach derivatives on and off, elevator data): the frozen-alpha
+// rows are the CG model's A, B; A and B are the central differences of the nonlinear equations;
+// E^-1 A' = A; the quasi-static A is the Schur complement; c5 = -det A; the quintic is det(sI - A);
+// the Etkin form equals the physical one; the nonlinear motion tends to the linear one like eps^2.
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include "core/etkin.hpp"
+#include "core/full_analysis.hpp"
+#include "core/full_nonlinear.hpp"
+#include "core/full_simulate.hpp"
+#include "test_full_model_cases.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using namespace phugoid;
+using namespace phugoid::test;
+using namespace phugoid::test::full;
+
+struct Named {
+    std::string name;
+    FullCase c;
+};
+void PrintTo(const Named& n, std::ostream* os) { *os << n.name; }
+
+std::vector<Named> conditions() {
+    std::vector<Named> out;
+    out.push_back({"NavionPhysical", navion(Navion::physical)});
+    out.push_back({"NavionNelson", navion(Navion::nelson)});
+    FullCase hot = navion(Navion::physical);
+    hot.condition = level_flight(3000.0, 60.0);
+    hot.condition.isa_offset_K = 15.0;
+    hot.pitch.CL_alpha_dot = 1.7;
+    hot.pitch.Cm0 = 0.04;
+    hot.pitch.CD_M = 0.02;
+    hot.aircraft.thrust_angle_rad = 2.0 * deg;
+    out.push_back({"NavionIsaPlus15At3000mAlphaDotLift", hot});
+    out.push_back({"Fc2Physical", boeing_fc2(Fc2::physical)});
+    out.push_back({"Fc2ConstantDensity", boeing_fc2(Fc2::cr2144)});
+    FullCase cold = boeing_fc2(Fc2::physical);
+    cold.condition = level_flight(5000.0, 0.0);
+    cold.condition.speed_mps.reset();
+    cold.condition.mach = 0.45;
+    cold.condition.isa_offset_K = -10.0;
+    cold.pitch.CD_M = 0.03;
+    cold.pitch.Cm_delta = -1.34;
+    cold.pitch.CL_delta = 0.36;
+    out.push_back({"Fc2MachInputIsaMinus10At5000m", cold});
+    FullCase strat = boeing_fc2(Fc2::physical);
+    strat.condition = level_flight(12000.0, 0.0);
+    strat.condition.speed_mps.reset();
+    strat.condition.mach = 0.8;
+    strat.aircraft.engine = Engine{1.0, 1.0, "supersonic_jet"};
+    out.push_back({"Fc2StratosphereMach08", strat});
+    FullCase no_mach = boeing_fc2(Fc2::physical);
+    no_mach.pitch.CL_M = no_mach.pitch.CD_M = no_mach.pitch.Cm_M = 0.0;
+    no_mach.pitch.CL_alpha_dot = 0.0;
+    out.push_back({"Fc2NoMachNoAlphaDotLift", no_mach});
+    return out;
+}
+
+// Scales of the states and controls (V_hat, H [m], gamma, alpha, q; delta, F_hat): the H column
+// counts per V^2/g metres.
+Eigen::Matrix<double, 7, 1> scales(const FullModel& f) {
+    Eigen::Matrix<double, 7, 1> x;
+    x << 1.0, f.speed_mps * f.speed_mps / f.gravity_mps2, 1.0, 1.0, 1.0, 1.0, 1.0;
+    return x;
+}
+
+// |X(i,j) - Y(i,j)| x_j <= tol max_k |Y(i,k)| x_k: each entry against its row's scale.
+void expect_rows_near(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y, const Eigen::VectorXd& x, double tol,
+                      const std::string& what) {
+    for (Eigen::Index i = 0; i < Y.rows(); ++i) {
+        double row = 0.0;
+        for (Eigen::Index k = 0; k < Y.cols(); ++k) row = std::max(row, std::abs(Y(i, k)) * x(k));
+        for (Eigen::Index j = 0; j < Y.cols(); ++j)
+            EXPECT_LE(std::abs(X(i, j) - Y(i, j)) * x(j), tol * row)
+                << what << "(" << i << "," << j << "): " << show(X(i, j)) << " vs " << show(Y(i, j));
+    }
+}
+
+class FullModelAt : public testing::TestWithParam<Named> {};
+
+TEST_P(FullModelAt, FrozenAlphaRowsAreTheCgModel) {
+    // Without the Mach lift and drag, rows and columns (V_hat, H, gamma) of (E, A') are I and A_CG,
+    // [A'(1:3, alpha) | B'(1:3, F)] = B_CG, exactly.
+    FullCase c = GetParam().c;
+    c.pitch.CL_M = c.pitch.CD_M = 0.0;
+    const Solved s = solve(c);
+    const FullModel& f = *s.analysis.linearization.model;
+    const Eigen::Matrix3d A_cg = s.analysis.cg_linear.A();
+    const Eigen::Matrix<double, 3, 2> B_cg = *s.analysis.cg_linear.B();
+    const Matrix5d Ap = f.A_prime(), E = f.E();
+    const Matrix52d Bp = f.B_prime();
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+            EXPECT_EQ(Ap(i, j), A_cg(i, j)) << i << "," << j;
+            EXPECT_EQ(E(i, j), i == j ? 1.0 : 0.0) << i << "," << j;
+        }
+        EXPECT_EQ(Ap(i, fs_alpha), B_cg(i, 0)) << i;
+        EXPECT_EQ(Bp(i, fc_F), B_cg(i, 1)) << i;
+    }
+    if (c.pitch.CL_alpha_dot == 0.0) {  // then the explicit A too
+        const Matrix5d A = f.A();
+        const Matrix52d B = f.B();
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) EXPECT_EQ(A(i, j), A_cg(i, j)) << i << "," << j;
+            EXPECT_EQ(A(i, fs_alpha), B_cg(i, 0)) << i;
+            EXPECT_EQ(B(i, fc_F), B_cg(i, 1)) << i;
+        }
+    }
+}
+
+TEST_P(FullModelAt, ExplicitFormSolvesTheDescriptorForm) {
+    const Solved s = solve(GetParam().c);
+    const FullModel& f = *s.analysis.linearization.model;
+    const Eigen::Matrix<double, 7, 1> x = scales(f);
+    const Eigen::PartialPivLU<Matrix5d> lu(f.E());
+    expect_rows_near(lu.solve(f.A_prime()), f.A(), x.head<5>(), 1e-14, "E^-1 A'");
+    expect_rows_near(lu.solve(f.B_prime()), f.B(), x.tail<2>(), 1e-14, "E^-1 B'");
+    EXPECT_REL(f.E().determinant(), f.D, 1e-15);
+}
+
+TEST_P(FullModelAt, JacobianIsTheCentralDifferenceOfTheNonlinearEquations) {
+    const FullCase& c = GetParam().c;
+    const Solved s = solve(c);
+    const FullModel& f = *s.analysis.linearization.model;
+    const Eigen::Matrix<double, 7, 1> x = scales(f);
+    Eigen::Matrix<double, 5, 7> fd;
+    for (int j = 0; j < 7; ++j) {
+        const double h = 1e-5 * x(j);
+        Vector5d xp = Vector5d::Zero(), xm = Vector5d::Zero();
+        Eigen::Vector2d up = Eigen::Vector2d::Zero(), um = Eigen::Vector2d::Zero();
+        if (j < 5) {
+            xp(j) = h;
+            xm(j) = -h;
+        } else {
+            up(j - 5) = h;
+            um(j - 5) = -h;
+        }
+        fd.col(j) = (full_nonlinear_rates(c.aircraft, c.pitch, c.condition, s.trim, xp, up) -
+                     full_nonlinear_rates(c.aircraft, c.pitch, c.condition, s.trim, xm, um)) / (2.0 * h);
+    }
+    Eigen::Matrix<double, 5, 7> AB;
+    AB << f.A(), f.B();
+    expect_rows_near(fd, AB, x, 1e-7, "finite difference");
+    // The trim is an equilibrium of the nonlinear equations.
+    const Vector5d r0 = full_nonlinear_rates(c.aircraft, c.pitch, c.condition, s.trim, Vector5d::Zero(),
+                                             Eigen::Vector2d::Zero());
+    EXPECT_LE(r0.cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST_P(FullModelAt, QuasiStaticIsTheSchurComplement) {
+    const Solved s = solve(GetParam().c);
+    const FullModel& f = *s.analysis.linearization.model;
+    ASSERT_TRUE(s.analysis.quasi_static);
+    const Eigen::Matrix3d schur = schur_complement(slow_fast_blocks(f.A()));
+    expect_rows_near(s.analysis.quasi_static->model.A, schur, scales(f).head<3>(), 1e-12, "A_qs");
+}
+
+TEST_P(FullModelAt, QuinticIsTheCharacteristicPolynomialOfA) {
+    const Solved s = solve(GetParam().c);
+    const FullModel& f = *s.analysis.linearization.model;
+    const Quintic& q = s.analysis.characteristic;
+    const Matrix5d A = f.A();
+    EXPECT_REL(q.c[0], -(f.U_V + f.Alpha_alpha + f.M_q), 1e-13);
+    // det(sI - A) at points around the roots' scale, by LU in complex arithmetic.
+    for (const Complex z : {Complex(0.3, 0.1), Complex(-1.0, 2.0), Complex(0.05, -0.02), Complex(3.0, 0.0)}) {
+        const Eigen::Matrix<Complex, 5, 5> M = z * Eigen::Matrix<Complex, 5, 5>::Identity() - A.cast<Complex>();
+        const Complex det = M.partialPivLu().determinant();
+        Complex p = 1.0;
+        double size = 1.0;
+        for (double ci : q.c) {
+            p = p * z + ci;
+            size = size * std::abs(z) + std::abs(ci);
+        }
+        EXPECT_LE(std::abs(p - det), 1e-12 * size) << z;
+    }
+    const bool constant_density = GetParam().c.condition.atmosphere == AtmosphereModel::constant_density;
+    if (constant_density) {
+        EXPECT_EQ(q.c[4], 0.0);
+        ASSERT_TRUE(s.analysis.modes.height);
+        EXPECT_EQ(s.analysis.modes.height->eigenvalue, 0.0);
+    } else {
+        EXPECT_REL(q.c[4], -A.determinant(), 1e-9);
+        if (GetParam().c.pitch.CL_M == 0.0 && GetParam().c.pitch.CD_M == 0.0 && GetParam().c.pitch.Cm_M == 0.0) {
+            EXPECT_REL(q.c[4], -(f.kappa * GetParam().c.pitch.Cm_alpha / f.D) * s.analysis.cg.characteristic.A3, 1e-12);
+        }
+    }
+}
+
+TEST_P(FullModelAt, RootsAreTheEigenvaluesOfA) {
+    const Solved s = solve(GetParam().c);
+    // On A with the height scaled by g/V^2 (a similarity), where every entry is of the size of a rate.
+    const FullModel& f = *s.analysis.linearization.model;
+    Matrix5d A = f.A();
+    const double h = f.gravity_mps2 / (f.speed_mps * f.speed_mps);
+    A.row(fs_H) *= h;
+    A.col(fs_H) /= h;
+    const Eigen::EigenSolver<Matrix5d> es(A, false);
+    const auto& ours = s.analysis.eigenvalues;
+    const double largest = es.eigenvalues().cwiseAbs().maxCoeff();
+    for (int i = 0; i < 5; ++i) {
+        const Complex e = es.eigenvalues()(i);
+        double nearest = 1e300;
+        for (const Complex& r : ours) nearest = std::min(nearest, std::abs(r - e));
+        EXPECT_LE(nearest, 1e-9 * std::max(std::abs(e), 1e-3 * largest)) << e;
+    }
+    // Deflation and the companion matrix agree.
+    const auto companion = quintic_roots_companion(s.analysis.characteristic);
+    for (const Complex& r : ours) {
+        double nearest = 1e300;
+        for (const Complex& e : companion) nearest = std::min(nearest, std::abs(r - e));
+        EXPECT_LE(nearest, 1e-9 * std::max(std::abs(r), 1e-3 * largest)) << r;
+    }
+}
+
+TEST_P(FullModelAt, FirstOrderQuasiStaticIsOneSlowManifoldStep) {
+    // L1 satisfies L1 = A_ff^-1 (L0 (A_ss + A_sf L0) - A_fs); iterating it converges to the full
+    // model's phugoid and height roots.
+    const Solved s = solve(GetParam().c);
+    const SlowFastBlocks b = slow_fast_blocks(s.analysis.linearization.model->A());
+    const Eigen::Matrix2d ff_inv = b.ff.inverse();
+    Eigen::Matrix<double, 2, 3> L = -ff_inv * b.fs;
+    L = ff_inv * (L * (b.ss + b.sf * L) - b.fs);
+    ASSERT_TRUE(s.analysis.quasi_static_1);
+    expect_rows_near(s.analysis.quasi_static_1->A, b.ss + b.sf * L, scales(*s.analysis.linearization.model).head<3>(),
+                     1e-13, "A_qs1");
+    for (int k = 0; k < 200; ++k) L = ff_inv * (L * (b.ss + b.sf * L) - b.fs);
+    const CubicPhugoid converged = cubic_phugoid(Eigen::Matrix3d(b.ss + b.sf * L));
+    const FullModes& m = s.analysis.modes;
+    EXPECT_REL(converged.phugoid.natural_frequency_rad_s, *m.phugoid.natural_frequency_rad_s, 1e-9);
+    EXPECT_REL(converged.phugoid.damping_ratio, *m.phugoid.damping_ratio, 1e-7);
+    EXPECT_NEAR(converged.height.eigenvalue, m.height->eigenvalue, 1e-9 * std::abs(m.height->eigenvalue) + 1e-15);
+}
+
+INSTANTIATE_TEST_SUITE_P(Conditions, FullModelAt, testing::ValuesIn(conditions()),
+                         [](const testing::TestParamInfo<Named>& param) { return param.param.name; });
+
+// The physical form with thrust along V, L = W, constant density and n_V = 0, and the Etkin inputs
+// Cx_u = -2C_D - M CD_M, Cx_alpha = C_L - C_Dalpha, Cz_u = -M CL_M, Cz_alpha = -(CL_alpha + C_D),
+// Cz_q = -CL_q, Cz_alpha_dot = -CL_alpha_dot, Cm_u = M Cm_M: the same four roots, quasi_static,
+// quasi_static_1 and (without Mach terms) Phillips.
+FullCase thrust_along_velocity(FullCase c, double alpha_rad) {
+    const double V = *c.condition.speed_mps;
+    const double rho = atmosphere_at(c.condition).density_kg_m3;
+    const double weight_coefficient = c.aircraft.mass_kg * g0 / (0.5 * rho * V * V * c.aircraft.wing_area_m2);
+    c.aircraft.CL0 = weight_coefficient - c.aircraft.CL_alpha_per_rad * alpha_rad;
+    c.aircraft.thrust_angle_rad = -alpha_rad;
+    c.aircraft.engine = Engine{0.0, 0.0, "rocket"};
+    c.condition.atmosphere = AtmosphereModel::constant_density;
+    return c;
+}
+
+StabilityDerivatives etkin_inputs(const FullCase& c, const Solved& s) {
+    const TrimResult& t = s.trim;
+    const double M = s.analysis.trim.mach;
+    StabilityDerivatives d;
+    d.mass_kg = c.aircraft.mass_kg;
+    d.wing_area_m2 = c.aircraft.wing_area_m2;
+    d.chord_m = c.pitch.chord_m;
+    d.pitch_inertia_kg_m2 = c.pitch.pitch_inertia_kg_m2;
+    d.speed_mps = t.speed_mps;
+    d.density_kg_m3 = s.atmosphere.density_kg_m3;
+    d.gravity_mps2 = g0;
+    d.Cx_u = -2.0 * t.CD - M * c.pitch.CD_M;
+    d.Cx_alpha = t.CL - t.CD_alpha_per_rad;
+    d.Cz_u = -M * c.pitch.CL_M;
+    d.Cz_alpha = -(c.aircraft.CL_alpha_per_rad + t.CD);
+    d.Cz_q = -c.pitch.CL_q;
+    d.Cz_alpha_dot = -c.pitch.CL_alpha_dot;
+    d.Cm_u = M * c.pitch.Cm_M;
+    d.Cm_alpha = c.pitch.Cm_alpha;
+    d.Cm_q = c.pitch.Cm_q;
+    d.Cm_alpha_dot = c.pitch.Cm_alpha_dot;
+    return d;
+}
+
+void expect_same_mode(const Mode& a, const Mode& b, double tol) {
+    EXPECT_REL(a.natural_frequency_rad_s, *b.natural_frequency_rad_s, tol);
+    EXPECT_REL(a.damping_ratio, *b.damping_ratio, tol);
+}
+
+class EtkinEquivalence : public testing::TestWithParam<Named> {};
+
+TEST_P(EtkinEquivalence, SameRootsAndReducedModelsAsThePhysicalForm) {
+    const FullCase& c = GetParam().c;
+    const Solved s = solve(c);
+    EXPECT_NEAR(std::tan(s.trim.alpha_rad + c.aircraft.thrust_angle_rad), 0.0, 1e-12);
+    const EtkinAnalysis e = etkin_analysis(etkin_inputs(c, s));
+    ASSERT_TRUE(e.ok());
+    const double tol = 1e-9;
+    expect_same_mode(e.modes.phugoid, s.analysis.modes.phugoid, tol);
+    expect_same_mode(e.modes.short_period, s.analysis.modes.short_period, tol);
+    ASSERT_TRUE(e.quasi_static && s.analysis.quasi_static);
+    expect_same_mode(e.quasi_static->phugoid, s.analysis.quasi_static->model.phugoid, tol);
+    EXPECT_EQ(s.analysis.quasi_static->model.height.eigenvalue, 0.0);
+    ASSERT_TRUE(e.quasi_static_1 && s.analysis.quasi_static_1);
+    expect_same_mode(e.quasi_static_1->phugoid, s.analysis.quasi_static_1->phugoid, tol);
+    if (c.pitch.CL_M == 0.0 && c.pitch.CD_M == 0.0 && c.pitch.Cm_M == 0.0) {
+        EXPECT_REL(e.phillips.natural_frequency_rad_s, *s.analysis.phillips.natural_frequency_rad_s, tol);
+        EXPECT_REL(e.phillips.damping_ratio, *s.analysis.phillips.damping_ratio, tol);
+    }
+}
+
+std::vector<Named> equivalence_cases() {
+    FullCase navion_c = navion(Navion::consistent_trim);
+    navion_c.pitch.CL_q = 3.8;
+    navion_c.pitch.CL_alpha_dot = 1.2;
+    FullCase fc2 = boeing_fc2(Fc2::cr2144);
+    FullCase fc2_static = fc2;
+    fc2_static.pitch.CL_M = fc2_static.pitch.CD_M = fc2_static.pitch.Cm_M = 0.0;
+    return {{"NavionConsistentTrim", thrust_along_velocity(navion(Navion::consistent_trim), 0.0)},
+            {"NavionWithRateLift", thrust_along_velocity(navion_c, 1.0 * deg)},
+            {"Fc2WithMachTerms", thrust_along_velocity(fc2, 5.7 * deg)},
+            {"Fc2WithoutMachTerms", thrust_along_velocity(fc2_static, 5.7 * deg)}};
+}
+INSTANTIATE_TEST_SUITE_P(Cases, EtkinEquivalence, testing::ValuesIn(equivalence_cases()),
+                         [](const testing::TestParamInfo<Named>& param) { return param.param.name; });
+
+// x_nonlinear - x_linear = O(eps^2) for a perturbation eps x0: a ratio of 0.01 per decade of eps.
+class FullNonlinearAt : public testing::TestWithParam<Named> {};
+
+TEST_P(FullNonlinearAt, DifferenceFromLinearShrinksLikeEpsilonSquared) {
+    const FullCase& c = GetParam().c;
+    const Solved s = solve(c);
+    const FullModel& f = *s.analysis.linearization.model;
+    Vector5d x0;
+    x0 << 0.02, 20.0, 0.01, 0.02, 0.01;
+    std::vector<double> times;
+    for (int k = 0; k <= 150; ++k) times.push_back(0.5 * k);
+    const Eigen::Matrix<double, 7, 1> x = scales(f);
+    std::vector<double> difference;
+    for (double eps : {1.0, 0.1, 0.01}) {
+        const Vector5d start = eps * x0;
+        const FullSimulation nl = full_simulate(c.aircraft, c.pitch, c.condition, s.trim, start, Eigen::Vector2d::Zero(),
+                                                times, 1e-12);
+        const FullSimulation lin = full_simulate_linear(f, start, Eigen::Vector2d::Zero(), times, 1e-12);
+        ASSERT_TRUE(nl.ok && lin.ok);
+        ASSERT_EQ(nl.states.size(), times.size());
+        double d = 0.0;
+        for (std::size_t k = 0; k < times.size(); ++k)
+            d = std::max(d, (nl.states[k] - lin.states[k]).cwiseQuotient(x.head<5>()).cwiseAbs().maxCoeff());
+        difference.push_back(d);
+    }
+    EXPECT_NEAR(difference[1] / difference[0], 0.01, 0.002) << show(difference[0]) << " " << show(difference[1]);
+    EXPECT_NEAR(difference[2] / difference[1], 0.01, 0.001) << show(difference[1]) << " " << show(difference[2]);
+}
+
+TEST_P(FullNonlinearAt, TrimmedStartStaysAtTrim) {
+    const FullCase& c = GetParam().c;
+    const Solved s = solve(c);
+    const FullSimulation nl = full_simulate(c.aircraft, c.pitch, c.condition, s.trim, Vector5d::Zero(),
+                                            Eigen::Vector2d::Zero(), {0.0, 30.0, 60.0});
+    ASSERT_EQ(nl.states.size(), 3u);
+    EXPECT_LE(nl.states[2].cwiseAbs().maxCoeff(), 1e-9);
+}
+
+std::vector<Named> nonlinear_cases() {
+    const std::vector<Named> all = conditions();
+    return {all[0], all[2], all[3], all[4], all[5]};
+}
+INSTANTIATE_TEST_SUITE_P(Conditions, FullNonlinearAt, testing::ValuesIn(nonlinear_cases()),
+                         [](const testing::TestParamInfo<Named>& param) { return param.param.name; });
+
+}  // namespace
