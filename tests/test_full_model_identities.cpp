@@ -243,6 +243,19 @@ TEST_P(FullModelAt, FirstOrderQuasiStaticIsOneSlowManifoldStep) {
     EXPECT_NEAR(converged.height.eigenvalue, m.height->eigenvalue, 1e-9 * std::abs(m.height->eigenvalue) + 1e-15);
 }
 
+TEST_P(FullModelAt, ReducedCubicRootsAreCardanos) {
+    // The fixed-point split of the reduced cubics gives the roots of solve_characteristic.
+    const Solved s = solve(GetParam().c);
+    ASSERT_TRUE(s.analysis.quasi_static && s.analysis.quasi_static_1);
+    for (const CubicPhugoid* p : {&s.analysis.quasi_static->model, &*s.analysis.quasi_static_1}) {
+        const Roots cardano = solve_characteristic(p->characteristic);
+        ASSERT_EQ(p->roots.kind, cardano.kind);
+        EXPECT_NEAR(p->roots.s1, cardano.s1, 1e-12 * std::abs(cardano.s1) + 1e-300);
+        EXPECT_REL(p->roots.a, cardano.a, 1e-11);
+        EXPECT_REL(p->roots.b, cardano.b, 1e-12);
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Conditions, FullModelAt, testing::ValuesIn(conditions()),
                          [](const testing::TestParamInfo<Named>& param) { return param.param.name; });
 

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <vector>
 
 #include <Eigen/LU>
 
@@ -93,7 +92,7 @@ EtkinAnalysis etkin_analysis(const StabilityDerivatives& d) {
         out.characteristic[static_cast<std::size_t>(k - 1)] = ck;
     }
     out.eigenvalues = quartic_roots(out.characteristic);
-    out.modes = classify_modes(std::vector<Complex>(out.eigenvalues.begin(), out.eigenvalues.end()));
+    out.modes = classify_modes(out.eigenvalues);
     out.quasi_static = etkin_reduced(A, u0, 0);
     out.quasi_static_1 = etkin_reduced(A, u0, 1);
 

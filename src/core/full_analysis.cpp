@@ -1,6 +1,5 @@
 #include "core/full_analysis.hpp"
 
-#include <vector>
 
 namespace phugoid {
 
@@ -12,7 +11,7 @@ void full_analysis(const Aircraft& ac, const PitchData& p, const Condition& cond
     const FullModel& f = *out.linearization.model;
     out.characteristic = characteristic(f);
     out.eigenvalues = quintic_roots(out.characteristic);
-    out.modes = classify_modes(std::vector<Complex>(out.eigenvalues.begin(), out.eigenvalues.end()));
+    out.modes = classify_modes(out.eigenvalues);
     out.quasi_static = quasi_static(f, p);
     out.quasi_static_1 = quasi_static_1(f);
     out.cg_linear = linearize(ac, atm, tr, cond.gravity_mps2);

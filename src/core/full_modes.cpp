@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <numbers>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
@@ -123,10 +124,60 @@ std::array<Complex, static_cast<std::size_t>(N)> companion_roots(const std::arra
     return r;
 }
 
+// The roots of s^2 + p s + q: an exact conjugate pair, or two reals by the stable formula (a pair
+// with |Im| <= 1e-12 max|s| counts as a double real root).
+void quadratic_roots(double p, double q, Complex* out) {
+    const double disc = p * p - 4.0 * q;
+    if (disc < 0.0) {
+        const double re = -0.5 * p, im = 0.5 * std::sqrt(-disc);
+        if (im > 1e-12 * std::hypot(re, im)) {
+            out[0] = {re, im};
+            out[1] = {re, -im};
+            return;
+        }
+        out[0] = out[1] = re;
+        return;
+    }
+    const double t = -0.5 * (p + std::copysign(std::sqrt(disc), p));
+    out[0] = t;
+    out[1] = t != 0.0 ? q / t : 0.0;
+}
+
+// The quartic s^4 + b1 s^3 + b2 s^2 + b3 s + b4 as (s^2 + p1 s + q1)(s^2 + p2 s + q2), the first
+// factor the larger roots, by the fixed point p1 = b1 - p2, q1 = b2 - q2 - p1 p2, q2 = b4/q1,
+// p2 = (b3 - p1 q2)/q1: it converges like (omega_small/omega_large)^2 per step, fast for separated
+// modes (short period and phugoid). False when it does not converge in 60 steps.
+bool split_quartic(const std::array<double, 4>& b, std::array<Complex, 4>& roots) {
+    double p1 = b[0], q1 = b[1], p2 = 0.0, q2 = 0.0;
+    for (int i = 0; i < 60; ++i) {
+        const double p1_new = b[0] - p2;
+        const double q1_new = b[1] - q2 - p1_new * p2;
+        if (q1_new == 0.0 || !std::isfinite(q1_new)) return false;
+        const double q2_new = b[3] / q1_new;
+        const double p2_new = (b[2] - p1_new * q2_new) / q1_new;
+        const bool converged = std::abs(p1_new - p1) <= 1e-15 * std::abs(p1_new) + 1e-300 &&
+                               std::abs(q1_new - q1) <= 1e-15 * std::abs(q1_new) &&
+                               std::abs(q2_new - q2) <= 1e-15 * std::abs(q2_new) + 1e-300 &&
+                               std::abs(p2_new - p2) <= 1e-15 * (std::abs(p2_new) + std::sqrt(std::abs(q2_new))) + 1e-300;
+        p1 = p1_new;
+        q1 = q1_new;
+        p2 = p2_new;
+        q2 = q2_new;
+        if (converged) {
+            quadratic_roots(p1, q1, &roots[0]);
+            quadratic_roots(p2, q2, &roots[2]);
+            return true;
+        }
+    }
+    return false;
+}
+
 }  // namespace
 
 std::array<Complex, 4> quartic_roots(const std::array<double, 4>& c) {
-    std::array<Complex, 4> r = ferrari(c);
+    std::array<Complex, 4> r{};
+    if (split_quartic(c, r)) return r;
+    r = ferrari(c);
     for (Complex& ri : r) ri = polish(c, ri);
     if (finalize(c, r)) return r;
     r = companion_roots<4>(c);
@@ -162,8 +213,13 @@ std::array<Complex, 5> quintic_roots(const Quintic& q) {
     std::array<double, 4> b{};
     b[0] = c[0] + height;
     for (std::size_t i = 1; i < 4; ++i) b[i] = c[i] + height * b[i - 1];
-    const std::array<Complex, 4> r4 = quartic_roots(b);
     std::array<Complex, 5> r{Complex(height)};
+    std::array<Complex, 4> r4{};
+    if (split_quartic(b, r4)) {
+        std::copy(r4.begin(), r4.end(), r.begin() + 1);
+        return r;
+    }
+    r4 = quartic_roots(b);
     for (std::size_t i = 0; i < 4; ++i) r[i + 1] = c[4] == 0.0 ? r4[i] : polish(c, r4[i]);
     if (c[4] == 0.0) return r;  // s = 0 exactly, the others are the quartic's
     if (!finalize(c, r)) return quintic_roots_companion(q);
@@ -213,33 +269,38 @@ HeightMode make_height_mode(double s) {
     return h;
 }
 
-FullModes classify_modes(const std::vector<Complex>& roots) {
-    std::vector<double> reals;
-    std::vector<Complex> upper;
+FullModes classify_modes(std::span<const Complex> roots) {
+    std::array<double, 5> reals{};
+    std::array<Complex, 2> upper{};
+    std::size_t n_reals = 0, n_upper = 0;
     for (const Complex& r : roots) {
-        if (r.imag() == 0.0) reals.push_back(r.real());
-        else if (r.imag() > 0.0) upper.push_back(r);
+        if (r.imag() == 0.0) {
+            if (n_reals < reals.size()) reals[n_reals++] = r.real();
+        } else if (r.imag() > 0.0 && n_upper < upper.size()) {
+            upper[n_upper++] = r;
+        }
     }
-    std::sort(reals.begin(), reals.end(), [](double x, double y) { return std::abs(x) < std::abs(y); });
+    for (std::size_t i = 1; i < n_reals; ++i)  // insertion sort by modulus (at most five)
+        for (std::size_t j = i; j > 0 && std::abs(reals[j]) < std::abs(reals[j - 1]); --j) std::swap(reals[j], reals[j - 1]);
     FullModes modes;
     std::size_t first = 0;
-    if (roots.size() % 2 == 1 && !reals.empty()) {
-        modes.height = make_height_mode(reals.front());
+    if (roots.size() % 2 == 1 && n_reals > 0) {
+        modes.height = make_height_mode(reals[0]);
         first = 1;
     }
-    std::vector<Mode> units;
-    for (const Complex& z : upper) units.push_back(make_mode(z, std::conj(z)));
-    for (std::size_t i = first; i + 1 < reals.size(); i += 2) units.push_back(make_mode(reals[i], reals[i + 1]));
-    std::sort(units.begin(), units.end(), [](const Mode& x, const Mode& y) {
-        return x.characteristic_frequency_rad_s > y.characteristic_frequency_rad_s;
-    });
-    if (units.size() >= 1) modes.short_period = units[0];
-    if (units.size() >= 2) modes.phugoid = units[1];
+    std::array<Mode, 2> units{};
+    std::size_t n_units = 0;
+    for (std::size_t i = 0; i < n_upper && n_units < 2; ++i) units[n_units++] = make_mode(upper[i], std::conj(upper[i]));
+    for (std::size_t i = first; i + 1 < n_reals && n_units < 2; i += 2) units[n_units++] = make_mode(reals[i], reals[i + 1]);
+    if (n_units == 2 && units[1].characteristic_frequency_rad_s > units[0].characteristic_frequency_rad_s)
+        std::swap(units[0], units[1]);
+    modes.short_period = units[0];
+    modes.phugoid = units[1];
     const double w_sp = modes.short_period.characteristic_frequency_rad_s;
     const double w_ph = modes.phugoid.characteristic_frequency_rad_s;
     modes.mode_separation = w_ph > 0.0 ? w_sp / w_ph : 0.0;
     const double s_h = modes.height ? std::abs(modes.height->eigenvalue) : 0.0;
-    modes.conventional = units.size() == 2 && (!modes.height || s_h < w_ph) && w_ph < w_sp / 3.0;
+    modes.conventional = n_units == 2 && (!modes.height || s_h < w_ph) && w_ph < w_sp / 3.0;
     return modes;
 }
 

@@ -8,7 +8,7 @@
 #include <array>
 #include <complex>
 #include <optional>
-#include <vector>
+#include <span>
 
 #include "core/full_model.hpp"
 
@@ -16,14 +16,15 @@ namespace phugoid {
 
 using Complex = std::complex<double>;
 
-// Roots of s^4 + c[0] s^3 + c[1] s^2 + c[2] s + c[3]: Ferrari's resolvent in complex arithmetic,
-// each root then polished by Newton's method on the quartic. Real roots have Im exactly 0 and
-// complex roots come in exact conjugate pairs.
+// Roots of s^4 + c[0] s^3 + c[1] s^2 + c[2] s + c[3]: the quartic split into two real quadratic
+// factors by a fixed-point iteration (fast for separated modes); when that does not converge,
+// Ferrari's resolvent in complex arithmetic polished by Newton's method, and last the companion
+// matrix. Real roots have Im exactly 0 and complex roots come in exact conjugate pairs.
 std::array<Complex, 4> quartic_roots(const std::array<double, 4>& c);
 
 // Roots of the quintic: the height root by Newton's method from -c5/c4 (exactly 0 when c5 = 0),
-// deflation to a quartic solved by quartic_roots, every root polished on the quintic; a companion
-// matrix eigenvalue solution when that fails (no real root found near -c5/c4).
+// deflation to a quartic solved by quartic_roots (polished on the quintic when not split); the
+// companion matrix when no real root is found near -c5/c4.
 std::array<Complex, 5> quintic_roots(const Quintic& q);
 // The same by Eigen's EigenSolver on the companion matrix (the reference method, and the fallback).
 std::array<Complex, 5> quintic_roots_companion(const Quintic& q);
@@ -69,6 +70,6 @@ struct FullModes {
 };
 
 // Classifies 5 roots (a height root and two units) or 4 roots (two units).
-FullModes classify_modes(const std::vector<Complex>& roots);
+FullModes classify_modes(std::span<const Complex> roots);
 
 }  // namespace phugoid

@@ -15,11 +15,37 @@ std::optional<double> relative_error(std::optional<double> x, std::optional<doub
     return (*x - *full) / *full;
 }
 
-CubicPhugoid solve_cubic(const Eigen::Matrix3d& A, const Characteristic& c) {
+// s^3 + A1 s^2 + A2 s + A3 = (s - r)(s^2 + P s + Q) with r the small real root, by the fixed point
+// P = A1 + r, Q = A2 + r P, r = -A3/Q (it converges like (r/omega)^2 per step: fast when the height
+// root is well below the phugoid's frequency); a pair is required. Otherwise Cardano's
+// (solve_characteristic).
+Roots split_cubic(const Characteristic& c) {
+    double r = 0.0, P = c.A1, Q = c.A2;
+    for (int i = 0; i < 30 && c.A3 != 0.0; ++i) {
+        if (Q == 0.0) return solve_characteristic(c);
+        const double r_new = -c.A3 / Q;
+        const bool converged = std::abs(r_new - r) <= 1e-15 * std::abs(r_new);
+        r = r_new;
+        P = c.A1 + r;
+        Q = c.A2 + r * P;
+        if (converged) break;
+        if (i == 29) return solve_characteristic(c);
+    }
+    const double disc = P * P - 4.0 * Q;
+    if (!(disc < 0.0) || !(std::abs(r) < std::sqrt(Q))) return solve_characteristic(c);
+    Roots roots;
+    roots.kind = RootsKind::oscillatory;
+    roots.s1 = r;
+    roots.a = -0.5 * P;
+    roots.b = 0.5 * std::sqrt(-disc);
+    return roots;
+}
+
+CubicPhugoid solve_cubic(const Eigen::Matrix3d& A, const Characteristic& c, bool fast) {
     CubicPhugoid p;
     p.A = A;
     p.characteristic = c;
-    p.roots = solve_characteristic(c);
+    p.roots = fast ? split_cubic(c) : solve_characteristic(c);
     const Roots& r = p.roots;
     p.height = make_height_mode(r.s1);
     p.phugoid = r.kind == RootsKind::oscillatory ? make_mode({r.a, r.b}, {r.a, -r.b}) : make_mode(r.s3, r.s2);
@@ -31,10 +57,10 @@ CubicPhugoid solve_cubic(const Eigen::Matrix3d& A, const Characteristic& c) {
 CubicPhugoid cubic_phugoid(const Eigen::Matrix3d& A) {
     const double minors = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0) + A(0, 0) * A(2, 2) - A(0, 2) * A(2, 0) +
                           A(1, 1) * A(2, 2) - A(1, 2) * A(2, 1);
-    return solve_cubic(A, {-A.trace(), minors, -A.determinant()});
+    return solve_cubic(A, {-A.trace(), minors, -A.determinant()}, true);
 }
 
-CubicPhugoid cubic_phugoid(const LinearModel& model) { return solve_cubic(model.A(), characteristic(model)); }
+CubicPhugoid cubic_phugoid(const LinearModel& model) { return solve_cubic(model.A(), characteristic(model), false); }
 
 SlowFastBlocks slow_fast_blocks(const Matrix5d& A) {
     return {A.topLeftCorner<3, 3>(), A.topRightCorner<3, 2>(), A.bottomLeftCorner<2, 3>(), A.bottomRightCorner<2, 2>()};
@@ -62,7 +88,7 @@ std::optional<QuasiStatic> quasi_static(const FullModel& f, const PitchData& p) 
     cubic.U_gamma = f.U_gamma;
     cubic.Gamma_V = Gamma_V;
     cubic.Gamma_H = Gamma_H;
-    qs.model = cubic_phugoid(cubic);
+    qs.model = solve_cubic(cubic.A(), characteristic(cubic), true);
     return qs;
 }
 

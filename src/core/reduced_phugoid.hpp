@@ -23,10 +23,12 @@ struct CubicPhugoid {
     Mode phugoid;        // the pair, or the two real roots other than s1
     HeightMode height;   // s1
 };
-// det(sI - A) of any 3x3 (A1 = -tr A, A2 = the sum of principal minors, A3 = -det A), its roots.
+// det(sI - A) of any 3x3 (A1 = -tr A, A2 = the sum of principal minors, A3 = -det A) and its
+// roots: the height root and the pair by a fixed-point split of the cubic (a few steps when the
+// height root lies well below the phugoid), else Cardano's (solve_characteristic).
 CubicPhugoid cubic_phugoid(const Eigen::Matrix3d& A);
-// The same for a matrix of the notes' structure, by the notes' closed forms of A1..A3 (so that
-// A3 = 0 exactly when the H column vanishes): the CG model and the quasi-static phugoid.
+// The CG model of the notes: A1..A3 by the notes' closed forms and the roots by
+// solve_characteristic, the same numbers as the CG analysis.
 CubicPhugoid cubic_phugoid(const LinearModel& model);
 
 // Partition of the full A into slow s = (V_hat, H, gamma) and fast f = (dalpha, q).

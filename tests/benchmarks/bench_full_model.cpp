@@ -135,6 +135,33 @@ void CharacteristicQuintic(benchmark::State& state) {
 }
 BENCHMARK(CharacteristicQuintic);
 
+// The analysis alone, at a fixed trim: everything of FullModelPoint but the trim.
+void FullAnalysisAtTrim(benchmark::State& state) {
+    const Fc2 c;
+    const AtmosphereState atm = atmosphere_at(c.condition);
+    const TrimResult tr = trim(c.aircraft, atm, 84.88, c.condition.gravity_mps2);
+    FullAnalysis out;
+    for (auto _ : state) {
+        full_analysis(c.aircraft, c.pitch, c.condition, atm, tr, out);
+        benchmark::DoNotOptimize(out.modes.phugoid.damping_ratio);
+    }
+}
+BENCHMARK(FullAnalysisAtTrim);
+
+// The reduced phugoids alone: the quasi-static and first-order cubics and the CG model's.
+void ReducedPhugoids(benchmark::State& state) {
+    const Fc2 c;
+    const AtmosphereState atm = atmosphere_at(c.condition);
+    const TrimResult tr = trim(c.aircraft, atm, 84.88, c.condition.gravity_mps2);
+    const FullModel f = *full_linearize(c.aircraft, c.pitch, c.condition, atm, tr).model;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(quasi_static(f, c.pitch));
+        benchmark::DoNotOptimize(quasi_static_1(f));
+        benchmark::DoNotOptimize(cubic_phugoid(linearize(c.aircraft, atm, tr, c.condition.gravity_mps2)));
+    }
+}
+BENCHMARK(ReducedPhugoids);
+
 void TrimOnly(benchmark::State& state) {
     const Fc2 c;
     const AtmosphereState atm = atmosphere_at(c.condition);
