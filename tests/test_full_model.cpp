@@ -230,11 +230,9 @@ TEST(FullModelEtkin747, ReducedPhugoidsAndApproximations) {
 TEST(FullModelEtkin747, EtkinsQuasiStaticFormulaWithoutRateDerivatives) {
     // With M_q = Z_q = 0: omega^2 = -(g/u0)(Z_u - Z_w M_u/M_w) and
     // 2 zeta omega = -X_u + X_w M_u/M_w - g M_u/(u0 M_w), per unit mass and inertia (Etkin & Reid §6.3).
-    StabilityDerivatives d = etkin_747();
+    StabilityDerivatives d = etkin_747();  // the alpha_dot derivatives drop out (w_dot = 0)
     d.Cz_q = 0.0;
     d.Cm_q = 0.0;
-    d.Cz_alpha_dot = 0.0;
-    d.Cm_alpha_dot = 0.0;
     const EtkinAnalysis a = etkin_analysis(d);
     const EtkinDimensional& e = a.dimensional;
     const double g = d.gravity_mps2, u0 = d.speed_mps, m = d.mass_kg;
@@ -243,6 +241,21 @@ TEST(FullModelEtkin747, EtkinsQuasiStaticFormulaWithoutRateDerivatives) {
     ASSERT_TRUE(a.quasi_static);
     EXPECT_REL(a.quasi_static->characteristic[1], w2, 1e-12);
     EXPECT_REL(a.quasi_static->characteristic[0], two_zw, 1e-12);
+}
+
+TEST(FullModelAtmosphere, SpeedOfSoundGradient) {
+    // a_H = tau_H/2, tau_H = (1/T) dT/dz: -0.0065/288.15/2 at sea level, 0 in the isothermal layer,
+    // and with an ISA offset dT/dz = L T_isa/T per metre of real height.
+    Condition c = level_flight(0.0, 100.0);
+    EXPECT_REL(speed_of_sound_gradient_per_m(c, atmosphere_at(c)), -1.12788e-5, 1e-5);
+    c.altitude_m = 15000.0;
+    EXPECT_NEAR(speed_of_sound_gradient_per_m(c, atmosphere_at(c)), 0.0, 1e-18);
+    c.altitude_m = 3000.0;
+    c.isa_offset_K = 15.0;
+    const double T_isa = 288.15 - 0.0065 * 3000.0, T = T_isa + 15.0;
+    EXPECT_REL(speed_of_sound_gradient_per_m(c, atmosphere_at(c)), 0.5 * -0.0065 * T_isa / (T * T), 1e-9);
+    c.atmosphere = AtmosphereModel::constant_density;
+    EXPECT_EQ(speed_of_sound_gradient_per_m(c, atmosphere_at(c)), 0.0);
 }
 
 TEST(FullModelSingularDescriptor, CLAlphaDotMinusTwoMuIsReported) {

@@ -4,6 +4,7 @@
 // E^-1 A' = A; the quasi-static A is the Schur complement; c5 = -det A; the quintic is det(sI - A);
 // the Etkin form equals the physical one; the nonlinear motion tends to the linear one like eps^2.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <ostream>
 #include <string>
@@ -256,8 +257,80 @@ TEST_P(FullModelAt, ReducedCubicRootsAreCardanos) {
     }
 }
 
+TEST_P(FullModelAt, QuasiStaticIsTheCgModelWithoutPitchDampingAndMachTerms) {
+    FullCase c = GetParam().c;
+    c.pitch.Cm_M = c.pitch.Cm_q = c.pitch.CL_q = c.pitch.CL_M = c.pitch.CD_M = 0.0;
+    const Solved s = solve(c);
+    ASSERT_TRUE(s.analysis.quasi_static);
+    EXPECT_EQ(s.analysis.quasi_static->D_qs, 1.0);
+    const Eigen::Matrix3d A_cg = s.analysis.cg_linear.A();
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) EXPECT_EQ(s.analysis.quasi_static->model.A(i, j), A_cg(i, j)) << i << "," << j;
+}
+
 INSTANTIATE_TEST_SUITE_P(Conditions, FullModelAt, testing::ValuesIn(conditions()),
                          [](const testing::TestParamInfo<Named>& param) { return param.param.name; });
+
+// Awkward spectra: modes that are not well separated (Cm_alpha near 0), a statically unstable
+// aircraft (a real short period with one root > 0), a heavily damped pitch (two real roots): the
+// roots are still A's eigenvalues, classified by the written rules.
+class FullModelHardCase : public testing::TestWithParam<Named> {};
+
+TEST_P(FullModelHardCase, RootsAreTheEigenvaluesOfA) {
+    const Solved s = solve(GetParam().c);
+    const FullModel& f = *s.analysis.linearization.model;
+    Matrix5d A = f.A();
+    const double h = f.gravity_mps2 / (f.speed_mps * f.speed_mps);
+    A.row(fs_H) *= h;
+    A.col(fs_H) /= h;
+    const Eigen::EigenSolver<Matrix5d> es(A, false);
+    const double largest = es.eigenvalues().cwiseAbs().maxCoeff();
+    for (int i = 0; i < 5; ++i) {
+        const Complex e = es.eigenvalues()(i);
+        double nearest = 1e300;
+        for (const Complex& r : s.analysis.eigenvalues) nearest = std::min(nearest, std::abs(r - e));
+        EXPECT_LE(nearest, 1e-8 * std::max(std::abs(e), 1e-3 * largest)) << e;
+    }
+    const FullModes& m = s.analysis.modes;
+    ASSERT_TRUE(m.height);
+    EXPECT_GE(m.short_period.characteristic_frequency_rad_s, m.phugoid.characteristic_frequency_rad_s);
+    EXPECT_FALSE(m.conventional && m.mode_separation < 3.0);
+}
+
+std::vector<Named> hard_cases() {
+    FullCase neutral = navion(Navion::physical);
+    neutral.pitch.Cm_alpha = -0.002;
+    neutral.pitch.Cm_q = -0.3;
+    neutral.pitch.Cm_alpha_dot = 0.0;
+    FullCase unstable = navion(Navion::physical);
+    unstable.pitch.Cm_alpha = 0.05;
+    FullCase damped = boeing_fc2(Fc2::physical);
+    damped.pitch.Cm_q = -400.0;
+    return {{"NearlyNeutralStaticStability", neutral}, {"StaticallyUnstable", unstable}, {"OverdampedPitch", damped}};
+}
+INSTANTIATE_TEST_SUITE_P(Cases, FullModelHardCase, testing::ValuesIn(hard_cases()),
+                         [](const testing::TestParamInfo<Named>& param) { return param.param.name; });
+
+TEST(FullModelRoots, QuarticWithoutSeparatedFactorsFallsBackToFerrari) {
+    // (s^2 + s + 1)(s^2 + 0.9 s + 1.1): two pairs of nearly equal modulus, which the split cannot
+    // separate; and (s - 1)(s + 1)(s - 2)(s + 2) with equal moduli.
+    const std::array<double, 4> c{1.9, 1.0 + 1.1 + 0.9, 1.1 + 0.9, 1.1};
+    const std::array<Complex, 4> r = quartic_roots(c);
+    const std::array<Complex, 4> expected{Complex(-0.5, std::sqrt(0.75)), Complex(-0.5, -std::sqrt(0.75)),
+                                          Complex(-0.45, std::sqrt(1.1 - 0.2025)), Complex(-0.45, -std::sqrt(1.1 - 0.2025))};
+    for (const Complex& e : expected) {
+        double nearest = 1e300;
+        for (const Complex& x : r) nearest = std::min(nearest, std::abs(x - e));
+        EXPECT_LE(nearest, 1e-12) << e;
+    }
+    const std::array<Complex, 4> reals = quartic_roots({0.0, -5.0, 0.0, 4.0});
+    for (const double e : {-2.0, -1.0, 1.0, 2.0}) {
+        double nearest = 1e300;
+        for (const Complex& x : reals) nearest = std::min(nearest, std::abs(x - e));
+        EXPECT_LE(nearest, 1e-13) << e;
+    }
+    for (const Complex& x : reals) EXPECT_EQ(x.imag(), 0.0);
+}
 
 // The physical form with thrust along V, L = W, constant density and n_V = 0, and the Etkin inputs
 // Cx_u = -2C_D - M CD_M, Cx_alpha = C_L - C_Dalpha, Cz_u = -M CL_M, Cz_alpha = -(CL_alpha + C_D),
@@ -365,6 +438,8 @@ TEST_P(FullNonlinearAt, DifferenceFromLinearShrinksLikeEpsilonSquared) {
             d = std::max(d, (nl.states[k] - lin.states[k]).cwiseQuotient(x.head<5>()).cwiseAbs().maxCoeff());
         difference.push_back(d);
     }
+    RecordProperty("ratio_1", std::to_string(difference[1] / difference[0]));
+    RecordProperty("ratio_2", std::to_string(difference[2] / difference[1]));
     EXPECT_NEAR(difference[1] / difference[0], 0.01, 0.002) << show(difference[0]) << " " << show(difference[1]);
     EXPECT_NEAR(difference[2] / difference[1], 0.01, 0.001) << show(difference[1]) << " " << show(difference[2]);
 }
