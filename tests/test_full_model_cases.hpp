@@ -3,6 +3,10 @@
 // NASA CR-2144 Boeing 747 in power approach (FC2) and Etkin & Reid's 747 at 40 000 ft.
 #pragma once
 
+#include <ostream>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "core/atmosphere.hpp"
@@ -149,6 +153,59 @@ inline Solved solve(const FullCase& c) {
     s.analysis = full_analysis(c.aircraft, c.pitch, c.condition, s.atmosphere, s.trim);
     EXPECT_TRUE(s.analysis.ok()) << s.analysis.linearization.message;
     return s;
+}
+
+struct Named {
+    std::string name;
+    FullCase c;
+};
+inline void PrintTo(const Named& n, std::ostream* os) { *os << n.name; }
+
+// The conditions of the identity tests: ISA and constant density, speed and Mach input, ISA
+// offsets, the stratosphere, Mach derivatives on and off, alpha_dot lift, elevator data.
+inline std::vector<Named> conditions() {
+    std::vector<Named> out;
+    out.push_back({"NavionPhysical", navion(Navion::physical)});
+    out.push_back({"NavionNelson", navion(Navion::nelson)});
+    FullCase hot = navion(Navion::physical);
+    hot.condition = level_flight(3000.0, 60.0);
+    hot.condition.isa_offset_K = 15.0;
+    hot.pitch.CL_alpha_dot = 1.7;
+    hot.pitch.Cm0 = 0.04;
+    hot.pitch.CD_M = 0.02;
+    hot.aircraft.thrust_angle_rad = 2.0 * deg;
+    out.push_back({"NavionIsaPlus15At3000mAlphaDotLift", hot});
+    out.push_back({"Fc2Physical", boeing_fc2(Fc2::physical)});
+    out.push_back({"Fc2ConstantDensity", boeing_fc2(Fc2::cr2144)});
+    FullCase cold = boeing_fc2(Fc2::physical);
+    cold.condition = level_flight(5000.0, 0.0);
+    cold.condition.speed_mps.reset();
+    cold.condition.mach = 0.45;
+    cold.condition.isa_offset_K = -10.0;
+    cold.pitch.CD_M = 0.03;
+    cold.pitch.Cm_delta = -1.34;
+    cold.pitch.CL_delta = 0.36;
+    out.push_back({"Fc2MachInputIsaMinus10At5000m", cold});
+    FullCase strat = boeing_fc2(Fc2::physical);
+    strat.condition = level_flight(12000.0, 0.0);
+    strat.condition.speed_mps.reset();
+    strat.condition.mach = 0.8;
+    strat.aircraft.engine = Engine{1.0, 1.0, "supersonic_jet"};
+    out.push_back({"Fc2StratosphereMach08", strat});
+    FullCase no_mach = boeing_fc2(Fc2::physical);
+    no_mach.pitch.CL_M = no_mach.pitch.CD_M = no_mach.pitch.Cm_M = 0.0;
+    no_mach.pitch.CL_alpha_dot = 0.0;
+    out.push_back({"Fc2NoMachNoAlphaDotLift", no_mach});
+    return out;
+}
+
+
+// Scales of the states and controls (V_hat, H [m], gamma, alpha, q; delta, F_hat): the H column
+// counts per V^2/g metres.
+inline Eigen::Matrix<double, 7, 1> scales(const FullModel& f) {
+    Eigen::Matrix<double, 7, 1> x;
+    x << 1.0, f.speed_mps * f.speed_mps / f.gravity_mps2, 1.0, 1.0, 1.0, 1.0, 1.0;
+    return x;
 }
 
 }  // namespace phugoid::test::full

@@ -2,11 +2,10 @@
 // input, ISA offsets, the stratosphere, Mach derivatives on and off, elevator data): the frozen-alpha
 // rows are the CG model's A, B; A and B are the central differences of the nonlinear equations;
 // E^-1 A' = A; the quasi-static A is the Schur complement; c5 = -det A; the quintic is det(sI - A);
-// the Etkin form equals the physical one; the nonlinear motion tends to the linear one like eps^2.
+// the Etkin form equals the physical one.
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <ostream>
 #include <string>
 #include <vector>
 
@@ -17,7 +16,6 @@
 #include "core/etkin.hpp"
 #include "core/full_analysis.hpp"
 #include "core/full_nonlinear.hpp"
-#include "core/full_simulate.hpp"
 #include "test_full_model_cases.hpp"
 #include "test_support.hpp"
 
@@ -26,56 +24,6 @@ namespace {
 using namespace phugoid;
 using namespace phugoid::test;
 using namespace phugoid::test::full;
-
-struct Named {
-    std::string name;
-    FullCase c;
-};
-void PrintTo(const Named& n, std::ostream* os) { *os << n.name; }
-
-std::vector<Named> conditions() {
-    std::vector<Named> out;
-    out.push_back({"NavionPhysical", navion(Navion::physical)});
-    out.push_back({"NavionNelson", navion(Navion::nelson)});
-    FullCase hot = navion(Navion::physical);
-    hot.condition = level_flight(3000.0, 60.0);
-    hot.condition.isa_offset_K = 15.0;
-    hot.pitch.CL_alpha_dot = 1.7;
-    hot.pitch.Cm0 = 0.04;
-    hot.pitch.CD_M = 0.02;
-    hot.aircraft.thrust_angle_rad = 2.0 * deg;
-    out.push_back({"NavionIsaPlus15At3000mAlphaDotLift", hot});
-    out.push_back({"Fc2Physical", boeing_fc2(Fc2::physical)});
-    out.push_back({"Fc2ConstantDensity", boeing_fc2(Fc2::cr2144)});
-    FullCase cold = boeing_fc2(Fc2::physical);
-    cold.condition = level_flight(5000.0, 0.0);
-    cold.condition.speed_mps.reset();
-    cold.condition.mach = 0.45;
-    cold.condition.isa_offset_K = -10.0;
-    cold.pitch.CD_M = 0.03;
-    cold.pitch.Cm_delta = -1.34;
-    cold.pitch.CL_delta = 0.36;
-    out.push_back({"Fc2MachInputIsaMinus10At5000m", cold});
-    FullCase strat = boeing_fc2(Fc2::physical);
-    strat.condition = level_flight(12000.0, 0.0);
-    strat.condition.speed_mps.reset();
-    strat.condition.mach = 0.8;
-    strat.aircraft.engine = Engine{1.0, 1.0, "supersonic_jet"};
-    out.push_back({"Fc2StratosphereMach08", strat});
-    FullCase no_mach = boeing_fc2(Fc2::physical);
-    no_mach.pitch.CL_M = no_mach.pitch.CD_M = no_mach.pitch.Cm_M = 0.0;
-    no_mach.pitch.CL_alpha_dot = 0.0;
-    out.push_back({"Fc2NoMachNoAlphaDotLift", no_mach});
-    return out;
-}
-
-// Scales of the states and controls (V_hat, H [m], gamma, alpha, q; delta, F_hat): the H column
-// counts per V^2/g metres.
-Eigen::Matrix<double, 7, 1> scales(const FullModel& f) {
-    Eigen::Matrix<double, 7, 1> x;
-    x << 1.0, f.speed_mps * f.speed_mps / f.gravity_mps2, 1.0, 1.0, 1.0, 1.0, 1.0;
-    return x;
-}
 
 // |X(i,j) - Y(i,j)| x_j <= tol max_k |Y(i,k)| x_k: each entry against its row's scale.
 void expect_rows_near(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y, const Eigen::VectorXd& x, double tol,
@@ -411,53 +359,6 @@ std::vector<Named> equivalence_cases() {
             {"Fc2WithoutMachTerms", thrust_along_velocity(fc2_static, 5.7 * deg)}};
 }
 INSTANTIATE_TEST_SUITE_P(Cases, EtkinEquivalence, testing::ValuesIn(equivalence_cases()),
-                         [](const testing::TestParamInfo<Named>& param) { return param.param.name; });
-
-// x_nonlinear - x_linear = O(eps^2) for a perturbation eps x0: a ratio of 0.01 per decade of eps.
-class FullNonlinearAt : public testing::TestWithParam<Named> {};
-
-TEST_P(FullNonlinearAt, DifferenceFromLinearShrinksLikeEpsilonSquared) {
-    const FullCase& c = GetParam().c;
-    const Solved s = solve(c);
-    const FullModel& f = *s.analysis.linearization.model;
-    Vector5d x0;
-    x0 << 0.02, 20.0, 0.01, 0.02, 0.01;
-    std::vector<double> times;
-    for (int k = 0; k <= 150; ++k) times.push_back(0.5 * k);
-    const Eigen::Matrix<double, 7, 1> x = scales(f);
-    std::vector<double> difference;
-    for (double eps : {1.0, 0.1, 0.01}) {
-        const Vector5d start = eps * x0;
-        const FullSimulation nl = full_simulate(c.aircraft, c.pitch, c.condition, s.trim, start, Eigen::Vector2d::Zero(),
-                                                times, 1e-12);
-        const FullSimulation lin = full_simulate_linear(f, start, Eigen::Vector2d::Zero(), times, 1e-12);
-        ASSERT_TRUE(nl.ok && lin.ok);
-        ASSERT_EQ(nl.states.size(), times.size());
-        double d = 0.0;
-        for (std::size_t k = 0; k < times.size(); ++k)
-            d = std::max(d, (nl.states[k] - lin.states[k]).cwiseQuotient(x.head<5>()).cwiseAbs().maxCoeff());
-        difference.push_back(d);
-    }
-    RecordProperty("ratio_1", std::to_string(difference[1] / difference[0]));
-    RecordProperty("ratio_2", std::to_string(difference[2] / difference[1]));
-    EXPECT_NEAR(difference[1] / difference[0], 0.01, 0.002) << show(difference[0]) << " " << show(difference[1]);
-    EXPECT_NEAR(difference[2] / difference[1], 0.01, 0.001) << show(difference[1]) << " " << show(difference[2]);
-}
-
-TEST_P(FullNonlinearAt, TrimmedStartStaysAtTrim) {
-    const FullCase& c = GetParam().c;
-    const Solved s = solve(c);
-    const FullSimulation nl = full_simulate(c.aircraft, c.pitch, c.condition, s.trim, Vector5d::Zero(),
-                                            Eigen::Vector2d::Zero(), {0.0, 30.0, 60.0});
-    ASSERT_EQ(nl.states.size(), 3u);
-    EXPECT_LE(nl.states[2].cwiseAbs().maxCoeff(), 1e-9);
-}
-
-std::vector<Named> nonlinear_cases() {
-    const std::vector<Named> all = conditions();
-    return {all[0], all[2], all[3], all[4], all[5]};
-}
-INSTANTIATE_TEST_SUITE_P(Conditions, FullNonlinearAt, testing::ValuesIn(nonlinear_cases()),
                          [](const testing::TestParamInfo<Named>& param) { return param.param.name; });
 
 }  // namespace
