@@ -33,6 +33,22 @@ void expect_frequency_damping(const Mode& m, double wn, double zeta) {
     EXPECT_REL(m.damping_ratio, zeta, tol);
 }
 
+TEST(FullModelCases, PolarsThroughThePublishedPoints) {
+    // Navion: C_D 0.05 and C_Dalpha 0.33 at C_L 0.41 with C_Lalpha 4.44; 747 FC2: C_D 0.102 and
+    // C_Dalpha 0.66 at C_L 1.11 with C_Lalpha 5.70; W/(qS) = 0.405985012 and 1.112619 at sea level
+    // (ISA: rho = p0/(R T0) = 101325/(287.05287 x 288.15), 1.5e-8 above the rounded 1.225).
+    EXPECT_REL(0.33 / (2.0 * 0.41 * 4.44), 0.0906394199, 1e-9);
+    EXPECT_REL(0.05 - 0.0906394199 * 0.41 * 0.41, 0.0347635135, 1e-9);
+    EXPECT_REL(0.66 / (2.0 * 1.11 * 5.70), 0.0521574206, 1e-9);
+    EXPECT_REL(0.102 - 0.0521574206 * 1.11 * 1.11, 0.0377368421, 1e-9);
+    const double V_navion = 176.0 * ft, V_fc2 = 165.0 * kt, rho0 = 101325.0 / (287.05287 * 288.15);
+    EXPECT_PRINTED(2750.0 * lbf / (0.5 * rho0 * V_navion * V_navion * 184.0 * ft * ft), 0.405985012);
+    EXPECT_PRINTED(564032.0 * lbf / (0.5 * rho0 * V_fc2 * V_fc2 * 5500.0 * ft * ft), 1.112619);
+    EXPECT_REL(slug, 14.59390293720636, 1e-15);
+    // CL0 puts alpha_e at 5.7 deg: C_L = CL0 + 5.70 alpha_e = 1.11.
+    EXPECT_REL(0.542942526 + 5.70 * 5.7 * deg, 1.11, 1e-9);
+}
+
 TEST(FullModelNavion, NelsonSimplificationsGiveNelsonsRoots) {
     const FullCase c = navion(Navion::nelson);
     const Solved s = solve(c);
@@ -113,6 +129,12 @@ TEST(FullModelBoeingFc2, Cr2144Assumptions) {
     EXPECT_REL(s.analysis.trim.mach, 0.249441, tol);
     expect_frequency_damping(s.analysis.modes.phugoid, 0.137465, 0.0164906);
     expect_frequency_damping(s.analysis.modes.short_period, 0.909057, 0.629908);
+    // An independent stability-axis reproduction of the same table: 0.13746, 0.01649, 0.90906, 0.62991.
+    // (0.13746 is 0.137465 cut, not rounded: within 4e-5.)
+    EXPECT_REL(s.analysis.modes.phugoid.natural_frequency_rad_s, 0.13746, tol);
+    EXPECT_REL(s.analysis.modes.phugoid.damping_ratio, 0.01649, tol);
+    EXPECT_REL(s.analysis.modes.short_period.natural_frequency_rad_s, 0.90906, tol);
+    EXPECT_REL(s.analysis.modes.short_period.damping_ratio, 0.62991, tol);
 }
 
 TEST(FullModelBoeingFc2, TableIx4PitchingMomentOfSpeed) {
