@@ -172,17 +172,22 @@ bool split_quartic(const std::array<double, 4>& b, std::array<Complex, 4>& roots
     return false;
 }
 
-}  // namespace
-
-std::array<Complex, 4> quartic_roots(const std::array<double, 4>& c) {
-    std::array<Complex, 4> r{};
-    if (split_quartic(c, r)) return r;
-    r = ferrari(c);
+// Ferrari's roots polished on the quartic, else the companion matrix's.
+std::array<Complex, 4> quartic_roots_unsplit(const std::array<double, 4>& c) {
+    std::array<Complex, 4> r = ferrari(c);
     for (Complex& ri : r) ri = polish(c, ri);
     if (finalize(c, r)) return r;
     r = companion_roots<4>(c);
     finalize(c, r);
     return r;
+}
+
+}  // namespace
+
+std::array<Complex, 4> quartic_roots(const std::array<double, 4>& c) {
+    std::array<Complex, 4> r{};
+    if (split_quartic(c, r)) return r;
+    return quartic_roots_unsplit(c);
 }
 
 std::array<Complex, 5> quintic_roots_companion(const Quintic& q) {
@@ -205,8 +210,8 @@ std::array<Complex, 5> quintic_roots(const Quintic& q) {
         height = polish(c, -c[4] / c[3]);
         double p, dp;
         evaluate(c, height, p, dp);
-        double scale = std::abs(c[4]);  // sum of |c_i| |s|^(5-i): the size of the terms of p(s)
-        for (std::size_t i = 0; i < 4; ++i) scale += std::abs(c[i]) * std::pow(std::abs(height), 4.0 - static_cast<double>(i));
+        double scale = 1.0;  // |s|^5 + sum of |c_i| |s|^(4-i): the size of the terms of p(s)
+        for (double ci : c) scale = scale * std::abs(height) + std::abs(ci);
         if (!(std::abs(p) <= 1e-10 * scale)) return quintic_roots_companion(q);
     }
     // Deflate (s - height)(s^4 + b1 s^3 + b2 s^2 + b3 s + b4): forward, stable for the smallest root.
@@ -219,7 +224,7 @@ std::array<Complex, 5> quintic_roots(const Quintic& q) {
         std::copy(r4.begin(), r4.end(), r.begin() + 1);
         return r;
     }
-    r4 = quartic_roots(b);
+    r4 = quartic_roots_unsplit(b);
     for (std::size_t i = 0; i < 4; ++i) r[i + 1] = c[4] == 0.0 ? r4[i] : polish(c, r4[i]);
     if (c[4] == 0.0) return r;  // s = 0 exactly, the others are the quartic's
     if (!finalize(c, r)) return quintic_roots_companion(q);
