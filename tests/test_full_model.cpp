@@ -302,6 +302,16 @@ TEST(FullModelSingularDescriptor, EtkinCzAlphaDotTwoMuIsReported) {
     EXPECT_NE(a.message.find("Cz_alpha_dot"), std::string::npos) << a.message;
 }
 
+TEST(FullModelSingularDescriptor, AbsurdPitchInertiaIsANumericalFailureNotNaN) {
+    FullCase c = navion(Navion::physical);
+    c.pitch.pitch_inertia_kg_m2 = 1e-320;  // kappa overflows
+    const AtmosphereState atm = atmosphere_at(c.condition);
+    const TrimResult tr = trim(c.aircraft, atm, *c.condition.speed_mps, g0);
+    const FullAnalysis a = full_analysis(c.aircraft, c.pitch, c.condition, atm, tr);
+    EXPECT_FALSE(a.ok());
+    EXPECT_EQ(a.linearization.status, FullModelStatus::not_finite);
+}
+
 Mode pair(double re, double im) { return make_mode({re, im}, {re, -im}); }
 
 TEST(FlyingQualities, PhugoidLevelsOfMilF8785c) {

@@ -1,5 +1,8 @@
 #include "core/full_analysis.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 
 namespace phugoid {
 
@@ -10,7 +13,17 @@ void full_analysis(const Aircraft& ac, const PitchData& p, const Condition& cond
     if (!out.ok()) return;
     const FullModel& f = *out.linearization.model;
     out.characteristic = characteristic(f);
-    out.eigenvalues = quintic_roots(out.characteristic);
+    bool finite = std::all_of(out.characteristic.c.begin(), out.characteristic.c.end(),
+                              [](double x) { return std::isfinite(x); });
+    if (finite) out.eigenvalues = quintic_roots(out.characteristic);
+    for (const Complex& r : out.eigenvalues) finite = finite && std::isfinite(r.real()) && std::isfinite(r.imag());
+    if (!finite) {
+        out.linearization.status = FullModelStatus::not_finite;
+        out.linearization.message =
+            "numerical failure: the full model's characteristic equation overflows (pitch data far outside any "
+            "physical range?)";
+        return;
+    }
     out.modes = classify_modes(out.eigenvalues);
     out.quasi_static = quasi_static(f, p);
     out.quasi_static_1 = quasi_static_1(f);

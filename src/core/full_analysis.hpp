@@ -23,7 +23,7 @@ struct FullComparison {
 
 struct FullAnalysis {
     FullTrim trim;
-    FullLinearization linearization;  // status singular_descriptor: nothing below is set
+    FullLinearization linearization;  // status not ok: nothing below is set (or only partly)
     Quintic characteristic;
     std::array<Complex, 5> eigenvalues{};
     FullModes modes;

@@ -72,6 +72,7 @@ struct FullModel {
 enum class FullModelStatus {
     ok,
     singular_descriptor,  // CL_alpha_dot = -2mu: alpha_dot is undetermined (an input error)
+    not_finite,           // the characteristic overflowed (inputs far outside any physical range)
 };
 
 struct FullLinearization {
