@@ -124,18 +124,13 @@ std::array<Complex, static_cast<std::size_t>(N)> companion_roots(const std::arra
     return r;
 }
 
-// The roots of s^2 + p s + q: an exact conjugate pair, or two reals by the stable formula (a pair
-// with |Im| <= 1e-12 max|s| counts as a double real root).
+// The roots of s^2 + p s + q: an exact conjugate pair, or two reals by the stable formula.
 void quadratic_roots(double p, double q, Complex* out) {
     const double disc = p * p - 4.0 * q;
     if (disc < 0.0) {
         const double re = -0.5 * p, im = 0.5 * std::sqrt(-disc);
-        if (im > 1e-12 * std::hypot(re, im)) {
-            out[0] = {re, im};
-            out[1] = {re, -im};
-            return;
-        }
-        out[0] = out[1] = re;
+        out[0] = {re, im};
+        out[1] = {re, -im};
         return;
     }
     const double t = -0.5 * (p + std::copysign(std::sqrt(disc), p));
@@ -172,6 +167,15 @@ bool split_quartic(const std::array<double, 4>& b, std::array<Complex, 4>& roots
     return false;
 }
 
+// A pair with |Im| <= 1e-12 max|s| (over all the roots) becomes a double real root.
+template <std::size_t M>
+void snap_pairs(std::array<Complex, M>& roots) {
+    double largest = 0.0;
+    for (const Complex& r : roots) largest = std::max(largest, std::abs(r));
+    for (Complex& r : roots)
+        if (std::abs(r.imag()) <= 1e-12 * largest) r = r.real();
+}
+
 // Ferrari's roots polished on the quartic, else the companion matrix's.
 std::array<Complex, 4> quartic_roots_unsplit(const std::array<double, 4>& c) {
     std::array<Complex, 4> r = ferrari(c);
@@ -186,8 +190,9 @@ std::array<Complex, 4> quartic_roots_unsplit(const std::array<double, 4>& c) {
 
 std::array<Complex, 4> quartic_roots(const std::array<double, 4>& c) {
     std::array<Complex, 4> r{};
-    if (split_quartic(c, r)) return r;
-    return quartic_roots_unsplit(c);
+    if (!split_quartic(c, r)) return quartic_roots_unsplit(c);
+    snap_pairs(r);
+    return r;
 }
 
 std::array<Complex, 5> quintic_roots_companion(const Quintic& q) {
@@ -222,6 +227,7 @@ std::array<Complex, 5> quintic_roots(const Quintic& q) {
     std::array<Complex, 4> r4{};
     if (split_quartic(b, r4)) {
         std::copy(r4.begin(), r4.end(), r.begin() + 1);
+        snap_pairs(r);
         return r;
     }
     r4 = quartic_roots_unsplit(b);
