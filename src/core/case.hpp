@@ -7,6 +7,7 @@
 
 #include "core/constants.hpp"
 #include "core/engine.hpp"
+#include "core/pitch.hpp"
 
 namespace phugoid {
 
@@ -20,6 +21,9 @@ struct Aircraft {
     double k = 0.0;                              // C_D = CD0 + k C_L^2
     std::optional<double> alpha_max_rad;         // trim above it is infeasible
     Engine engine;
+    // Pitch data (chord, I_y, C_m derivatives...): present, the full longitudinal model is built
+    // beside the CG model (docs/model.md, full model).
+    std::optional<PitchData> pitch;
 };
 
 enum class AtmosphereModel { isa, constant_density };
@@ -56,6 +60,8 @@ struct Case {
     std::optional<Aircraft> aircraft;
     std::optional<Condition> condition;
     std::optional<LinearModelInput> linear_model;
+    // Or Etkin & Reid's nondimensional stability derivatives (no altitude state, no CG model).
+    std::optional<StabilityDerivatives> stability_derivatives;
     std::vector<Perturbation> perturbations;
 };
 
