@@ -66,6 +66,7 @@ target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE 
 # Input (YAML, units) and rendering (table, CSV, JSON).
 add_library(phugoid_io STATIC
   src/io/input_error.cpp
+  src/io/input_warning.cpp
   src/io/units.cpp
   src/io/yaml_tree.cpp
   src/io/case_schema.cpp
@@ -93,7 +94,10 @@ add_library(phugoid_cli STATIC
   src/cli/cmd_atmosphere.cpp
   src/cli/cmd_response.cpp
   src/cli/cmd_step.cpp
-  src/cli/cmd_sweep.cpp)
+  src/cli/cmd_sweep.cpp
+  src/cli/cmd_keys.cpp
+  src/cli/cmd_units.cpp
+  src/cli/cmd_init.cpp)
 target_include_directories(phugoid_cli PUBLIC src)
 target_link_libraries(phugoid_cli PUBLIC phugoid_io CLI11::CLI11 PRIVATE phugoid_warnings)
 target_compile_definitions(phugoid_cli PRIVATE PHUGOID_VERSION="${PROJECT_VERSION}"

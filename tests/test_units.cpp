@@ -154,7 +154,8 @@ TEST(Units, RejectsWordsAndCommaDecimals) {
     EXPECT_EQ(ErrorOf("heavy", Dimension::mass), "expected a mass such as \"7400 kg\", got \"heavy\"");
     EXPECT_EQ(ErrorOf("kg 7400", Dimension::mass), "expected a mass such as \"7400 kg\", got \"kg 7400\"");
     EXPECT_EQ(ErrorOf("true", Dimension::dimensionless), "expected a number, got \"true\"");
-    EXPECT_EQ(ErrorOf("0,4", Dimension::dimensionless), "expected a number, got \"0,4\" (a number takes no unit)");
+    EXPECT_EQ(ErrorOf("0,4", Dimension::dimensionless),
+              "expected a number, got \"0,4\" (use '.' as the decimal separator)");
 }
 
 TEST(Units, RejectsTrailingJunk) {
@@ -177,19 +178,19 @@ TEST(Units, WrongDimensionNamesTheUnitKind) {
 }
 
 TEST(Units, UnknownUnitListsTheAcceptedOnes) {
-    EXPECT_EQ(ErrorOf("200 knots", Dimension::speed),
-              "expected a speed such as \"200 m/s\", got \"200 knots\" (unknown unit \"knots\"; "
+    EXPECT_EQ(ErrorOf("200 nmi/h", Dimension::speed),
+              "expected a speed such as \"200 m/s\", got \"200 nmi/h\" (unknown unit \"nmi/h\"; "
               "use m/s, km/h, kt, mph or ft/s)");
     EXPECT_EQ(ErrorOf("15 degC", Dimension::temperature),
               "expected a temperature difference such as \"15 K\", got \"15 degC\" (unknown unit \"degC\"; use K)");
-    EXPECT_EQ(ErrorOf("0.1 /s", Dimension::per_angle),
-              "expected a lift-curve slope such as \"0.0384615 /deg\" or \"2.20368 /rad\", got \"0.1 /s\" "
-              "(unknown unit \"/s\"; use /deg or /rad)");
+    EXPECT_EQ(ErrorOf("0.1 /min", Dimension::per_angle),
+              "expected a lift-curve slope such as \"0.0384615 /deg\" or \"2.20368 /rad\", got \"0.1 /min\" "
+              "(unknown unit \"/min\"; use /deg or /rad)");
 }
 
 TEST(Units, UnitsAreCaseSensitive) {
-    EXPECT_EQ(ErrorOf("7400 KG", Dimension::mass),
-              "expected a mass such as \"7400 kg\", got \"7400 KG\" (unknown unit \"KG\"; use kg, t or lb)");
+    EXPECT_EQ(ErrorOf("7400 Kg", Dimension::mass),
+              "expected a mass such as \"7400 kg\", got \"7400 Kg\" (unknown unit \"Kg\"; use kg, t or lb)");
 }
 
 TEST(Units, DescribeGivesAnExample) {

@@ -12,6 +12,7 @@
 #include "cli/cmd_sweep.hpp"
 #include "cli/commands.hpp"
 #include "io/input_error.hpp"
+#include "io/input_warning.hpp"
 
 namespace phugoid::cli {
 
@@ -29,7 +30,12 @@ int run(const std::vector<std::string>& args, Streams s) {
                  "phugoid"};
     app.require_subcommand(1);
     app.set_version_flag("--version", version_text());
-    app.footer("Run 'phugoid COMMAND --help' for a command's options. Case-file keys and units: see README.md.\n"
+    bool strict = false;
+    app.add_flag("--strict", strict,
+                 "make input warnings (a bare number that is implausible in SI units) errors, exit status 2");
+    app.fallthrough();  // --strict may also follow the command
+    app.footer("Run 'phugoid COMMAND --help' for a command's options, 'phugoid keys' for the case-file keys,\n"
+               "'phugoid units' for the units, 'phugoid columns' for the output columns, 'man phugoid' for all.\n"
                "Exit status: 0 ok, 1 I/O error, 2 bad command line or input, 3 no trim, 4 sweep with failed points.");
 
     AnalyzeOptions analyze;
@@ -42,6 +48,12 @@ int run(const std::vector<std::string>& args, Streams s) {
     CLI::App* step_cmd = setup_step(app, step);
     SweepOptions sweep;
     CLI::App* sweep_cmd = setup_sweep(app, sweep);
+    KeysOptions keys;
+    CLI::App* keys_cmd = setup_keys(app, keys);
+    UnitsOptions units;
+    CLI::App* units_cmd = setup_units(app, units);
+    InitOptions init;
+    CLI::App* init_cmd = setup_init(app, init);
 
     std::vector<const char*> argv;
     for (const std::string& a : args) argv.push_back(a.c_str());
@@ -52,12 +64,19 @@ int run(const std::vector<std::string>& args, Streams s) {
         return code == 0 ? exit_ok : exit_bad_input;
     }
 
+    const io::WarningScope warnings([&](const io::InputError& w) {
+        if (strict) throw io::InputError(w.where(), w.key_path(), w.message() + " (an error under --strict)");
+        s.err << "phugoid: warning: " << w.what() << '\n';
+    });
     try {
         if (analyze_cmd->parsed()) return run_analyze(analyze, s);
         if (atmosphere_cmd->parsed()) return run_atmosphere(atmosphere, s);
         if (response_cmd->parsed()) return run_response(response, s);
         if (step_cmd->parsed()) return run_step(step, s);
         if (sweep_cmd->parsed()) return run_sweep(sweep, s);
+        if (keys_cmd->parsed()) return run_keys(keys, s);
+        if (units_cmd->parsed()) return run_units(units, s);
+        if (init_cmd->parsed()) return run_init(init, s);
     } catch (const io::InputError& e) {
         s.err << "phugoid: error: " << e.what() << '\n';
         return exit_bad_input;

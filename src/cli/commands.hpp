@@ -33,4 +33,27 @@ struct AtmosphereOptions {
 CLI::App* setup_atmosphere(CLI::App& app, AtmosphereOptions& options);
 int run_atmosphere(const AtmosphereOptions& options, Streams streams);
 
+// The case-file keys, from the schema: table, CSV or JSON; --names prints the paths --set takes.
+struct KeysOptions {
+    bool names = false;
+    OutputOptions output;
+};
+CLI::App* setup_keys(CLI::App& app, KeysOptions& options);
+int run_keys(const KeysOptions& options, Streams streams);
+
+// The accepted units, by kind.
+struct UnitsOptions {
+    OutputOptions output;
+};
+CLI::App* setup_units(CLI::App& app, UnitsOptions& options);
+int run_units(const UnitsOptions& options, Streams streams);
+
+// A commented template case (the notes' Mirage III) on stdout or in FILE.
+struct InitOptions {
+    std::string path;  // empty: standard output
+    bool force = false;
+};
+CLI::App* setup_init(CLI::App& app, InitOptions& options);
+int run_init(const InitOptions& options, Streams streams);
+
 }  // namespace phugoid::cli

@@ -1,5 +1,6 @@
 #include "cli/output.hpp"
 
+#include <array>
 #include <cerrno>
 #include <cstring>
 #include <ostream>
@@ -7,11 +8,24 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/constants.hpp"
 #include "io/atomic_file.hpp"
+#include "io/case_schema.hpp"
 #include "io/input_error.hpp"
+#include "io/input_warning.hpp"
 
 namespace phugoid::cli {
 namespace {
+
+// The command-line quantities whose bare numbers (SI) are checked for plausibility: a step in alpha
+// of more than 10 deg is far outside the linear model, while 0.5 meant in degrees is usual.
+struct OptionPlausibility {
+    std::string_view option;
+    io::Plausible plausible;
+};
+constexpr std::array option_plausibility{
+    OptionPlausibility{"--dalpha", {-10.0 * constants::deg_rad, 10.0 * constants::deg_rad, "±10 deg", "deg"}},
+};
 
 bool ends_with(std::string_view s, std::string_view suffix) {
     return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
@@ -42,6 +56,13 @@ Format resolve_format(const OutputOptions& o, bool stdout_is_terminal) {
 double option_quantity(const std::string& option, const std::string& text, io::Dimension d) {
     const io::QuantityResult r = io::parse_quantity(text, d);
     if (!r.quantity) throw io::InputError({option, 0, 0}, "", r.error);
+    if (r.quantity->unit.empty()) {
+        for (const OptionPlausibility& p : option_plausibility) {
+            if (p.option != option) continue;
+            const std::string reason = io::implausible_bare_number(text, r.quantity->value_si, d, p.plausible);
+            if (!reason.empty()) io::warn(io::InputError({option, 0, 0}, "", reason));
+        }
+    }
     return r.quantity->value_si;
 }
 

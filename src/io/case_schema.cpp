@@ -11,6 +11,7 @@
 #include "core/atmosphere.hpp"
 #include "core/constants.hpp"
 #include "core/engine.hpp"
+#include "io/input_warning.hpp"
 
 namespace phugoid::io {
 
@@ -98,6 +99,43 @@ std::string_view plausible_isa_offset(double dT_K) {
     return reason;
 }
 
+// What a bare number is, and the unit it was probably meant in, for the hint of a rejected value.
+struct BareNumberReading {
+    Dimension dimension;
+    std::string_view reading;
+    std::string_view meant_unit;
+};
+constexpr std::array bare_number_readings{
+    BareNumberReading{Dimension::angle, "radians", "deg"},
+    BareNumberReading{Dimension::per_angle, "per radian", "/deg"},
+};
+
+// "; a bare number is radians: did you mean \"26 deg\"?" when the value with the usual unit passes the check.
+std::string bare_number_hint(std::string_view text, Dimension dimension, RangeCheck check) {
+    for (const BareNumberReading& b : bare_number_readings) {
+        if (b.dimension != dimension) continue;
+        const std::string meant = fmt::format("{} {}", text, b.meant_unit);
+        const QuantityResult r = parse_quantity(meant, dimension);
+        if (r.quantity && check(r.quantity->value_si).empty()) {
+            return fmt::format("; a bare number is {}: did you mean {}?", b.reading, in_quotes(meant));
+        }
+    }
+    return {};
+}
+
+ParsedQuantity read_parsed(const Node& node, const std::string& path, Dimension dimension, RangeCheck check) {
+    const std::string expected = "expected " + describe(dimension);
+    if (node.kind != Node::Kind::scalar) fail(node.where, path, fmt::format("{}, got {}", expected, found(node)));
+    const QuantityResult parsed = parse_quantity(node.text, dimension);
+    if (!parsed.quantity) fail(node.where, path, parsed.error);
+    const double value = parsed.quantity->value_si;
+    if (const std::string_view reason = check(value); !reason.empty()) {
+        const std::string hint = parsed.quantity->unit.empty() ? bare_number_hint(node.text, dimension, check) : "";
+        fail(node.where, path, fmt::format("{}, got {} ({}{})", expected, in_quotes(node.text), reason, hint));
+    }
+    return *parsed.quantity;
+}
+
 template <class T, std::size_t N>
 std::vector<std::string_view> keys_of(const std::array<Field<T>, N>& fields,
                                       std::initializer_list<std::string_view> others = {}) {
@@ -115,60 +153,112 @@ void read_fields(const MapView& map, const std::array<Field<T>, N>& fields, T& o
             if (f.presence == Presence::required) map.missing(f.key, describe(f.dimension));
             continue;
         }
-        const double value = read_quantity(*node, map.path_of(f.key), f.dimension, f.check);
-        std::visit([&](auto member) { out.*member = value; }, f.member);
+        const std::string path = map.path_of(f.key);
+        const ParsedQuantity q = read_parsed(*node, path, f.dimension, f.check);
+        if (q.unit.empty()) {
+            const std::string reason = implausible_bare_number(node->text, q.value_si, f.dimension, f.plausible);
+            if (!reason.empty()) warn(InputError(node->where, path, reason));
+        }
+        std::visit([&](auto member) { out.*member = q.value_si; }, f.member);
     }
 }
 
 using D = Dimension;
 using P = Presence;
 
+// Plausible bare numbers of the angle and slope keys (SI units), and the unit that was meant otherwise.
+constexpr Plausible small_angle{-35.0 * constants::deg_rad, 35.0 * constants::deg_rad, "±35 deg", "deg"};
+constexpr Plausible lift_slope{1.0, 10.0, "1 to 10 /rad", "/deg"};
+
 const std::array aircraft_table{
-    Field<Aircraft>{"mass", D::mass, P::required, positive, &Aircraft::mass_kg},
-    Field<Aircraft>{"wing_area", D::area, P::required, positive, &Aircraft::wing_area_m2},
-    Field<Aircraft>{"thrust_angle", D::angle, P::optional, within_right_angle, &Aircraft::thrust_angle_rad},
-    Field<Aircraft>{"CL0", D::dimensionless, P::optional, any_value, &Aircraft::CL0},
-    Field<Aircraft>{"CL_alpha", D::per_angle, P::required, positive, &Aircraft::CL_alpha_per_rad},
-    Field<Aircraft>{"CD0", D::dimensionless, P::required, positive, &Aircraft::CD0},
-    Field<Aircraft>{"k", D::dimensionless, P::required, non_negative, &Aircraft::k},
-    Field<Aircraft>{"alpha_max", D::angle, P::optional, within_right_angle, &Aircraft::alpha_max_rad},
+    Field<Aircraft>{"mass", D::mass, P::required, positive, &Aircraft::mass_kg, "", "m, the airplane's mass"},
+    Field<Aircraft>{"wing_area", D::area, P::required, positive, &Aircraft::wing_area_m2, "",
+                    "S, the reference wing area"},
+    Field<Aircraft>{"thrust_angle", D::angle, P::optional, within_right_angle, &Aircraft::thrust_angle_rad, "0 deg",
+                    "alpha_F, the thrust line relative to the line alpha is measured from", small_angle},
+    Field<Aircraft>{"CL0", D::dimensionless, P::optional, any_value, &Aircraft::CL0, "0",
+                    "C_L0 in C_L = C_L0 + C_Lalpha alpha"},
+    Field<Aircraft>{"CL_alpha", D::per_angle, P::required, positive, &Aircraft::CL_alpha_per_rad, "",
+                    "C_Lalpha, the lift-curve slope; a bare number is per radian", lift_slope},
+    Field<Aircraft>{"CD0", D::dimensionless, P::required, positive, &Aircraft::CD0, "",
+                    "C_D0 in C_D = C_D0 + k C_L^2"},
+    Field<Aircraft>{"k", D::dimensionless, P::required, non_negative, &Aircraft::k, "",
+                    "the induced-drag factor k in C_D = C_D0 + k C_L^2"},
+    Field<Aircraft>{"alpha_max", D::angle, P::optional, within_right_angle, &Aircraft::alpha_max_rad, "none",
+                    "a trim above this angle of attack is infeasible (exit 3)", small_angle},
 };
 
 const std::array engine_table{
-    Field<Engine>{"n_V", D::dimensionless, P::required, any_value, &Engine::n_V},
-    Field<Engine>{"n_rho", D::dimensionless, P::required, any_value, &Engine::n_rho},
+    Field<Engine>{"n_V", D::dimensionless, P::required, any_value, &Engine::n_V, "", "n_V in F/F_e = (V/V_e)^n_V (rho/rho_e)^n_rho"},
+    Field<Engine>{"n_rho", D::dimensionless, P::required, any_value, &Engine::n_rho, "", "n_rho in F/F_e = (V/V_e)^n_V (rho/rho_e)^n_rho"},
 };
 
 // speed and mach are both optional here; exactly one of them is required (read_condition).
 const std::array condition_table{
-    Field<Condition>{"altitude", D::length, P::required, within_isa, &Condition::altitude_m},
-    Field<Condition>{"speed", D::speed, P::optional, positive, &Condition::speed_mps},
-    Field<Condition>{"mach", D::dimensionless, P::optional, positive, &Condition::mach},
-    Field<Condition>{"isa_offset", D::temperature, P::optional, plausible_isa_offset, &Condition::isa_offset_K},
-    Field<Condition>{"gravity", D::acceleration, P::optional, positive, &Condition::gravity_mps2},
+    Field<Condition>{"altitude", D::length, P::required, within_isa, &Condition::altitude_m, "",
+                     "geopotential altitude, -5 000 m to 84 852 m (a pressure altitude with isa_offset)"},
+    Field<Condition>{"speed", D::speed, P::optional, positive, &Condition::speed_mps, "",
+                     "V_e, the trim speed (or give mach)"},
+    Field<Condition>{"mach", D::dimensionless, P::optional, positive, &Condition::mach, "",
+                     "the trim Mach number, V_e = M sqrt(1.4 R T) (or give speed)"},
+    Field<Condition>{"isa_offset", D::temperature, P::optional, plausible_isa_offset, &Condition::isa_offset_K, "0 K",
+                     "T = T_ISA + dT at the same pressure, within +-150 K"},
+    Field<Condition>{"gravity", D::acceleration, P::optional, positive, &Condition::gravity_mps2, "9.80665 m/s^2",
+                     "g in the equations of motion (the ISA itself uses g0)"},
 };
 
 // The entries of A in SI units (1/s, 1/(m s)), notes' Airbus example.
 const std::array linear_model_table{
-    Field<LinearModelInput>{"speed", D::speed, P::required, plausible_model_speed, &LinearModelInput::speed_mps},
-    Field<LinearModelInput>{"U_V", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::U_V},
-    Field<LinearModelInput>{"U_H", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::U_H},
-    Field<LinearModelInput>{"U_gamma", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::U_gamma},
-    Field<LinearModelInput>{"Gamma_V", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::Gamma_V},
-    Field<LinearModelInput>{"Gamma_H", D::dimensionless, P::required, plausible_model_entry, &LinearModelInput::Gamma_H},
-    Field<LinearModelInput>{"U_alpha", D::dimensionless, P::optional, plausible_model_entry, &LinearModelInput::U_alpha},
-    Field<LinearModelInput>{"U_F", D::dimensionless, P::optional, plausible_model_entry, &LinearModelInput::U_F},
-    Field<LinearModelInput>{"Gamma_alpha", D::dimensionless, P::optional, plausible_model_entry, &LinearModelInput::Gamma_alpha},
-    Field<LinearModelInput>{"Gamma_F", D::dimensionless, P::optional, plausible_model_entry, &LinearModelInput::Gamma_F},
-    Field<LinearModelInput>{"gravity", D::acceleration, P::optional, positive, &LinearModelInput::gravity_mps2},
+    Field<LinearModelInput>{"speed", D::speed, P::required, plausible_model_speed, &LinearModelInput::speed_mps, "",
+                            "V_e, the trim speed the model belongs to"},
+    Field<LinearModelInput>{"U_V", D::per_time, P::required, plausible_model_entry, &LinearModelInput::U_V, "",
+                            "dV_hat/dt per V_hat = dV/V_e"},
+    Field<LinearModelInput>{"U_H", D::per_length_time, P::required, plausible_model_entry, &LinearModelInput::U_H, "",
+                            "dV_hat/dt per metre of dH"},
+    Field<LinearModelInput>{"U_gamma", D::per_time, P::required, plausible_model_entry, &LinearModelInput::U_gamma, "",
+                            "dV_hat/dt per radian of gamma (-g/V_e)"},
+    Field<LinearModelInput>{"Gamma_V", D::per_time, P::required, plausible_model_entry, &LinearModelInput::Gamma_V, "",
+                            "dgamma/dt per V_hat"},
+    Field<LinearModelInput>{"Gamma_H", D::per_length_time, P::required, plausible_model_entry,
+                            &LinearModelInput::Gamma_H, "", "dgamma/dt per metre of dH"},
+    Field<LinearModelInput>{"U_alpha", D::per_time, P::optional, plausible_model_entry, &LinearModelInput::U_alpha,
+                            "none", "dV_hat/dt per radian of dalpha (B; needed by step)"},
+    Field<LinearModelInput>{"U_F", D::per_time, P::optional, plausible_model_entry, &LinearModelInput::U_F, "none",
+                            "dV_hat/dt per dF/F_e (B; needed by step)"},
+    Field<LinearModelInput>{"Gamma_alpha", D::per_time, P::optional, plausible_model_entry,
+                            &LinearModelInput::Gamma_alpha, "none", "dgamma/dt per radian of dalpha (B; needed by step)"},
+    Field<LinearModelInput>{"Gamma_F", D::per_time, P::optional, plausible_model_entry, &LinearModelInput::Gamma_F,
+                            "none", "dgamma/dt per dF/F_e (B; needed by step)"},
+    Field<LinearModelInput>{"gravity", D::acceleration, P::optional, positive, &LinearModelInput::gravity_mps2,
+                            "9.80665 m/s^2", "g in the equations of motion"},
 };
 
 const std::array perturbation_table{
-    Field<Perturbation>{"dV", D::speed, P::optional, any_value, &Perturbation::dV_mps},
-    Field<Perturbation>{"dV_hat", D::dimensionless, P::optional, any_value, &Perturbation::dV_hat},
-    Field<Perturbation>{"dH", D::length, P::optional, any_value, &Perturbation::dH_m},
-    Field<Perturbation>{"gamma", D::angle, P::optional, any_value, &Perturbation::gamma_rad},
+    Field<Perturbation>{"dV", D::speed, P::optional, any_value, &Perturbation::dV_mps, "0 m/s",
+                        "the initial speed perturbation dV (or give dV_hat)"},
+    Field<Perturbation>{"dV_hat", D::dimensionless, P::optional, any_value, &Perturbation::dV_hat, "0",
+                        "the initial dV/V_e (or give dV)"},
+    Field<Perturbation>{"dH", D::length, P::optional, any_value, &Perturbation::dH_m, "0 m",
+                        "the initial altitude perturbation dH"},
+    Field<Perturbation>{"gamma", D::angle, P::optional, any_value, &Perturbation::gamma_rad, "0 deg",
+                        "the initial flight-path angle gamma", small_angle},
 };
+
+// The keys that are not quantities, as `phugoid keys` lists them.
+struct OtherKeyDoc {
+    std::string_view path;
+    std::string_view kind;
+    std::string_view required;
+    std::string_view default_text;
+    std::string_view meaning;
+};
+constexpr OtherKeyDoc name_doc{keys::name, "text", "no", "the first file's name",
+                               "the label echoed in every output"};
+constexpr OtherKeyDoc engine_doc{"aircraft.engine", "engine", "yes", "",
+                                 "the thrust law F/F_e = (V/V_e)^n_V (rho/rho_e)^n_rho: a preset (rocket, ramjet, "
+                                 "supersonic_jet, subsonic_jet, turbofan, turboprop, piston) or {n_V, n_rho}"};
+constexpr OtherKeyDoc atmosphere_doc{"condition.atmosphere", "atmosphere", "no", "isa",
+                                     "isa, or constant_density: ISA values with rho_H = 0 (notes App. 2)"};
 
 // Keys that stand for each other in one mapping.
 constexpr std::array<std::pair<std::string_view, std::string_view>, 4> alternatives{
@@ -215,15 +305,19 @@ std::optional<std::string_view> alternative_to(std::string_view key) {
 }
 
 double read_quantity(const Node& node, const std::string& path, Dimension dimension, RangeCheck check) {
-    const std::string expected = "expected " + describe(dimension);
-    if (node.kind != Node::Kind::scalar) fail(node.where, path, fmt::format("{}, got {}", expected, found(node)));
-    const QuantityResult parsed = parse_quantity(node.text, dimension);
-    if (!parsed.quantity) fail(node.where, path, parsed.error);
-    const double value = parsed.quantity->value_si;
-    if (const std::string_view reason = check(value); !reason.empty()) {
-        fail(node.where, path, fmt::format("{}, got {} ({})", expected, in_quotes(node.text), reason));
-    }
-    return value;
+    return read_parsed(node, path, dimension, check).value_si;
+}
+
+std::string implausible_bare_number(std::string_view text, double value_si, Dimension dimension,
+                                    const Plausible& plausible) {
+    if (plausible.low_si == plausible.high_si) return {};
+    const auto inside = [&](double v) { return v >= plausible.low_si && v <= plausible.high_si; };
+    const QuantityResult meant = parse_quantity(fmt::format("{} {}", text, plausible.unit), dimension);
+    if (inside(value_si) || !meant.quantity || !inside(meant.quantity->value_si)) return {};
+    const std::string in_degrees =
+        dimension == Dimension::angle ? fmt::format(" ({:g} deg)", value_si * constants::rad_deg) : "";
+    return fmt::format("{} is read in SI units as {} {}{}, outside the plausible {}; did you mean \"{} {}\"?",
+                       in_quotes(text), text, si_unit(dimension), in_degrees, plausible.range, text, plausible.unit);
 }
 
 std::string read_string(const Node& node, const std::string& path, std::string_view expected) {
@@ -347,6 +441,37 @@ Case to_case(const Node& root, std::string default_name) {
         result.perturbations = read_perturbations(*perturbations, "perturbations");
     }
     return result;
+}
+
+namespace {
+
+template <class T>
+void add_docs(std::vector<KeyDoc>& docs, std::string_view prefix, std::span<const Field<T>> fields, bool settable = true) {
+    for (const Field<T>& f : fields) {
+        std::string_view required = f.presence == Presence::required ? "yes" : "no";
+        if (prefix == "condition." && alternative_to(f.key)) required = "speed or mach";
+        docs.push_back({std::string(prefix) + std::string(f.key), f.dimension, dimension_name(f.dimension), required,
+                        f.default_text, f.meaning, settable});
+    }
+}
+
+KeyDoc other_doc(const OtherKeyDoc& d) {
+    return {std::string(d.path), std::nullopt, d.kind, d.required, d.default_text, d.meaning, true};
+}
+
+}  // namespace
+
+std::vector<KeyDoc> key_docs() {
+    std::vector<KeyDoc> docs{other_doc(name_doc)};
+    add_docs(docs, "aircraft.", aircraft_fields());
+    docs.push_back(other_doc(engine_doc));
+    add_docs(docs, "aircraft.engine.", engine_fields());
+    docs.back().required = docs[docs.size() - 2].required = "in {n_V, n_rho}";
+    add_docs(docs, "condition.", condition_fields());
+    docs.push_back(other_doc(atmosphere_doc));
+    add_docs(docs, "perturbations[].", std::span<const Field<Perturbation>>(perturbation_table), false);
+    add_docs(docs, "linear_model.", linear_model_fields());
+    return docs;
 }
 
 }  // namespace phugoid::io

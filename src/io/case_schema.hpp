@@ -22,7 +22,17 @@ using RangeCheck = std::string_view (*)(double);
 
 enum class Presence { required, optional };
 
-// One quantity key of a mapping and the member of T it is stored in (in SI units).
+// Where a bare number (SI) is plausible for a key, and the unit it was probably meant in when it
+// is not: CL_alpha 0.0384615 read per radian is outside 1 to 10 /rad, but 0.0384615 /deg is 2.2 /rad.
+struct Plausible {
+    double low_si = 0.0;  // none when low_si == high_si
+    double high_si = 0.0;
+    std::string_view range;  // the range as messages say it: "1 to 10 /rad"
+    std::string_view unit;   // the unit a bare number was probably meant in: "/deg"
+};
+
+// One quantity key of a mapping and the member of T it is stored in (in SI units), with the text
+// `phugoid keys` and `phugoid init` show for it.
 template <class T>
 struct Field {
     std::string_view key;
@@ -30,6 +40,9 @@ struct Field {
     Presence presence;
     RangeCheck check;
     std::variant<double T::*, std::optional<double> T::*> member;
+    std::string_view default_text;  // the value when the key is not given; empty when required or none
+    std::string_view meaning;       // one line
+    Plausible plausible{};
 };
 
 // The keys that are not quantities: the top level's, and the engine and atmosphere model.
@@ -75,6 +88,25 @@ inline constexpr std::string_view name_description = "a name such as \"Mirage II
 
 // "a, b, c", for the lists of valid keys in messages.
 std::string list(const std::vector<std::string_view>& names);
+
+// The reason to warn about a bare number (`text`, read as `value_si`) that is outside the plausible
+// range while `plausible.unit` would bring it inside, e.g. "\"1\" is read in SI units as 1 rad
+// (57.2958 deg), outside the plausible ±35 deg; did you mean \"1 deg\"?"; empty otherwise.
+std::string implausible_bare_number(std::string_view text, double value_si, Dimension dimension,
+                                    const Plausible& plausible);
+
+// One key of the case files, as `phugoid keys` lists it and `phugoid init` writes it.
+struct KeyDoc {
+    std::string path;                    // "aircraft.mass", "perturbations[].dV"
+    std::optional<Dimension> dimension;  // empty for a key that is not a quantity
+    std::string_view kind;               // "mass", or "text", "engine", "atmosphere" for the others
+    std::string_view required;           // "yes", "no", or how it is required ("speed or mach")
+    std::string_view default_text;
+    std::string_view meaning;
+    bool settable = true;  // --set and --vary take it (not the items of a list)
+};
+// Every key, in the order of the file: name, aircraft, condition, perturbations, linear_model.
+std::vector<KeyDoc> key_docs();
 
 // Values of the schema read from the tree, in SI units; each throws InputError located at the node.
 double read_quantity(const Node& node, const std::string& path, Dimension dimension, RangeCheck check);

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <charconv>
+#include <cctype>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -17,37 +18,51 @@ namespace {
 
 namespace c = phugoid::constants;
 
-struct Unit {
-    std::string_view symbol;
-    Dimension dimension;
-    double to_si;  // value_si = value * to_si
-    bool listed;   // shown in the list of accepted units (false for spelling variants)
-};
+using Unit = UnitSpelling;
 
 constexpr double ft2_m2 = c::ft_m * c::ft_m;
 
 // Exact factors (constants.hpp); a per-angle unit converts to per rad, so /deg multiplies by 180/pi.
+// Unlisted rows are the other spellings people write, JSBSim's upper-case ones among them.
 constexpr std::array units{
     Unit{"m", Dimension::length, 1.0, true},
     Unit{"km", Dimension::length, 1000.0, true},
     Unit{"ft", Dimension::length, c::ft_m, true},
+    Unit{"M", Dimension::length, 1.0, false},
+    Unit{"FT", Dimension::length, c::ft_m, false},
     Unit{"m/s", Dimension::speed, 1.0, true},
     Unit{"km/h", Dimension::speed, 1000.0 / 3600.0, true},
     Unit{"kt", Dimension::speed, c::kt_mps, true},
     Unit{"mph", Dimension::speed, c::mile_m / 3600.0, true},
     Unit{"ft/s", Dimension::speed, c::ft_m, true},
+    Unit{"kts", Dimension::speed, c::kt_mps, false},
+    Unit{"knots", Dimension::speed, c::kt_mps, false},
+    Unit{"KTS", Dimension::speed, c::kt_mps, false},
+    Unit{"M/SEC", Dimension::speed, 1.0, false},
+    Unit{"FT/SEC", Dimension::speed, c::ft_m, false},
     Unit{"kg", Dimension::mass, 1.0, true},
     Unit{"t", Dimension::mass, 1000.0, true},
     Unit{"lb", Dimension::mass, c::lb_kg, true},
+    Unit{"lbs", Dimension::mass, c::lb_kg, false},
+    Unit{"KG", Dimension::mass, 1.0, false},
+    Unit{"LBS", Dimension::mass, c::lb_kg, false},
     Unit{"m^2", Dimension::area, 1.0, true},
     Unit{"ft^2", Dimension::area, ft2_m2, true},
     Unit{"m²", Dimension::area, 1.0, false},
     Unit{"ft²", Dimension::area, ft2_m2, false},
+    Unit{"m2", Dimension::area, 1.0, false},
+    Unit{"ft2", Dimension::area, ft2_m2, false},
+    Unit{"M2", Dimension::area, 1.0, false},
+    Unit{"FT2", Dimension::area, ft2_m2, false},
     Unit{"N", Dimension::force, 1.0, true},
     Unit{"kN", Dimension::force, 1000.0, true},
     Unit{"lbf", Dimension::force, c::lbf_N, true},
+    Unit{"LBF", Dimension::force, c::lbf_N, false},
     Unit{"deg", Dimension::angle, c::deg_rad, true},
     Unit{"rad", Dimension::angle, 1.0, true},
+    Unit{"°", Dimension::angle, c::deg_rad, false},
+    Unit{"DEG", Dimension::angle, c::deg_rad, false},
+    Unit{"RAD", Dimension::angle, 1.0, false},
     Unit{"K", Dimension::temperature, 1.0, true},
     Unit{"/deg", Dimension::per_angle, 1.0 / c::deg_rad, true},
     Unit{"/rad", Dimension::per_angle, 1.0, true},
@@ -55,11 +70,21 @@ constexpr std::array units{
     Unit{"1/rad", Dimension::per_angle, 1.0, false},
     Unit{"deg^-1", Dimension::per_angle, 1.0 / c::deg_rad, false},
     Unit{"rad^-1", Dimension::per_angle, 1.0, false},
+    Unit{"/°", Dimension::per_angle, 1.0 / c::deg_rad, false},
+    Unit{"1/°", Dimension::per_angle, 1.0 / c::deg_rad, false},
     Unit{"m/s^2", Dimension::acceleration, 1.0, true},
     Unit{"m/s²", Dimension::acceleration, 1.0, false},
     Unit{"s", Dimension::time, 1.0, true},
     Unit{"min", Dimension::time, 60.0, true},
     Unit{"h", Dimension::time, 3600.0, true},
+    Unit{"SEC", Dimension::time, 1.0, false},
+    Unit{"1/s", Dimension::per_time, 1.0, true},
+    Unit{"/s", Dimension::per_time, 1.0, false},
+    Unit{"s^-1", Dimension::per_time, 1.0, false},
+    Unit{"1/(m s)", Dimension::per_length_time, 1.0, true},
+    Unit{"/(m s)", Dimension::per_length_time, 1.0, false},
+    Unit{"1/(m*s)", Dimension::per_length_time, 1.0, false},
+    Unit{"m^-1 s^-1", Dimension::per_length_time, 1.0, false},
 };
 
 const Unit* find_unit(std::string_view symbol) {
@@ -73,21 +98,32 @@ const Unit* find_unit(std::string_view symbol) {
 struct DimensionText {
     Dimension dimension;
     std::string_view noun;
+    std::string_view si;
     std::string_view expected;
 };
 constexpr std::array dimension_texts{
-    DimensionText{Dimension::length, "length", "a length such as \"12000 m\""},
-    DimensionText{Dimension::speed, "speed", "a speed such as \"200 m/s\""},
-    DimensionText{Dimension::mass, "mass", "a mass such as \"7400 kg\""},
-    DimensionText{Dimension::area, "area", "an area such as \"36 m^2\""},
-    DimensionText{Dimension::force, "force", "a force such as \"30 kN\""},
-    DimensionText{Dimension::angle, "angle", "an angle such as \"2 deg\""},
-    DimensionText{Dimension::temperature, "temperature", "a temperature difference such as \"15 K\""},
-    DimensionText{Dimension::per_angle, "per-angle",
+    DimensionText{Dimension::length, "length", "m", "a length such as \"12000 m\""},
+    DimensionText{Dimension::speed, "speed", "m/s", "a speed such as \"200 m/s\""},
+    DimensionText{Dimension::mass, "mass", "kg", "a mass such as \"7400 kg\""},
+    DimensionText{Dimension::area, "area", "m^2", "an area such as \"36 m^2\""},
+    DimensionText{Dimension::force, "force", "N", "a force such as \"30 kN\""},
+    DimensionText{Dimension::angle, "angle", "rad", "an angle such as \"2 deg\""},
+    DimensionText{Dimension::temperature, "temperature", "K", "a temperature difference such as \"15 K\""},
+    DimensionText{Dimension::per_angle, "per-angle", "/rad",
                   "a lift-curve slope such as \"0.0384615 /deg\" or \"2.20368 /rad\""},
-    DimensionText{Dimension::acceleration, "acceleration", "an acceleration such as \"9.80665 m/s^2\""},
-    DimensionText{Dimension::time, "time", "a time such as \"20 min\""},
-    DimensionText{Dimension::dimensionless, "dimensionless", "a number"},
+    DimensionText{Dimension::acceleration, "acceleration", "m/s^2", "an acceleration such as \"9.80665 m/s^2\""},
+    DimensionText{Dimension::time, "time", "s", "a time such as \"20 min\""},
+    // A linear model's entries are usually written bare (SI), as the notes print them.
+    DimensionText{Dimension::per_time, "per-time", "1/s", "a number"},
+    DimensionText{Dimension::per_length_time, "per-length-time", "1/(m s)", "a number"},
+    DimensionText{Dimension::dimensionless, "number", "", "a number"},
+};
+
+constexpr std::array all_dimensions{
+    Dimension::length, Dimension::speed,   Dimension::mass,     Dimension::area,
+    Dimension::force,  Dimension::angle,   Dimension::temperature, Dimension::per_angle,
+    Dimension::acceleration, Dimension::time, Dimension::per_time, Dimension::per_length_time,
+    Dimension::dimensionless,
 };
 
 const DimensionText& text_of(Dimension d) {
@@ -132,6 +168,17 @@ bool is_yaml_non_finite(std::string_view s) {
     return s.size() > 1 && s.front() == '.' && std::string_view("nNiI").find(s[1]) != std::string_view::npos;
 }
 
+// "0,015" or "7,4 t": a digit, a comma and a digit where the number stops.
+bool is_decimal_comma(std::string_view number, const char* end) {
+    const char* last = number.data() + number.size();
+    return end != number.data() && end + 1 < last && *end == ',' && std::isdigit(static_cast<unsigned char>(end[-1])) &&
+           std::isdigit(static_cast<unsigned char>(end[1]));
+}
+
+bool is_mach(std::string_view symbol) {
+    return symbol == "mach" || symbol == "Mach" || symbol == "MACH" || symbol == "Ma";
+}
+
 QuantityResult failure(std::string_view text, Dimension d, std::string_view reason = {}) {
     std::string message = "expected " + describe(d) + ", got ";
     message += trim(text).empty() ? std::string("an empty value") : in_quotes(text);
@@ -143,6 +190,19 @@ QuantityResult failure(std::string_view text, Dimension d, std::string_view reas
 
 std::string describe(Dimension d) {
     return std::string(text_of(d).expected);
+}
+
+std::span<const Dimension> dimensions() {
+    return all_dimensions;
+}
+std::string_view dimension_name(Dimension d) {
+    return text_of(d).noun;
+}
+std::string_view si_unit(Dimension d) {
+    return text_of(d).si;
+}
+std::span<const UnitSpelling> unit_spellings() {
+    return units;
 }
 
 QuantityResult parse_quantity(std::string_view text, Dimension d) {
@@ -160,6 +220,10 @@ QuantityResult parse_quantity(std::string_view text, Dimension d) {
 
     const std::string_view symbol = trim(rest.substr(static_cast<std::size_t>(end - rest.data())));
     if (symbol.empty()) return {ParsedQuantity{value, {}}, {}};
+    if (is_decimal_comma(rest, end)) return failure(text, d, "use '.' as the decimal separator");
+    if (d == Dimension::speed && is_mach(symbol)) {
+        return failure(text, d, "a Mach number is not a speed: give it as condition.mach, e.g. \"mach: 0.6\"");
+    }
 
     const Unit* unit = find_unit(symbol);
     if (unit == nullptr) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -18,8 +19,26 @@ enum class Dimension {
     per_angle,     // /deg, /rad
     acceleration,  // m/s^2
     time,          // s, min, h
+    per_time,         // 1/s: a linear model's U_V, U_gamma, Gamma_V and control derivatives
+    per_length_time,  // 1/(m s): a linear model's U_H and Gamma_H
     dimensionless,
 };
+
+// Every dimension, in the order `phugoid units` and `phugoid keys` list them.
+std::span<const Dimension> dimensions();
+// Its name ("length", "per-angle") and SI unit ("m", "/rad"; empty for a dimensionless number).
+std::string_view dimension_name(Dimension d);
+std::string_view si_unit(Dimension d);
+
+// One accepted spelling of a unit: value_si = value * to_si.
+struct UnitSpelling {
+    std::string_view symbol;
+    Dimension dimension;
+    double to_si;
+    bool listed;  // shown in messages' lists of units (false for variants: kts, FT, m², 1/rad...)
+};
+// The one table of units, grouped by dimension in the order of dimensions().
+std::span<const UnitSpelling> unit_spellings();
 
 // A short human description of what is expected, e.g. "an area such as \"36 m^2\"".
 std::string describe(Dimension d);
