@@ -15,6 +15,7 @@ add_executable(phugoid_tests
   test_case_schema.cpp
   test_case_merge.cpp
   test_case_key.cpp
+  test_keys_cmd.cpp
   test_case_loader.cpp
   test_render.cpp
   test_cli.cpp

@@ -55,3 +55,7 @@ add_test(NAME cli.hazard.stdout_dev_full
          COMMAND bash -c "msg=$($<TARGET_FILE:phugoid> analyze configs/mirage-iii.yaml --format csv 2>&1 >/dev/full); code=$?; echo \"$msg\"; test $code -eq 1 && [[ $msg == *'cannot write to standard output: No space left on device'* ]]"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 phugoid_cli_test(bad.recursive_alias 2 "recursive-alias.yaml:2:11: name[2][2]" analyze ${B}/recursive-alias.yaml)
+phugoid_cli_test(bad.alpha_max_bare_degrees 2 "alpha-max-bare-degrees.yaml:10:14: aircraft.alpha_max: expected an angle such as \"2 deg\", got \"26\" (must be strictly between -90 deg and 90 deg; a bare number is radians: did you mean \"26 deg\"?)" analyze ${B}/alpha-max-bare-degrees.yaml)
+phugoid_cli_test(bad.decimal_comma 2 "decimal-comma.yaml:7:8: aircraft.CD0: expected a number, got \"0,015\" (use '.' as the decimal separator)" analyze ${B}/decimal-comma.yaml)
+phugoid_cli_test(bad.speed_in_mach 2 "speed-in-mach.yaml:12:10: condition.speed: expected a speed such as \"200 m/s\", got \"0.6 mach\" (a Mach number is not a speed: give it as condition.mach" analyze ${B}/speed-in-mach.yaml)
+phugoid_cli_test(bad.strict_bare_slope 2 "--set:1:19: aircraft.CL_alpha: \"0.05\" is read in SI units as 0.05 /rad, outside the plausible 1 to 10 /rad; did you mean \"0.05 /deg\"? (an error under --strict)" --strict analyze configs/mirage-iii.yaml --set aircraft.CL_alpha=0.05)

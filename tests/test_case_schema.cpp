@@ -2,9 +2,15 @@
 // and each kind of invalid value with its exact file:line:col, key path, expectation and finding.
 #include <gtest/gtest.h>
 
+#include <span>
 #include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
 
 #include "case_text.hpp"
+#include "io/case_schema.hpp"
+#include "io/input_warning.hpp"
 
 namespace {
 
@@ -327,6 +333,138 @@ TEST(CaseLoaderErrors, AircraftAndConditionOrLinearModel) {
 TEST(CaseLoaderErrors, LinearModelMissingKey) {
     EXPECT_EQ(ErrorOf("linear_model:\n  speed: 200 m/s\n  U_V: 0\n  U_H: 0\n  U_gamma: 0\n  Gamma_V: 0\n"),
               "mirage.yaml:2:3: linear_model: missing required key \"Gamma_H\" (a number)");
+}
+
+}  // namespace
+
+namespace {
+
+using namespace case_text;
+
+// The warnings a load gives, as "file:line:col: key: message".
+struct Warnings {
+    std::vector<std::string> texts;
+    phugoid::io::WarningScope scope{[this](const InputError& w) { texts.push_back(w.what()); }};
+};
+
+// Defect: CL_alpha 0.0384615 (meant per degree) was silently taken per radian.
+TEST(CaseSchemaWarnings, BareLiftSlopePlausiblePerDegreeWarnsAndStaysPerRadian) {
+    Warnings w;
+    const Case c = Load(Replace(kMirage, "0.0384615 /deg", "0.0384615") + kCondition);
+    ASSERT_EQ(w.texts.size(), 1u);
+    EXPECT_EQ(w.texts[0],
+              "mirage.yaml:5:13: aircraft.CL_alpha: \"0.0384615\" is read in SI units as 0.0384615 /rad, outside the "
+              "plausible 1 to 10 /rad; did you mean \"0.0384615 /deg\"?");
+    EXPECT_DOUBLE_EQ(c.aircraft->CL_alpha_per_rad, 0.0384615);
+}
+
+// Defect: gamma 1 and thrust_angle 1 (57.3 deg) were taken silently.
+TEST(CaseSchemaWarnings, BareAngleOverThirtyFiveDegreesWarnsWithTheDegreeReading) {
+    Warnings w;
+    const Case c = Load(Replace(kMirage, "  engine:", "  thrust_angle: 1\n  engine:") + kCondition +
+                        "perturbations:\n  - {dV: 2 m/s, gamma: 0.7}\n");
+    ASSERT_EQ(w.texts.size(), 2u);
+    EXPECT_EQ(w.texts[0],
+              "mirage.yaml:9:17: aircraft.thrust_angle: \"1\" is read in SI units as 1 rad (57.2958 deg), outside the "
+              "plausible ±35 deg; did you mean \"1 deg\"?");
+    EXPECT_EQ(w.texts[1],
+              "mirage.yaml:15:24: perturbations[1].gamma: \"0.7\" is read in SI units as 0.7 rad (40.107 deg), outside "
+              "the plausible ±35 deg; did you mean \"0.7 deg\"?");
+    EXPECT_DOUBLE_EQ(c.aircraft->thrust_angle_rad, 1.0);
+    EXPECT_DOUBLE_EQ(c.perturbations[0].gamma_rad, 0.7);
+}
+
+TEST(CaseSchemaWarnings, WarningsFromSetAreLocatedInTheSet) {
+    Warnings w;
+    Load(kMirage + kCondition, {Override{"aircraft.CL_alpha=0.05"}});
+    ASSERT_EQ(w.texts.size(), 1u);
+    EXPECT_EQ(w.texts[0].rfind("--set:1:19: aircraft.CL_alpha: \"0.05\" is read in SI units as 0.05 /rad", 0), 0u)
+        << w.texts[0];
+}
+
+TEST(CaseSchemaWarnings, PlausibleBareNumbersAndUnitsDoNotWarn) {
+    Warnings w;
+    Load(Replace(kMirage, "0.0384615 /deg", "2.20368") + kCondition + "perturbations:\n  - {gamma: 0.01745}\n");
+    Load(Replace(kMirage, "0.0384615 /deg", "0.0384615 /rad") + kCondition);  // a unit says it is meant
+    Load(Replace(kMirage, "0.0384615 /deg", "0.2") + kCondition);  // not plausible per degree either (11.5 /rad)
+    EXPECT_TRUE(w.texts.empty()) << w.texts.front();
+}
+
+// Defect: alpha_max 26 (meant in degrees) was rejected without saying a bare number is radians.
+TEST(CaseSchemaWarnings, RejectedBareAngleSaysItIsRadians) {
+    EXPECT_EQ(ErrorOf(Replace(kMirage, "26 deg", "26") + kCondition),
+              "mirage.yaml:8:14: aircraft.alpha_max: expected an angle such as \"2 deg\", got \"26\" (must be "
+              "strictly between -90 deg and 90 deg; a bare number is radians: did you mean \"26 deg\"?)");
+    EXPECT_EQ(ErrorOf(Replace(kMirage, "26 deg", "100") + kCondition).find("did you mean"), std::string::npos);
+}
+
+TEST(CaseSchemaWarnings, ShippedConfigsDoNotWarn) {
+    Warnings w;
+    const auto path = [](const char* name) { return std::string(PHUGOID_SOURCE_DIR) + "/configs/" + name; };
+    for (const char* name : {"mirage-iii.yaml", "mirage-iii-12km.yaml", "mirage-iii-constant-density.yaml",
+                             "airbus-linear.yaml"}) {
+        load_case({{path(name)}}, {});
+    }
+    load_case({{path("mirage-iii-aircraft.yaml")}, {path("sea-level-200mps.yaml")}}, {});
+    EXPECT_TRUE(w.texts.empty()) << w.texts.front();
+}
+
+// The defaults `phugoid keys` prints are the values a case without the key gets.
+template <class T>
+void ExpectDefaultsAreTheLoadedValues(std::span<const phugoid::io::Field<T>> fields, const T& loaded) {
+    for (const auto& f : fields) {
+        if (f.presence == phugoid::io::Presence::required || f.default_text.empty() || f.default_text == "none") continue;
+        const auto parsed = phugoid::io::parse_quantity(f.default_text, f.dimension);
+        ASSERT_TRUE(parsed.quantity) << f.key << ": " << parsed.error;
+        std::visit(
+            [&](auto member) {
+                const auto& value = loaded.*member;
+                if constexpr (std::is_same_v<std::decay_t<decltype(value)>, double>) {
+                    EXPECT_DOUBLE_EQ(value, parsed.quantity->value_si) << f.key;
+                } else {
+                    ADD_FAILURE() << f.key << " has a default but is optional in Case";
+                }
+            },
+            f.member);
+    }
+}
+
+TEST(CaseSchemaDocs, DefaultsAreTheLoadedValues) {
+    const Case c = Load(kMirage + kCondition);
+    ExpectDefaultsAreTheLoadedValues(phugoid::io::aircraft_fields(), *c.aircraft);
+    ExpectDefaultsAreTheLoadedValues(phugoid::io::condition_fields(), *c.condition);
+    const Case airbus = Load("linear_model: {speed: 200, U_V: 0, U_H: 0, U_gamma: 0, Gamma_V: 0, Gamma_H: 0}\n");
+    ExpectDefaultsAreTheLoadedValues(phugoid::io::linear_model_fields(), *airbus.linear_model);
+}
+
+TEST(CaseSchemaDocs, EveryKeyOfEveryMappingIsDocumented) {
+    const std::vector<phugoid::io::KeyDoc> docs = phugoid::io::key_docs();
+    const auto documented = [&](const std::string& path) {
+        for (const auto& d : docs) {
+            if (d.path == path) return !d.meaning.empty();
+        }
+        return false;
+    };
+    for (const auto k : phugoid::io::top_level_keys()) {
+        if (k != "aircraft" && k != "condition" && k != "perturbations" && k != "linear_model") {
+            EXPECT_TRUE(documented(std::string(k))) << k;
+        }
+    }
+    for (const auto k : phugoid::io::aircraft_keys()) EXPECT_TRUE(documented("aircraft." + std::string(k))) << k;
+    for (const auto k : phugoid::io::engine_keys()) EXPECT_TRUE(documented("aircraft.engine." + std::string(k))) << k;
+    for (const auto k : phugoid::io::condition_keys()) EXPECT_TRUE(documented("condition." + std::string(k))) << k;
+    for (const auto k : phugoid::io::linear_model_keys()) EXPECT_TRUE(documented("linear_model." + std::string(k))) << k;
+    for (const char* k : {"dV", "dV_hat", "dH", "gamma"}) EXPECT_TRUE(documented(std::string("perturbations[].") + k));
+    EXPECT_EQ(docs.size(), 1 + 9 + 2 + 6 + 4 + 11u);
+}
+
+// Defect: the output prints U_V in 1/s and Gamma_H in 1/(m s), but a case file could not say so.
+TEST(CaseSchema, LinearModelEntriesTakeTheOutputsUnits) {
+    const Case c = Load(
+        "linear_model:\n  speed: 200 m/s\n  U_V: -5.88707e-3 1/s\n  U_H: 0 1/(m s)\n  U_gamma: -4.90333e-2 1/s\n"
+        "  Gamma_V: 9.74698e-2 1/s\n  Gamma_H: -5.90646e-6 1/(m s)\n");
+    EXPECT_DOUBLE_EQ(c.linear_model->U_V, -5.88707e-3);
+    EXPECT_DOUBLE_EQ(c.linear_model->Gamma_H, -5.90646e-6);
 }
 
 }  // namespace

@@ -221,3 +221,70 @@ TEST(InQuotes, CutsLongText) {
 }
 
 }  // namespace
+
+namespace {
+
+// The spellings people write, and JSBSim's upper-case ones (defect: "200 kts" and "16000 lbs" were unknown units).
+TEST(Units, UsualSpellingsConvertExactly) {
+    const double kt = 1852.0 / 3600.0, lb = 0.45359237, ft = 0.3048;
+    EXPECT_DOUBLE_EQ(Si("200 kts", Dimension::speed), 200.0 * kt);
+    EXPECT_DOUBLE_EQ(Si("200 knots", Dimension::speed), 200.0 * kt);
+    EXPECT_DOUBLE_EQ(Si("200 KTS", Dimension::speed), 200.0 * kt);
+    EXPECT_DOUBLE_EQ(Si("500 FT/SEC", Dimension::speed), 500.0 * ft);
+    EXPECT_DOUBLE_EQ(Si("16000 lbs", Dimension::mass), 16000.0 * lb);
+    EXPECT_DOUBLE_EQ(Si("16000 LBS", Dimension::mass), 16000.0 * lb);
+    EXPECT_DOUBLE_EQ(Si("375 ft2", Dimension::area), 375.0 * ft * ft);
+    EXPECT_DOUBLE_EQ(Si("375 FT2", Dimension::area), 375.0 * ft * ft);
+    EXPECT_DOUBLE_EQ(Si("36 m2", Dimension::area), 36.0);
+    EXPECT_DOUBLE_EQ(Si("36 m²", Dimension::area), 36.0);
+    EXPECT_DOUBLE_EQ(Si("30000 FT", Dimension::length), 30000.0 * ft);
+    EXPECT_DOUBLE_EQ(Si("2 °", Dimension::angle), 2.0 * pi / 180.0);
+    EXPECT_DOUBLE_EQ(Si("2°", Dimension::angle), 2.0 * pi / 180.0);
+    EXPECT_DOUBLE_EQ(Si("2.2 1/rad", Dimension::per_angle), 2.2);
+    EXPECT_DOUBLE_EQ(Si("2.2 rad^-1", Dimension::per_angle), 2.2);
+}
+
+// A linear model's entries take the units the output prints them in (defect: "-5.88707e-3 1/s" was rejected).
+TEST(Units, LinearModelRatesTakeTheOutputsUnits) {
+    EXPECT_DOUBLE_EQ(Si("-5.88707e-3 1/s", Dimension::per_time), -5.88707e-3);
+    EXPECT_DOUBLE_EQ(Si("-5.90646e-6 1/(m s)", Dimension::per_length_time), -5.90646e-6);
+    EXPECT_DOUBLE_EQ(Si("-5.88707e-3", Dimension::per_time), -5.88707e-3);
+    EXPECT_EQ(ErrorOf("0.1 1/(m s)", Dimension::per_time), "expected a number, got \"0.1 1/(m s)\" (1/(m s) is a per-length-time unit)");
+}
+
+// Defect: "7,4 t" said "unknown unit \",4 t\"" and "0,015" said "a number takes no unit".
+TEST(Units, DecimalCommaSaysUseAPoint) {
+    EXPECT_EQ(ErrorOf("7,4 t", Dimension::mass),
+              "expected a mass such as \"7400 kg\", got \"7,4 t\" (use '.' as the decimal separator)");
+    EXPECT_EQ(ErrorOf("0,015", Dimension::dimensionless),
+              "expected a number, got \"0,015\" (use '.' as the decimal separator)");
+    EXPECT_EQ(ErrorOf("0,5", Dimension::time), "expected a time such as \"20 min\", got \"0,5\" (use '.' as the decimal separator)");
+    EXPECT_EQ(ErrorOf("1,", Dimension::time), "expected a time such as \"20 min\", got \"1,\" (unknown unit \",\"; use s, min or h)");
+}
+
+// Defect: "speed: 0.6 mach" said only "unknown unit".
+TEST(Units, MachAsASpeedPointsToConditionMach) {
+    EXPECT_EQ(ErrorOf("0.6 mach", Dimension::speed),
+              "expected a speed such as \"200 m/s\", got \"0.6 mach\" (a Mach number is not a speed: give it as "
+              "condition.mach, e.g. \"mach: 0.6\")");
+    EXPECT_NE(ErrorOf("0.6 Mach", Dimension::speed).find("condition.mach"), std::string::npos);
+}
+
+TEST(Units, TableHasOneSpellingOnceAndAListedUnitPerKind) {
+    using phugoid::io::unit_spellings;
+    for (const Dimension d : phugoid::io::dimensions()) {
+        bool listed = d == Dimension::dimensionless;
+        for (const auto& u : unit_spellings()) listed = listed || (u.dimension == d && u.listed);
+        EXPECT_TRUE(listed) << phugoid::io::dimension_name(d);
+    }
+    for (std::size_t i = 0; i < unit_spellings().size(); ++i) {
+        for (std::size_t j = i + 1; j < unit_spellings().size(); ++j) {
+            EXPECT_NE(unit_spellings()[i].symbol, unit_spellings()[j].symbol);
+        }
+        // Each spelling reads back through the parser with its own factor.
+        const auto& u = unit_spellings()[i];
+        EXPECT_DOUBLE_EQ(Si("1 " + std::string(u.symbol), u.dimension), u.to_si) << u.symbol;
+    }
+}
+
+}  // namespace

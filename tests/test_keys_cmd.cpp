@@ -1,0 +1,229 @@
+// The self-documenting commands (keys, units, init), the warnings on implausible bare numbers and
+// --strict, run in-process as a user would. Oracles: the schema's own key lists, exact unit
+// definitions written here, and the notes' Mirage III period (84.1642 s).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <iterator>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "io/case_key.hpp"
+#include "io/case_loader.hpp"
+#include "io/case_schema.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using phugoid::test::config;
+using phugoid::test::run;
+
+std::vector<std::string> Lines(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+}
+
+// A scratch file removed at the end of the test.
+struct TempFile {
+    std::string path;
+    explicit TempFile(const std::string& name, const std::string& text = "")
+        : path((std::filesystem::temp_directory_path() / ("phugoid-keys-" + name)).string()) {
+        std::filesystem::remove(path);
+        if (!text.empty()) std::ofstream(path) << text;
+    }
+    ~TempFile() { std::filesystem::remove(path); }
+    std::string read() const {
+        std::ifstream in(path);
+        return {std::istreambuf_iterator<char>(in), {}};
+    }
+};
+
+// The period_s column of `analyze --format csv`.
+double PeriodOf(const std::string& csv) {
+    const std::vector<std::string> lines = Lines(csv);
+    const auto cells = [](const std::string& line) {
+        std::vector<std::string> out;
+        std::istringstream in(line);
+        for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
+        return out;
+    };
+    const std::vector<std::string> header = cells(lines.at(0));
+    const std::vector<std::string> row = cells(lines.at(1));
+    for (std::size_t i = 0; i < header.size(); ++i) {
+        if (header[i] == "period_s") return std::stod(row.at(i));
+    }
+    return 0.0;
+}
+
+// Every name --names prints is a key --set and --vary take (compiled against a case of its kind).
+TEST(KeysCommand, NamesAreTheKeysSetAndVaryTake) {
+    const auto r = run({"keys", "--names"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::vector<std::string> names = Lines(r.out);
+    const phugoid::Case mirage = phugoid::io::load_case({{config("mirage-iii.yaml")}},
+                                                        {{"aircraft.engine={n_V: 0, n_rho: 1}"}});
+    const phugoid::Case airbus = phugoid::io::load_case({{config("airbus-linear.yaml")}}, {});
+    for (const std::string& name : names) {
+        const phugoid::Case& base = name.rfind("linear_model.", 0) == 0 ? airbus : mirage;
+        EXPECT_NO_THROW(phugoid::io::compile_key(base, name, {"--vary", 1, 1})) << name;
+    }
+    EXPECT_NE(std::find(names.begin(), names.end(), "aircraft.mass"), names.end());
+    EXPECT_NE(std::find(names.begin(), names.end(), "condition.atmosphere"), names.end());
+    EXPECT_EQ(std::find(names.begin(), names.end(), "perturbations[].dV"), names.end());
+    EXPECT_EQ(names.size(), 29u);  // 33 keys less the 4 of a perturbation
+}
+
+TEST(KeysCommand, CsvListsEveryKeyWithKindUnitDefaultAndMeaning) {
+    const auto r = run({"keys", "--format", "csv"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::vector<std::string> lines = Lines(r.out);
+    EXPECT_EQ(lines.at(0), "key,kind,si_unit,required,default,meaning");
+    EXPECT_EQ(lines.size(), 1 + phugoid::io::key_docs().size());
+    EXPECT_NE(r.out.find("\naircraft.CL_alpha,per-angle,/rad,yes,,"), std::string::npos);
+    EXPECT_NE(r.out.find("\ncondition.gravity,acceleration,m/s^2,no,9.80665 m/s^2,"), std::string::npos);
+    EXPECT_NE(r.out.find("\nperturbations[].gamma,angle,rad,no,0 deg,"), std::string::npos);
+    EXPECT_NE(r.out.find("\nlinear_model.Gamma_H,per-length-time,1/(m s),yes,,"), std::string::npos);
+}
+
+TEST(KeysCommand, JsonMarksTheListItemsNotSettable) {
+    const auto r = run({"keys", "--format", "json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json keys = nlohmann::json::parse(r.out);
+    ASSERT_EQ(keys.size(), phugoid::io::key_docs().size());
+    for (const auto& k : keys) {
+        const std::string path = k.at("key");
+        EXPECT_EQ(k.at("settable").get<bool>(), path.rfind("perturbations", 0) != 0) << path;
+        EXPECT_FALSE(k.at("meaning").get<std::string>().empty()) << path;
+    }
+}
+
+TEST(UnitsCommand, ListsEveryKindWithItsSpellings) {
+    const auto r = run({"units"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("\nspeed (SI m/s): m/s, km/h, kt, mph, ft/s; also kts, knots, KTS"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\nper-time (SI 1/s): 1/s"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\nangle (SI rad): deg, rad; also °"), std::string::npos) << r.out;
+}
+
+TEST(UnitsCommand, CsvGivesEachUnitsExactFactor) {
+    const auto r = run({"units", "--format", "csv"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("\nkt,speed,m/s,0.5144444444444445,yes\n"), std::string::npos) << r.out;  // 1852/3600
+    EXPECT_NE(r.out.find("\nLBS,mass,kg,0.45359237,variant\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\nft2,area,m^2,0.09290304,variant\n"), std::string::npos) << r.out;  // 0.3048^2
+}
+
+TEST(InitCommand, TemplateLoadsAndAnalyzesAsTheNotesMirage) {
+    const TempFile file("template.yaml");
+    const auto written = run({"init", file.path});
+    ASSERT_EQ(written.code, 0) << written.err;
+    const auto r = run({"analyze", file.path, "--format", "csv"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;  // and no warning
+    EXPECT_NEAR(PeriodOf(r.out), 84.1642, 5e-5);
+}
+
+TEST(InitCommand, TemplateOnStdoutNamesEveryKeyWithItsMeaning) {
+    const auto r = run({"init"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const phugoid::io::KeyDoc& k : phugoid::io::key_docs()) {
+        const std::string key = k.path.substr(k.path.rfind('.') + 1);
+        const auto at = r.out.find(key + ":");
+        ASSERT_NE(at, std::string::npos) << k.path;
+        EXPECT_NE(r.out.find(std::string(k.meaning)), std::string::npos) << k.path;
+    }
+    const phugoid::Case c = phugoid::io::load_case_from_strings({"template"}, {r.out});
+    EXPECT_DOUBLE_EQ(c.aircraft->mass_kg, 7400.0);
+    EXPECT_DOUBLE_EQ(c.aircraft->CL_alpha_per_rad, (180.0 / 26.0) / phugoid::test::pi);
+    EXPECT_DOUBLE_EQ(*c.aircraft->alpha_max_rad, 26.0 * phugoid::test::deg);
+    ASSERT_EQ(c.perturbations.size(), 1u);
+    EXPECT_DOUBLE_EQ(*c.perturbations[0].dV_mps, 2.0);
+}
+
+TEST(InitCommand, RefusesToOverwriteUnlessForced) {
+    const TempFile file("existing.yaml", "mine\n");
+    const auto refused = run({"init", file.path});
+    EXPECT_EQ(refused.code, 2);
+    EXPECT_EQ(refused.err, "phugoid: error: " + file.path + ": the file exists; give --force to overwrite it\n");
+    EXPECT_EQ(file.read(), "mine\n");
+    const auto forced = run({"init", file.path, "--force"});
+    EXPECT_EQ(forced.code, 0) << forced.err;
+    EXPECT_EQ(file.read(), run({"init"}).out);
+}
+
+const std::string kBareSlope = "aircraft.CL_alpha=0.0384615";
+
+// A warning goes to stderr and changes nothing in the result.
+TEST(Warnings, BareSlopeWarnsOnStderrWithTheSameResult) {
+    const auto warned = run({"analyze", config("mirage-iii.yaml"), "--set", kBareSlope, "--format", "csv"});
+    const auto plain = run({"analyze", config("mirage-iii.yaml"), "--set", kBareSlope + " /rad", "--format", "csv"});
+    EXPECT_EQ(warned.code, plain.code);  // 3: at 0.0384615 /rad the trim needs alpha above alpha_max
+    EXPECT_EQ(warned.err,
+              "phugoid: warning: --set:1:19: aircraft.CL_alpha: \"0.0384615\" is read in SI units as 0.0384615 /rad, "
+              "outside the plausible 1 to 10 /rad; did you mean \"0.0384615 /deg\"?\n" + plain.err);
+    EXPECT_EQ(warned.out, plain.out);
+}
+
+TEST(Warnings, StrictMakesThemErrorsBeforeOrAfterTheCommand) {
+    for (const auto& args : {std::vector<std::string>{"--strict", "analyze", config("mirage-iii.yaml"), "--set", kBareSlope},
+                             std::vector<std::string>{"analyze", config("mirage-iii.yaml"), "--set", kBareSlope, "--strict"}}) {
+        const auto r = run(args);
+        EXPECT_EQ(r.code, 2);
+        EXPECT_TRUE(r.out.empty());
+        EXPECT_EQ(r.err.rfind("phugoid: error: --set:1:19: aircraft.CL_alpha: \"0.0384615\" is read in SI units", 0), 0u)
+            << r.err;
+        EXPECT_NE(r.err.find("(an error under --strict)"), std::string::npos) << r.err;
+    }
+    EXPECT_EQ(run({"--strict", "analyze", config("mirage-iii.yaml"), "--format", "csv"}).code, 0);
+}
+
+// Defect: step --dalpha 0.5 was a 28.6 deg step, silently.
+TEST(Warnings, BareDalphaOverTenDegreesWarns) {
+    const auto warned = run({"step", config("mirage-iii.yaml"), "--dalpha", "0.5", "--format", "csv"});
+    const auto plain = run({"step", config("mirage-iii.yaml"), "--dalpha", "0.5 rad", "--format", "csv"});
+    EXPECT_EQ(warned.code, plain.code);
+    EXPECT_EQ(warned.err,
+              "phugoid: warning: --dalpha: \"0.5\" is read in SI units as 0.5 rad (28.6479 deg), outside the "
+              "plausible ±10 deg; did you mean \"0.5 deg\"?\n" + plain.err);
+    EXPECT_EQ(warned.out, plain.out);
+    EXPECT_EQ(run({"step", config("mirage-iii.yaml"), "--dalpha", "0.5", "--strict"}).code, 2);
+    EXPECT_TRUE(run({"step", config("mirage-iii.yaml"), "--dalpha", "0.01", "--format", "csv"}).err.empty());
+}
+
+TEST(Warnings, ShippedConfigsAnalyzeWithoutWarnings) {
+    for (const char* name : {"mirage-iii.yaml", "mirage-iii-12km.yaml", "mirage-iii-constant-density.yaml",
+                             "airbus-linear.yaml"}) {
+        EXPECT_TRUE(run({"--strict", "analyze", config(name), "--format", "csv"}).err.empty()) << name;
+    }
+    EXPECT_TRUE(run({"--strict", "analyze", config("mirage-iii-aircraft.yaml"), config("sea-level-200mps.yaml"),
+                     "--format", "csv"})
+                    .err.empty());
+}
+
+// Defect: "--dt 0,5" said "unknown unit \",5\"".
+TEST(DecimalComma, CommandLineQuantitySaysUseAPoint) {
+    const auto r = run({"response", config("mirage-iii.yaml"), "--dt", "0,5"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err, "phugoid: error: --dt: expected a time such as \"20 min\", got \"0,5\" (use '.' as the decimal separator)\n");
+}
+
+// Defect: --help sent the user to README.md for what the binary can say itself.
+TEST(Help, PointsAtTheSelfDocumentingCommands) {
+    const auto r = run({"--help"});
+    EXPECT_EQ(r.code, 0);
+    for (const char* text : {"phugoid keys", "phugoid units", "phugoid columns", "man phugoid", "\n  keys ",
+                             "\n  units ", "\n  init ", "--strict"}) {
+        EXPECT_NE(r.out.find(text), std::string::npos) << text;
+    }
+    EXPECT_EQ(r.out.find("README"), std::string::npos);
+}
+
+}  // namespace
