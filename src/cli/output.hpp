@@ -33,7 +33,8 @@ void add_output_options(CLI::App& command, OutputOptions& options);
 Format resolve_format(const OutputOptions& options, bool stdout_is_terminal);
 
 // A command-line quantity such as --t-end "20 min" or --from "10000 ft", converted to SI by the
-// case files' grammar (io/units.hpp). Throws io::InputError naming the option.
+// case files' grammar (io/units.hpp). Throws io::InputError naming the option; warns (io::warn)
+// when a bare number is implausible for the option in SI units (--dalpha 0.5 is 28.6 deg).
 double option_quantity(const std::string& option, const std::string& text, io::Dimension dimension);
 
 // Writes text to the --output file through io::AtomicFile (a temporary file in the same directory,

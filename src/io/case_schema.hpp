@@ -1,6 +1,6 @@
 // The schema of a case file: every key, with its unit, its limits and the member of Case it is
 // stored in, and the reading of a located YAML tree into a Case. The one place that knows the keys:
-// merging (case_merge.hpp) and the keys a sweep varies (case_key.hpp) ask it.
+// merging (case_merge.hpp), the keys a sweep varies (case_key.hpp) and `phugoid keys` and `init` ask it.
 #pragma once
 
 #include <cstddef>
