@@ -413,7 +413,8 @@ TEST(CaseSchemaWarnings, ShippedConfigsDoNotWarn) {
 template <class T>
 void ExpectDefaultsAreTheLoadedValues(std::span<const phugoid::io::Field<T>> fields, const T& loaded) {
     for (const auto& f : fields) {
-        if (f.presence == phugoid::io::Presence::required || f.default_text.empty() || f.default_text == "none") continue;
+        const bool has_default = !f.default_text.empty() && f.default_text != "none";
+        if (f.presence == phugoid::io::Presence::required || !has_default) continue;
         const auto parsed = phugoid::io::parse_quantity(f.default_text, f.dimension);
         ASSERT_TRUE(parsed.quantity) << f.key << ": " << parsed.error;
         std::visit(
@@ -453,7 +454,9 @@ TEST(CaseSchemaDocs, EveryKeyOfEveryMappingIsDocumented) {
     for (const auto k : phugoid::io::aircraft_keys()) EXPECT_TRUE(documented("aircraft." + std::string(k))) << k;
     for (const auto k : phugoid::io::engine_keys()) EXPECT_TRUE(documented("aircraft.engine." + std::string(k))) << k;
     for (const auto k : phugoid::io::condition_keys()) EXPECT_TRUE(documented("condition." + std::string(k))) << k;
-    for (const auto k : phugoid::io::linear_model_keys()) EXPECT_TRUE(documented("linear_model." + std::string(k))) << k;
+    for (const auto k : phugoid::io::linear_model_keys()) {
+        EXPECT_TRUE(documented("linear_model." + std::string(k))) << k;
+    }
     for (const char* k : {"dV", "dV_hat", "dH", "gamma"}) EXPECT_TRUE(documented(std::string("perturbations[].") + k));
     EXPECT_EQ(docs.size(), 1 + 9 + 2 + 6 + 4 + 11u);
 }

@@ -5,14 +5,13 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <iterator>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "io/case_key.hpp"
 #include "io/case_loader.hpp"
@@ -68,8 +67,8 @@ TEST(KeysCommand, NamesAreTheKeysSetAndVaryTake) {
     const auto r = run({"keys", "--names"});
     ASSERT_EQ(r.code, 0) << r.err;
     const std::vector<std::string> names = Lines(r.out);
-    const phugoid::Case mirage = phugoid::io::load_case({{config("mirage-iii.yaml")}},
-                                                        {{"aircraft.engine={n_V: 0, n_rho: 1}"}});
+    const phugoid::Case mirage =
+        phugoid::io::load_case({{config("mirage-iii.yaml")}}, {{"aircraft.engine={n_V: 0, n_rho: 1}"}});
     const phugoid::Case airbus = phugoid::io::load_case({{config("airbus-linear.yaml")}}, {});
     for (const std::string& name : names) {
         const phugoid::Case& base = name.rfind("linear_model.", 0) == 0 ? airbus : mirage;
@@ -108,7 +107,8 @@ TEST(KeysCommand, JsonMarksTheListItemsNotSettable) {
 TEST(UnitsCommand, ListsEveryKindWithItsSpellings) {
     const auto r = run({"units"});
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.out.find("\nspeed (SI m/s): m/s, km/h, kt, mph, ft/s; also kts, knots, KTS"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\nspeed (SI m/s): m/s, km/h, kt, mph, ft/s; also kts, knots, KTS"), std::string::npos)
+        << r.out;
     EXPECT_NE(r.out.find("\nper-time (SI 1/s): 1/s"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\nangle (SI rad): deg, rad; also °"), std::string::npos) << r.out;
 }
@@ -168,17 +168,20 @@ TEST(Warnings, BareSlopeWarnsOnStderrWithTheSameResult) {
     EXPECT_EQ(warned.code, plain.code);  // 3: at 0.0384615 /rad the trim needs alpha above alpha_max
     EXPECT_EQ(warned.err,
               "phugoid: warning: --set:1:19: aircraft.CL_alpha: \"0.0384615\" is read in SI units as 0.0384615 /rad, "
-              "outside the plausible 1 to 10 /rad; did you mean \"0.0384615 /deg\"?\n" + plain.err);
+              "outside the plausible 1 to 10 /rad; did you mean \"0.0384615 /deg\"?\n" +
+                  plain.err);
     EXPECT_EQ(warned.out, plain.out);
 }
 
 TEST(Warnings, StrictMakesThemErrorsBeforeOrAfterTheCommand) {
-    for (const auto& args : {std::vector<std::string>{"--strict", "analyze", config("mirage-iii.yaml"), "--set", kBareSlope},
-                             std::vector<std::string>{"analyze", config("mirage-iii.yaml"), "--set", kBareSlope, "--strict"}}) {
+    for (const auto& args :
+         {std::vector<std::string>{"--strict", "analyze", config("mirage-iii.yaml"), "--set", kBareSlope},
+          std::vector<std::string>{"analyze", config("mirage-iii.yaml"), "--set", kBareSlope, "--strict"}}) {
         const auto r = run(args);
         EXPECT_EQ(r.code, 2);
         EXPECT_TRUE(r.out.empty());
-        EXPECT_EQ(r.err.rfind("phugoid: error: --set:1:19: aircraft.CL_alpha: \"0.0384615\" is read in SI units", 0), 0u)
+        EXPECT_EQ(r.err.rfind("phugoid: error: --set:1:19: aircraft.CL_alpha: \"0.0384615\" is read in SI units", 0),
+                  0u)
             << r.err;
         EXPECT_NE(r.err.find("(an error under --strict)"), std::string::npos) << r.err;
     }
@@ -192,15 +195,16 @@ TEST(Warnings, BareDalphaOverTenDegreesWarns) {
     EXPECT_EQ(warned.code, plain.code);
     EXPECT_EQ(warned.err,
               "phugoid: warning: --dalpha: \"0.5\" is read in SI units as 0.5 rad (28.6479 deg), outside the "
-              "plausible ±10 deg; did you mean \"0.5 deg\"?\n" + plain.err);
+              "plausible ±10 deg; did you mean \"0.5 deg\"?\n" +
+                  plain.err);
     EXPECT_EQ(warned.out, plain.out);
     EXPECT_EQ(run({"step", config("mirage-iii.yaml"), "--dalpha", "0.5", "--strict"}).code, 2);
     EXPECT_TRUE(run({"step", config("mirage-iii.yaml"), "--dalpha", "0.01", "--format", "csv"}).err.empty());
 }
 
 TEST(Warnings, ShippedConfigsAnalyzeWithoutWarnings) {
-    for (const char* name : {"mirage-iii.yaml", "mirage-iii-12km.yaml", "mirage-iii-constant-density.yaml",
-                             "airbus-linear.yaml"}) {
+    for (const char* name :
+         {"mirage-iii.yaml", "mirage-iii-12km.yaml", "mirage-iii-constant-density.yaml", "airbus-linear.yaml"}) {
         EXPECT_TRUE(run({"--strict", "analyze", config(name), "--format", "csv"}).err.empty()) << name;
     }
     EXPECT_TRUE(run({"--strict", "analyze", config("mirage-iii-aircraft.yaml"), config("sea-level-200mps.yaml"),
@@ -212,7 +216,9 @@ TEST(Warnings, ShippedConfigsAnalyzeWithoutWarnings) {
 TEST(DecimalComma, CommandLineQuantitySaysUseAPoint) {
     const auto r = run({"response", config("mirage-iii.yaml"), "--dt", "0,5"});
     EXPECT_EQ(r.code, 2);
-    EXPECT_EQ(r.err, "phugoid: error: --dt: expected a time such as \"20 min\", got \"0,5\" (use '.' as the decimal separator)\n");
+    EXPECT_EQ(
+        r.err,
+        "phugoid: error: --dt: expected a time such as \"20 min\", got \"0,5\" (use '.' as the decimal separator)\n");
 }
 
 // Defect: --help sent the user to README.md for what the binary can say itself.

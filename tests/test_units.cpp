@@ -249,7 +249,8 @@ TEST(Units, LinearModelRatesTakeTheOutputsUnits) {
     EXPECT_DOUBLE_EQ(Si("-5.88707e-3 1/s", Dimension::per_time), -5.88707e-3);
     EXPECT_DOUBLE_EQ(Si("-5.90646e-6 1/(m s)", Dimension::per_length_time), -5.90646e-6);
     EXPECT_DOUBLE_EQ(Si("-5.88707e-3", Dimension::per_time), -5.88707e-3);
-    EXPECT_EQ(ErrorOf("0.1 1/(m s)", Dimension::per_time), "expected a number, got \"0.1 1/(m s)\" (1/(m s) is a per-length-time unit)");
+    EXPECT_EQ(ErrorOf("0.1 1/(m s)", Dimension::per_time),
+              "expected a number, got \"0.1 1/(m s)\" (1/(m s) is a per-length-time unit)");
 }
 
 // Defect: "7,4 t" said "unknown unit \",4 t\"" and "0,015" said "a number takes no unit".
@@ -258,8 +259,10 @@ TEST(Units, DecimalCommaSaysUseAPoint) {
               "expected a mass such as \"7400 kg\", got \"7,4 t\" (use '.' as the decimal separator)");
     EXPECT_EQ(ErrorOf("0,015", Dimension::dimensionless),
               "expected a number, got \"0,015\" (use '.' as the decimal separator)");
-    EXPECT_EQ(ErrorOf("0,5", Dimension::time), "expected a time such as \"20 min\", got \"0,5\" (use '.' as the decimal separator)");
-    EXPECT_EQ(ErrorOf("1,", Dimension::time), "expected a time such as \"20 min\", got \"1,\" (unknown unit \",\"; use s, min or h)");
+    EXPECT_EQ(ErrorOf("0,5", Dimension::time),
+              "expected a time such as \"20 min\", got \"0,5\" (use '.' as the decimal separator)");
+    EXPECT_EQ(ErrorOf("1,", Dimension::time),
+              "expected a time such as \"20 min\", got \"1,\" (unknown unit \",\"; use s, min or h)");
 }
 
 // Defect: "speed: 0.6 mach" said only "unknown unit".

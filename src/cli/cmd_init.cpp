@@ -1,11 +1,11 @@
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <map>
 #include <ostream>
 #include <string>
 #include <string_view>
-
-#include <CLI/CLI.hpp>
-#include <fmt/format.h>
 
 #include "cli/commands.hpp"
 #include "io/atomic_file.hpp"
@@ -62,8 +62,8 @@ std::string shown_value(const io::KeyDoc& k) {
 std::string key_comment(const io::KeyDoc& k) {
     std::string kind(k.kind);
     if (k.dimension && !io::si_unit(*k.dimension).empty()) kind += fmt::format(", SI {}", io::si_unit(*k.dimension));
-    const std::string presence = k.required == "yes"       ? "required"
-                                 : k.required != "no"      ? fmt::format("required: {}", k.required)
+    const std::string presence = k.required == "yes"        ? "required"
+                                 : k.required != "no"       ? fmt::format("required: {}", k.required)
                                  : k.default_text == "none" ? "optional, no default"
                                                             : fmt::format("default {}", k.default_text);
     return fmt::format("{} ({}; {})", k.meaning, kind, presence);
@@ -91,11 +91,13 @@ std::string template_text() {
         if (head != section) {
             section = head;
             if (linear) {
-                text += "# Instead of aircraft and condition, a case may give its linear model (the A matrix) directly:\n"
-                        "# linear_model:\n";
+                text +=
+                    "# Instead of aircraft and condition, a case may give its linear model (the A matrix) directly:\n"
+                    "# linear_model:\n";
             } else if (head == "perturbations[]") {
-                text += "perturbations:                               # initial conditions of the free response (a list)\n"
-                        "  -\n";
+                text +=
+                    "perturbations:                               # initial conditions of the free response (a list)\n"
+                    "  -\n";
             } else {
                 text += head + ":\n";
             }
@@ -108,7 +110,8 @@ std::string template_text() {
         } else if (value != mirage_values.end()) {
             const std::string indent = head.empty() ? "" : head == "perturbations[]" ? "    " : "  ";
             text += key_line(indent, key, value->second, false, k);
-            if (k.path == "aircraft.engine") text += "  # engine:                                   # or the exponents:\n";
+            if (k.path == "aircraft.engine")
+                text += "  # engine:                                   # or the exponents:\n";
         } else {
             const std::string indent = head == "perturbations[]" ? "    " : "  ";
             text += key_line(indent, key, shown_value(k), true, k);
@@ -121,8 +124,9 @@ std::string template_text() {
 
 CLI::App* setup_init(CLI::App& app, InitOptions& o) {
     CLI::App* cmd = app.add_subcommand(
-        "init", "Writes a template case: the notes' Mirage III with every key commented (meaning, unit, default), "
-                "to standard output or to FILE.");
+        "init",
+        "Writes a template case: the notes' Mirage III with every key commented (meaning, unit, default), "
+        "to standard output or to FILE.");
     cmd->add_option("FILE", o.path, "the case file to write (refused if it exists, unless --force)");
     cmd->add_flag("--force", o.force, "overwrite FILE if it exists");
     cmd->footer("Examples:\n  phugoid init my-case.yaml\n  phugoid analyze my-case.yaml");

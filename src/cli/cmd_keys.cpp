@@ -1,7 +1,6 @@
+#include <CLI/CLI.hpp>
 #include <ostream>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "cli/commands.hpp"
 #include "io/case_schema.hpp"
@@ -42,8 +41,9 @@ nlohmann::json keys_json() {
 
 CLI::App* setup_keys(CLI::App& app, KeysOptions& o) {
     CLI::App* cmd = app.add_subcommand(
-        "keys", "Every case-file key with its kind, SI unit (that of a bare number), whether it is required, its "
-                "default and its meaning. 'phugoid units' lists the units.");
+        "keys",
+        "Every case-file key with its kind, SI unit (that of a bare number), whether it is required, its "
+        "default and its meaning. 'phugoid units' lists the units.");
     cmd->add_flag("--names", o.names, "only the key paths that --set and --vary take, one per line");
     add_output_options(*cmd, o.output);
     cmd->footer("Examples:\n  phugoid keys\n  phugoid keys --format csv\n  phugoid keys --names");

@@ -1,7 +1,6 @@
+#include <CLI/CLI.hpp>
 #include <ostream>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "cli/commands.hpp"
 #include "io/number_format.hpp"
@@ -59,8 +58,10 @@ std::string units_text() {
 }  // namespace
 
 CLI::App* setup_units(CLI::App& app, UnitsOptions& o) {
-    CLI::App* cmd = app.add_subcommand("units", "Every unit a quantity accepts, by kind (a listing by default; CSV or JSON give each "
-                                       "unit's factor to SI units).");
+    CLI::App* cmd =
+        app.add_subcommand("units",
+                           "Every unit a quantity accepts, by kind (a listing by default; CSV or JSON give each "
+                           "unit's factor to SI units).");
     add_output_options(*cmd, o.output);
     cmd->footer("Examples:\n  phugoid units\n  phugoid units --format csv");
     return cmd;

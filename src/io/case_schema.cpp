@@ -189,8 +189,10 @@ const std::array aircraft_table{
 };
 
 const std::array engine_table{
-    Field<Engine>{"n_V", D::dimensionless, P::required, any_value, &Engine::n_V, "", "n_V in F/F_e = (V/V_e)^n_V (rho/rho_e)^n_rho"},
-    Field<Engine>{"n_rho", D::dimensionless, P::required, any_value, &Engine::n_rho, "", "n_rho in F/F_e = (V/V_e)^n_V (rho/rho_e)^n_rho"},
+    Field<Engine>{"n_V", D::dimensionless, P::required, any_value, &Engine::n_V, "",
+                  "n_V in F/F_e = (V/V_e)^n_V (rho/rho_e)^n_rho"},
+    Field<Engine>{"n_rho", D::dimensionless, P::required, any_value, &Engine::n_rho, "",
+                  "n_rho in F/F_e = (V/V_e)^n_V (rho/rho_e)^n_rho"},
 };
 
 // speed and mach are both optional here; exactly one of them is required (read_condition).
@@ -226,7 +228,8 @@ const std::array linear_model_table{
     Field<LinearModelInput>{"U_F", D::per_time, P::optional, plausible_model_entry, &LinearModelInput::U_F, "none",
                             "dV_hat/dt per dF/F_e (B; needed by step)"},
     Field<LinearModelInput>{"Gamma_alpha", D::per_time, P::optional, plausible_model_entry,
-                            &LinearModelInput::Gamma_alpha, "none", "dgamma/dt per radian of dalpha (B; needed by step)"},
+                            &LinearModelInput::Gamma_alpha, "none",
+                            "dgamma/dt per radian of dalpha (B; needed by step)"},
     Field<LinearModelInput>{"Gamma_F", D::per_time, P::optional, plausible_model_entry, &LinearModelInput::Gamma_F,
                             "none", "dgamma/dt per dF/F_e (B; needed by step)"},
     Field<LinearModelInput>{"gravity", D::acceleration, P::optional, positive, &LinearModelInput::gravity_mps2,
@@ -446,7 +449,8 @@ Case to_case(const Node& root, std::string default_name) {
 namespace {
 
 template <class T>
-void add_docs(std::vector<KeyDoc>& docs, std::string_view prefix, std::span<const Field<T>> fields, bool settable = true) {
+void add_docs(std::vector<KeyDoc>& docs, std::string_view prefix, std::span<const Field<T>> fields,
+              bool settable = true) {
     for (const Field<T>& f : fields) {
         std::string_view required = f.presence == Presence::required ? "yes" : "no";
         if (prefix == "condition." && alternative_to(f.key)) required = "speed or mach";
