@@ -55,3 +55,14 @@ add_test(NAME cli.hazard.stdout_dev_full
          COMMAND bash -c "msg=$($<TARGET_FILE:phugoid> analyze configs/mirage-iii.yaml --format csv 2>&1 >/dev/full); code=$?; echo \"$msg\"; test $code -eq 1 && [[ $msg == *'cannot write to standard output: No space left on device'* ]]"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 phugoid_cli_test(bad.recursive_alias 2 "recursive-alias.yaml:2:11: name[2][2]" analyze ${B}/recursive-alias.yaml)
+# The full model's pitch data and Etkin & Reid's stability derivatives.
+phugoid_cli_test(bad.pitch_missing_keys 2 "pitch-missing-keys.yaml:11:3: aircraft.chord: pitch data needs chord, pitch_inertia, Cm_alpha and Cm_q together (the full model); missing pitch_inertia, Cm_q" analyze ${B}/pitch-missing-keys.yaml)
+phugoid_cli_test(bad.cm0_without_cm_delta 2 "cm0-without-cm-delta.yaml:14:3: aircraft.Cm0: needs \"Cm_delta\"" analyze ${B}/cm0-without-cm-delta.yaml)
+phugoid_cli_test(bad.cm_delta_zero 2 "cm-delta-zero.yaml:14:13: aircraft.Cm_delta: expected a lift-curve slope such as \"0.0384615 /deg\" or \"2.20368 /rad\", got \"0 /rad\" (must be nonzero" analyze ${B}/cm-delta-zero.yaml)
+phugoid_cli_test(bad.chord_negative 2 "chord-negative.yaml:10:10: aircraft.chord: expected a length such as \"12000 m\", got \"-5 m\" (must be > 0)" analyze ${B}/chord-negative.yaml)
+phugoid_cli_test(bad.pitch_inertia_zero 2 "pitch-inertia-zero.yaml:11:18: aircraft.pitch_inertia: expected a moment of inertia" analyze ${B}/pitch-inertia-zero.yaml)
+phugoid_cli_test(bad.singular_descriptor 2 "singular-descriptor.yaml:16:17: aircraft.CL_alpha_dot: CL_alpha_dot = -134.24 equals -2mu = -4m/(rho S c) = -134.24" analyze ${B}/singular-descriptor.yaml)
+phugoid_cli_test(bad.stability_derivatives_and_aircraft 2 "stability-derivatives-and-aircraft.yaml:10:1: stability_derivatives: give either `stability_derivatives` or `aircraft`, not both (`aircraft` is given at line 3, column 1)" analyze ${B}/stability-derivatives-and-aircraft.yaml)
+phugoid_cli_test(bad.stability_derivatives_missing_key 2 "stability-derivatives-missing-key.yaml:4:3: stability_derivatives: missing required key \"Cm_q\"" analyze ${B}/stability-derivatives-missing-key.yaml)
+phugoid_cli_test(bad.stability_derivatives_condition_speed 2 "stability-derivatives-condition-speed.yaml:23:3: condition.speed: not with stability_derivatives" analyze ${B}/stability-derivatives-condition-speed.yaml)
+phugoid_cli_test(bad.stability_derivatives_singular 2 "stability-derivatives-singular.yaml:15:17: stability_derivatives.Cz_alpha_dot: Cz_alpha_dot = 891.039 equals 2mu = 4m/(rho S c) = 891.039" analyze ${B}/stability-derivatives-singular.yaml)

@@ -38,7 +38,9 @@ inline const std::string kCondition = R"(condition:
   speed: 200 m/s
 )";
 
-inline const std::string kValidKeys = "(valid keys: mass, wing_area, thrust_angle, CL0, CL_alpha, CD0, k, alpha_max, engine)";
+inline const std::string kValidKeys =
+    "(valid keys: mass, wing_area, thrust_angle, CL0, CL_alpha, CD0, k, alpha_max, engine, chord, pitch_inertia, "
+    "Cm_alpha, Cm_q, Cm0, Cm_alpha_dot, CL_q, CL_alpha_dot, CL_delta, Cm_delta, CL_M, CD_M, Cm_M)";
 
 inline std::string Replace(std::string text, const std::string& from, const std::string& to) {
     const auto at = text.find(from);

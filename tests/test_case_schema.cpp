@@ -173,7 +173,7 @@ TEST(CaseLoaderErrors, UnknownKeyFarFromAnyHasNoSuggestion) {
 TEST(CaseLoaderErrors, UnknownTopLevelKey) {
     EXPECT_EQ(ErrorOf(kMirage + Replace(kCondition, "condition:", "conditon:")),
               "mirage.yaml:10:1: conditon: unknown key; did you mean \"condition\"? "
-              "(valid keys: name, aircraft, condition, perturbations, linear_model)");
+              "(valid keys: name, aircraft, condition, perturbations, linear_model, stability_derivatives)");
 }
 
 TEST(CaseLoaderErrors, MissingKeyPointsAtTheEnclosingMap) {
@@ -327,6 +327,222 @@ TEST(CaseLoaderErrors, AircraftAndConditionOrLinearModel) {
 TEST(CaseLoaderErrors, LinearModelMissingKey) {
     EXPECT_EQ(ErrorOf("linear_model:\n  speed: 200 m/s\n  U_V: 0\n  U_H: 0\n  U_gamma: 0\n  Gamma_V: 0\n"),
               "mirage.yaml:2:3: linear_model: missing required key \"Gamma_H\" (a number)");
+}
+
+// ---- The full model's pitch data in `aircraft` (docs/model.md, full model: input) ----
+
+// Lines 10-13 after kMirage; the condition then starts at line 14.
+const std::string kPitch = R"(  chord: 5 m
+  pitch_inertia: 60000 kg m^2
+  Cm_alpha: -0.5 /rad
+  Cm_q: -10
+)";
+
+TEST(PitchInput, EveryPitchKeyLoadsInSi) {
+    const Case c = Load(kMirage + kPitch +
+                        "  Cm0: 0.02\n  Cm_alpha_dot: -4\n  CL_q: 3.8\n  CL_alpha_dot: 1.5\n  CL_delta: 0.355 /rad\n"
+                        "  Cm_delta: -0.923 /rad\n  CL_M: -0.81\n  CD_M: 0.01\n  Cm_M: 0.27\n" +
+                        kCondition);
+    ASSERT_TRUE(c.aircraft->pitch);
+    const phugoid::PitchData& p = *c.aircraft->pitch;
+    EXPECT_DOUBLE_EQ(p.chord_m, 5.0);
+    EXPECT_DOUBLE_EQ(p.pitch_inertia_kg_m2, 60000.0);
+    EXPECT_DOUBLE_EQ(p.Cm_alpha, -0.5);
+    EXPECT_DOUBLE_EQ(p.Cm_q, -10.0);
+    EXPECT_DOUBLE_EQ(p.Cm0, 0.02);
+    EXPECT_DOUBLE_EQ(p.Cm_alpha_dot, -4.0);
+    EXPECT_DOUBLE_EQ(p.CL_q, 3.8);
+    EXPECT_DOUBLE_EQ(p.CL_alpha_dot, 1.5);
+    EXPECT_DOUBLE_EQ(p.CL_delta, 0.355);
+    ASSERT_TRUE(p.Cm_delta);
+    EXPECT_DOUBLE_EQ(*p.Cm_delta, -0.923);
+    EXPECT_DOUBLE_EQ(p.CL_M, -0.81);
+    EXPECT_DOUBLE_EQ(p.CD_M, 0.01);
+    EXPECT_DOUBLE_EQ(p.Cm_M, 0.27);
+}
+
+TEST(PitchInput, ImperialAndPerDegreeUnitsConvertExactly) {
+    const Case c = Load(kMirage +
+                        "  chord: 27.31 ft\n  pitch_inertia: 3000 slug ft^2\n  Cm_alpha: -0.02 /deg\n"
+                        "  Cm_q: -0.1 /deg\n  Cm_alpha_dot: -0.05 /deg\n  CL_q: 3.8 /rad\n  CL_delta: 0.01 /deg\n"
+                        "  Cm_delta: -0.02 /deg\n" +
+                        kCondition);
+    const phugoid::PitchData& p = *c.aircraft->pitch;
+    EXPECT_DOUBLE_EQ(p.chord_m, 27.31 * 0.3048);
+    EXPECT_DOUBLE_EQ(p.pitch_inertia_kg_m2, 3000.0 * 14.59390293720636 * 0.3048 * 0.3048);
+    EXPECT_DOUBLE_EQ(p.Cm_alpha, -0.02 / deg);
+    EXPECT_DOUBLE_EQ(p.Cm_q, -0.1 / deg);
+    EXPECT_DOUBLE_EQ(p.Cm_alpha_dot, -0.05 / deg);
+    EXPECT_DOUBLE_EQ(p.CL_q, 3.8);
+    EXPECT_DOUBLE_EQ(p.CL_delta, 0.01 / deg);
+    EXPECT_DOUBLE_EQ(*p.Cm_delta, -0.02 / deg);
+}
+
+TEST(PitchInput, DefaultsAndNoPitchData) {
+    const phugoid::PitchData p = *Load(kMirage + kPitch + kCondition).aircraft->pitch;
+    EXPECT_DOUBLE_EQ(p.Cm0, 0.0);
+    EXPECT_DOUBLE_EQ(p.Cm_alpha_dot, 0.0);
+    EXPECT_DOUBLE_EQ(p.CL_q, 0.0);
+    EXPECT_DOUBLE_EQ(p.CL_alpha_dot, 0.0);
+    EXPECT_DOUBLE_EQ(p.CL_delta, 0.0);
+    EXPECT_FALSE(p.Cm_delta);
+    EXPECT_DOUBLE_EQ(p.CL_M, 0.0);
+    EXPECT_DOUBLE_EQ(p.CD_M, 0.0);
+    EXPECT_DOUBLE_EQ(p.Cm_M, 0.0);
+    EXPECT_FALSE(Load(kMirage + kCondition).aircraft->pitch);
+}
+
+TEST(PitchInput, SetGivesAndChangesPitchKeys) {
+    const Case c = Load(kMirage + kPitch + kCondition,
+                        {{"aircraft.Cm_alpha=-0.01 /deg"}, {"aircraft.Cm_delta=-1.2"}, {"aircraft.Cm0=0.05"}});
+    EXPECT_DOUBLE_EQ(c.aircraft->pitch->Cm_alpha, -0.01 / deg);
+    EXPECT_DOUBLE_EQ(*c.aircraft->pitch->Cm_delta, -1.2);
+    EXPECT_DOUBLE_EQ(c.aircraft->pitch->Cm0, 0.05);
+    const Case from_set = Load(kMirage + kCondition, {{"aircraft.chord=5 m"}, {"aircraft.pitch_inertia=6e4 kg m^2"},
+                                                      {"aircraft.Cm_alpha=-0.5"}, {"aircraft.Cm_q=-10"}});
+    ASSERT_TRUE(from_set.aircraft->pitch);
+    EXPECT_DOUBLE_EQ(from_set.aircraft->pitch->pitch_inertia_kg_m2, 6e4);
+}
+
+TEST(PitchInputErrors, PitchKeysWithoutTheFourNameTheMissing) {
+    EXPECT_EQ(ErrorOf(kMirage + "  chord: 5 m\n  Cm_alpha: -0.5 /rad\n  CL_q: 3\n" + kCondition),
+              "mirage.yaml:10:3: aircraft.chord: pitch data needs chord, pitch_inertia, Cm_alpha and Cm_q together "
+              "(the full model); missing pitch_inertia, Cm_q");
+    EXPECT_EQ(ErrorOf(kMirage + "  CL_M: -0.8\n" + kCondition),
+              "mirage.yaml:10:3: aircraft.CL_M: pitch data needs chord, pitch_inertia, Cm_alpha and Cm_q together "
+              "(the full model); missing chord, pitch_inertia, Cm_alpha, Cm_q");
+}
+
+TEST(PitchInputErrors, Cm0NeedsCmDelta) {
+    EXPECT_EQ(ErrorOf(kMirage + kPitch + "  Cm0: 0.02\n" + kCondition),
+              "mirage.yaml:14:3: aircraft.Cm0: needs \"Cm_delta\": without an elevator derivative the moment is "
+              "taken as trimmed and nothing trims Cm0");
+}
+
+TEST(PitchInputErrors, CmDeltaZeroIsAnError) {
+    EXPECT_EQ(ErrorOf(kMirage + kPitch + "  Cm_delta: 0\n" + kCondition),
+              "mirage.yaml:14:13: aircraft.Cm_delta: expected a lift-curve slope such as \"0.0384615 /deg\" or "
+              "\"2.20368 /rad\", got \"0\" (must be nonzero; leave it out for a moment taken as trimmed)");
+}
+
+TEST(PitchInputErrors, ChordAndInertiaMustBePositive) {
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kPitch + kCondition, "chord: 5 m", "chord: -5 m")),
+              "mirage.yaml:10:10: aircraft.chord: expected a length such as \"12000 m\", got \"-5 m\" (must be > 0)");
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kPitch + kCondition, "60000 kg m^2", "0 kg m^2")),
+              "mirage.yaml:11:18: aircraft.pitch_inertia: expected a moment of inertia such as \"9.72e6 kg m^2\" or "
+              "\"3000 slug ft^2\", got \"0 kg m^2\" (must be > 0)");
+    EXPECT_EQ(ErrorOf(Replace(kMirage + kPitch + kCondition, "60000 kg m^2", "60000 kg")),
+              "mirage.yaml:11:18: aircraft.pitch_inertia: expected a moment of inertia such as \"9.72e6 kg m^2\" or "
+              "\"3000 slug ft^2\", got \"60000 kg\" (kg is a mass unit)");
+}
+
+TEST(PitchInputErrors, SingularDescriptorNamesClAlphaDotAndTwoMu) {
+    // 2mu = 4m/(rho S c) = 134.24036082566 with the ISA's sea-level rho = 101325/(287.05287 288.15)
+    // (ISO 2533: p0/(R T0)).
+    const std::string singular = kMirage + kPitch + "  CL_alpha_dot: -134.24036082566\n" + kCondition;
+    EXPECT_EQ(ErrorOf(singular),
+              "mirage.yaml:14:17: aircraft.CL_alpha_dot: CL_alpha_dot = -134.24 equals -2mu = -4m/(rho S c) = "
+              "-134.24 at the condition's density: the descriptor matrix E is singular (the pitch equations do not "
+              "determine alpha_dot)");
+    // At 3000 m the density, and so 2mu, differ: the same value is then legal.
+    EXPECT_TRUE(Load(Replace(singular, "altitude: 0 m", "altitude: 3000 m")).aircraft->pitch);
+}
+
+// ---- Etkin & Reid's stability derivatives (docs/model.md, Etkin & Reid form) ----
+
+// Etkin & Reid's 747 at 40 000 ft; lines 1-18.
+const std::string kDerivatives = R"(name: Boeing 747
+stability_derivatives:
+  mass: 19771.304347826084 slug
+  wing_area: 5500 ft^2
+  chord: 27.31 ft
+  pitch_inertia: 0.331e8 slug ft^2
+  speed: 774 ft/s
+  density: 0.0005909 slug/ft^3
+  Cx_u: -0.1080
+  Cx_alpha: 0.2193
+  Cz_u: -0.1060
+  Cz_alpha: -4.920
+  Cz_q: -5.921
+  Cz_alpha_dot: 5.896
+  Cm_u: 0.1043
+  Cm_alpha: -1.023
+  Cm_q: -23.92
+  Cm_alpha_dot: -6.314
+)";
+
+TEST(StabilityDerivativesInput, LoadsInSi) {
+    constexpr double slug = 14.59390293720636, ft = 0.3048;
+    const Case c = Load(kDerivatives);
+    EXPECT_EQ(c.name, "Boeing 747");
+    ASSERT_TRUE(c.stability_derivatives);
+    EXPECT_FALSE(c.aircraft || c.condition || c.linear_model);
+    const phugoid::StabilityDerivatives& d = *c.stability_derivatives;
+    EXPECT_DOUBLE_EQ(d.mass_kg, 19771.304347826084 * slug);
+    EXPECT_DOUBLE_EQ(d.wing_area_m2, 5500.0 * ft * ft);
+    EXPECT_DOUBLE_EQ(d.chord_m, 27.31 * ft);
+    EXPECT_DOUBLE_EQ(d.pitch_inertia_kg_m2, 0.331e8 * slug * ft * ft);
+    EXPECT_DOUBLE_EQ(d.speed_mps, 774.0 * ft);
+    EXPECT_DOUBLE_EQ(d.density_kg_m3, 0.0005909 * slug / (ft * ft * ft));
+    EXPECT_DOUBLE_EQ(d.theta0_rad, 0.0);
+    EXPECT_DOUBLE_EQ(d.gravity_mps2, 9.80665);
+    EXPECT_DOUBLE_EQ(d.Cx_u, -0.1080);
+    EXPECT_DOUBLE_EQ(d.Cx_alpha, 0.2193);
+    EXPECT_DOUBLE_EQ(d.Cz_u, -0.1060);
+    EXPECT_DOUBLE_EQ(d.Cz_alpha, -4.920);
+    EXPECT_DOUBLE_EQ(d.Cz_q, -5.921);
+    EXPECT_DOUBLE_EQ(d.Cz_alpha_dot, 5.896);
+    EXPECT_DOUBLE_EQ(d.Cm_u, 0.1043);
+    EXPECT_DOUBLE_EQ(d.Cm_alpha, -1.023);
+    EXPECT_DOUBLE_EQ(d.Cm_q, -23.92);
+    EXPECT_DOUBLE_EQ(d.Cm_alpha_dot, -6.314);
+}
+
+TEST(StabilityDerivativesInput, ThetaGravityAndPerDegree) {
+    const Case c = Load(Replace(kDerivatives, "  Cz_alpha: -4.920\n", "  Cz_alpha: -0.1 /deg\n  theta0: 2 deg\n") +
+                        "condition:\n  gravity: 32.2 ft/s^2\n");
+    EXPECT_DOUBLE_EQ(c.stability_derivatives->Cz_alpha, -0.1 / deg);
+    EXPECT_DOUBLE_EQ(c.stability_derivatives->theta0_rad, 2.0 * deg);
+    EXPECT_DOUBLE_EQ(c.stability_derivatives->gravity_mps2, 32.2 * 0.3048);
+    EXPECT_FALSE(c.condition);
+    EXPECT_DOUBLE_EQ(Load(kDerivatives, {{"stability_derivatives.Cm_q=-20"}}).stability_derivatives->Cm_q, -20.0);
+}
+
+TEST(StabilityDerivativesErrors, NotWithAircraftOrLinearModel) {
+    EXPECT_EQ(ErrorOf(kMirage + Replace(kDerivatives, "name: Boeing 747\n", "")),
+              "mirage.yaml:10:1: stability_derivatives: give either `stability_derivatives` or `aircraft`, not both "
+              "(`aircraft` is given at line 2, column 1)");
+    EXPECT_EQ(ErrorOf(kDerivatives + "linear_model: {speed: 200, U_V: 0, U_H: 0, U_gamma: 0, Gamma_V: 0, Gamma_H: 0}\n"),
+              "mirage.yaml:2:1: stability_derivatives: give either `stability_derivatives` or `linear_model`, not both "
+              "(`linear_model` is given at line 19, column 1)");
+}
+
+TEST(StabilityDerivativesErrors, OnlyGravityInCondition) {
+    EXPECT_EQ(ErrorOf(kDerivatives + "condition:\n  gravity: 32.2 ft/s^2\n  speed: 774 ft/s\n"),
+              "mirage.yaml:21:3: condition.speed: not with stability_derivatives, which give the reference condition "
+              "(speed, density); only condition.gravity may be given");
+    EXPECT_EQ(ErrorOf(kDerivatives + "condition:\n  gravty: 32.2 ft/s^2\n"),
+              "mirage.yaml:20:3: condition.gravty: unknown key; did you mean \"gravity\"? (valid keys: altitude, "
+              "speed, mach, isa_offset, gravity, atmosphere)");
+}
+
+TEST(StabilityDerivativesErrors, MissingKey) {
+    EXPECT_EQ(ErrorOf(Replace(kDerivatives, "  Cm_q: -23.92\n", "")),
+              "mirage.yaml:3:3: stability_derivatives: missing required key \"Cm_q\" (a lift-curve slope such as "
+              "\"0.0384615 /deg\" or \"2.20368 /rad\")");
+    EXPECT_EQ(ErrorOf(Replace(kDerivatives, "  density: 0.0005909 slug/ft^3\n", "")),
+              "mirage.yaml:3:3: stability_derivatives: missing required key \"density\" (a density such as "
+              "\"1.225 kg/m^3\")");
+}
+
+TEST(StabilityDerivativesErrors, SingularMPrimeNamesCzAlphaDotAndTwoMu) {
+    // 2mu = 4m/(rho S c) = 4 (636636/32.2)/(0.0005909 5500 27.31) = 891.03945... (any consistent units).
+    EXPECT_EQ(ErrorOf(Replace(kDerivatives, "Cz_alpha_dot: 5.896", "Cz_alpha_dot: 891.03945137791391")),
+              "mirage.yaml:14:17: stability_derivatives.Cz_alpha_dot: Cz_alpha_dot = 891.039 equals 2mu = "
+              "4m/(rho S c) = 891.039: m' = m - Z_wdot = 0 and the equations do not determine w_dot");
+    EXPECT_EQ(ErrorOf(Replace(kDerivatives, "density: 0.0005909 slug/ft^3", "density: 0.0005909 slug")),
+              "mirage.yaml:8:12: stability_derivatives.density: expected a density such as \"1.225 kg/m^3\", got "
+              "\"0.0005909 slug\" (slug is a mass unit)");
 }
 
 }  // namespace

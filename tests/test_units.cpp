@@ -111,6 +111,37 @@ TEST(Units, TemperatureAccelerationAndTime) {
     EXPECT_DOUBLE_EQ(Si("2 h", Dimension::time), 7200.0);
 }
 
+TEST(Units, FullModelUnitsConvertExactly) {
+    // slug = lbf s^2/ft = 0.45359237 * 9.80665 / 0.3048 kg.
+    EXPECT_DOUBLE_EQ(Si("1 slug", Dimension::mass), 14.59390293720636);
+    EXPECT_DOUBLE_EQ(Si("32.17404855643045 lb", Dimension::mass), Si("1 slug", Dimension::mass));  // g0 in ft/s^2
+    EXPECT_DOUBLE_EQ(Si("32.2 ft/s^2", Dimension::acceleration), 32.2 * 0.3048);
+    EXPECT_DOUBLE_EQ(Si("9.72e6 kg m^2", Dimension::moment_of_inertia), 9.72e6);
+    EXPECT_DOUBLE_EQ(Si("1 slug ft^2", Dimension::moment_of_inertia), 14.59390293720636 * 0.3048 * 0.3048);
+    EXPECT_DOUBLE_EQ(Si("3000 slug ft^2", Dimension::moment_of_inertia), 4067.4538449942);
+    EXPECT_DOUBLE_EQ(Si("1.225 kg/m^3", Dimension::density), 1.225);
+    EXPECT_DOUBLE_EQ(Si("1 slug/ft^3", Dimension::density), 14.59390293720636 / (0.3048 * 0.3048 * 0.3048));
+    EXPECT_NEAR(Si("0.0023769 slug/ft^3", Dimension::density), 1.225, 1e-4);  // sea level
+}
+
+TEST(Units, FullModelUnitsOfTheWrongKindAreNamed) {
+    EXPECT_EQ(ErrorOf("3000 slug", Dimension::moment_of_inertia),
+              "expected a moment of inertia such as \"9.72e6 kg m^2\" or \"3000 slug ft^2\", got \"3000 slug\" "
+              "(slug is a mass unit)");
+    EXPECT_EQ(ErrorOf("1.225 kg/m^2", Dimension::density),
+              "expected a density such as \"1.225 kg/m^3\", got \"1.225 kg/m^2\" (unknown unit \"kg/m^2\"; use "
+              "kg/m^3 or slug/ft^3)");
+    EXPECT_EQ(ErrorOf("1 kg m^2", Dimension::mass),
+              "expected a mass such as \"7400 kg\", got \"1 kg m^2\" (kg m^2 is a moment-of-inertia unit)");
+    EXPECT_EQ(ErrorOf("1 slug/ft^3", Dimension::dimensionless),
+              "expected a number, got \"1 slug/ft^3\" (slug/ft^3 is a density unit; a number takes no unit)");
+    // slug is accepted but not listed, so the mass list of messages is the one it always was.
+    EXPECT_EQ(ErrorOf("7400 kgs", Dimension::mass),
+              "expected a mass such as \"7400 kg\", got \"7400 kgs\" (unknown unit \"kgs\"; use kg, t or lb)");
+    EXPECT_EQ(ErrorOf("1 ft/s", Dimension::acceleration),
+              "expected an acceleration such as \"9.80665 m/s^2\", got \"1 ft/s\" (ft/s is a speed unit)");
+}
+
 TEST(Units, SpacingIsFlexible) {
     EXPECT_DOUBLE_EQ(Si("200m/s", Dimension::speed), 200.0);
     EXPECT_DOUBLE_EQ(Si("  200   m/s  ", Dimension::speed), 200.0);

@@ -46,6 +46,10 @@ int run_analyze(const AnalyzeOptions& o, Streams s) {
     std::vector<io::Override> overrides;
     for (const std::string& a : o.overrides) overrides.push_back({a});
     const Case c = io::load_case(sources, overrides);
+    if (c.stability_derivatives) {  // until the full-model output renders etkin_analysis
+        s.out << "stability_derivatives: analysed by the full-model output (not yet rendered)\n";
+        return exit_ok;
+    }
     const Analysis an = analyze(c);
 
     write_rendered({[&] { return io::analysis_text(c, an); },

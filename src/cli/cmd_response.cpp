@@ -52,6 +52,10 @@ LoadedCase load_and_analyze(const std::vector<std::string>& files, const std::ve
     std::vector<io::Override> overrides;
     for (const std::string& a : overrides_text) overrides.push_back({a});
     LoadedCase loaded{io::load_case(sources, overrides), {}};
+    if (loaded.c.stability_derivatives) {
+        throw io::InputError({files_label(files), 0, 0}, "stability_derivatives",
+                             "time histories need aircraft and condition, or linear_model");
+    }
     loaded.analysis = analyze(loaded.c);
     return loaded;
 }

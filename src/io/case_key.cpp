@@ -68,6 +68,9 @@ CaseKey compile_key(const Case& base, std::string_view key_path, const Location&
         const std::vector<std::string_view> keys =
             aircraft ? aircraft_keys() : condition_keys();
         expect_mapping(0, keys);
+        if (base.stability_derivatives) {
+            fail(at(0), path_to(0), "the case is given as stability_derivatives: vary one of its keys");
+        }
         if (aircraft ? !base.aircraft : !base.condition) {
             fail(at(0), path_to(0), fmt::format("the case is given as a linear_model ({})", either_form));
         }
@@ -93,6 +96,20 @@ CaseKey compile_key(const Case& base, std::string_view key_path, const Location&
                 key.dimension_ = engine_fields()[*exponent].dimension;
                 key.range_check_ = engine_fields()[*exponent].check;
             }
+        } else if (const std::optional<std::size_t> pitch = aircraft ? field_index(pitch_fields(), name) : std::nullopt) {
+            expect_value(1);
+            if (!base.aircraft->pitch) {
+                fail(at(1), path_to(1),
+                     "the aircraft has no pitch data: give chord, pitch_inertia, Cm_alpha and Cm_q to vary its "
+                     "pitch keys");
+            }
+            if (name == "Cm0" && !base.aircraft->pitch->Cm_delta) {
+                fail(at(1), path_to(1), "needs \"Cm_delta\": the aircraft's moment is taken as trimmed");
+            }
+            key.target_ = CaseKey::Target::pitch;
+            key.field_ = *pitch;
+            key.dimension_ = pitch_fields()[*pitch].dimension;
+            key.range_check_ = pitch_fields()[*pitch].check;
         } else if (!aircraft && name == keys::atmosphere) {
             expect_value(1);
             key.target_ = CaseKey::Target::atmosphere;
@@ -114,6 +131,9 @@ CaseKey compile_key(const Case& base, std::string_view key_path, const Location&
     } else if (top == keys::linear_model) {
         const std::vector<std::string_view> keys = linear_model_keys();
         expect_mapping(0, keys);
+        if (base.stability_derivatives) {
+            fail(at(0), path_to(0), "the case is given as stability_derivatives: vary one of its keys");
+        }
         if (!base.linear_model) {
             fail(at(0), path_to(0), fmt::format("the case is given as aircraft and condition ({})", either_form));
         }
@@ -124,6 +144,19 @@ CaseKey compile_key(const Case& base, std::string_view key_path, const Location&
         key.field_ = *index;
         key.dimension_ = linear_model_fields()[*index].dimension;
         key.range_check_ = linear_model_fields()[*index].check;
+    } else if (top == keys::stability_derivatives) {
+        const std::vector<std::string_view> keys = stability_derivative_keys();
+        expect_mapping(0, keys);
+        if (!base.stability_derivatives) {
+            fail(at(0), path_to(0), "the case is not given as stability_derivatives");
+        }
+        const std::optional<std::size_t> index = field_index(stability_derivative_fields(), parts[1].first);
+        if (!index) unknown(1, keys);
+        expect_value(1);
+        key.target_ = CaseKey::Target::stability_derivatives;
+        key.field_ = *index;
+        key.dimension_ = stability_derivative_fields()[*index].dimension;
+        key.range_check_ = stability_derivative_fields()[*index].check;
     } else if (top == keys::perturbations) {
         fail(at(0), path_to(0), "cannot be varied: a sweep's columns do not depend on the free response");
     } else {
@@ -140,7 +173,9 @@ CaseKey::Kind CaseKey::kind() const {
         case Target::aircraft:
         case Target::engine_exponent:
         case Target::condition:
-        case Target::linear_model: return Kind::quantity;
+        case Target::linear_model:
+        case Target::pitch:
+        case Target::stability_derivatives: return Kind::quantity;
     }
     return Kind::quantity;
 }
@@ -168,7 +203,9 @@ CaseValue CaseKey::parse(std::string_view yaml_text, const Location& where) cons
         case Target::aircraft:
         case Target::engine_exponent:
         case Target::condition:
-        case Target::linear_model: value.number = read_quantity(node, path_, *dimension_, range_check_); break;
+        case Target::linear_model:
+        case Target::pitch:
+        case Target::stability_derivatives: value.number = read_quantity(node, path_, *dimension_, range_check_); break;
     }
     return value;
 }
@@ -191,7 +228,9 @@ void CaseKey::set(Case& c, const CaseValue& value) const {
         case Target::aircraft:
         case Target::engine_exponent:
         case Target::condition:
-        case Target::linear_model: set(c, value.number); return;
+        case Target::linear_model:
+        case Target::pitch:
+        case Target::stability_derivatives: set(c, value.number); return;
     }
 }
 
@@ -204,6 +243,10 @@ void CaseKey::set(Case& c, double value_si) const {
             if (has_alternative_) std::visit(DropAlternative{*c.condition}, condition_fields()[alternative_].member);
             return;
         case Target::linear_model: set_field(linear_model_fields(), field_, *c.linear_model, value_si); return;
+        case Target::pitch: set_field(pitch_fields(), field_, *c.aircraft->pitch, value_si); return;
+        case Target::stability_derivatives:
+            set_field(stability_derivative_fields(), field_, *c.stability_derivatives, value_si);
+            return;
         case Target::name:
         case Target::engine:
         case Target::atmosphere: return;

@@ -52,7 +52,17 @@ public:
 
 private:
     friend CaseKey compile_key(const Case& base, std::string_view key_path, const Location& where);
-    enum class Target { name, aircraft, engine, engine_exponent, condition, atmosphere, linear_model };
+    enum class Target {
+        name,
+        aircraft,
+        engine,
+        engine_exponent,
+        condition,
+        atmosphere,
+        linear_model,
+        pitch,
+        stability_derivatives
+    };
     std::string path_;
     Target target_ = Target::name;
     std::size_t field_ = 0;        // the key's index in the schema's fields of its mapping

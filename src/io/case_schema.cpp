@@ -11,6 +11,8 @@
 #include "core/atmosphere.hpp"
 #include "core/constants.hpp"
 #include "core/engine.hpp"
+#include "core/etkin.hpp"
+#include "core/full_model.hpp"
 
 namespace phugoid::io {
 
@@ -83,6 +85,9 @@ std::string_view plausible_model_speed(double v) {
 }
 std::string_view non_negative(double v) {
     return v >= 0.0 ? "" : "must be >= 0";
+}
+std::string_view nonzero(double v) {
+    return v != 0.0 ? "" : "must be nonzero; leave it out for a moment taken as trimmed";
 }
 std::string_view within_right_angle(double v_rad) {
     return std::abs(v_rad) < 90.0 * constants::deg_rad ? "" : "must be strictly between -90 deg and 90 deg";
@@ -163,6 +168,50 @@ const std::array linear_model_table{
     Field<LinearModelInput>{"gravity", D::acceleration, P::optional, positive, &LinearModelInput::gravity_mps2},
 };
 
+// The full model's keys in `aircraft` (docs/model.md, full model: input). Trailing comments: the
+// meaning; the default.
+const std::array pitch_table{
+    Field<PitchData>{"chord", D::length, P::optional, positive, &PitchData::chord_m},  // mean aerodynamic chord; required with pitch data
+    Field<PitchData>{"pitch_inertia", D::moment_of_inertia, P::optional, positive, &PitchData::pitch_inertia_kg_m2},  // I_y about the CG; required with pitch data
+    Field<PitchData>{"Cm_alpha", D::per_angle, P::optional, any_value, &PitchData::Cm_alpha},  // dC_m/dalpha, bare = per rad; required with pitch data
+    Field<PitchData>{"Cm_q", D::per_angle, P::optional, any_value, &PitchData::Cm_q},  // dC_m/dq_hat, q_hat = q c/(2V); required with pitch data
+    Field<PitchData>{"Cm0", D::dimensionless, P::optional, any_value, &PitchData::Cm0},  // C_m at alpha = 0, delta_e = 0 (needs Cm_delta); 0
+    Field<PitchData>{"Cm_alpha_dot", D::per_angle, P::optional, any_value, &PitchData::Cm_alpha_dot},  // dC_m/dalpha_dot_hat; 0
+    Field<PitchData>{"CL_q", D::per_angle, P::optional, any_value, &PitchData::CL_q},  // dC_L/dq_hat; 0
+    Field<PitchData>{"CL_alpha_dot", D::per_angle, P::optional, any_value, &PitchData::CL_alpha_dot},  // dC_L/dalpha_dot_hat; 0
+    Field<PitchData>{"CL_delta", D::per_angle, P::optional, any_value, &PitchData::CL_delta},  // dC_L/ddelta_e; 0
+    Field<PitchData>{"Cm_delta", D::per_angle, P::optional, nonzero, &PitchData::Cm_delta},  // dC_m/ddelta_e; absent: moment taken as trimmed
+    Field<PitchData>{"CL_M", D::dimensionless, P::optional, any_value, &PitchData::CL_M},  // dC_L/dM at the trim Mach; 0
+    Field<PitchData>{"CD_M", D::dimensionless, P::optional, any_value, &PitchData::CD_M},  // dC_D/dM at the trim Mach; 0
+    Field<PitchData>{"Cm_M", D::dimensionless, P::optional, any_value, &PitchData::Cm_M},  // dC_m/dM at the trim Mach; 0
+};
+// The keys that enable the full model, all four together.
+constexpr std::array<std::string_view, 4> pitch_enabling_keys{"chord", "pitch_inertia", "Cm_alpha", "Cm_q"};
+
+// Etkin & Reid's nondimensional stability-axis derivatives (docs/model.md, Etkin & Reid form);
+// `_u` per du/u0, `_q` and `_alpha_dot` per rad of q_hat, alpha_dot_hat. Trailing comments: the
+// meaning; the default.
+using SD = StabilityDerivatives;
+const std::array stability_derivative_table{
+    Field<SD>{"mass", D::mass, P::required, positive, &SD::mass_kg},  // mass m; required
+    Field<SD>{"wing_area", D::area, P::required, positive, &SD::wing_area_m2},  // reference area S; required
+    Field<SD>{"chord", D::length, P::required, positive, &SD::chord_m},  // mean aerodynamic chord; required
+    Field<SD>{"pitch_inertia", D::moment_of_inertia, P::required, positive, &SD::pitch_inertia_kg_m2},  // I_y; required
+    Field<SD>{"speed", D::speed, P::required, positive, &SD::speed_mps},  // reference speed u0; required
+    Field<SD>{"density", D::density, P::required, positive, &SD::density_kg_m3},  // air density rho; required
+    Field<SD>{"theta0", D::angle, P::optional, within_right_angle, &SD::theta0_rad},  // reference pitch attitude; 0
+    Field<SD>{"Cx_u", D::dimensionless, P::required, any_value, &SD::Cx_u},  // dC_x/du_hat; required
+    Field<SD>{"Cx_alpha", D::per_angle, P::required, any_value, &SD::Cx_alpha},  // dC_x/dalpha; required
+    Field<SD>{"Cz_u", D::dimensionless, P::required, any_value, &SD::Cz_u},  // dC_z/du_hat; required
+    Field<SD>{"Cz_alpha", D::per_angle, P::required, any_value, &SD::Cz_alpha},  // dC_z/dalpha; required
+    Field<SD>{"Cz_q", D::per_angle, P::required, any_value, &SD::Cz_q},  // dC_z/dq_hat; required
+    Field<SD>{"Cz_alpha_dot", D::per_angle, P::required, any_value, &SD::Cz_alpha_dot},  // dC_z/dalpha_dot_hat; required
+    Field<SD>{"Cm_u", D::dimensionless, P::required, any_value, &SD::Cm_u},  // dC_m/du_hat; required
+    Field<SD>{"Cm_alpha", D::per_angle, P::required, any_value, &SD::Cm_alpha},  // dC_m/dalpha; required
+    Field<SD>{"Cm_q", D::per_angle, P::required, any_value, &SD::Cm_q},  // dC_m/dq_hat; required
+    Field<SD>{"Cm_alpha_dot", D::per_angle, P::required, any_value, &SD::Cm_alpha_dot},  // dC_m/dalpha_dot_hat; required
+};
+
 const std::array perturbation_table{
     Field<Perturbation>{"dV", D::speed, P::optional, any_value, &Perturbation::dV_mps},
     Field<Perturbation>{"dV_hat", D::dimensionless, P::optional, any_value, &Perturbation::dV_hat},
@@ -190,12 +239,21 @@ std::span<const Field<Condition>> condition_fields() {
 std::span<const Field<LinearModelInput>> linear_model_fields() {
     return linear_model_table;
 }
+std::span<const Field<PitchData>> pitch_fields() {
+    return pitch_table;
+}
+std::span<const Field<StabilityDerivatives>> stability_derivative_fields() {
+    return stability_derivative_table;
+}
 
 std::vector<std::string_view> top_level_keys() {
-    return {keys::name, keys::aircraft, keys::condition, keys::perturbations, keys::linear_model};
+    return {keys::name, keys::aircraft, keys::condition, keys::perturbations, keys::linear_model,
+            keys::stability_derivatives};
 }
 std::vector<std::string_view> aircraft_keys() {
-    return keys_of(aircraft_table, {keys::engine});
+    std::vector<std::string_view> keys = keys_of(aircraft_table, {keys::engine});
+    for (const Field<PitchData>& f : pitch_table) keys.push_back(f.key);
+    return keys;
 }
 std::vector<std::string_view> engine_keys() {
     return keys_of(engine_table);
@@ -205,6 +263,9 @@ std::vector<std::string_view> condition_keys() {
 }
 std::vector<std::string_view> linear_model_keys() {
     return keys_of(linear_model_table);
+}
+std::vector<std::string_view> stability_derivative_keys() {
+    return keys_of(stability_derivative_table);
 }
 
 std::optional<std::string_view> alternative_to(std::string_view key) {
@@ -269,6 +330,8 @@ std::string required_aircraft_keys() {
     return list(required);
 }
 
+std::optional<PitchData> read_pitch(const MapView& map, const Node& node);
+
 Aircraft read_aircraft(const Node& node, const std::string& path) {
     const MapView map(node, path, aircraft_keys());
     Aircraft aircraft;
@@ -276,7 +339,46 @@ Aircraft read_aircraft(const Node& node, const std::string& path) {
     const Node* engine = map.find(keys::engine);
     if (engine == nullptr) map.missing(keys::engine, engine_description);
     aircraft.engine = read_engine(*engine, map.path_of(keys::engine));
+    aircraft.pitch = read_pitch(map, node);
     return aircraft;
+}
+
+// The pitch data of an aircraft mapping: none without pitch keys; else all four enabling keys.
+std::optional<PitchData> read_pitch(const MapView& map, const Node& node) {
+    const auto first = std::find_if(node.entries.begin(), node.entries.end(), [](const Entry& e) {
+        return field_index(std::span<const Field<PitchData>>(pitch_table), e.key).has_value();
+    });
+    if (first == node.entries.end()) return std::nullopt;
+    std::vector<std::string_view> absent;
+    for (const std::string_view key : pitch_enabling_keys) {
+        if (map.entry(key) == nullptr) absent.push_back(key);
+    }
+    if (!absent.empty()) {
+        fail(first->key_where, map.path_of(first->key),
+             fmt::format("pitch data needs chord, pitch_inertia, Cm_alpha and Cm_q together (the full model); "
+                         "missing {}",
+                         list(absent)));
+    }
+    PitchData pitch;
+    read_fields(map, pitch_table, pitch);
+    if (const Entry* cm0 = map.entry("Cm0"); cm0 != nullptr && !pitch.Cm_delta) {
+        fail(cm0->key_where, map.path_of("Cm0"),
+             "needs \"Cm_delta\": without an elevator derivative the moment is taken as trimmed and nothing trims "
+             "Cm0");
+    }
+    return pitch;
+}
+
+// det E = 1 + CL_alpha_dot/(2 mu) must not vanish at the case's density.
+void check_descriptor(const Aircraft& aircraft, const Condition& condition, const Node& aircraft_node) {
+    if (!aircraft.pitch) return;
+    const double two_mu_e = two_mu(aircraft, *aircraft.pitch, atmosphere_at(condition).density_kg_m3);
+    if (std::abs(1.0 + aircraft.pitch->CL_alpha_dot / two_mu_e) >= singular_descriptor_tolerance) return;
+    const MapView map(aircraft_node, std::string(keys::aircraft), aircraft_keys());
+    fail(map.entry("CL_alpha_dot")->value.where, "aircraft.CL_alpha_dot",
+         fmt::format("CL_alpha_dot = {:.6g} equals -2mu = -4m/(rho S c) = {:.6g} at the condition's density: the "
+                     "descriptor matrix E is singular (the pitch equations do not determine alpha_dot)",
+                     aircraft.pitch->CL_alpha_dot, -two_mu_e));
 }
 
 Condition read_condition(const Node& node, const std::string& path) {
@@ -298,6 +400,33 @@ LinearModelInput read_linear_model(const Node& node, const std::string& path) {
     LinearModelInput model;
     read_fields(MapView(node, path, linear_model_keys()), linear_model_table, model);
     return model;
+}
+
+// Etkin & Reid's derivatives, with the gravity of `condition` (its only key allowed beside them).
+StabilityDerivatives read_stability_derivatives(const Node& node, const Node* condition) {
+    const MapView map(node, std::string(keys::stability_derivatives), stability_derivative_keys());
+    StabilityDerivatives d;
+    read_fields(map, stability_derivative_table, d);
+    if (condition != nullptr) {
+        const MapView gravity_only(*condition, "condition", condition_keys());
+        for (const Entry& e : condition->entries) {
+            if (e.key == "gravity") continue;
+            fail(e.key_where, gravity_only.path_of(e.key),
+                 "not with stability_derivatives, which give the reference condition (speed, density); only "
+                 "condition.gravity may be given");
+        }
+        if (const Node* g = gravity_only.find("gravity")) {
+            d.gravity_mps2 = read_quantity(*g, "condition.gravity", D::acceleration, positive);
+        }
+    }
+    const EtkinDimensional e = etkin_dimensional(d);
+    if (!(std::abs(e.m_prime) >= 1e-12 * d.mass_kg)) {
+        fail(map.entry("Cz_alpha_dot")->value.where, map.path_of("Cz_alpha_dot"),
+             fmt::format("Cz_alpha_dot = {:.6g} equals 2mu = 4m/(rho S c) = {:.6g}: m' = m - Z_wdot = 0 and the "
+                         "equations do not determine w_dot",
+                         d.Cz_alpha_dot, 2.0 * e.mu));
+    }
+    return d;
 }
 
 std::vector<Perturbation> read_perturbations(const Node& node, const std::string& path) {
@@ -329,7 +458,16 @@ Case to_case(const Node& root, std::string default_name) {
     const Node* aircraft = top.find(keys::aircraft);
     const Node* condition = top.find(keys::condition);
     const Node* linear_model = top.find(keys::linear_model);
-    if (linear_model != nullptr) {
+    if (const Entry* derivatives = top.entry(keys::stability_derivatives)) {
+        for (const std::string_view other : {keys::aircraft, keys::linear_model}) {
+            const Entry* e = top.entry(other);
+            if (e == nullptr) continue;
+            fail(derivatives->key_where, std::string(keys::stability_derivatives),
+                 fmt::format("give either `stability_derivatives` or `{}`, not both (`{}` is given at {})", other,
+                             other, describe_location(e->key_where, derivatives->key_where)));
+        }
+        result.stability_derivatives = read_stability_derivatives(derivatives->value, condition);
+    } else if (linear_model != nullptr) {
         if (aircraft != nullptr || condition != nullptr) {
             fail(root.where, "", std::string(either_form));
         }
@@ -342,6 +480,7 @@ Case to_case(const Node& root, std::string default_name) {
         if (condition == nullptr) top.missing(keys::condition, "the flight condition: altitude, and speed or mach");
         result.aircraft = read_aircraft(*aircraft, "aircraft");
         result.condition = read_condition(*condition, "condition");
+        check_descriptor(*result.aircraft, *result.condition, *aircraft);
     }
     if (const Node* perturbations = top.find(keys::perturbations)) {
         result.perturbations = read_perturbations(*perturbations, "perturbations");

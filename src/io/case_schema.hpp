@@ -39,6 +39,7 @@ inline constexpr std::string_view aircraft = "aircraft";
 inline constexpr std::string_view condition = "condition";
 inline constexpr std::string_view perturbations = "perturbations";
 inline constexpr std::string_view linear_model = "linear_model";
+inline constexpr std::string_view stability_derivatives = "stability_derivatives";
 inline constexpr std::string_view engine = "engine";          // in aircraft
 inline constexpr std::string_view atmosphere = "atmosphere";  // in condition
 }  // namespace keys
@@ -48,13 +49,17 @@ std::span<const Field<Aircraft>> aircraft_fields();
 std::span<const Field<Engine>> engine_fields();  // aircraft.engine given as {n_V: ..., n_rho: ...}
 std::span<const Field<Condition>> condition_fields();
 std::span<const Field<LinearModelInput>> linear_model_fields();
+// The pitch keys of `aircraft` (the full model), and Etkin & Reid's stability derivatives.
+std::span<const Field<PitchData>> pitch_fields();
+std::span<const Field<StabilityDerivatives>> stability_derivative_fields();
 
 // Every valid key of each mapping, in the order messages list them.
 std::vector<std::string_view> top_level_keys();
-std::vector<std::string_view> aircraft_keys();
+std::vector<std::string_view> aircraft_keys();  // with the pitch keys
 std::vector<std::string_view> engine_keys();
 std::vector<std::string_view> condition_keys();
 std::vector<std::string_view> linear_model_keys();
+std::vector<std::string_view> stability_derivative_keys();
 
 template <class T>
 std::optional<std::size_t> field_index(std::span<const Field<T>> fields, std::string_view key) {

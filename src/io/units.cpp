@@ -25,6 +25,8 @@ struct Unit {
 };
 
 constexpr double ft2_m2 = c::ft_m * c::ft_m;
+// The slug is the mass a pound-force accelerates at 1 ft/s^2: lbf s^2/ft = 14.59390293720636 kg.
+constexpr double slug_kg = c::lbf_N / c::ft_m;
 
 // Exact factors (constants.hpp); a per-angle unit converts to per rad, so /deg multiplies by 180/pi.
 constexpr std::array units{
@@ -60,6 +62,14 @@ constexpr std::array units{
     Unit{"s", Dimension::time, 1.0, true},
     Unit{"min", Dimension::time, 60.0, true},
     Unit{"h", Dimension::time, 3600.0, true},
+    // The full model's units (pitch data, stability derivatives); slug is unlisted so that the mass
+    // list of messages stays "kg, t or lb".
+    Unit{"slug", Dimension::mass, slug_kg, false},
+    Unit{"ft/s^2", Dimension::acceleration, c::ft_m, true},
+    Unit{"kg m^2", Dimension::moment_of_inertia, 1.0, true},
+    Unit{"slug ft^2", Dimension::moment_of_inertia, slug_kg * ft2_m2, true},
+    Unit{"kg/m^3", Dimension::density, 1.0, true},
+    Unit{"slug/ft^3", Dimension::density, slug_kg / (ft2_m2 * c::ft_m), true},
 };
 
 const Unit* find_unit(std::string_view symbol) {
@@ -87,6 +97,9 @@ constexpr std::array dimension_texts{
                   "a lift-curve slope such as \"0.0384615 /deg\" or \"2.20368 /rad\""},
     DimensionText{Dimension::acceleration, "acceleration", "an acceleration such as \"9.80665 m/s^2\""},
     DimensionText{Dimension::time, "time", "a time such as \"20 min\""},
+    DimensionText{Dimension::moment_of_inertia, "moment-of-inertia",
+                  "a moment of inertia such as \"9.72e6 kg m^2\" or \"3000 slug ft^2\""},
+    DimensionText{Dimension::density, "density", "a density such as \"1.225 kg/m^3\""},
     DimensionText{Dimension::dimensionless, "dimensionless", "a number"},
 };
 

@@ -10,14 +10,16 @@ namespace phugoid::io {
 enum class Dimension {
     length,        // m, km, ft
     speed,         // m/s, km/h, kt, mph, ft/s
-    mass,          // kg, t, lb
+    mass,          // kg, t, lb, slug
     area,          // m^2, ft^2
     force,         // N, kN, lbf
     angle,         // deg, rad
     temperature,   // K (a temperature difference for isa_offset)
     per_angle,     // /deg, /rad
-    acceleration,  // m/s^2
+    acceleration,  // m/s^2, ft/s^2
     time,          // s, min, h
+    moment_of_inertia,  // kg m^2, slug ft^2
+    density,            // kg/m^3, slug/ft^3
     dimensionless,
 };
 

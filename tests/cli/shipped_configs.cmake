@@ -9,6 +9,12 @@ phugoid_cli_test(config.aircraft_plus_trim 0 "15591.18" analyze configs/mirage-i
 phugoid_cli_test(config.set_override 0 "Mirage III,12000," analyze configs/mirage-iii.yaml --set "condition.altitude=12 km" --format csv)
 phugoid_cli_test(config.json 0 "\"kind\": \"oscillatory\"" analyze configs/mirage-iii.yaml --format json)
 phugoid_cli_test(config.responses_csv 0 "Airbus (linear model),1,H_m,32.75" analyze configs/airbus-linear.yaml --format csv --table responses)
+# The full model's configs (their values are checked in tests/test_published_configs.cpp).
+phugoid_cli_test(config.navion 0 "Navion" analyze configs/navion.yaml --format csv)
+phugoid_cli_test(config.navion_nelson 0 "Navion (Nelson's simplifications)" analyze configs/navion-nelson.yaml --format csv)
+phugoid_cli_test(config.boeing_747_approach 0 "Boeing 747, power approach" analyze configs/boeing-747-approach.yaml --format csv)
+phugoid_cli_test(config.boeing_747_etkin 0 "stability_derivatives" analyze configs/boeing-747-etkin.yaml)
+phugoid_cli_test(config.airbus 0 "Airbus (notes, with pitch data)" analyze configs/airbus.yaml --format csv)
 phugoid_cli_test(atmosphere.csv 0 "11000,216.65,22632.0" atmosphere --from 0 --to "20 km" --step "1 km" --format csv)
 phugoid_cli_test(version 0 "built with Eigen" --version)
 phugoid_cli_test(help 0 "Exit status" analyze --help)

@@ -25,8 +25,10 @@ bool finite(double x) { return std::isfinite(x); }
 
 // What the loader promises about a case it accepted (the ranges documented in the README).
 void check_case(const Case& c) {
-    check(c.linear_model.has_value() != (c.aircraft.has_value() && c.condition.has_value()),
-          "exactly one of linear_model and aircraft+condition");
+    check(int{c.linear_model.has_value()} + int{c.aircraft.has_value() && c.condition.has_value()} +
+                  int{c.stability_derivatives.has_value()} ==
+              1,
+          "exactly one of linear_model, aircraft+condition and stability_derivatives");
     if (c.aircraft) {
         const Aircraft& a = *c.aircraft;
         check(finite(a.mass_kg) && a.mass_kg > 0.0, "mass > 0");
