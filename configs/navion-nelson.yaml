@@ -28,3 +28,5 @@ condition:
   altitude: 0 m
   speed: 176 ft/s
   atmosphere: constant_density
+perturbations:
+  - {dV: 2 ft/s}
