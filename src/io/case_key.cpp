@@ -96,7 +96,7 @@ CaseKey compile_key(const Case& base, std::string_view key_path, const Location&
                 key.dimension_ = engine_fields()[*exponent].dimension;
                 key.range_check_ = engine_fields()[*exponent].check;
             }
-        } else if (const std::optional<std::size_t> pitch = aircraft ? field_index(pitch_fields(), name) : std::nullopt) {
+        } else if (const auto pitch = aircraft ? field_index(pitch_fields(), name) : std::nullopt) {
             expect_value(1);
             if (!base.aircraft->pitch) {
                 fail(at(1), path_to(1),

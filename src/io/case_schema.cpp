@@ -168,22 +168,23 @@ const std::array linear_model_table{
     Field<LinearModelInput>{"gravity", D::acceleration, P::optional, positive, &LinearModelInput::gravity_mps2},
 };
 
-// The full model's keys in `aircraft` (docs/model.md, full model: input). Trailing comments: the
-// meaning; the default.
+// The full model's keys in `aircraft` (docs/model.md, full model: input); chord, pitch_inertia,
+// Cm_alpha and Cm_q are required together (read_pitch). Trailing comments: the meaning; the default.
+using PD = PitchData;
 const std::array pitch_table{
-    Field<PitchData>{"chord", D::length, P::optional, positive, &PitchData::chord_m},  // mean aerodynamic chord; required with pitch data
-    Field<PitchData>{"pitch_inertia", D::moment_of_inertia, P::optional, positive, &PitchData::pitch_inertia_kg_m2},  // I_y about the CG; required with pitch data
-    Field<PitchData>{"Cm_alpha", D::per_angle, P::optional, any_value, &PitchData::Cm_alpha},  // dC_m/dalpha, bare = per rad; required with pitch data
-    Field<PitchData>{"Cm_q", D::per_angle, P::optional, any_value, &PitchData::Cm_q},  // dC_m/dq_hat, q_hat = q c/(2V); required with pitch data
-    Field<PitchData>{"Cm0", D::dimensionless, P::optional, any_value, &PitchData::Cm0},  // C_m at alpha = 0, delta_e = 0 (needs Cm_delta); 0
-    Field<PitchData>{"Cm_alpha_dot", D::per_angle, P::optional, any_value, &PitchData::Cm_alpha_dot},  // dC_m/dalpha_dot_hat; 0
-    Field<PitchData>{"CL_q", D::per_angle, P::optional, any_value, &PitchData::CL_q},  // dC_L/dq_hat; 0
-    Field<PitchData>{"CL_alpha_dot", D::per_angle, P::optional, any_value, &PitchData::CL_alpha_dot},  // dC_L/dalpha_dot_hat; 0
-    Field<PitchData>{"CL_delta", D::per_angle, P::optional, any_value, &PitchData::CL_delta},  // dC_L/ddelta_e; 0
-    Field<PitchData>{"Cm_delta", D::per_angle, P::optional, nonzero, &PitchData::Cm_delta},  // dC_m/ddelta_e; absent: moment taken as trimmed
-    Field<PitchData>{"CL_M", D::dimensionless, P::optional, any_value, &PitchData::CL_M},  // dC_L/dM at the trim Mach; 0
-    Field<PitchData>{"CD_M", D::dimensionless, P::optional, any_value, &PitchData::CD_M},  // dC_D/dM at the trim Mach; 0
-    Field<PitchData>{"Cm_M", D::dimensionless, P::optional, any_value, &PitchData::Cm_M},  // dC_m/dM at the trim Mach; 0
+    Field<PD>{"chord", D::length, P::optional, positive, &PD::chord_m},  // mean aerodynamic chord; -
+    Field<PD>{"pitch_inertia", D::moment_of_inertia, P::optional, positive, &PD::pitch_inertia_kg_m2},  // I_y; -
+    Field<PD>{"Cm_alpha", D::per_angle, P::optional, any_value, &PD::Cm_alpha},  // dC_m/dalpha; -
+    Field<PD>{"Cm_q", D::per_angle, P::optional, any_value, &PD::Cm_q},  // dC_m/dq_hat, q_hat = q c/(2V); -
+    Field<PD>{"Cm0", D::dimensionless, P::optional, any_value, &PD::Cm0},  // C_m at alpha = delta_e = 0; 0
+    Field<PD>{"Cm_alpha_dot", D::per_angle, P::optional, any_value, &PD::Cm_alpha_dot},  // dC_m/dalpha_dot_hat; 0
+    Field<PD>{"CL_q", D::per_angle, P::optional, any_value, &PD::CL_q},  // dC_L/dq_hat; 0
+    Field<PD>{"CL_alpha_dot", D::per_angle, P::optional, any_value, &PD::CL_alpha_dot},  // dC_L/dalpha_dot_hat; 0
+    Field<PD>{"CL_delta", D::per_angle, P::optional, any_value, &PD::CL_delta},  // dC_L/ddelta_e; 0
+    Field<PD>{"Cm_delta", D::per_angle, P::optional, nonzero, &PD::Cm_delta},  // dC_m/ddelta_e; absent (trimmed)
+    Field<PD>{"CL_M", D::dimensionless, P::optional, any_value, &PD::CL_M},  // dC_L/dM at the trim Mach; 0
+    Field<PD>{"CD_M", D::dimensionless, P::optional, any_value, &PD::CD_M},  // dC_D/dM at the trim Mach; 0
+    Field<PD>{"Cm_M", D::dimensionless, P::optional, any_value, &PD::Cm_M},  // dC_m/dM at the trim Mach; 0
 };
 // The keys that enable the full model, all four together.
 constexpr std::array<std::string_view, 4> pitch_enabling_keys{"chord", "pitch_inertia", "Cm_alpha", "Cm_q"};
@@ -193,23 +194,23 @@ constexpr std::array<std::string_view, 4> pitch_enabling_keys{"chord", "pitch_in
 // meaning; the default.
 using SD = StabilityDerivatives;
 const std::array stability_derivative_table{
-    Field<SD>{"mass", D::mass, P::required, positive, &SD::mass_kg},  // mass m; required
-    Field<SD>{"wing_area", D::area, P::required, positive, &SD::wing_area_m2},  // reference area S; required
-    Field<SD>{"chord", D::length, P::required, positive, &SD::chord_m},  // mean aerodynamic chord; required
-    Field<SD>{"pitch_inertia", D::moment_of_inertia, P::required, positive, &SD::pitch_inertia_kg_m2},  // I_y; required
-    Field<SD>{"speed", D::speed, P::required, positive, &SD::speed_mps},  // reference speed u0; required
-    Field<SD>{"density", D::density, P::required, positive, &SD::density_kg_m3},  // air density rho; required
-    Field<SD>{"theta0", D::angle, P::optional, within_right_angle, &SD::theta0_rad},  // reference pitch attitude; 0
-    Field<SD>{"Cx_u", D::dimensionless, P::required, any_value, &SD::Cx_u},  // dC_x/du_hat; required
-    Field<SD>{"Cx_alpha", D::per_angle, P::required, any_value, &SD::Cx_alpha},  // dC_x/dalpha; required
-    Field<SD>{"Cz_u", D::dimensionless, P::required, any_value, &SD::Cz_u},  // dC_z/du_hat; required
-    Field<SD>{"Cz_alpha", D::per_angle, P::required, any_value, &SD::Cz_alpha},  // dC_z/dalpha; required
-    Field<SD>{"Cz_q", D::per_angle, P::required, any_value, &SD::Cz_q},  // dC_z/dq_hat; required
-    Field<SD>{"Cz_alpha_dot", D::per_angle, P::required, any_value, &SD::Cz_alpha_dot},  // dC_z/dalpha_dot_hat; required
-    Field<SD>{"Cm_u", D::dimensionless, P::required, any_value, &SD::Cm_u},  // dC_m/du_hat; required
-    Field<SD>{"Cm_alpha", D::per_angle, P::required, any_value, &SD::Cm_alpha},  // dC_m/dalpha; required
-    Field<SD>{"Cm_q", D::per_angle, P::required, any_value, &SD::Cm_q},  // dC_m/dq_hat; required
-    Field<SD>{"Cm_alpha_dot", D::per_angle, P::required, any_value, &SD::Cm_alpha_dot},  // dC_m/dalpha_dot_hat; required
+    Field<SD>{"mass", D::mass, P::required, positive, &SD::mass_kg},  // m; -
+    Field<SD>{"wing_area", D::area, P::required, positive, &SD::wing_area_m2},  // S; -
+    Field<SD>{"chord", D::length, P::required, positive, &SD::chord_m},  // mean aerodynamic chord; -
+    Field<SD>{"pitch_inertia", D::moment_of_inertia, P::required, positive, &SD::pitch_inertia_kg_m2},  // I_y; -
+    Field<SD>{"speed", D::speed, P::required, positive, &SD::speed_mps},  // reference speed u0; -
+    Field<SD>{"density", D::density, P::required, positive, &SD::density_kg_m3},  // rho; -
+    Field<SD>{"theta0", D::angle, P::optional, within_right_angle, &SD::theta0_rad},  // pitch attitude; 0
+    Field<SD>{"Cx_u", D::dimensionless, P::required, any_value, &SD::Cx_u},  // dC_x/du_hat; -
+    Field<SD>{"Cx_alpha", D::per_angle, P::required, any_value, &SD::Cx_alpha},  // dC_x/dalpha; -
+    Field<SD>{"Cz_u", D::dimensionless, P::required, any_value, &SD::Cz_u},  // dC_z/du_hat; -
+    Field<SD>{"Cz_alpha", D::per_angle, P::required, any_value, &SD::Cz_alpha},  // dC_z/dalpha; -
+    Field<SD>{"Cz_q", D::per_angle, P::required, any_value, &SD::Cz_q},  // dC_z/dq_hat; -
+    Field<SD>{"Cz_alpha_dot", D::per_angle, P::required, any_value, &SD::Cz_alpha_dot},  // dC_z/dalpha_dot_hat; -
+    Field<SD>{"Cm_u", D::dimensionless, P::required, any_value, &SD::Cm_u},  // dC_m/du_hat; -
+    Field<SD>{"Cm_alpha", D::per_angle, P::required, any_value, &SD::Cm_alpha},  // dC_m/dalpha; -
+    Field<SD>{"Cm_q", D::per_angle, P::required, any_value, &SD::Cm_q},  // dC_m/dq_hat; -
+    Field<SD>{"Cm_alpha_dot", D::per_angle, P::required, any_value, &SD::Cm_alpha_dot},  // dC_m/dalpha_dot_hat; -
 };
 
 const std::array perturbation_table{
