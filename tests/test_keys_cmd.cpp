@@ -70,14 +70,25 @@ TEST(KeysCommand, NamesAreTheKeysSetAndVaryTake) {
     const phugoid::Case mirage =
         phugoid::io::load_case({{config("mirage-iii.yaml")}}, {{"aircraft.engine={n_V: 0, n_rho: 1}"}});
     const phugoid::Case airbus = phugoid::io::load_case({{config("airbus-linear.yaml")}}, {});
+    const phugoid::Case navion = phugoid::io::load_case({{config("navion.yaml")}}, {});
+    const phugoid::Case etkin = phugoid::io::load_case({{config("boeing-747-etkin.yaml")}}, {});
+    const auto is_pitch_key = [](const std::string& name) {
+        for (const auto& f : phugoid::io::pitch_fields())
+            if (name == "aircraft." + std::string(f.key)) return true;
+        return false;
+    };
     for (const std::string& name : names) {
-        const phugoid::Case& base = name.rfind("linear_model.", 0) == 0 ? airbus : mirage;
+        const phugoid::Case& base = name.rfind("linear_model.", 0) == 0            ? airbus
+                                    : name.rfind("stability_derivatives.", 0) == 0 ? etkin
+                                    : is_pitch_key(name)                           ? navion
+                                                                                   : mirage;
         EXPECT_NO_THROW(phugoid::io::compile_key(base, name, {"--vary", 1, 1})) << name;
     }
     EXPECT_NE(std::find(names.begin(), names.end(), "aircraft.mass"), names.end());
     EXPECT_NE(std::find(names.begin(), names.end(), "condition.atmosphere"), names.end());
     EXPECT_EQ(std::find(names.begin(), names.end(), "perturbations[].dV"), names.end());
-    EXPECT_EQ(names.size(), 29u);  // 33 keys less the 4 of a perturbation
+    // 33 keys less the 4 of a perturbation, 13 pitch keys, 17 stability derivatives.
+    EXPECT_EQ(names.size(), 29u + 13u + 17u);
 }
 
 TEST(KeysCommand, CsvListsEveryKeyWithKindUnitDefaultAndMeaning) {

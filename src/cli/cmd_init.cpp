@@ -87,10 +87,16 @@ std::string template_text() {
         const std::size_t dot = k.path.find('.');
         const std::string head = dot == std::string::npos ? std::string() : k.path.substr(0, dot);
         const std::string key = dot == std::string::npos ? k.path : k.path.substr(k.path.rfind('.') + 1);
-        const bool linear = head == io::keys::linear_model;
+        const bool derivatives = head == "stability_derivatives";
+        const bool linear = head == io::keys::linear_model || derivatives;
         if (head != section) {
             section = head;
-            if (linear) {
+            if (derivatives) {
+                text +=
+                    "# Or, instead of all the above, Etkin & Reid's nondimensional stability derivatives (the full\n"
+                    "# model's 4-state form; condition.gravity is the only other key it takes):\n"
+                    "# stability_derivatives:\n";
+            } else if (linear) {
                 text +=
                     "# Instead of aircraft and condition, a case may give its linear model (the A matrix) directly:\n"
                     "# linear_model:\n";

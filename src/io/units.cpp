@@ -21,6 +21,8 @@ namespace c = phugoid::constants;
 using Unit = UnitSpelling;
 
 constexpr double ft2_m2 = c::ft_m * c::ft_m;
+// The slug is the mass a pound-force accelerates at 1 ft/s^2: lbf s^2/ft = 14.59390293720636 kg.
+constexpr double slug_kg = c::lbf_N / c::ft_m;
 
 // Exact factors (constants.hpp); a per-angle unit converts to per rad, so /deg multiplies by 180/pi.
 // Unlisted rows are the other spellings people write, JSBSim's upper-case ones among them.
@@ -85,6 +87,14 @@ constexpr std::array units{
     Unit{"/(m s)", Dimension::per_length_time, 1.0, false},
     Unit{"1/(m*s)", Dimension::per_length_time, 1.0, false},
     Unit{"m^-1 s^-1", Dimension::per_length_time, 1.0, false},
+    // The full model's units (pitch data, stability derivatives); slug is unlisted so that the mass
+    // list of messages stays "kg, t or lb".
+    Unit{"slug", Dimension::mass, slug_kg, false},
+    Unit{"ft/s^2", Dimension::acceleration, c::ft_m, true},
+    Unit{"kg m^2", Dimension::moment_of_inertia, 1.0, true},
+    Unit{"slug ft^2", Dimension::moment_of_inertia, slug_kg * ft2_m2, true},
+    Unit{"kg/m^3", Dimension::density, 1.0, true},
+    Unit{"slug/ft^3", Dimension::density, slug_kg / (ft2_m2 * c::ft_m), true},
 };
 
 const Unit* find_unit(std::string_view symbol) {
@@ -116,6 +126,9 @@ constexpr std::array dimension_texts{
     // A linear model's entries are usually written bare (SI), as the notes print them.
     DimensionText{Dimension::per_time, "per-time", "1/s", "a number"},
     DimensionText{Dimension::per_length_time, "per-length-time", "1/(m s)", "a number"},
+    DimensionText{Dimension::moment_of_inertia, "moment-of-inertia", "kg m^2",
+                  "a moment of inertia such as \"9.72e6 kg m^2\" or \"3000 slug ft^2\""},
+    DimensionText{Dimension::density, "density", "kg/m^3", "a density such as \"1.225 kg/m^3\""},
     DimensionText{Dimension::dimensionless, "number", "", "a number"},
 };
 
@@ -123,7 +136,7 @@ constexpr std::array all_dimensions{
     Dimension::length, Dimension::speed,   Dimension::mass,     Dimension::area,
     Dimension::force,  Dimension::angle,   Dimension::temperature, Dimension::per_angle,
     Dimension::acceleration, Dimension::time, Dimension::per_time, Dimension::per_length_time,
-    Dimension::dimensionless,
+    Dimension::moment_of_inertia, Dimension::density, Dimension::dimensionless,
 };
 
 const DimensionText& text_of(Dimension d) {
