@@ -87,6 +87,9 @@ describe() {
         if (first ? i < first : index(h[i], ".") > 0) { vary[i] = 1; isnum[i] = 1; nv[i] = 0 }
         if (h[i] ~ /^(name|n_V|n_rho|altitude_m|speed_mps|mach|status)$/) { fix[i] = 1; const[i] = 1 }
       }
+      # "KEY_UNIT" beside a varied KEY is that key in the unit of its --vary: not a key of its own.
+      for (i in vary) for (j in vary) if (i != j && index(h[i], h[j] "_") == 1) unit_column[i] = 1
+      for (i in unit_column) delete vary[i]
       next
     }
     $0 == "" { next }

@@ -29,6 +29,7 @@ add_executable(phugoid_tests
   test_fuzz_regressions.cpp
   test_sweep.cpp
   test_sweep_runner.cpp
+  test_sweep_extras.cpp
   test_atomic_file.cpp
   test_hazards.cpp
   test_readme.cpp

@@ -440,8 +440,12 @@ void expect_rows_equal_analyze(const std::vector<std::string>& vary,
     const std::vector<std::string> rows = lines(r.out);
     ASSERT_EQ(rows.size(), sets_per_row.size() + 1) << r.err;
     const char separator = csv.decimal_comma ? ';' : ',';
+    // A key varied with a unit has two columns: SI, and the unit's.
+    std::size_t varied = 0;
+    for (const std::string& v : vary)
+        varied += io::parse_vary(io::load_case({{config(file)}}, {}), v).has_unit_column() ? 2 : 1;
     for (std::size_t i = 0; i < sets_per_row.size(); ++i) {
-        EXPECT_EQ(without_varied(rows[i + 1], vary.size(), separator), analyze_row(sets_per_row[i], csv, file))
+        EXPECT_EQ(without_varied(rows[i + 1], varied, separator), analyze_row(sets_per_row[i], csv, file))
             << "row " << i + 1 << " of sweep vs analyze --set " << ::testing::PrintToString(sets_per_row[i]);
     }
 }

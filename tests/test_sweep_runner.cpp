@@ -123,3 +123,35 @@ TEST(AtmosphereCache, SameValuesAsAtmosphereAtAcrossChanges) {
 }
 
 }  // namespace
+
+namespace {
+
+// A shard of a sweep: the points [first, last) only, in order, in chunks of 1024 from `first`.
+TEST(SweepRunner, PointRangeIsComputedInOrderFromItsFirstPoint) {
+    for (std::size_t threads : {1u, 3u}) {
+        std::vector<std::size_t> values, begins, ends;
+        run_ordered<std::vector<std::size_t>>(
+            std::size_t{1000}, std::size_t{3500}, threads,
+            [] {
+                return [](const SweepChunk& chunk, std::vector<std::size_t>& out) {
+                    out.clear();
+                    for (std::size_t p = chunk.begin; p < chunk.end; ++p) out.push_back(value(p));
+                };
+            },
+            [&](const SweepChunk& chunk, const std::vector<std::size_t>& out) {
+                begins.push_back(chunk.begin);
+                ends.push_back(chunk.end);
+                values.insert(values.end(), out.begin(), out.end());
+            });
+        EXPECT_EQ(begins, (std::vector<std::size_t>{1000, 2024, 3048})) << threads;
+        EXPECT_EQ(ends, (std::vector<std::size_t>{2024, 3048, 3500})) << threads;
+        ASSERT_EQ(values.size(), 2500u);
+        for (std::size_t i = 0; i < values.size(); ++i) ASSERT_EQ(values[i], value(1000 + i)) << i;
+    }
+    std::size_t calls = 0;
+    run_ordered<int>(std::size_t{7}, std::size_t{7}, 2, [&] { return [&](const SweepChunk&, int&) { ++calls; }; },
+                     [&](const SweepChunk&, const int&) { ++calls; });
+    EXPECT_EQ(calls, 0u);  // an empty shard computes nothing
+}
+
+}  // namespace

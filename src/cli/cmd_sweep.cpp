@@ -44,7 +44,8 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
                     "list (aircraft.engine=rocket,ramjet; \"condition.altitude=0,3000,6000 ft\": a unit after the "
                     "last item applies to the bare numbers before it). Any quantity key of the case file, "
                     "aircraft.engine, condition.atmosphere or name. The key's column holds the value in SI "
-                    "units (as a bare number in a case file), or the text of a preset, model or name")
+                    "units (as a bare number in a case file), or the text of a preset, model or name; a key "
+                    "varied with a unit has a second column KEY_UNIT (condition.altitude_ft) in that unit")
         ->required()
         ->allow_extra_args(false);
     cmd->add_option("--set", o.overrides, "override a key before the sweep, as for analyze (repeatable)")
@@ -61,6 +62,9 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
                   "CSV for spreadsheets in locales such as pt_BR: ';' between fields and ',' as the decimal mark");
     cmd->add_option("--threads", o.threads, "threads computing the rows (default: the cores available)")
         ->check(CLI::Range(1, 1024));
+    cmd->add_option("--shard", o.shard,
+                    "K/N: only the K-th of N contiguous blocks of the points (csv, json), for GNU parallel or a "
+                    "Slurm array; shard 1 alone writes the header, so the N outputs concatenated are the whole sweep");
     add_output_options(*cmd, o.output);
     cmd->footer(
         "--format json writes JSON lines: one object per point, keys as the CSV header, null where a CSV field "
@@ -70,8 +74,10 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
         "--vary condition.speed=100:250:5 --vary aircraft.engine=rocket,ramjet,subsonic_jet,turboprop\n"
         "  phugoid sweep configs/mirage-iii.yaml --vary \"condition.altitude=0:40000:1000 ft\" "
         "--columns altitude_m,s1,a,b,period_s --precision 6 --output sweep.csv\n"
+        "  parallel phugoid sweep configs/mirage-iii.yaml --vary condition.speed=100:300:0.01 --shard {}/8 "
+        "--output part{}.csv ::: 1 2 3 4 5 6 7 8; cat part?.csv > sweep.csv\n"
         "Exit status: 0 ok, 1 I/O error, 2 bad input, 4 some points failed (no trim; their rows are still "
-        "written, with empty numeric fields and the reason in status).");
+        "written, with empty numeric fields and the reason in status; with --shard, of the shard's points).");
     return cmd;
 }
 
@@ -82,30 +88,9 @@ int run_sweep(const SweepOptions& o, Streams s) {
     for (const std::string& a : o.overrides) overrides.push_back({a});
     const Case base = io::load_case(sources, overrides);
 
-    std::vector<io::SweepAxis> axes;
+    const std::vector<io::SweepAxis> axes = io::parse_axes(base, o.vary);
     std::vector<std::size_t> sizes;
-    double points = 1.0;
-    for (const std::string& argument : o.vary) {
-        io::SweepAxis axis = io::parse_vary(base, argument);
-        for (const io::SweepAxis& earlier : axes) {
-            if (earlier.key.path() == axis.key.path()) {
-                throw io::InputError({"--vary", 0, 0}, axis.key.path(),
-                                     fmt::format("varied twice (in --vary {} and --vary {})",
-                                                 io::in_quotes(earlier.argument), io::in_quotes(argument)));
-            }
-        }
-        points *= static_cast<double>(axis.size());
-        sizes.push_back(axis.size());
-        axes.push_back(std::move(axis));
-    }
-    if (points > max_sweep_points) {
-        std::vector<std::string> parts;
-        for (const io::SweepAxis& axis : axes) parts.push_back(fmt::format("{} ({})", io::in_quotes(axis.argument), axis.size()));
-        throw io::InputError({"--vary", 0, 0}, "",
-                             fmt::format("the sweep has {} points, more than the limit of {:.0f}: --vary {}",
-                                         io::format_significant(points, 6), max_sweep_points,
-                                         fmt::join(parts, " x --vary ")));
-    }
+    for (const io::SweepAxis& axis : axes) sizes.push_back(axis.size());
     const Grid grid(sizes);
 
     io::SweepFormatOptions format;
@@ -117,7 +102,11 @@ int run_sweep(const SweepOptions& o, Streams s) {
     if (o.decimal_comma && format.format != io::SweepFormat::csv)
         throw io::InputError({"--decimal-comma", 0, 0}, "", "applies to CSV only (--format csv)");
     if (o.precision > 0) format.precision = o.precision;
-    format.header = !o.no_header;
+    const io::Shard shard = o.shard ? io::parse_shard(*o.shard) : io::Shard{};
+    if (o.shard && format.format == io::SweepFormat::table)
+        throw io::InputError({"--shard", 0, 0}, "", "applies to --format csv and json only (a table is aligned as a whole)");
+    const auto points = io::shard_points(shard, grid.size());
+    format.header = !o.no_header && shard.k == 1;
     format.decimal_comma = o.decimal_comma;
     const io::SweepFormatter formatter(io::sweep_columns(axes, o.columns), format, axes);
 
@@ -126,18 +115,18 @@ int run_sweep(const SweepOptions& o, Streams s) {
     // file or a pipe, not to the same terminal).
     const bool watched = &s.err == &std::cerr && ::isatty(STDERR_FILENO) == 1 &&
                          (!o.output.path.empty() || !s.stdout_is_terminal);
-    io::Progress progress(watched ? &s.err : nullptr, grid.size());
+    io::Progress progress(watched ? &s.err : nullptr, points.second - points.first);
     std::size_t failed = 0;
     try {
         const auto threads = static_cast<std::size_t>(o.threads > 0 ? o.threads : available_cores());
-        failed = io::stream_sweep(base, axes, grid, formatter, threads, *sink, progress);
+        failed = io::stream_sweep(base, axes, grid, points, formatter, threads, *sink, progress);
     } catch (const io::BrokenPipe&) {
         return exit_ok;
     }
     if (failed > 0) {
         s.err << fmt::format("phugoid: {} of {} points have no trim; their rows have empty numeric fields and the "
                              "reason in `status`\n",
-                             failed, grid.size());
+                             failed, points.second - points.first);
         return exit_sweep_failures;
     }
     return exit_ok;

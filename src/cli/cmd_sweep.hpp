@@ -2,6 +2,7 @@
 // streamed in order by several threads.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct SweepOptions {
     bool no_header = false;
     bool decimal_comma = false;
     int threads = 0;                     // 0: the cores available
+    std::optional<std::string> shard;    // --shard K/N; none: every point
     OutputOptions output;
 };
 CLI::App* setup_sweep(CLI::App& app, SweepOptions& options);

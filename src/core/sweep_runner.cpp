@@ -9,7 +9,8 @@
 namespace phugoid {
 
 struct ChunkSchedule::State {
-    std::size_t points = 0;
+    std::size_t first = 0;           // the points [first, last)
+    std::size_t last = 0;
     std::size_t chunks = 0;
     std::size_t next_chunk = 0;      // the next chunk to hand out
     std::vector<unsigned char> ready;  // per slot: its chunk is computed, not yet consumed
@@ -21,9 +22,11 @@ struct ChunkSchedule::State {
     std::condition_variable changed;
 };
 
-ChunkSchedule::ChunkSchedule(std::size_t points, std::size_t slots) : state_(std::make_unique<State>()) {
-    state_->points = points;
-    state_->chunks = (points + sweep_chunk_points - 1) / sweep_chunk_points;
+ChunkSchedule::ChunkSchedule(std::size_t first, std::size_t last, std::size_t slots)
+    : state_(std::make_unique<State>()) {
+    state_->first = first;
+    state_->last = std::max(first, last);
+    state_->chunks = (state_->last - first + sweep_chunk_points - 1) / sweep_chunk_points;
     state_->ready.assign(std::max<std::size_t>(slots, 1), 0);
 }
 
@@ -36,8 +39,8 @@ std::optional<SweepChunk> ChunkSchedule::next() {
     const std::size_t k = s.next_chunk++;
     s.changed.wait(lock, [&] { return k < s.consumed + s.ready.size() || s.stop; });
     if (s.stop) return std::nullopt;
-    const std::size_t begin = k * sweep_chunk_points;
-    return SweepChunk{k, begin, std::min(begin + sweep_chunk_points, s.points)};
+    const std::size_t begin = s.first + k * sweep_chunk_points;
+    return SweepChunk{k, begin, std::min(begin + sweep_chunk_points, s.last)};
 }
 
 void ChunkSchedule::done(const SweepChunk& chunk, const std::function<void(const SweepChunk&)>& consume) {
@@ -48,10 +51,10 @@ void ChunkSchedule::done(const SweepChunk& chunk, const std::function<void(const
     s.consuming = true;
     while (!s.stop && s.consumed < s.chunks && s.ready[s.consumed % s.ready.size()] != 0) {
         const std::size_t k = s.consumed;
-        const std::size_t begin = k * sweep_chunk_points;
+        const std::size_t begin = s.first + k * sweep_chunk_points;
         lock.unlock();
         try {
-            consume(SweepChunk{k, begin, std::min(begin + sweep_chunk_points, s.points)});
+            consume(SweepChunk{k, begin, std::min(begin + sweep_chunk_points, s.last)});
         } catch (...) {
             lock.lock();
             if (!s.error) s.error = std::current_exception();

@@ -33,7 +33,9 @@ struct SweepChunk {
 // until every chunk before it is consumed; a thread whose chunk is not next moves on to another.
 class ChunkSchedule {
 public:
-    ChunkSchedule(std::size_t points, std::size_t slots);
+    ChunkSchedule(std::size_t points, std::size_t slots) : ChunkSchedule(0, points, slots) {}
+    // The points [first, last) only (a shard of a sweep): chunk k is [first + 1024 k, ...).
+    ChunkSchedule(std::size_t first, std::size_t last, std::size_t slots);
     ~ChunkSchedule();
     ChunkSchedule(const ChunkSchedule&) = delete;
     ChunkSchedule& operator=(const ChunkSchedule&) = delete;
@@ -62,13 +64,14 @@ void run_threads(std::size_t threads, const std::function<void()>& work);
 // Buffer of its own (exchanged with std::swap for the slot's, which it reuses). consume(chunk,
 // buffer) is called once per chunk, strictly in the order of the chunks, by one thread at a time.
 // The first exception thrown by a worker or the consumer stops the run and is rethrown here.
+// The points [first, last) only (a shard of a sweep): chunk k is [first + 1024 k, ...).
 template <class Buffer, class MakeWorker, class Consume>
-void run_ordered(std::size_t points, std::size_t threads, MakeWorker make_worker, Consume consume) {
-    if (points == 0) return;
-    const std::size_t chunks = (points + sweep_chunk_points - 1) / sweep_chunk_points;
+void run_ordered(std::size_t first, std::size_t last, std::size_t threads, MakeWorker make_worker, Consume consume) {
+    if (last <= first) return;
+    const std::size_t chunks = (last - first + sweep_chunk_points - 1) / sweep_chunk_points;
     threads = std::max<std::size_t>(1, std::min(threads, chunks));
     std::vector<Buffer> slots(4 * threads);
-    ChunkSchedule schedule(points, slots.size());
+    ChunkSchedule schedule(first, last, slots.size());
     const std::function<void(const SweepChunk&)> hand_over = [&](const SweepChunk& c) {
         consume(c, static_cast<const Buffer&>(slots[c.index % slots.size()]));
     };
@@ -88,6 +91,11 @@ void run_ordered(std::size_t points, std::size_t threads, MakeWorker make_worker
     };
     run_threads(threads, work);
     if (const std::exception_ptr error = schedule.error()) std::rethrow_exception(error);
+}
+
+template <class Buffer, class MakeWorker, class Consume>
+void run_ordered(std::size_t points, std::size_t threads, MakeWorker make_worker, Consume consume) {
+    run_ordered<Buffer>(std::size_t{0}, points, threads, std::move(make_worker), std::move(consume));
 }
 
 // atmosphere_at() of the last condition, kept while its inputs (altitude, ISA offset, model) stay

@@ -33,7 +33,10 @@ void TextBuffer::grow(std::size_t n) {
 
 std::vector<SweepColumn> sweep_columns(const std::vector<SweepAxis>& axes, const std::vector<std::string>& selection) {
     std::vector<SweepColumn> all;
-    for (std::size_t k = 0; k < axes.size(); ++k) all.push_back({axes[k].key.path(), nullptr, k});
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+        all.push_back({axes[k].key.path(), nullptr, k});
+        if (axes[k].has_unit_column()) all.push_back({axes[k].unit_column_name(), nullptr, k, true});
+    }
     for (const Column& c : columns()) all.push_back({std::string(c.name), &c, 0});
     if (selection.empty()) return all;
 
@@ -105,7 +108,9 @@ void SweepFormatter::row(TextBuffer& out, const Analysis& analysis, std::span<co
     }
     std::vector<Cell>& cells = block_.rows.emplace_back();
     for (const SweepColumn& c : columns_) {
-        if (c.column == nullptr)
+        if (c.column == nullptr && c.in_unit)
+            cells.emplace_back(std::in_place_type<double>, axes_[c.axis].in_unit(indices[c.axis]));
+        else if (c.column == nullptr)
             cells.push_back(axes_[c.axis].column(indices[c.axis]));
         else
             cells.push_back(column_cell(*c.column, analysis));
@@ -119,7 +124,9 @@ void SweepFormatter::csv_row(TextBuffer& out, const Analysis& analysis, std::spa
         if (c.column == nullptr) {
             const SweepAxis& axis = axes_[c.axis];
             const std::size_t i = indices[c.axis];
-            if (axis.range) {
+            if (c.in_unit) {
+                out.commit(number(out.reserve(max_number_chars), axis.in_unit(i)));
+            } else if (axis.range) {
                 out.commit(number(out.reserve(max_number_chars), axis.range->at(i) * axis.to_si));
             } else if (const double* x = std::get_if<double>(&axis.shown[i])) {
                 out.commit(number(out.reserve(max_number_chars), *x));
@@ -152,7 +159,9 @@ void SweepFormatter::json_row(TextBuffer& out, const Analysis& analysis, std::sp
         if (c.column == nullptr) {
             const SweepAxis& axis = axes_[c.axis];
             const std::size_t i = indices[c.axis];
-            if (axis.range)
+            if (c.in_unit)
+                json_number(axis.in_unit(i));
+            else if (axis.range)
                 json_number(axis.range->at(i) * axis.to_si);
             else if (const double* x = std::get_if<double>(&axis.shown[i]))
                 json_number(*x);

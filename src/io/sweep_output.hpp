@@ -53,9 +53,11 @@ struct SweepColumn {
     std::string name;
     const Column* column = nullptr;  // null for a varied key
     std::size_t axis = 0;            // a varied key: the index of its --vary
+    bool in_unit = false;            // a varied key: the value in the unit of its --vary, not SI
 };
 
-// The columns of a sweep: one per varied key (named by the key), then those of columns(),
+// The columns of a sweep: one per varied key (named by the key; a key varied with a unit has a
+// second, "<key>_<unit>", with the value in that unit), then those of columns(),
 // or the ones `selection` names, in its order. Throws InputError (located at --columns) for a name
 // that is neither, with the nearest name suggested.
 std::vector<SweepColumn> sweep_columns(const std::vector<SweepAxis>& axes, const std::vector<std::string>& selection);

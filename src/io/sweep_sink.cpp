@@ -1,7 +1,10 @@
 #include "io/sweep_sink.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <ostream>
@@ -40,12 +43,63 @@ std::unique_ptr<SweepSink> sweep_sink(const std::string& path, std::ostream& out
     return std::make_unique<FileSink>(path);
 }
 
+Shard parse_shard(std::string_view text) {
+    constexpr std::size_t max_shards = 1000000;
+    const auto fail = [&](std::size_t column, std::string_view what) -> Shard {
+        throw InputError({"--shard", 1, static_cast<int>(column) + 1}, "",
+                         fmt::format("{}, got {} (expected K/N with 1 <= K <= N <= {}, such as 2/8)", what,
+                                     in_quotes(text), max_shards));
+    };
+    const std::size_t slash = text.find('/');
+    if (slash == std::string_view::npos) return fail(0, "no '/' between K and N");
+    const auto integer = [&](std::string_view digits, std::size_t column, std::string_view name) {
+        std::size_t value = 0;
+        const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+        if (digits.empty() || error != std::errc{} || end != digits.data() + digits.size() || value > max_shards)
+            fail(column, fmt::format("{} is not a whole number from 1 to {}", name, max_shards));
+        return value;
+    };
+    Shard shard;
+    shard.k = integer(text.substr(0, slash), 0, "K");
+    shard.n = integer(text.substr(slash + 1), slash + 1, "N");
+    if (shard.n == 0) fail(slash + 1, "N is 0");
+    if (shard.k == 0) fail(0, "K is 0 (shards count from 1)");
+    if (shard.k > shard.n) fail(0, fmt::format("shard {} of only {}", shard.k, shard.n));
+    return shard;
+}
+
+std::pair<std::size_t, std::size_t> shard_points(const Shard& shard, std::size_t points) {
+    const std::size_t size = points / shard.n, longer = points % shard.n;
+    const auto first = [&](std::size_t k) { return k * size + std::min(k, longer); };
+    return {first(shard.k - 1), first(shard.k)};
+}
+
+std::string format_time_left(double elapsed_s, double fraction) {
+    const double left_s = elapsed_s * (1.0 - fraction) / fraction;
+    if (left_s < 9.95) return fmt::format("{:.1f} s", std::max(left_s, 0.0));
+    if (const long long s = std::llround(left_s); s < 60) return fmt::format("{} s", s);
+    else if (s < 3600) return fmt::format("{} min {:02d} s", s / 60, s % 60);
+    const long long minutes = std::llround(left_s / 60.0);
+    return fmt::format("{} h {:02d} min", minutes / 60, minutes % 60);
+}
+
+std::string progress_text(std::size_t done, std::size_t total, double elapsed_s) {
+    std::string text = fmt::format("phugoid sweep: {:3d}% ({} of {} points)", total > 0 ? done * 100 / total : 100,
+                                   done, total);
+    if (done > 0 && total > 0) {
+        text += ", " + format_time_left(elapsed_s, static_cast<double>(done) / static_cast<double>(total)) + " left";
+    }
+    return text;
+}
+
 void Progress::update(std::size_t done) {
     if (err_ == nullptr) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - last_ < std::chrono::milliseconds(500)) return;
     last_ = now;
-    *err_ << fmt::format("\rphugoid sweep: {:3d}% ({} of {} points)", done * 100 / total_, done, total_) << std::flush;
+    const double elapsed_s = std::chrono::duration<double>(now - start_).count();
+    // Erased to the end: the line may be shorter than the last one.
+    *err_ << '\r' << progress_text(done, total_, elapsed_s) << "\033[K" << std::flush;
     shown_ = true;
 }
 
@@ -54,7 +108,8 @@ void Progress::clear() {
 }
 
 std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, const Grid& grid,
-                         const SweepFormatter& formatter, std::size_t threads, SweepSink& sink, Progress& progress) {
+                         std::pair<std::size_t, std::size_t> points, const SweepFormatter& formatter,
+                         std::size_t threads, SweepSink& sink, Progress& progress) {
     std::atomic<std::size_t> failures{0};
     // Each thread has its own copy of the case, the formatter and an atmosphere cache.
     auto make_worker = [&] {
@@ -76,13 +131,13 @@ std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, cons
     };
     auto write_chunk = [&](const SweepChunk& chunk, const TextBuffer& text) {
         sink.write(text.data(), text.size());
-        progress.update(chunk.end);
+        progress.update(chunk.end - points.first);
     };
     TextBuffer header;
     formatter.header(header);
     sink.write(header.data(), header.size());
     try {
-        run_ordered<TextBuffer>(grid.size(), threads, make_worker, write_chunk);
+        run_ordered<TextBuffer>(points.first, points.second, threads, make_worker, write_chunk);
     } catch (...) {
         progress.clear();
         throw;

@@ -1,9 +1,12 @@
 #include "io/sweep_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "io/input_error.hpp"
 #include "io/units.hpp"
@@ -74,6 +77,16 @@ double number(const Piece& p, std::string_view what, const std::string& key) {
     return r.quantity->value_si;
 }
 
+// The digits after the decimal point of a plain decimal ("0.25" -> 2, "1000" -> 0); -1 for an
+// exponent form or more than 9 places (no rounding then).
+int decimal_places(std::string_view text) {
+    if (text.find_first_of("eE") != std::string_view::npos) return -1;
+    const std::size_t point = text.find('.');
+    if (point == std::string_view::npos) return 0;
+    const auto places = static_cast<int>(text.size() - point - 1);
+    return places <= 9 ? places : -1;
+}
+
 void parse_range(SweepAxis& axis, Piece spec, const std::string& key) {
     const std::vector<Piece> parts = split_top_level(spec, ':');
     if (parts.size() != 3) {
@@ -122,6 +135,8 @@ void parse_range(SweepAxis& axis, Piece spec, const std::string& key) {
                                      format_significant(count, 6), max_sweep_points));
     }
     axis.range = Range{start, step, static_cast<std::size_t>(count)};
+    if (const int a = decimal_places(parts[0].text), b = decimal_places(step_part.text); a >= 0 && b >= 0)
+        axis.decimals = std::max(a, b);
     // Every value is checked once by the schema, before the sweep starts.
     for (std::size_t i = 0; i < axis.range->count; ++i) {
         const double value = axis.range->at(i);
@@ -147,16 +162,25 @@ void parse_list(SweepAxis& axis, Piece spec, const std::string& key) {
     }
     // "3000,6000,9000 ft": a unit after the last item applies to every bare number before it.
     std::string unit;
-    if (const auto& dimension = axis.key.dimension(); dimension && items.size() > 1) {
+    const std::optional<Dimension> dimension = axis.key.dimension();
+    if (dimension) {
         const QuantityResult last = parse_quantity(items.back().text, *dimension);
         bool all_bare = true;
         for (std::size_t i = 0; i + 1 < items.size(); ++i) all_bare = all_bare && is_bare_number(items[i].text);
         if (last.quantity && !last.quantity->unit.empty() && all_bare) unit = last.quantity->unit;
     }
+    axis.unit = unit;
+    if (!unit.empty()) axis.to_si = parse_quantity("1 " + unit, *dimension).quantity->value_si;
     for (std::size_t i = 0; i < items.size(); ++i) {
         const std::string text =
             unit.empty() || i + 1 == items.size() ? std::string(items[i].text) : fmt::format("{} {}", items[i].text, unit);
         CaseValue value = axis.key.parse(text, at(items[i].offset));
+        if (!unit.empty()) {
+            std::string_view bare = items[i].text;
+            if (i + 1 == items.size()) bare = trimmed(bare.substr(0, bare.size() - unit.size()), 0).text;
+            const QuantityResult number = parse_quantity(bare, Dimension::dimensionless);
+            axis.written.push_back(number.quantity ? number.quantity->value_si : value.number / axis.to_si);
+        }
         switch (axis.key.kind()) {
             case CaseKey::Kind::quantity: axis.shown.emplace_back(value.number); break;
             case CaseKey::Kind::name: axis.shown.emplace_back(value.text); break;
@@ -170,6 +194,16 @@ void parse_list(SweepAxis& axis, Piece spec, const std::string& key) {
 }
 
 }  // namespace
+
+double SweepAxis::in_unit(std::size_t i) const {
+    if (!range) return written[i];
+    const double value = range->at(i);
+    if (decimals < 0) return value;
+    const double scale = std::pow(10.0, decimals);
+    const double scaled = std::round(value * scale);
+    // Beyond 2^53 the scaled value is no longer an exact integer: keep the sum.
+    return std::abs(scaled) < 9007199254740992.0 ? scaled / scale : value;
+}
 
 SweepAxis parse_vary(const Case& base, std::string_view argument) {
     try {
@@ -197,6 +231,31 @@ SweepAxis parse_vary(const Case& base, std::string_view argument) {
     } catch (const InputError& e) {
         throw InputError(e.where(), e.key_path(), fmt::format("{} (in --vary {})", e.message(), in_quotes(argument)));
     }
+}
+
+std::vector<SweepAxis> parse_axes(const Case& base, const std::vector<std::string>& arguments) {
+    std::vector<SweepAxis> axes;
+    double points = 1.0;
+    for (const std::string& argument : arguments) {
+        SweepAxis axis = parse_vary(base, argument);
+        for (const SweepAxis& earlier : axes) {
+            if (earlier.key.path() == axis.key.path()) {
+                throw InputError({"--vary", 0, 0}, axis.key.path(),
+                                 fmt::format("varied twice (in --vary {} and --vary {})", in_quotes(earlier.argument),
+                                             in_quotes(argument)));
+            }
+        }
+        points *= static_cast<double>(axis.size());
+        axes.push_back(std::move(axis));
+    }
+    if (points > max_sweep_points) {
+        std::vector<std::string> parts;
+        for (const SweepAxis& axis : axes) parts.push_back(fmt::format("{} ({})", in_quotes(axis.argument), axis.size()));
+        throw InputError({"--vary", 0, 0}, "",
+                         fmt::format("the sweep has {} points, more than the limit of {:.0f}: --vary {}",
+                                     format_significant(points, 6), max_sweep_points, fmt::join(parts, " x --vary ")));
+    }
+    return axes;
 }
 
 }  // namespace phugoid::io

@@ -25,11 +25,13 @@ struct SweepAxis {
     // product parse_quantity forms for "<value> <unit>", so a point equals --set KEY="<value> <unit>").
     std::optional<Range> range;
     double to_si = 1.0;
-    std::string unit;  // as written after the range, or empty
+    std::string unit;  // as written after the range or the list's last item, or empty
+    int decimals = -1;  // a range: the decimal places of its start and step as written; -1: unknown
     // A list: the validated values, and what the key's column shows for each (an SI number, or
     // the text of an engine preset, an atmosphere model or a name).
     std::vector<CaseValue> values;
     std::vector<Cell> shown;
+    std::vector<double> written;  // a list with a unit: each value in that unit, as written
 
     std::size_t size() const { return range ? range->count : values.size(); }
     void set(Case& c, std::size_t i) const {
@@ -40,11 +42,21 @@ struct SweepAxis {
     }
     // The key's column at value i: a number in SI units, or text.
     Cell column(std::size_t i) const { return range ? Cell(range->at(i) * to_si) : shown[i]; }
+    // With a unit given: the column "<key>_<unit>" beside the key's, the value in that unit.
+    bool has_unit_column() const { return !unit.empty(); }
+    std::string unit_column_name() const { return key.path() + "_" + unit; }
+    // Value i in the unit: start + i step, rounded to the decimals of the SPEC (so 0:1:0.1 shows
+    // 0.3, not 0.30000000000000004), or the list's number as written.
+    double in_unit(std::size_t i) const;
 };
 
 // Parses and validates one --vary argument for `base` (the loaded case). Throws InputError naming
 // the argument: an unknown key (with the nearest valid one), a malformed SPEC, a zero or negative
 // step, an empty range, more than max_sweep_points values, or a value the key does not accept.
 SweepAxis parse_vary(const Case& base, std::string_view argument);
+
+// parse_vary() of each --vary argument, in order. Throws InputError for a key varied twice, or
+// for more than max_sweep_points points in all.
+std::vector<SweepAxis> parse_axes(const Case& base, const std::vector<std::string>& arguments);
 
 }  // namespace phugoid::io

@@ -25,3 +25,14 @@ foreach(signal INT TERM HUP)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_interrupt.sh $<TARGET_FILE:phugoid> ${signal}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# --shard K/N as a cluster job runs it: the shard files concatenated are the whole sweep's file,
+# byte for byte, and each shard exits 4 only for failed points of its own (40..90 m/s have no trim).
+add_test(NAME cli.sweep_shards_concatenate
+         COMMAND bash -c "d=$(mktemp -d); s='sweep ${M} --vary condition.speed=40:250:10 --vary condition.altitude=0:9000:3000 --format csv'; $<TARGET_FILE:phugoid> $s --output $d/whole.csv 2>/dev/null; test $? -eq 4 || exit 1; codes=''; for k in 1 2 3; do $<TARGET_FILE:phugoid> $s --shard $k/3 --output $d/part$k.csv 2>/dev/null; codes=\"$codes$?\"; done; cat $d/part1.csv $d/part2.csv $d/part3.csv | cmp - $d/whole.csv; status=$?; rm -rf $d; test \"$codes\" = 400 || { echo \"exit codes $codes\"; status=1; }; exit $status"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+phugoid_cli_test(sweep.shard_zero 2 "--shard:1:1: K is 0" sweep ${M} --vary condition.speed=100:200:50 --shard 0/4)
+phugoid_cli_test(sweep.shard_past_n 2 "--shard:1:1: shard 5 of only 4" sweep ${M} --vary condition.speed=100:200:50 --shard 5/4)
+phugoid_cli_test(sweep.shard_junk 2 "--shard:1:3: N is not a whole number" sweep ${M} --vary condition.speed=100:200:50 --shard 1/x)
+phugoid_cli_test(sweep.shard_table 2 "--shard: applies to --format csv and json only" sweep ${M} --vary condition.speed=100:200:50 --shard 1/2 --format table)
+phugoid_cli_test(sweep.unit_column 0 "condition.altitude,condition.altitude_ft,name" sweep ${M} --vary "condition.altitude=0:40000:1000 ft" --format csv)
