@@ -443,7 +443,7 @@ void expect_rows_equal_analyze(const std::vector<std::string>& vary,
     // A key varied with a unit has two columns: SI, and the unit's.
     std::size_t varied = 0;
     for (const std::string& v : vary)
-        varied += io::parse_vary(io::load_case({{config(file)}}, {}), v).has_unit_column() ? 2 : 1;
+        varied += io::parse_vary(io::load_case({{config(file)}}, {}), v).has_unit_column() ? 2u : 1u;
     for (std::size_t i = 0; i < sets_per_row.size(); ++i) {
         EXPECT_EQ(without_varied(rows[i + 1], varied, separator), analyze_row(sets_per_row[i], csv, file))
             << "row " << i + 1 << " of sweep vs analyze --set " << ::testing::PrintToString(sets_per_row[i]);

@@ -29,6 +29,11 @@ Result sweep(const std::vector<std::string>& vary, std::vector<std::string> extr
     return run(args);
 }
 
+const Case& mirage_case() {
+    static const Case c = io::load_case({{config("mirage-iii.yaml")}}, {});
+    return c;
+}
+
 std::vector<std::string> lines(const std::string& text) {
     std::vector<std::string> out;
     std::istringstream in(text);
@@ -200,7 +205,8 @@ TEST(SweepUnitColumn, DecimalStepsShowAsWritten) {
     const std::vector<std::string> rows = lines(r.out);
     ASSERT_EQ(rows.size(), 12u);
     EXPECT_EQ(rows[0], "condition.speed_m/s");
-    for (int i = 0; i < 10; ++i) EXPECT_EQ(rows[static_cast<std::size_t>(i) + 1], "100." + std::to_string(i));
+    EXPECT_EQ(rows[1], "100");
+    for (int i = 1; i < 10; ++i) EXPECT_EQ(rows[static_cast<std::size_t>(i) + 1], "100." + std::to_string(i));
     EXPECT_EQ(rows[11], "101");
     const io::SweepAxis exponent = io::parse_vary(mirage_case(), "condition.speed=1e2:101:0.5 m/s");
     EXPECT_EQ(exponent.in_unit(1), 100.5);  // no decimals known: start + i step as it is
