@@ -67,7 +67,10 @@ add_library(phugoid_core STATIC
   src/core/flying_qualities.cpp
   src/core/full_analysis.cpp
   src/core/etkin.cpp
-  src/core/full_simulate.cpp)
+  src/core/full_simulate.cpp
+  src/core/full_history.cpp
+  src/core/full_step.cpp
+  src/core/full_retrim.cpp)
 target_include_directories(phugoid_core PUBLIC src)
 target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE Boost::headers phugoid_warnings)
 

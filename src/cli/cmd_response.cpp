@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "core/full_history.hpp"
 #include "core/history.hpp"
 #include "io/case_loader.hpp"
 #include "io/input_error.hpp"
@@ -63,6 +64,48 @@ int report_no_trim(const LoadedCase& l, const std::vector<std::string>& files, S
     return exit_code(l.analysis.status);
 }
 
+FullAnalysis full_model_of(const LoadedCase& l, const std::vector<std::string>& files) {
+    if (!l.c.aircraft || !l.c.aircraft->pitch)
+        throw io::InputError({"--model", 0, 0}, "",
+                             fmt::format("--model full needs the aircraft's pitch data (chord, pitch_inertia, Cm_alpha and "
+                                         "Cm_q under aircraft:), which {} does not give",
+                                         files_label(files)));
+    FullAnalysis full = full_analysis(*l.c.aircraft, *l.c.aircraft->pitch, *l.c.condition, *l.analysis.atmosphere,
+                                      *l.analysis.trim);
+    if (!full.ok())
+        throw io::InputError({files_label(files), 0, 0}, "aircraft",
+                             full.linearization.message.empty() ? std::string("the full model could not be built")
+                                                                : full.linearization.message);
+    return full;
+}
+
+void add_model_option(CLI::App& cmd, std::string& model) {
+    cmd.add_option("--model", model,
+                   "cg: the notes' point-mass model (3 states); full: the rigid-body longitudinal model (5 states, "
+                   "needs the aircraft's pitch data; docs/model.md)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"cg", "full"}));
+}
+
+namespace {
+
+int run_response_full(const ResponseOptions& o, const LoadedCase& l, Streams s) {
+    const FullAnalysis full = full_model_of(l, o.files);
+    FullResponseRequest request;
+    request.perturbation = o.perturbation - 1;
+    request.grid = grid_from_options(o.t_end, o.dt, full_grid_roots(full.modes));
+    request.nonlinear = o.nonlinear;
+    request.tolerance = o.tolerance;
+    const FullResponseRun run = full_response_run(l.c, l.analysis, full, request);
+    write_rendered({[&] { return io::full_response_text(l.analysis, full, run, o.perturbation); },
+                    [&] { return io::full_response_table(l.analysis, run); },
+                    [&] { return io::full_response_json(l.analysis, full, run, o.perturbation); }},
+                   o.precision, o.output, s);
+    return exit_ok;
+}
+
+}  // namespace
+
 CLI::App* setup_response(CLI::App& app, ResponseOptions& o) {
     CLI::App* cmd = app.add_subcommand(
         "response",
@@ -84,9 +127,13 @@ CLI::App* setup_response(CLI::App& app, ResponseOptions& o) {
                     "below 1e-8 of the motion's size")
         ->capture_default_str()
         ->check(CLI::Range(1e-14, 1e-3));
+    add_model_option(*cmd, o.model);
     cmd->add_option("--precision", o.precision, "CSV significant digits (default: shortest round-trip)")->check(CLI::Range(1, 17));
     add_output_options(*cmd, o.output);
     cmd->footer(std::string(time_grid_help) +
+                "\n\nWith --model full: the 5 states (dalpha = q = 0 at t = 0), the grid from the full model's phugoid "
+                "and height roots, CSV columns t_s,dV_hat,dV_mps,dH_m,gamma_rad,gamma_deg,dalpha_rad,dalpha_deg,q_rad_s,"
+                "q_deg_s (+ the *_nonlinear forms: the full nonlinear equations), no mode shares."
                 "\n\nCSV columns: t_s,dV_hat,dV_mps,dH_m,gamma_rad,gamma_deg, then each one's _aperiodic and _oscillatory "
                 "parts, then with --nonlinear dV_hat_nonlinear,dV_mps_nonlinear,dH_m_nonlinear,gamma_rad_nonlinear,"
                 "gamma_deg_nonlinear.\n"
@@ -113,6 +160,7 @@ int run_response(const ResponseOptions& o, Streams s) {
         throw io::InputError({"--nonlinear", 0, 0}, "",
                              "the case is given as a linear_model (an A matrix): the nonlinear equations need an "
                              "aircraft and a flight condition");
+    if (o.model == "full") return run_response_full(o, l, s);
 
     ResponseRequest request;
     request.perturbation = o.perturbation - 1;

@@ -10,6 +10,7 @@
 #include "cli/output.hpp"
 #include "core/analysis.hpp"
 #include "core/case.hpp"
+#include "core/full_analysis.hpp"
 #include "core/time_grid.hpp"
 
 namespace CLI {
@@ -25,6 +26,7 @@ struct ResponseOptions {
     std::string t_end;                   // empty: the default horizon
     std::string dt;                      // empty: the default step
     bool nonlinear = false;
+    std::string model = "cg";            // "cg" (the notes' point-mass model) or "full" (5 states)
     double tolerance = 1e-10;            // the integrator's relative tolerance
     int precision = 0;                   // CSV significant digits; 0: round-trip
     OutputOptions output;
@@ -49,6 +51,13 @@ struct LoadedCase {
 };
 LoadedCase load_and_analyze(const std::vector<std::string>& files, const std::vector<std::string>& overrides);
 int report_no_trim(const LoadedCase& loaded, const std::vector<std::string>& files, Streams streams);
+
+// The full model of a loaded, trimmed case (--model full). Throws io::InputError (exit 2) when the
+// aircraft has no pitch data or the full model is singular.
+FullAnalysis full_model_of(const LoadedCase& loaded, const std::vector<std::string>& files);
+
+// The --model option of response and step.
+void add_model_option(CLI::App& cmd, std::string& model);
 
 // The source label of an input error about the case as a whole: the files joined with " + ".
 std::string files_label(const std::vector<std::string>& files);

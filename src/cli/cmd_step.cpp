@@ -7,12 +7,43 @@
 #include <fmt/format.h>
 
 #include "cli/cmd_response.hpp"
+#include "core/full_step.hpp"
 #include "core/step.hpp"
 #include "io/input_error.hpp"
 #include "io/render_response.hpp"
 #include "io/units.hpp"
 
 namespace phugoid::cli {
+
+namespace {
+
+int run_step_full(const StepOptions& o, const LoadedCase& l, double delevator, double dthrust, Streams s) {
+    const FullAnalysis full = full_model_of(l, o.files);
+    if (delevator != 0.0 && !l.c.aircraft->pitch->Cm_delta)
+        throw io::InputError({"--delevator", 0, 0}, "",
+                             fmt::format("an elevator step needs the elevator's pitching moment Cm_delta under "
+                                         "aircraft:, which {} does not give",
+                                         files_label(o.files)));
+    const std::size_t count = l.c.perturbations.size();
+    if (o.perturbation > count)
+        throw io::InputError({"--perturbation", 0, 0}, "",
+                             count == 0 ? std::string("the case has no perturbations")
+                                        : fmt::format("expected 1 to {}, got {}", count, o.perturbation));
+    FullStepRequest request;
+    request.control = {delevator, dthrust};
+    if (o.perturbation > 0) request.perturbation = o.perturbation - 1;
+    request.grid = grid_from_options(o.t_end, o.dt, full_grid_roots(full.modes));
+    request.nonlinear = o.nonlinear;
+    request.tolerance = o.tolerance;
+    const FullStepRun run = full_step_run(l.c, l.analysis, full, request);
+    write_rendered({[&] { return io::full_step_text(l.c, l.analysis, run); },
+                    [&] { return io::full_step_table(l.analysis, run); },
+                    [&] { return io::full_step_json(l.analysis, run); }},
+                   o.precision, o.output, s);
+    return exit_ok;
+}
+
+}  // namespace
 
 CLI::App* setup_step(CLI::App& app, StepOptions& o) {
     CLI::App* cmd = app.add_subcommand(
@@ -26,6 +57,10 @@ CLI::App* setup_step(CLI::App& app, StepOptions& o) {
     cmd->add_option("--dalpha", o.dalpha, "step in angle of attack, an angle such as \"1 deg\" (a bare number is rad)")
         ->capture_default_str();
     cmd->add_option("--dthrust", o.dthrust, "step in thrust, dF/F_e (0.1 is +10 %)")->capture_default_str();
+    cmd->add_option("--delevator", o.delevator,
+                    "with --model full: step in elevator, an angle such as \"1 deg\" (trailing edge down > 0; needs "
+                    "Cm_delta)")
+        ->capture_default_str();
     cmd->add_option("--perturbation", o.perturbation,
                     "start from this perturbation of the case file (1-based) instead of from trim");
     cmd->add_option("--t-end", o.t_end, "horizon, a time such as \"20 min\" (default: see below)");
@@ -36,16 +71,22 @@ CLI::App* setup_step(CLI::App& app, StepOptions& o) {
     cmd->add_option("--tolerance", o.tolerance, "the integrator's relative tolerance")
         ->capture_default_str()
         ->check(CLI::Range(1e-14, 1e-3));
+    add_model_option(*cmd, o.model);
     cmd->add_option("--precision", o.precision, "CSV significant digits (default: shortest round-trip)")->check(CLI::Range(1, 17));
     add_output_options(*cmd, o.output);
     cmd->footer(std::string(time_grid_help) +
                 "\n\nTime to within 5 %: per variable, the last time |x - x_ss| exceeds 5 % of |x_ss - x0| (of the "
                 "largest |x - x_ss| when x_ss = x0, as for gamma from level flight); overall, the largest of them.\n"
                 "CSV columns: t_s,dV_hat,dV_mps,dH_m,gamma_rad,gamma_deg (+ the *_nonlinear forms with --nonlinear).\n"
+                "With --model full: U = (delevator, dthrust), X_ss = -A^-1 B U of the 5 states, the columns "
+                "+ dalpha_rad,dalpha_deg,q_rad_s,q_deg_s; --nonlinear integrates the full nonlinear equations and "
+                "re-trims them (V, H and alpha at gamma = q = 0). --dalpha is the CG model's (alpha is a state of the "
+                "full model).\n"
                 "Examples:\n"
                 "  phugoid step configs/mirage-iii.yaml --dthrust 0.1\n"
                 "  phugoid step configs/mirage-iii.yaml --dalpha \"1 deg\" --dthrust 0.1 --nonlinear\n"
                 "  phugoid step configs/mirage-iii.yaml --dalpha \"0.5 deg\" --format csv > step.csv\n"
+                "  phugoid step case.yaml --model full --delevator \"-1 deg\" --nonlinear\n"
                 "Exit status: 0 ok, 1 I/O error, 2 bad input, 3 no trim.");
     return cmd;
 }
@@ -59,8 +100,21 @@ int run_step(const StepOptions& o, Streams s) {
         throw io::InputError({"--dthrust", 0, 0}, "",
                              fmt::format("expected dF/F_e above -1 (no negative thrust) and at most 10, got \"{}\"", o.dthrust));
 
+    const double delevator = option_quantity("--delevator", o.delevator, io::Dimension::angle);
+    if (o.model != "full" && delevator != 0.0)
+        throw io::InputError({"--delevator", 0, 0}, "",
+                             "the elevator is a control of the full model only: add --model full (the CG model's "
+                             "control is --dalpha)");
+    if (o.model == "full" && dalpha != 0.0)
+        throw io::InputError({"--dalpha", 0, 0}, "",
+                             "alpha is a state of the full model, not a control: step the elevator with --delevator");
+    if (!(std::abs(delevator) <= 0.5))
+        throw io::InputError({"--delevator", 0, 0}, "",
+                             fmt::format("expected a step within ±0.5 rad (28.6 deg), got \"{}\"", o.delevator));
+
     const LoadedCase l = load_and_analyze(o.files, o.overrides);
     if (l.analysis.status != AnalysisStatus::ok) return report_no_trim(l, o.files, s);
+    if (o.model == "full") return run_step_full(o, l, delevator, dthrust, s);
     if (!l.analysis.model->B())
         throw io::InputError({files_label(o.files), 0, 0}, "linear_model",
                              "a step needs the control derivatives U_alpha, U_F, Gamma_alpha and Gamma_F (B), which "

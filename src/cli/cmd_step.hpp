@@ -19,10 +19,12 @@ struct StepOptions {
     std::vector<std::string> overrides;  // --set KEY=VALUE
     std::string dalpha = "0 deg";        // an angle
     std::string dthrust = "0";           // dF/F_e
+    std::string delevator = "0 deg";     // an angle; the full model's elevator step
     std::size_t perturbation = 0;        // 1-based; 0: start at trim
     std::string t_end;
     std::string dt;
     bool nonlinear = false;
+    std::string model = "cg";            // "cg" or "full"
     double tolerance = 1e-10;
     int precision = 0;
     OutputOptions output;

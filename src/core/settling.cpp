@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -12,12 +13,7 @@
 namespace phugoid {
 namespace {
 
-// The terms of a transient variable: coefficient and real rate of each exponential, for the
-// envelope sum |c_j| e^{r_j t} >= |x(t)|.
-struct Term {
-    double coefficient;
-    double rate;
-};
+using Term = EnvelopeTerm;
 
 std::vector<Term> envelope_terms(const FreeResponse& fr, std::size_t i) {
     const VariableResponse& v = (*fr.variables)[i];
@@ -63,77 +59,82 @@ std::pair<double, double> refine_max(F f, double lo, double hi) {
 
 }  // namespace
 
+StepMetrics variable_metrics(const std::function<double(double)>& e, std::vector<EnvelopeTerm> terms, double steady_state,
+                             double x0, double tau) {
+    StepMetrics m;
+    const double change = steady_state - x0;
+    m.change = change;
+    const double size = std::max(std::abs(change), envelope(terms, 0.0));
+    if (!(size > 0.0)) {
+        m.reference = 0.0;
+        m.settling_time_s = 0.0;
+        if (change == 0.0) {
+            m.peak_value = steady_state;
+            m.peak_time_s = 0.0;
+        }
+        return m;
+    }
+    // A mode that does not decay and is present in this variable: it never settles.
+    bool decays = true;
+    std::erase_if(terms, [&](const Term& term) { return term.coefficient <= 1e-12 * size; });
+    for (const Term& term : terms)
+        if (!(term.rate < 0.0)) decays = false;
+
+    const double scan_end = decays ? envelope_time(terms, 1e-6 * size) : 20.0 * tau;
+    const double h = std::max(tau / 400.0, scan_end / 200000.0);
+    const double sign = change > 0.0 ? 1.0 : change < 0.0 ? -1.0 : 0.0;
+    // Objective: excursion beyond x_ss in the direction of the change, or |x - x_ss| for no change.
+    auto objective = [&](double t) { return sign != 0.0 ? sign * e(t) : std::abs(e(t)); };
+    double best_t = 0.0, best = objective(0.0);
+    for (double t = h; t <= scan_end + 0.5 * h; t += h) {
+        const double f = objective(t);
+        if (f > best) {
+            best = f;
+            best_t = t;
+        }
+    }
+    if (best_t > 0.0) std::tie(best_t, best) = refine_max(objective, best_t - h, best_t + h);
+    if (sign != 0.0) {
+        m.reference = std::abs(change);
+        m.overshoot = std::max(0.0, best) / m.reference;
+        if (best > 0.0) {
+            m.peak_value = steady_state + sign * best;
+            m.peak_time_s = best_t;
+        }
+    } else {
+        m.reference = best;
+        m.peak_value = steady_state + e(best_t);
+        m.peak_time_s = best_t;
+    }
+    if (!decays) return m;
+    const double band = settling_band * m.reference;
+    const double t_env = envelope_time(terms, band);
+    // Walk back from where the envelope guarantees the band to the last sample outside it.
+    double t = t_env;
+    while (t > 0.0 && std::abs(e(t)) <= band) t = std::max(0.0, t - h);
+    if (std::abs(e(t)) <= band) {
+        m.settling_time_s = 0.0;
+        return m;
+    }
+    double lo = t, hi = std::min(t + h, t_env);
+    for (int it = 0; it < 100 && hi - lo > 1e-9 * (1.0 + hi); ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (std::abs(e(mid)) > band ? lo : hi) = mid;
+    }
+    m.settling_time_s = hi;
+    return m;
+}
+
 std::array<StepMetrics, 3> step_metrics(const FreeResponse& transient, const Eigen::Vector3d& steady_state,
                                         const Eigen::Vector3d& x0, const std::array<bool, 3>& settles) {
     std::array<StepMetrics, 3> out{};
     if (!transient.variables) return out;
     const double tau = reference_time(transient.roots);
     for (std::size_t i = 0; i < 3; ++i) {
-        StepMetrics& m = out[i];
         if (!settles[i]) continue;
         const auto k = static_cast<Eigen::Index>(i);
-        auto e = [&](double t) { return evaluate(transient, t)(k); };
-        const double change = steady_state(k) - x0(k);
-        m.change = change;
-        std::vector<Term> terms = envelope_terms(transient, i);
-        const double size = std::max(std::abs(change), envelope(terms, 0.0));
-        if (!(size > 0.0)) {
-            m.reference = 0.0;
-            m.settling_time_s = 0.0;
-            if (change == 0.0) {
-                m.peak_value = steady_state(k);
-                m.peak_time_s = 0.0;
-            }
-            continue;
-        }
-        // A mode that does not decay and is present in this variable: it never settles.
-        bool decays = true;
-        std::erase_if(terms, [&](const Term& term) { return term.coefficient <= 1e-12 * size; });
-        for (const Term& term : terms)
-            if (!(term.rate < 0.0)) decays = false;
-
-        const double scan_end = decays ? envelope_time(terms, 1e-6 * size) : 20.0 * tau;
-        const double h = std::max(tau / 400.0, scan_end / 200000.0);
-        const double sign = change > 0.0 ? 1.0 : change < 0.0 ? -1.0 : 0.0;
-        // Objective: excursion beyond x_ss in the direction of the change, or |x - x_ss| for no change.
-        auto objective = [&](double t) { return sign != 0.0 ? sign * e(t) : std::abs(e(t)); };
-        double best_t = 0.0, best = objective(0.0);
-        for (double t = h; t <= scan_end + 0.5 * h; t += h) {
-            const double f = objective(t);
-            if (f > best) {
-                best = f;
-                best_t = t;
-            }
-        }
-        if (best_t > 0.0) std::tie(best_t, best) = refine_max(objective, best_t - h, best_t + h);
-        if (sign != 0.0) {
-            m.reference = std::abs(change);
-            m.overshoot = std::max(0.0, best) / m.reference;
-            if (best > 0.0) {
-                m.peak_value = steady_state(k) + sign * best;
-                m.peak_time_s = best_t;
-            }
-        } else {
-            m.reference = best;
-            m.peak_value = steady_state(k) + e(best_t);
-            m.peak_time_s = best_t;
-        }
-        if (!decays) continue;
-        const double band = settling_band * m.reference;
-        const double t_env = envelope_time(terms, band);
-        // Walk back from where the envelope guarantees the band to the last sample outside it.
-        double t = t_env;
-        while (t > 0.0 && std::abs(e(t)) <= band) t = std::max(0.0, t - h);
-        if (std::abs(e(t)) <= band) {
-            m.settling_time_s = 0.0;
-            continue;
-        }
-        double lo = t, hi = std::min(t + h, t_env);
-        for (int it = 0; it < 100 && hi - lo > 1e-9 * (1.0 + hi); ++it) {
-            const double mid = 0.5 * (lo + hi);
-            (std::abs(e(mid)) > band ? lo : hi) = mid;
-        }
-        m.settling_time_s = hi;
+        out[i] = variable_metrics([&](double t) { return evaluate(transient, t)(k); }, envelope_terms(transient, i),
+                                  steady_state(k), x0(k), tau);
     }
     return out;
 }

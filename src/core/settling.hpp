@@ -4,7 +4,9 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -28,6 +30,17 @@ struct StepMetrics {
     std::optional<double> settling_time_s;
 };
 inline constexpr double settling_band = 0.05;
+
+// One exponential of a transient variable, for the envelope sum |c_j| e^{r_j t} >= |x(t) - x_ss|.
+struct EnvelopeTerm {
+    double coefficient;
+    double rate;  // the real part of the root [1/s]
+};
+
+// The metrics of one variable x(t) = steady_state + transient(t), x(0) = x0, bounded by the
+// envelope `terms`; `reference_time_s` sets the scan step (a mode's period or time scale).
+StepMetrics variable_metrics(const std::function<double(double)>& transient, std::vector<EnvelopeTerm> terms,
+                             double steady_state, double x0, double reference_time_s);
 
 // x(t) = steady_state + transient(t) from x0 = steady_state + transient.x0, for the variables with
 // settles[i] (the others, ramps, get empty metrics). All empty without the modal coefficients.

@@ -37,6 +37,16 @@ std::vector<Form> forms(double speed_mps) {
             {"gamma_deg", 2, rad_deg, "γ [deg]", true, true}};
 }
 
+// The full model's forms: the CG ones, then dalpha and q.
+std::vector<Form> full_forms(double speed_mps) {
+    std::vector<Form> fs = forms(speed_mps);
+    fs.insert(fs.end(), {{"dalpha_rad", 3, 1.0, "Δα [rad]", false, false},
+                         {"dalpha_deg", 3, rad_deg, "Δα [deg]", true, true},
+                         {"q_rad_s", 4, 1.0, "q [rad/s]", false, false},
+                         {"q_deg_s", 4, rad_deg, "q [deg/s]", true, true}});
+    return fs;
+}
+
 // A column of a history table: its name and its cell at sample k.
 struct Column {
     std::string name;
@@ -55,20 +65,23 @@ Table history_table(const std::vector<Column>& columns, std::size_t samples) {
 }
 
 // Form f of the history x: empty cells where x has no sample k (after an early stop, or no shares).
-Column form_column(std::string name, const std::vector<Eigen::Vector3d>& x, const Form& f) {
+template <typename State>
+Column form_column(std::string name, const std::vector<State>& x, const Form& f) {
     return {std::move(name), [&x, f](std::size_t k) { return k < x.size() ? Cell(x[k](f.var) * f.factor) : Cell(); }};
 }
 
 // t_s, then each form of the linear history x.
+template <typename State>
 std::vector<Column> linear_columns(const std::vector<Form>& fs, const std::vector<double>& times,
-                                   const std::vector<Eigen::Vector3d>& x) {
+                                   const std::vector<State>& x) {
     std::vector<Column> columns{{"t_s", [&times](std::size_t k) { return Cell(times[k]); }}};
     for (const Form& f : fs) columns.push_back(form_column(f.name, x, f));
     return columns;
 }
 
-void add_nonlinear_columns(std::vector<Column>& columns, const std::vector<Form>& fs, const Simulation& sim) {
-    for (const Form& f : fs) columns.push_back(form_column(std::string(f.name) + "_nonlinear", sim.states, f));
+template <typename State>
+void add_nonlinear_columns(std::vector<Column>& columns, const std::vector<Form>& fs, const std::vector<State>& states) {
+    for (const Form& f : fs) columns.push_back(form_column(std::string(f.name) + "_nonlinear", states, f));
 }
 
 std::string number(double x) { return format_significant(x, digits); }
@@ -200,7 +213,7 @@ Table response_table(const Analysis& an, const ResponseRun& run) {
         columns.push_back(form_column(std::string(f.name) + "_aperiodic", run.linear.aperiodic, f));
         columns.push_back(form_column(std::string(f.name) + "_oscillatory", run.linear.oscillatory, f));
     }
-    if (run.nonlinear) add_nonlinear_columns(columns, fs, *run.nonlinear);
+    if (run.nonlinear) add_nonlinear_columns(columns, fs, run.nonlinear->states);
     return history_table(columns, run.times.size());
 }
 
@@ -306,7 +319,7 @@ std::string response_text(const Analysis& an, const ResponseRun& run, std::size_
 Table step_table(const Analysis& an, const StepRun& run) {
     const std::vector<Form> fs = forms(an.model->speed_mps);
     std::vector<Column> columns = linear_columns(fs, run.times, run.history);
-    if (run.nonlinear) add_nonlinear_columns(columns, fs, *run.nonlinear);
+    if (run.nonlinear) add_nonlinear_columns(columns, fs, run.nonlinear->states);
     return history_table(columns, run.times.size());
 }
 
@@ -489,6 +502,296 @@ std::string step_text(const Case& c, const Analysis& an, const StepRun& run) {
     const Table full = step_table(an, run);
     Table h = sampled_history(full, fs, run.nonlinear.has_value());
     h.title = fmt::format("History ({} of the {} samples; --format csv for all of them)", h.rows.size(), full.rows.size());
+    out += to_text(h, digits);
+    return out;
+}
+
+// ---- the full model (--model full) ----
+
+namespace {
+
+json full_state_json(const Vector5d& x) {
+    return {{"V_hat", x(0)}, {"H_m", x(1)}, {"gamma_rad", x(2)}, {"dalpha_rad", x(3)}, {"q_rad_s", x(4)}};
+}
+
+const char* const full_state_keys[5] = {"V_hat", "H_m", "gamma_rad", "dalpha_rad", "q_rad_s"};
+
+json full_integrator_json(const FullSimulation& sim, double tolerance) {
+    return {{"status", sim.ok ? "ok" : "failed"},
+            {"message", sim.ok ? json(nullptr) : json("the integration stopped (a non-finite state or too many steps)")},
+            {"equations", "full nonlinear longitudinal equations (docs/model.md, the full model)"},
+            {"method", "Boost.Odeint runge_kutta_dopri5, controlled, dense output"},
+            {"relative_tolerance", tolerance}};
+}
+
+std::string full_integrator_text(const FullSimulation& sim, double tolerance) {
+    std::string text = fmt::format(
+        "  nonlinear: the full model's nonlinear equations integrated by Boost.Odeint's Dormand–Prince 5(4), "
+        "tolerance {}",
+        format_significant(tolerance, 3));
+    if (!sim.ok) text += "\n  NONLINEAR HISTORY STOPPED: a non-finite state or too many steps";
+    return text;
+}
+
+json full_roots_json(const FullAnalysis& full) {
+    auto mode_json = [](const Mode& m) {
+        return json{{"kind", m.kind == ModeKind::oscillatory ? "oscillatory" : "real"},
+                    {"eigenvalues", {{{"re", m.eigenvalues[0].real()}, {"im", m.eigenvalues[0].imag()}},
+                                     {{"re", m.eigenvalues[1].real()}, {"im", m.eigenvalues[1].imag()}}}},
+                    {"period_s", optional_json(m.period_s)},
+                    {"damping_ratio", optional_json(m.damping_ratio)}};
+    };
+    return {{"height", full.modes.height ? json(full.modes.height->eigenvalue) : json(nullptr)},
+            {"phugoid", mode_json(full.modes.phugoid)},
+            {"short_period", mode_json(full.modes.short_period)}};
+}
+
+std::string full_initial_text(const Vector5d& x0, double V) {
+    return initial_text(Eigen::Vector3d(x0(0), x0(1), x0(2)), V) +
+           fmt::format(", Δα = {} deg, q = {} deg/s", number(x0(3) * rad_deg), number(x0(4) * rad_deg));
+}
+
+}  // namespace
+
+Table full_response_table(const Analysis& an, const FullResponseRun& run) {
+    const std::vector<Form> fs = full_forms(an.model->speed_mps);
+    std::vector<Column> columns = linear_columns(fs, run.times, run.linear);
+    if (run.nonlinear) add_nonlinear_columns(columns, fs, run.nonlinear->states);
+    return history_table(columns, run.times.size());
+}
+
+json full_response_json(const Analysis& an, const FullAnalysis& full, const FullResponseRun& run, std::size_t perturbation) {
+    const std::vector<Form> fs = full_forms(an.model->speed_mps);
+    json j;
+    j["name"] = an.name;
+    j["model"] = "full";
+    j["perturbation"] = perturbation;
+    j["initial"] = full_state_json(run.x0);
+    j["time_grid"] = grid_json(run);
+    j["roots"] = full_roots_json(full);
+    auto peaks_json = [&](const std::array<Peak, 5>& p) {
+        json o;
+        for (const Form& f : fs) {
+            const Peak& q = p[static_cast<std::size_t>(f.var)];
+            o[f.name] = {{"value", q.value * f.factor}, {"t_s", q.t_s}};
+        }
+        return o;
+    };
+    json summary;
+    summary["peaks_linear"] = peaks_json(run.linear_peaks);
+    summary["peaks_nonlinear"] = run.nonlinear_peaks ? peaks_json(*run.nonlinear_peaks) : json(nullptr);
+    summary["max_difference"] = run.max_difference ? peaks_json(*run.max_difference) : json(nullptr);
+    j["summary"] = summary;
+    j["nonlinear"] = run.nonlinear ? full_integrator_json(*run.nonlinear, run.tolerance) : json(nullptr);
+    j["series"] = columns_json(full_response_table(an, run));
+    return j;
+}
+
+std::string full_response_text(const Analysis& an, const FullAnalysis& full, const FullResponseRun& run,
+                               std::size_t perturbation) {
+    const double V = an.model->speed_mps;
+    const std::vector<Form> fs = full_forms(V);
+    std::string out = fmt::format("phugoid response: {}, full model (5 states), perturbation {}: {}\n", an.name, perturbation,
+                                  full_initial_text(run.x0, V));
+    out += grid_text(run);
+    const Mode& ph = full.modes.phugoid;
+    if (ph.period_s)
+        out += fmt::format("Phugoid {} ± {}i 1/s (T = {} s), height root {} 1/s\n", number(ph.eigenvalues[0].real()),
+                           number(std::abs(ph.eigenvalues[0].imag())), number(*ph.period_s),
+                           number(full.modes.height ? full.modes.height->eigenvalue : 0.0));
+    out += '\n';
+
+    Table p{"Peak excursions (the largest |x| over the history, and when)", {"", "linear", "at [s]"}, {}, {}};
+    if (run.nonlinear)
+        p.header.insert(p.header.end(), {"nonlinear", "at [s]", "max |nonlinear − linear|", "at [s]", "of the peak"});
+    for (const Form& form : fs) {
+        if (!form.read) continue;
+        const auto v = static_cast<std::size_t>(form.var);
+        const Peak& lin = run.linear_peaks[v];
+        std::vector<Cell> row{std::string(form.label), lin.value * form.factor, lin.t_s};
+        if (run.nonlinear) {
+            const Peak& nl = (*run.nonlinear_peaks)[v];
+            const Peak& d = (*run.max_difference)[v];
+            row.insert(row.end(), {nl.value * form.factor, nl.t_s, std::abs(d.value) * form.factor, d.t_s});
+            row.emplace_back(lin.value != 0.0 ? Cell(percent(std::abs(d.value / lin.value))) : Cell());
+        }
+        p.rows.push_back(std::move(row));
+    }
+    if (run.nonlinear) p.note = full_integrator_text(*run.nonlinear, run.tolerance);
+    out += to_text(p, digits) + '\n';
+
+    const Table all = full_response_table(an, run);
+    Table h = sampled_history(all, fs, run.nonlinear.has_value());
+    h.title = fmt::format("History ({} of the {} samples; --format csv for all of them)", h.rows.size(), all.rows.size());
+    out += to_text(h, digits);
+    return out;
+}
+
+Table full_step_table(const Analysis& an, const FullStepRun& run) {
+    const std::vector<Form> fs = full_forms(an.model->speed_mps);
+    std::vector<Column> columns = linear_columns(fs, run.times, run.history);
+    if (run.nonlinear) add_nonlinear_columns(columns, fs, run.nonlinear->states);
+    return history_table(columns, run.times.size());
+}
+
+json full_step_json(const Analysis& an, const FullStepRun& run) {
+    const FullStepResponse& s = run.response;
+    const double V = an.model->speed_mps;
+    json j;
+    j["name"] = an.name;
+    j["model"] = "full";
+    j["control"] = {{"delevator_rad", s.control(0)}, {"delevator_deg", s.control(0) * rad_deg}, {"dthrust", s.control(1)}};
+    j["initial"] = full_state_json(s.x0);
+    j["singular"] = s.singular;
+    json steady;
+    for (std::size_t i = 0; i < 5; ++i)
+        steady[full_state_keys[i]] = s.settles[i] ? json(s.steady_state(static_cast<Eigen::Index>(i))) : json(nullptr);
+    j["steady_state"] = steady;
+    j["steady_state_V_mps"] = s.settles[0] ? json(s.steady_state(0) * V) : json(nullptr);
+    j["steady_state_gamma_deg"] = s.settles[2] ? json(s.steady_state(2) * rad_deg) : json(nullptr);
+    j["steady_state_dalpha_deg"] = s.settles[3] ? json(s.steady_state(3) * rad_deg) : json(nullptr);
+    if (s.singular) {
+        j["steady_rates"] = {{"V_hat_per_s", s.rates(0)}, {"H_mps", s.rates(1)}, {"gamma_rad_per_s", s.rates(2)},
+                             {"dalpha_rad_per_s", s.rates(3)}, {"q_rad_s2", s.rates(4)}};
+        j["asymptote_at_t0"] = full_state_json(s.steady_state);
+        j["explanation"] = s.explanation;
+    } else {
+        j["steady_rates"] = nullptr;
+        j["asymptote_at_t0"] = nullptr;
+        j["explanation"] = nullptr;
+    }
+    j["settling_band"] = settling_band;
+    j["settling_time_s"] = optional_json(run.settling_time_s);
+    json vars;
+    for (std::size_t i = 0; i < 5; ++i) {
+        const StepMetrics& m = run.metrics[i];
+        const auto k = static_cast<Eigen::Index>(i);
+        if (!s.settles[i]) {
+            vars[full_state_keys[i]] = {{"start", s.x0(k)}, {"steady", nullptr}, {"rate_per_s", s.rates(k)},
+                                        {"change", nullptr}, {"peak", nullptr}, {"peak_time_s", nullptr},
+                                        {"overshoot", nullptr}, {"settling_time_s", nullptr}};
+            continue;
+        }
+        vars[full_state_keys[i]] = {{"start", s.x0(k)},
+                                    {"steady", s.steady_state(k)},
+                                    {"rate_per_s", 0.0},
+                                    {"change", m.change},
+                                    {"peak", optional_json(m.peak_value)},
+                                    {"peak_time_s", optional_json(m.peak_time_s)},
+                                    {"overshoot", optional_json(m.overshoot)},
+                                    {"settling_time_s", optional_json(m.settling_time_s)}};
+    }
+    j["variables"] = vars;
+    j["time_grid"] = grid_json(run);
+    if (run.nonlinear) {
+        json nl = full_integrator_json(*run.nonlinear, run.tolerance);
+        const FullSimulation& sim = *run.nonlinear;
+        nl["end_state"] = sim.states.size() == run.times.size() ? full_state_json(sim.states.back()) : json(nullptr);
+        nl["end_time_s"] = run.times.back();
+        const FullRetrim& rt = *run.retrim;
+        json retrim = {{"status", retrim_status_name(rt.status)},
+                       {"message", rt.message.empty() ? json(nullptr) : json(rt.message)},
+                       {"iterations", rt.iterations},
+                       {"residual", rt.residual}};
+        if (rt.status == RetrimStatus::ok) {
+            retrim["state"] = full_state_json(rt.state);
+            retrim["speed_mps"] = V * (1.0 + rt.state(0));
+            retrim["climb_rate_mps"] = rt.climb ? json(rt.climb_rate_mps) : json(0.0);
+            json diff;
+            for (std::size_t i = 0; i < 5; ++i) {
+                const auto k = static_cast<Eigen::Index>(i);
+                diff[full_state_keys[i]] = s.settles[i] ? json(s.steady_state(k) - rt.state(k)) : json(nullptr);
+            }
+            retrim["linear_minus_retrim"] = diff;
+        } else {
+            retrim["state"] = nullptr;
+            retrim["linear_minus_retrim"] = nullptr;
+        }
+        nl["retrim"] = retrim;
+        j["nonlinear"] = nl;
+    } else {
+        j["nonlinear"] = nullptr;
+    }
+    j["series"] = columns_json(full_step_table(an, run));
+    return j;
+}
+
+std::string full_step_text(const Case& c, const Analysis& an, const FullStepRun& run) {
+    const FullStepResponse& s = run.response;
+    const double V = an.model->speed_mps;
+    const std::vector<Form> fs = full_forms(V);
+    std::string out = fmt::format("phugoid step: {}, full model (5 states): Δδ_e = {} deg, ΔF/F_e = {:+}, ", an.name,
+                                  number(s.control(0) * rad_deg), s.control(1));
+    out += s.x0 == Vector5d::Zero() ? std::string("from trim\n") : "from " + full_initial_text(s.x0, V) + '\n';
+    out += grid_text(run) + '\n';
+
+    Table t{s.singular ? std::string("No new equilibrium: A is singular (height root 0)")
+                       : std::string("New equilibrium X_ss = −A⁻¹ B U"),
+            {"", "start", "steady state", "change", "peak", "at [s]", "overshoot", "within 5 % after [s]"}, {}, {}};
+    if (s.singular) t.header.insert(t.header.begin() + 3, "steady rate [/s]");
+    for (const Form& form : fs) {
+        if (!form.summary) continue;
+        const auto i = static_cast<std::size_t>(form.var);
+        const StepMetrics& m = run.metrics[i];
+        auto scaled = [&](const std::optional<double>& x) -> Cell { return x ? Cell(*x * form.factor) : Cell(); };
+        std::vector<Cell> row{std::string(form.label), s.x0(form.var) * form.factor};
+        row.push_back(s.settles[i] ? Cell(s.steady_state(form.var) * form.factor) : Cell());
+        if (s.singular) row.emplace_back(s.rates(form.var) * form.factor);
+        row.push_back(s.settles[i] ? Cell(m.change * form.factor) : Cell());
+        row.push_back(s.settles[i] ? scaled(m.peak_value) : Cell());
+        row.push_back(s.settles[i] ? cell(m.peak_time_s) : Cell());
+        row.push_back(m.overshoot ? Cell(percent(*m.overshoot)) : Cell());
+        row.push_back(s.settles[i] ? cell(m.settling_time_s) : Cell());
+        t.rows.push_back(std::move(row));
+    }
+    std::string note;
+    if (s.singular)
+        note += "  " + s.explanation + fmt::format(".\n  Steady rate: dH/dt = {} m/s; 'steady state' of a ramping variable is blank.\n",
+                                                   number(s.rates(1)));
+    if (run.settling_time_s)
+        note += fmt::format("  Time to within 5 % of the new state, every variable that settles: {} s\n", number(*run.settling_time_s));
+    else
+        note += "  Some variable never settles (a neutral or growing mode, or a ramp): no time to within 5 %.\n";
+    note += "  within 5 % after, overshoot and peak as for the CG model's step (phugoid step --help).";
+    t.note = note;
+    out += to_text(t, digits) + '\n';
+
+    if (run.nonlinear) {
+        const FullSimulation& sim = *run.nonlinear;
+        const FullRetrim& rt = *run.retrim;
+        Table n{"Nonlinear: the full model's equations at δ_e + Δδ_e and thrust × (1 + ΔF/F_e)",
+                {"", "linear X_ss", "nonlinear re-trim", "linear − re-trim", fmt::format("nonlinear at {} s", number(run.times.back()))},
+                {}, {}};
+        const bool ended = sim.states.size() == run.times.size();
+        for (const Form& form : fs) {
+            if (!form.summary) continue;
+            const auto i = static_cast<std::size_t>(form.var);
+            std::vector<Cell> row{std::string(form.label)};
+            row.push_back(s.settles[i] ? Cell(s.steady_state(form.var) * form.factor) : Cell());
+            const bool have = rt.status == RetrimStatus::ok && s.settles[i];
+            row.push_back(have ? Cell(rt.state(form.var) * form.factor) : Cell());
+            row.push_back(have ? Cell((s.steady_state(form.var) - rt.state(form.var)) * form.factor) : Cell());
+            row.push_back(ended ? Cell(sim.states.back()(form.var) * form.factor) : Cell());
+            n.rows.push_back(std::move(row));
+        }
+        std::string nn;
+        if (rt.status == RetrimStatus::ok)
+            nn = rt.climb ? fmt::format("  re-trim: steady climb at constant density, dV/dt = dγ/dt = dq/dt = 0 solved for V, γ "
+                                        "and α; climb rate {} m/s; {} Newton iterations, residual {}",
+                                        number(rt.climb_rate_mps), rt.iterations, format_significant(rt.residual, 2))
+                          : fmt::format("  re-trim: dV/dt = dγ/dt = dq/dt = 0 at γ = 0, q = 0 solved for V, H and α (Newton, "
+                                        "{} iterations, residual {}): V = {} m/s, H = {} m",
+                                        rt.iterations, format_significant(rt.residual, 2), number(V * (1.0 + rt.state(0))),
+                                        number(c.condition->altitude_m + rt.state(1)));
+        else
+            nn = "  re-trim: " + rt.message;
+        n.note = nn + '\n' + full_integrator_text(sim, run.tolerance);
+        out += to_text(n, digits) + '\n';
+    }
+
+    const Table all = full_step_table(an, run);
+    Table h = sampled_history(all, fs, run.nonlinear.has_value());
+    h.title = fmt::format("History ({} of the {} samples; --format csv for all of them)", h.rows.size(), all.rows.size());
     out += to_text(h, digits);
     return out;
 }

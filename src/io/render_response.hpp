@@ -9,6 +9,9 @@
 
 #include "core/analysis.hpp"
 #include "core/case.hpp"
+#include "core/full_analysis.hpp"
+#include "core/full_history.hpp"
+#include "core/full_step.hpp"
 #include "core/history.hpp"
 #include "core/step.hpp"
 #include "io/number_format.hpp"
@@ -27,5 +30,16 @@ std::string response_text(const Analysis& analysis, const ResponseRun& run, std:
 Table step_table(const Analysis& analysis, const StepRun& run);
 nlohmann::json step_json(const Analysis& analysis, const StepRun& run);
 std::string step_text(const Case& c, const Analysis& analysis, const StepRun& run);
+
+// The full model (--model full): the same columns plus dalpha_rad,dalpha_deg,q_rad_s,q_deg_s (and
+// their *_nonlinear forms); no mode shares. JSON as the CG model's plus the extra states.
+Table full_response_table(const Analysis& analysis, const FullResponseRun& run);
+nlohmann::json full_response_json(const Analysis& analysis, const FullAnalysis& full, const FullResponseRun& run,
+                                  std::size_t perturbation);
+std::string full_response_text(const Analysis& analysis, const FullAnalysis& full, const FullResponseRun& run,
+                               std::size_t perturbation);
+Table full_step_table(const Analysis& analysis, const FullStepRun& run);
+nlohmann::json full_step_json(const Analysis& analysis, const FullStepRun& run);
+std::string full_step_text(const Case& c, const Analysis& analysis, const FullStepRun& run);
 
 }  // namespace phugoid::io

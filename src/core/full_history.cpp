@@ -1,0 +1,110 @@
+#include "core/full_history.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/MatrixFunctions>
+
+namespace phugoid {
+
+Vector5d full_scaling(const FullModel& model) {
+    Vector5d s;
+    s << 1.0, model.gravity_mps2 / (model.speed_mps * model.speed_mps), 1.0, 1.0, model.tau;
+    return s;
+}
+
+FullModal full_modal(const Matrix5d& A, const Vector5d& x0, const Vector5d& scale) {
+    FullModal m;
+    m.A = A;
+    m.x0 = x0;
+    const Matrix5d As = scale.asDiagonal() * A * scale.cwiseInverse().asDiagonal();
+    const Eigen::EigenSolver<Matrix5d> solver(As);
+    if (solver.info() != Eigen::Success) {
+        m.ill_conditioned = true;
+        return m;
+    }
+    m.eigenvalues = solver.eigenvalues();
+    const Eigen::Matrix<std::complex<double>, 5, 5> V = solver.eigenvectors();
+    const Eigen::PartialPivLU<Eigen::Matrix<std::complex<double>, 5, 5>> lu(V);
+    const Eigen::Matrix<std::complex<double>, 5, 5> Vinv = lu.inverse();
+    // Condition number of the eigenvectors (1-norm): beyond 1e8 the modal sum loses too many digits.
+    auto norm1 = [](const Eigen::Matrix<std::complex<double>, 5, 5>& M) { return M.cwiseAbs().colwise().sum().maxCoeff(); };
+    const double condition = norm1(V) * norm1(Vinv);
+    if (!(condition < 1e8)) {
+        m.ill_conditioned = true;
+        return m;
+    }
+    const Vector5d xs = x0.cwiseProduct(scale);
+    const Eigen::Matrix<std::complex<double>, 5, 1> c = Vinv * xs.cast<std::complex<double>>();
+    m.shares = scale.cwiseInverse().cast<std::complex<double>>().asDiagonal() * V * c.asDiagonal();
+    return m;
+}
+
+Vector5d evaluate(const FullModal& m, double t) {
+    if (m.ill_conditioned) return Matrix5d((m.A * t).exp()) * m.x0;
+    Eigen::Matrix<std::complex<double>, 5, 1> e;
+    for (int j = 0; j < 5; ++j) e(j) = std::exp(m.eigenvalues(j) * t);
+    return (m.shares * e).real();
+}
+
+Roots full_grid_roots(const FullModes& modes) {
+    Roots r;
+    r.s1 = modes.height ? modes.height->eigenvalue : 0.0;
+    const Mode& ph = modes.phugoid;
+    if (ph.kind == ModeKind::oscillatory) {
+        r.kind = RootsKind::oscillatory;
+        r.a = ph.eigenvalues[0].real();
+        r.b = std::abs(ph.eigenvalues[0].imag());
+    } else {
+        r.kind = RootsKind::real;
+        r.s2 = std::max(ph.eigenvalues[0].real(), ph.eigenvalues[1].real());
+        r.s3 = std::min(ph.eigenvalues[0].real(), ph.eigenvalues[1].real());
+    }
+    return r;
+}
+
+Vector5d full_perturbation_state(const Perturbation& p, double speed_mps) {
+    const Eigen::Vector3d x = perturbation_state(p, speed_mps);
+    Vector5d out;
+    out << x(0), x(1), x(2), 0.0, 0.0;
+    return out;
+}
+
+std::array<Peak, 5> peaks(const std::vector<Vector5d>& history, const std::vector<double>& times) {
+    std::array<Peak, 5> p{};
+    for (std::size_t k = 0; k < history.size() && k < times.size(); ++k)
+        for (std::size_t i = 0; i < 5; ++i) {
+            const double x = history[k](static_cast<Eigen::Index>(i));
+            if (std::abs(x) > std::abs(p[i].value)) p[i] = {x, times[k]};
+        }
+    return p;
+}
+
+FullResponseRun full_response_run(const Case& c, const Analysis& an, const FullAnalysis& full,
+                                  const FullResponseRequest& req) {
+    FullResponseRun run;
+    run.roots = full_grid_roots(full.modes);
+    static_cast<HistoryGrid&>(run) = history_grid(run.roots, req.grid);
+    const FullModel& model = *full.linearization.model;
+    run.x0 = full_perturbation_state(c.perturbations[req.perturbation], model.speed_mps);
+    run.response = full_modal(model.A(), run.x0, full_scaling(model));
+    run.linear.reserve(run.times.size());
+    for (double t : run.times) run.linear.push_back(evaluate(run.response, t));
+    if (!run.times.empty() && run.times.front() == 0.0) run.linear.front() = run.x0;
+    run.linear_peaks = peaks(run.linear, run.times);
+    run.decay = decay_tables(run.roots);
+    run.tolerance = req.tolerance;
+    if (!req.nonlinear) return run;
+
+    run.nonlinear = full_simulate(*c.aircraft, *c.aircraft->pitch, *c.condition, *an.trim, run.x0,
+                                  Eigen::Vector2d::Zero(), run.times, req.tolerance);
+    const std::vector<Vector5d>& nl = run.nonlinear->states;
+    run.nonlinear_peaks = peaks(nl, run.times);
+    std::vector<Vector5d> difference(nl.size());
+    for (std::size_t k = 0; k < nl.size(); ++k) difference[k] = nl[k] - run.linear[k];
+    run.max_difference = peaks(difference, run.times);
+    return run;
+}
+
+}  // namespace phugoid

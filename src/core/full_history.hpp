@@ -1,0 +1,75 @@
+// Time histories of the full longitudinal model (phugoid response --model full): the linear free
+// response X(t) = e^{At} X0 of the 5-state model (the full-model section of docs/model.md), in modal
+// form, beside the nonlinear equations integrated from the same state.
+#pragma once
+
+#include <array>
+#include <complex>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/analysis.hpp"
+#include "core/case.hpp"
+#include "core/full_analysis.hpp"
+#include "core/full_simulate.hpp"
+#include "core/history.hpp"
+#include "core/time_grid.hpp"
+
+namespace phugoid {
+
+// e^{At} x0 = sum_j v_j c_j e^{s_j t} with A v_j = s_j v_j and c = V^-1 x0. When the eigenvectors
+// are ill-conditioned (nearly repeated roots), e^{At} x0 is taken from the matrix exponential.
+struct FullModal {
+    Matrix5d A = Matrix5d::Zero();
+    Vector5d x0 = Vector5d::Zero();
+    Eigen::Matrix<std::complex<double>, 5, 1> eigenvalues;
+    Eigen::Matrix<std::complex<double>, 5, 5> shares;  // column j: v_j c_j
+    bool ill_conditioned = false;
+};
+// The decomposition is of S A S^-1 with S = diag(scale): pass full_scaling() so that the
+// eigenvectors' components are of one size (the height in metres would dominate them otherwise).
+FullModal full_modal(const Matrix5d& A, const Vector5d& x0, const Vector5d& scale = Vector5d::Ones());
+// (1, g/V^2, 1, 1, c/(2V)): scales (dV/V_e, dH, gamma, dalpha, q) to components of one size.
+Vector5d full_scaling(const FullModel& model);
+Vector5d evaluate(const FullModal& modal, double t_s);
+
+// The full model's roots in the CG model's form, for the default time grid and the decay tables:
+// s1 the height root, the pair (or two real roots) the phugoid.
+Roots full_grid_roots(const FullModes& modes);
+
+// X0 of a perturbation: (dV/V_e, dH, gamma, dalpha = 0, q = 0).
+Vector5d full_perturbation_state(const Perturbation& p, double speed_mps);
+
+std::array<Peak, 5> peaks(const std::vector<Vector5d>& history, const std::vector<double>& times);
+
+struct FullHistoryOptions {
+    std::optional<TimeGrid> grid;  // the default for full_grid_roots when absent
+    bool nonlinear = false;
+    double tolerance = 1e-10;      // the integrator's relative tolerance
+};
+
+struct FullResponseRequest : FullHistoryOptions {
+    std::size_t perturbation = 0;  // 0-based
+};
+
+struct FullResponseRun : HistoryGrid {
+    Roots roots;  // full_grid_roots
+    Vector5d x0 = Vector5d::Zero();
+    FullModal response;
+    std::vector<Vector5d> linear;
+    std::array<Peak, 5> linear_peaks{};
+    std::optional<FullSimulation> nonlinear;
+    std::optional<std::array<Peak, 5>> nonlinear_peaks;
+    std::optional<std::array<Peak, 5>> max_difference;  // of nonlinear - linear, over the common samples
+    DecayTables decay;
+    double tolerance = 1e-10;  // the integrator's, as requested
+};
+
+// Precondition: analysis.ok(), full.ok(), c.aircraft->pitch set, request.perturbation in range.
+FullResponseRun full_response_run(const Case& c, const Analysis& analysis, const FullAnalysis& full,
+                                  const FullResponseRequest& request);
+
+}  // namespace phugoid

@@ -1,0 +1,105 @@
+#include "core/full_retrim.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include <Eigen/Dense>
+
+#include "core/atmosphere.hpp"
+#include "core/linear_model.hpp"
+
+namespace phugoid {
+namespace {
+
+struct Problem {
+    const Aircraft& ac;
+    const PitchData& p;
+    const Condition& cond;
+    const TrimResult& tr;
+    Eigen::Vector2d u;
+    bool climb;     // unknowns (V_hat, gamma, dalpha) instead of (V_hat, dH/L, dalpha)
+    double L;       // V_e^2/g: the height scale
+    double kappa;   // rho_e V_e^2 S c/(2 I_y) [1/s^2]: dq/dt per unit C_m at trim
+
+    Vector5d state(const Eigen::Vector3d& y) const {
+        Vector5d x;
+        if (climb) x << y(0), 0.0, y(1), y(2), 0.0;
+        else x << y(0), y(1) * L, 0.0, y(2), 0.0;
+        return x;
+    }
+    bool feasible(const Eigen::Vector3d& y) const {
+        if (!y.allFinite() || y(0) <= -0.95 || std::abs(y(2)) >= 0.5) return false;
+        if (climb) return std::abs(y(1)) < 1.5;
+        return cond.atmosphere != AtmosphereModel::isa || isa_altitude_in_range(pressure_altitude_at(cond, y(1) * L));
+    }
+    Eigen::Vector3d residual(const Eigen::Vector3d& y) const {
+        const Vector5d r = full_nonlinear_rates(ac, p, cond, tr, state(y), u);
+        const double k = tr.speed_mps / cond.gravity_mps2;
+        return {r(0) * k, r(2) * k, r(4) / kappa};
+    }
+};
+
+}  // namespace
+
+FullRetrim full_nonlinear_retrim(const Aircraft& ac, const PitchData& pitch, const Condition& cond, const TrimResult& tr,
+                                 const Eigen::Vector2d& u, const Vector5d& guess, RetrimKind kind) {
+    FullRetrim out;
+    const bool climb = kind == RetrimKind::climb;
+    const double V = tr.speed_mps;
+    const double rho = atmosphere_at(cond).density_kg_m3;
+    const Problem p{ac, pitch, cond, tr, u, climb, V * V / cond.gravity_mps2,
+                    rho * V * V * ac.wing_area_m2 * pitch.chord_m / (2.0 * pitch.pitch_inertia_kg_m2)};
+    out.climb = climb;
+    Eigen::Vector3d y = climb ? Eigen::Vector3d(guess(0), guess(2), guess(3)) : Eigen::Vector3d(guess(0), guess(1) / p.L, guess(3));
+    if (!p.feasible(y)) y.setZero();
+    Eigen::Vector3d F = p.residual(y);
+    constexpr double tolerance = 1e-13;
+    constexpr int max_iterations = 60;
+    for (out.iterations = 0; out.iterations < max_iterations && F.cwiseAbs().maxCoeff() > tolerance; ++out.iterations) {
+        Eigen::Matrix3d J;
+        for (int j = 0; j < 3; ++j) {
+            const double h = 1e-6 * (1.0 + std::abs(y(j)));
+            Eigen::Vector3d yp = y, ym = y;
+            yp(j) += h;
+            ym(j) -= h;
+            // Central differences; one-sided where a side leaves the feasible region.
+            if (p.feasible(yp) && p.feasible(ym)) J.col(j) = (p.residual(yp) - p.residual(ym)) / (2.0 * h);
+            else if (p.feasible(yp)) J.col(j) = (p.residual(yp) - F) / h;
+            else J.col(j) = (F - p.residual(ym)) / h;
+        }
+        if (!(std::abs(J.determinant()) > 0.0)) break;
+        const Eigen::Vector3d delta = J.partialPivLu().solve(-F);
+        double lambda = 1.0;
+        bool accepted = false;
+        for (int k = 0; k < 40; ++k, lambda *= 0.5) {
+            const Eigen::Vector3d trial = y + lambda * delta;
+            if (!p.feasible(trial)) continue;
+            const Eigen::Vector3d Ft = p.residual(trial);
+            if (Ft.cwiseAbs().maxCoeff() < (1.0 - 1e-4 * lambda) * F.cwiseAbs().maxCoeff()) {
+                y = trial;
+                F = Ft;
+                accepted = true;
+                break;
+            }
+        }
+        if (!accepted) break;
+    }
+    out.residual = F.cwiseAbs().maxCoeff();
+    out.state = p.state(y);
+    if (climb) out.climb_rate_mps = V * (1.0 + y(0)) * std::sin(y(1));
+    // Rounding can stall the last digits: 1e-11 is still an equilibrium to any use.
+    if (out.residual <= 1e-11) {
+        out.status = RetrimStatus::ok;
+    } else {
+        out.status = RetrimStatus::not_converged;
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      "the nonlinear re-trim did not converge (residual %.3g after %d iterations): the step may "
+                      "be too large for a nearby equilibrium to exist",
+                      out.residual, out.iterations);
+        out.message = text;
+    }
+    return out;
+}
+
+}  // namespace phugoid

@@ -1,0 +1,318 @@
+// phugoid response and step with the full model (--model full): the 5-state histories, the
+// elevator step and the re-trim of the full nonlinear equations, against independent oracles
+// (Eigen's matrix exponential, the descriptor equations solved directly, the epsilon^2 scaling of
+// the nonlinear terms), and the commands run in-process.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "core/full_history.hpp"
+#include "core/full_retrim.hpp"
+#include "core/full_step.hpp"
+#include "test_full_model_cases.hpp"
+#include "test_support.hpp"
+
+namespace phugoid::test::full {
+namespace {
+
+// The 747 FC2, physical model, with CR-2144's elevator derivatives.
+FullCase fc2_with_elevator() {
+    FullCase c = boeing_fc2(Fc2::physical);
+    c.pitch.Cm_delta = -1.34;
+    c.pitch.CL_delta = 0.36;
+    return c;
+}
+
+// Components of one size: (dV/V_e, g dH/V_e^2, gamma, dalpha, q c/(2V)).
+Vector5d scaled(const Vector5d& x, const FullModel& m) {
+    Vector5d s = x;
+    s(1) *= m.gravity_mps2 / (m.speed_mps * m.speed_mps);
+    s(4) *= m.tau;
+    return s;
+}
+
+TEST(FullResponse, LinearHistoryMatchesTheMatrixExponential) {
+    for (const Named& n : conditions()) {
+        SCOPED_TRACE(n.name);
+        const Solved s = solve(n.c);
+        const FullModel& m = *s.analysis.linearization.model;
+        Vector5d x0;
+        x0 << 0.01, 15.0, 0.004, 0.0, 0.0;
+        const FullModal modal = full_modal(m.A(), x0, full_scaling(m));
+        for (double t : {0.0, 0.5, 3.0, 20.0, 150.0, 600.0}) {
+            const Vector5d expected = Matrix5d((m.A() * t).exp()) * x0;
+            const Vector5d got = evaluate(modal, t);
+            const double size = scaled(x0, m).cwiseAbs().maxCoeff();
+            EXPECT_LE((scaled(got - expected, m)).cwiseAbs().maxCoeff(), 1e-10 * size) << "t = " << t;
+        }
+    }
+}
+
+TEST(FullResponse, ResponseRunStartsAtThePerturbationWithAlphaAndQZero) {
+    const FullCase fc = boeing_fc2(Fc2::physical);
+    const Solved s = solve(fc);
+    Case c;
+    c.aircraft = fc.aircraft;
+    c.aircraft->pitch = fc.pitch;
+    c.condition = fc.condition;
+    c.perturbations.push_back({std::nullopt, std::nullopt, 0.0, 0.01});  // gamma = 0.01 rad
+    c.perturbations[0].dV_mps = 2.0;
+    const Analysis an = analyze(c);
+    ASSERT_TRUE(an.ok());
+    FullResponseRequest request;
+    request.grid = TimeGrid{100.0, 1.0};
+    const FullResponseRun run = full_response_run(c, an, s.analysis, request);
+    ASSERT_EQ(run.linear.size(), 101u);
+    EXPECT_REL(run.x0(0), 2.0 / s.trim.speed_mps, 1e-15);
+    EXPECT_EQ(run.x0(2), 0.01);
+    EXPECT_EQ(run.x0(3), 0.0);
+    EXPECT_EQ(run.x0(4), 0.0);
+    const Vector5d at_1s = Matrix5d(s.analysis.linearization.model->A().exp()) * run.x0;
+    EXPECT_REL(run.linear[1](0), at_1s(0), 1e-9);
+    EXPECT_REL(run.linear[1](3), at_1s(3), 1e-9);
+}
+
+TEST(FullStep, SteadyStateSolvesTheLinearEquations) {
+    for (const Named& n : conditions()) {
+        SCOPED_TRACE(n.name);
+        const Solved s = solve(n.c);
+        const FullModel& m = *s.analysis.linearization.model;
+        const Eigen::Vector2d u(0.5 * deg, 0.05);
+        const FullStepResponse r = full_step_response(m, s.analysis.characteristic, Vector5d::Zero(), u);
+        const Vector5d residual = m.A() * r.steady_state + m.B() * u;
+        if (!r.singular) {
+            EXPECT_LE(residual.cwiseAbs().maxCoeff(), 1e-12 * (m.A().cwiseAbs() * r.steady_state.cwiseAbs()).maxCoeff());
+        } else {
+            // Constant density: A X_a + B U = v, the steady rates, with only the height ramping at V_e gamma_ss.
+            EXPECT_LE((residual - r.rates).cwiseAbs().maxCoeff(), 1e-12 * (m.B() * u).cwiseAbs().maxCoeff());
+            EXPECT_FALSE(r.settles[1]);
+            EXPECT_REL(r.rates(1), m.speed_mps * r.steady_state(2), 1e-9);
+        }
+    }
+}
+
+TEST(FullStep, ElevatorStepOfThe747Fc2MatchesADirectSolveOfTheDescriptorEquations) {
+    const Solved s = solve(fc2_with_elevator());
+    const FullModel& m = *s.analysis.linearization.model;
+    const double d = -1.0 * deg;  // trailing edge up: nose up, slower
+    const FullStepResponse r = full_step_response(m, s.analysis.characteristic, Vector5d::Zero(), {d, 0.0});
+    ASSERT_FALSE(r.singular);
+    // At rest gamma = q = 0 and E dX/dt = 0: the U, Gamma' and M' rows in (V_hat, H, alpha).
+    Eigen::Matrix3d K;
+    K << m.U_V, m.U_H, m.U_alpha, m.Gamma_p_V, m.Gamma_p_H, m.Gamma_p_alpha, m.M_p_V, m.M_p_H, m.M_p_alpha;
+    const Eigen::Vector3d rhs(-m.U_delta * d, -m.Gamma_p_delta * d, -m.M_p_delta * d);
+    const Eigen::Vector3d direct = K.fullPivLu().solve(rhs);
+    EXPECT_REL(r.steady_state(0), direct(0), 1e-10);
+    EXPECT_REL(r.steady_state(1), direct(1), 1e-10);
+    EXPECT_REL(r.steady_state(3), direct(2), 1e-10);
+    EXPECT_LE(std::abs(r.steady_state(2)), 1e-12);
+    EXPECT_LE(std::abs(r.steady_state(4)), 1e-12);
+    // Physics: nose up (dalpha > 0), slower, and the moment balance is nearly -Cm_delta d/Cm_alpha.
+    EXPECT_GT(r.steady_state(3), 0.0);
+    EXPECT_LT(r.steady_state(0), 0.0);
+    EXPECT_REL(r.steady_state(3), -(-1.34) * d / (-1.26), 0.2);
+}
+
+TEST(FullStep, HistoryStartsAtX0AndSettlesOnXss) {
+    const FullCase fc = fc2_with_elevator();
+    const Solved s = solve(fc);
+    Case c;
+    c.aircraft = fc.aircraft;
+    c.aircraft->pitch = fc.pitch;
+    c.condition = fc.condition;
+    const Analysis an = analyze(c);
+    FullStepRequest request;
+    request.control = {-1.0 * deg, 0.0};
+    const FullStepRun run = full_step_run(c, an, s.analysis, request);
+    ASSERT_TRUE(run.settling_time_s.has_value());
+    EXPECT_TRUE(run.history.front().isZero(0.0));
+    // After the settling time every variable stays within 5 % of its change (checked on the grid).
+    for (std::size_t k = 0; k < run.times.size(); ++k) {
+        if (run.times[k] <= *run.settling_time_s) continue;
+        for (std::size_t i = 0; i < 5; ++i) {
+            const auto j = static_cast<Eigen::Index>(i);
+            EXPECT_LE(std::abs(run.history[k](j) - run.response.steady_state(j)), 0.05 * run.metrics[i].reference + 1e-15)
+                << "variable " << i << " at t = " << run.times[k];
+        }
+    }
+}
+
+double max_scaled_difference(const FullCase& fc, const FullModel& m, const TrimResult& trim, const Vector5d& x0,
+                             const Eigen::Vector2d& u, const std::vector<double>& times) {
+    const FullStepResponse r = full_step_response(m, characteristic(m), x0, u);
+    const FullSimulation nl = full_simulate(fc.aircraft, fc.pitch, fc.condition, trim, x0, u, times, 1e-12);
+    EXPECT_TRUE(nl.ok);
+    double d = 0.0;
+    for (std::size_t k = 0; k < nl.states.size(); ++k)
+        d = std::max(d, scaled(nl.states[k] - evaluate(r, times[k]), m).cwiseAbs().maxCoeff());
+    return d;
+}
+
+TEST(FullResponse, NonlinearMinusLinearShrinksAsEpsilonSquared) {
+    const FullCase fc = boeing_fc2(Fc2::physical);
+    const Solved s = solve(fc);
+    const FullModel& m = *s.analysis.linearization.model;
+    std::vector<double> times;
+    for (int k = 0; k <= 200; ++k) times.push_back(0.5 * k);
+    Vector5d x0;
+    x0 << 0.02, 20.0, 0.01, 0.0, 0.0;
+    const double big = max_scaled_difference(fc, m, s.trim, x0, Eigen::Vector2d::Zero(), times);
+    const double small = max_scaled_difference(fc, m, s.trim, 0.1 * x0, Eigen::Vector2d::Zero(), times);
+    EXPECT_GT(big, 0.0);
+    EXPECT_REL(small / big, 0.01, 0.15);
+}
+
+TEST(FullStep, NonlinearMinusLinearStepShrinksAsEpsilonSquared) {
+    const FullCase fc = fc2_with_elevator();
+    const Solved s = solve(fc);
+    const FullModel& m = *s.analysis.linearization.model;
+    std::vector<double> times;
+    for (int k = 0; k <= 200; ++k) times.push_back(0.5 * k);
+    const double big = max_scaled_difference(fc, m, s.trim, Vector5d::Zero(), {-1.0 * deg, 0.02}, times);
+    const double small = max_scaled_difference(fc, m, s.trim, Vector5d::Zero(), {-0.1 * deg, 0.002}, times);
+    EXPECT_REL(small / big, 0.01, 0.15);
+}
+
+TEST(FullRetrim, ResidualIsBelow1e10AndTheLinearErrorShrinksAsTheStepSquared) {
+    const FullCase fc = fc2_with_elevator();
+    const Solved s = solve(fc);
+    const FullModel& m = *s.analysis.linearization.model;
+    double previous = 0.0;
+    for (double step_deg : {-1.0, -0.1, -0.01}) {
+        SCOPED_TRACE(step_deg);
+        const Eigen::Vector2d u(step_deg * deg, 0.0);
+        const FullStepResponse lin = full_step_response(m, s.analysis.characteristic, Vector5d::Zero(), u);
+        const FullRetrim rt = full_nonlinear_retrim(fc.aircraft, fc.pitch, fc.condition, s.trim, u, lin.steady_state,
+                                                    RetrimKind::level);
+        ASSERT_EQ(rt.status, RetrimStatus::ok) << rt.message;
+        // The full nonlinear rates at the re-trim, each in its natural scale (g, g, and C_m's kappa).
+        const Vector5d r = full_nonlinear_rates(fc.aircraft, fc.pitch, fc.condition, s.trim, rt.state, u);
+        const double g = fc.condition.gravity_mps2;
+        EXPECT_LE(std::abs(r(0)) * s.trim.speed_mps / g, 1e-10);
+        EXPECT_LE(std::abs(r(2)) * s.trim.speed_mps / g, 1e-10);
+        EXPECT_LE(std::abs(r(4)) / m.kappa, 1e-10);
+        EXPECT_EQ(r(1), 0.0);  // gamma = 0: level
+        const double error = scaled(lin.steady_state - rt.state, m).cwiseAbs().maxCoeff();
+        if (previous > 0.0) {
+            EXPECT_REL(error / previous, 0.01, 0.1) << "error " << error;
+        }
+        previous = error;
+    }
+}
+
+TEST(FullRetrim, ConstantDensityThrustStepIsASteadyClimb) {
+    const FullCase fc = boeing_fc2(Fc2::cr2144);
+    const Solved s = solve(fc);
+    const FullModel& m = *s.analysis.linearization.model;
+    const Eigen::Vector2d u(0.0, 0.01);
+    const FullStepResponse lin = full_step_response(m, s.analysis.characteristic, Vector5d::Zero(), u);
+    ASSERT_TRUE(lin.singular);
+    const FullRetrim rt = full_nonlinear_retrim(fc.aircraft, fc.pitch, fc.condition, s.trim, u, lin.steady_state,
+                                                RetrimKind::climb);
+    ASSERT_EQ(rt.status, RetrimStatus::ok) << rt.message;
+    const Vector5d r = full_nonlinear_rates(fc.aircraft, fc.pitch, fc.condition, s.trim, rt.state, u);
+    EXPECT_LE(std::abs(r(0)) * s.trim.speed_mps / fc.condition.gravity_mps2, 1e-10);
+    EXPECT_LE(std::abs(r(2)) * s.trim.speed_mps / fc.condition.gravity_mps2, 1e-10);
+    EXPECT_GT(rt.climb_rate_mps, 0.0);
+    EXPECT_REL(rt.climb_rate_mps, lin.rates(1), 0.02);  // linear within a few % for a 1 % thrust step
+}
+
+// ---- the commands, in-process ----
+
+// A case file with pitch data (SI bare numbers): the Navion of Nelson with ISA and a piston engine.
+std::string write_case(const std::string& name, bool cm_delta) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "phugoid-full-response";
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path path = dir / name;
+    std::ofstream f(path);
+    f << "name: Navion\n"
+         "aircraft:\n"
+         "  mass: 1247.378 kg\n"
+         "  wing_area: 17.0942 m^2\n"
+         "  CL0: 0.405985012\n"
+         "  CL_alpha: 4.44\n"
+         "  CD0: 0.0347635135\n"
+         "  k: 0.0906394199\n"
+         "  engine: piston\n"
+         "  chord: 1.73736\n"
+         "  pitch_inertia: 4067.5\n"
+         "  Cm_alpha: -0.683\n"
+         "  Cm_q: -9.96\n"
+         "  Cm_alpha_dot: -4.36\n"
+         "  CL_q: 3.8\n"
+         "  CL_delta: 0.355\n";
+    if (cm_delta) f << "  Cm_delta: -0.923\n";
+    f << "condition:\n"
+         "  altitude: 0 m\n"
+         "  speed: 53.6448 m/s\n"
+         "perturbations:\n"
+         "  - {dV: 2 m/s}\n";
+    return path.string();
+}
+
+// The tests below need the loader to read the pitch keys (helper "pitch-input"); until it is
+// merged they are skipped, and the in-code core tests above are the proof.
+#define SKIP_WITHOUT_PITCH_LOADER(result)                                                              \
+    if ((result).code == 2 && (result).err.find("chord") != std::string::npos)                          \
+        GTEST_SKIP() << "needs the pitch-data keys in the YAML loader (helper pitch-input): " << (result).err
+
+TEST(FullResponseCommand, CsvHasTheFiveStatesAndTheNonlinearColumns) {
+    const Result r = run({"response", write_case("navion.yaml", true), "--model", "full", "--nonlinear", "--t-end", "60",
+                          "--dt", "1", "--format", "csv"});
+    SKIP_WITHOUT_PITCH_LOADER(r);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string header = r.out.substr(0, r.out.find('\n'));
+    EXPECT_EQ(header, "t_s,dV_hat,dV_mps,dH_m,gamma_rad,gamma_deg,dalpha_rad,dalpha_deg,q_rad_s,q_deg_s,dV_hat_nonlinear,"
+                      "dV_mps_nonlinear,dH_m_nonlinear,gamma_rad_nonlinear,gamma_deg_nonlinear,dalpha_rad_nonlinear,"
+                      "dalpha_deg_nonlinear,q_rad_s_nonlinear,q_deg_s_nonlinear");
+    EXPECT_NE(r.out.find("\n0,0.0372"), std::string::npos);  // dV_hat = 2/53.6448 at t = 0
+}
+
+TEST(FullStepCommand, ElevatorStepWithRetrim) {
+    const Result r = run({"step", write_case("navion.yaml", true), "--model", "full", "--delevator", "-1 deg",
+                          "--nonlinear", "--format", "json"});
+    SKIP_WITHOUT_PITCH_LOADER(r);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["model"], "full");
+    EXPECT_GT(j["steady_state"]["dalpha_rad"].get<double>(), 0.0);
+    EXPECT_EQ(j["nonlinear"]["retrim"]["status"], "ok");
+}
+
+TEST(FullStepCommand, ElevatorStepWithoutCmDeltaIsAnError) {
+    const Result r = run({"step", write_case("navion-no-cm-delta.yaml", false), "--model", "full", "--delevator", "1 deg"});
+    SKIP_WITHOUT_PITCH_LOADER(r);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("Cm_delta"), std::string::npos) << r.err;
+}
+
+TEST(FullResponseCommand, FullModelWithoutPitchDataIsAnError) {
+    const Result r = run({"response", config("mirage-iii.yaml"), "--model", "full"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--model full needs the aircraft's pitch data"), std::string::npos) << r.err;
+    const Result st = run({"step", config("mirage-iii.yaml"), "--model", "full", "--dthrust", "0.1"});
+    EXPECT_EQ(st.code, 2);
+    EXPECT_NE(st.err.find("pitch data"), std::string::npos) << st.err;
+}
+
+TEST(FullStepCommand, DalphaWithTheFullModelAndDelevatorWithTheCgModelAreErrors) {
+    const Result a = run({"step", config("mirage-iii.yaml"), "--model", "full", "--dalpha", "1 deg"});
+    EXPECT_EQ(a.code, 2);
+    EXPECT_NE(a.err.find("--dalpha"), std::string::npos) << a.err;
+    const Result e = run({"step", config("mirage-iii.yaml"), "--delevator", "1 deg"});
+    EXPECT_EQ(e.code, 2);
+    EXPECT_NE(e.err.find("--model full"), std::string::npos) << e.err;
+    const Result m = run({"response", config("mirage-iii.yaml"), "--model", "5dof"});
+    EXPECT_EQ(m.code, 2);
+}
+
+}  // namespace
+}  // namespace phugoid::test::full
