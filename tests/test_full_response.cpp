@@ -17,6 +17,7 @@
 #include "core/full_history.hpp"
 #include "core/full_retrim.hpp"
 #include "core/full_step.hpp"
+#include "io/render_response.hpp"
 #include "test_full_model_cases.hpp"
 #include "test_support.hpp"
 
@@ -312,6 +313,74 @@ TEST(FullStepCommand, DalphaWithTheFullModelAndDelevatorWithTheCgModelAreErrors)
     EXPECT_NE(e.err.find("--model full"), std::string::npos) << e.err;
     const Result m = run({"response", config("mirage-iii.yaml"), "--model", "5dof"});
     EXPECT_EQ(m.code, 2);
+}
+
+}  // namespace
+}  // namespace phugoid::test::full
+
+// ---- the rendering, from a case built in code (independent of the loader) ----
+
+namespace phugoid::test::full {
+namespace {
+
+Case fc2_case() {
+    const FullCase fc = fc2_with_elevator();
+    Case c;
+    c.name = "747 FC2";
+    c.aircraft = fc.aircraft;
+    c.aircraft->pitch = fc.pitch;
+    c.condition = fc.condition;
+    Perturbation p;
+    p.dV_mps = 2.0;
+    c.perturbations.push_back(p);
+    return c;
+}
+
+TEST(FullRender, StepTableJsonAndTextCarryTheFiveStates) {
+    const Case c = fc2_case();
+    const Analysis an = analyze(c);
+    const FullAnalysis full = full_analysis(*c.aircraft, *c.aircraft->pitch, *c.condition, *an.atmosphere, *an.trim);
+    FullStepRequest request;
+    request.control = {-1.0 * deg, 0.0};
+    request.grid = TimeGrid{120.0, 1.0};
+    request.nonlinear = true;
+    const FullStepRun run = full_step_run(c, an, full, request);
+    const io::Table t = io::full_step_table(an, run);
+    ASSERT_EQ(t.header.size(), 19u);
+    EXPECT_EQ(t.header[7], "dalpha_deg");
+    EXPECT_EQ(t.header[18], "q_deg_s_nonlinear");
+    EXPECT_EQ(t.rows.size(), 121u);
+    const nlohmann::json j = io::full_step_json(an, run);
+    EXPECT_EQ(j["model"], "full");
+    EXPECT_REL(j["control"]["delevator_deg"].get<double>(), -1.0, 1e-12);
+    EXPECT_REL(j["steady_state"]["dalpha_rad"].get<double>(), run.response.steady_state(3), 1e-15);
+    EXPECT_EQ(j["nonlinear"]["retrim"]["status"], "ok");
+    EXPECT_LE(j["nonlinear"]["retrim"]["residual"].get<double>(), 1e-10);
+    EXPECT_EQ(j["series"]["q_rad_s"].size(), 121u);
+    const std::string text = io::full_step_text(c, an, run);
+    EXPECT_NE(text.find("full model (5 states)"), std::string::npos) << text;
+    EXPECT_NE(text.find("Δα [deg]"), std::string::npos) << text;
+    EXPECT_NE(text.find("re-trim: dV/dt = dγ/dt = dq/dt = 0"), std::string::npos) << text;
+}
+
+TEST(FullRender, ResponseJsonPeaksAndSeries) {
+    const Case c = fc2_case();
+    const Analysis an = analyze(c);
+    const FullAnalysis full = full_analysis(*c.aircraft, *c.aircraft->pitch, *c.condition, *an.atmosphere, *an.trim);
+    FullResponseRequest request;
+    request.grid = TimeGrid{200.0, 0.5};
+    request.nonlinear = true;
+    const FullResponseRun run = full_response_run(c, an, full, request);
+    const nlohmann::json j = io::full_response_json(an, full, run, 1);
+    EXPECT_REL(j["initial"]["V_hat"].get<double>(), 2.0 / an.trim->speed_mps, 1e-15);
+    EXPECT_EQ(j["initial"]["dalpha_rad"].get<double>(), 0.0);
+    EXPECT_REL(j["summary"]["peaks_linear"]["dV_mps"]["value"].get<double>(), 2.0, 1e-12);  // the start is the peak
+    EXPECT_EQ(j["nonlinear"]["status"], "ok");
+    // 2 m/s is small: the nonlinear history differs from the linear one by well under 1 % of the peak.
+    EXPECT_LE(j["summary"]["max_difference"]["dV_mps"]["value"].get<double>(), 0.02);
+    EXPECT_EQ(j["series"]["dalpha_deg_nonlinear"].size(), 401u);
+    const std::string text = io::full_response_text(an, full, run, 1);
+    EXPECT_NE(text.find("q [deg/s]"), std::string::npos) << text;
 }
 
 }  // namespace
