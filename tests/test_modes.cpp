@@ -432,3 +432,134 @@ TEST(Roots, CubicScaledFarOutOfRangeGivesTheScaledRoots) {
         EXPECT_REL(m.damping_ratio, -a / std::sqrt(w2), 1e-12);
     }
 }
+
+namespace {
+
+using namespace phugoid::test;
+
+// Engines whose factor 2 n_rho - n_V vanishes, so A3 = g^2 rho_H (n_V - 2 n_rho)/(V_e E') = 0
+// (docs/model.md §1.5): the rocket (0, 0) and the ramjet (2, 1).
+struct NeutralEngine {
+    const char* name;
+    double n_V, n_rho;
+};
+constexpr NeutralEngine neutral_engines[] = {{"rocket", 0.0, 0.0}, {"ramjet", 2.0, 1.0}};
+
+TEST(Roots, VanishingEngineFactorGivesExactlyZeroA3AndS1) {
+    for (const NeutralEngine& e : neutral_engines) {
+        for (const double altitude : {0.0, 3000.0, 9000.0}) {
+            for (const double speed : {100.0, 150.0, 250.0, 400.0}) {
+                SCOPED_TRACE(std::string(e.name) + " at " + std::to_string(altitude) + " m, " + std::to_string(speed) + " m/s");
+                const phugoid::Analysis an =
+                    phugoid::analyze(aircraft_case(with_engine(e.n_V, e.n_rho), level_flight(altitude, speed)));
+                ASSERT_TRUE(an.ok());
+                EXPECT_EQ(an.characteristic.A3, 0.0);
+                EXPECT_FALSE(std::signbit(an.characteristic.A3));
+                EXPECT_EQ(an.roots.s1, 0.0);
+                EXPECT_EQ(an.modes.stability, phugoid::Stability::neutral);
+                EXPECT_FALSE(an.modes.time_to_double_aperiodic_s.has_value());
+                EXPECT_FALSE(an.modes.time_to_half_aperiodic_s.has_value());
+                EXPECT_FALSE(an.modes.time_to_double_s.has_value());
+            }
+        }
+    }
+}
+
+TEST(Roots, RocketAnalyzeIsNeutralWithoutATimeToDouble) {
+    // The case: at 250 m/s the difference V (U_V Gamma_H - U_H Gamma_V) left s1 ~ 8e-19
+    // and called the aircraft unstable.
+    for (const char* speed : {"100", "250"}) {
+        const Result r = run({"analyze", config("mirage-iii.yaml"), "--set", "aircraft.engine=rocket", "--set",
+                              std::string("condition.speed=") + speed, "--set", "condition.altitude=3000"},
+                             true);
+        ASSERT_EQ(r.code, 0) << r.err;
+        EXPECT_NE(r.out.find("neutral"), std::string::npos) << r.out;
+        EXPECT_EQ(r.out.find("UNSTABLE"), std::string::npos) << r.out;
+        EXPECT_EQ(r.out.find("DOUBLE"), std::string::npos) << r.out;
+        EXPECT_NE(r.out.find("Roots (neutral)"), std::string::npos) << r.out;
+        EXPECT_NE(r.out.find("aperiodic mode                  neutral (s1 = 0)"), std::string::npos) << r.out;
+    }
+    const Result j = run({"analyze", config("mirage-iii.yaml"), "--set", "aircraft.engine=rocket", "--set",
+                          "condition.speed=250", "--set", "condition.altitude=3000", "--format", "json"});
+    ASSERT_EQ(j.code, 0) << j.err;
+    EXPECT_NE(j.out.find("\"A3\": 0.0"), std::string::npos) << j.out;
+    EXPECT_NE(j.out.find("\"s1\": 0.0"), std::string::npos) << j.out;
+    EXPECT_NE(j.out.find("\"stability\": \"neutral\""), std::string::npos) << j.out;
+    EXPECT_NE(j.out.find("\"time_to_double_aperiodic_s\": null"), std::string::npos) << j.out;
+}
+
+TEST(Roots, RocketAndRamjetSweepRowsHaveZeroA3AndS1) {
+    const Result r = run({"sweep", config("mirage-iii.yaml"), "--vary", "aircraft.engine=rocket,ramjet", "--vary",
+                          "condition.altitude=0:9000:3000", "--vary", "condition.speed=100:250:50", "--format", "csv",
+                          "--columns", "A3,s1"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::vector<std::string> rows;
+    for (std::size_t at = 0; at < r.out.size();) {
+        const std::size_t end = r.out.find('\n', at);
+        rows.push_back(r.out.substr(at, end - at));
+        at = end == std::string::npos ? r.out.size() : end + 1;
+    }
+    ASSERT_EQ(rows.size(), 1u + 2u * 4u * 4u) << r.out;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        const std::string& row = rows[i];
+        EXPECT_EQ(row, "0,0");
+    }
+}
+
+TEST(Roots, RocketResponseAndStepSeeAnExactlyNeutralAperiodicMode) {
+    const std::vector<std::string> rocket = {"--set", "aircraft.engine=rocket", "--set", "condition.speed=250", "--set",
+                                             "condition.altitude=3000"};
+    std::vector<std::string> response = {"response", config("mirage-iii.yaml")};
+    response.insert(response.end(), rocket.begin(), rocket.end());
+    const Result r = run(response, true);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("s1 = 0: the aperiodic mode neither decays nor grows (neutral)"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("unstable"), std::string::npos) << r.out;
+
+    std::vector<std::string> step = {"step", config("mirage-iii.yaml"), "--dthrust", "0.1"};
+    step.insert(step.end(), rocket.begin(), rocket.end());
+    const Result s = run(step, true);
+    ASSERT_EQ(s.code, 0) << s.err;
+    EXPECT_NE(s.out.find("No new equilibrium: A is singular (A3 = 0)"), std::string::npos) << s.out;
+    EXPECT_EQ(s.out.find("unstable"), std::string::npos) << s.out;
+}
+
+TEST(Characterize, ARootWithinRoundingOfZeroIsNeutral) {
+    // The roots' scale is |a + ib| = 0.05: 1e-18 is 2e-17 of it, well below one ulp's relative size.
+    phugoid::Roots r;
+    r.kind = phugoid::RootsKind::oscillatory;
+    r.a = -0.01;
+    r.b = 0.049;
+    for (const double noise : {8.15763e-19, -5.3e-19, 0.0}) {
+        r.s1 = noise;
+        const phugoid::ModeCharacteristics m = phugoid::characterize(r);
+        EXPECT_EQ(m.stability, phugoid::Stability::neutral) << noise;
+        EXPECT_FALSE(m.time_to_double_aperiodic_s.has_value()) << noise;
+        EXPECT_FALSE(m.time_to_half_aperiodic_s.has_value()) << noise;
+        EXPECT_REL(m.time_to_half_s, ln2 / 0.01, 1e-15);
+    }
+    // A real (non-noise) slow root keeps its sign: 1e-9 is 2e-8 of the scale.
+    r.s1 = 1e-9;
+    EXPECT_EQ(phugoid::characterize(r).stability, phugoid::Stability::unstable);
+    EXPECT_REL(phugoid::characterize(r).time_to_double_aperiodic_s, ln2 / 1e-9, 1e-15);
+    r.s1 = -1e-9;
+    EXPECT_EQ(phugoid::characterize(r).stability, phugoid::Stability::stable);
+    // The pair's real part too: a = 1e-19 is an undamped phugoid, no time to double.
+    r.s1 = -0.003;
+    r.a = 1e-19;
+    const phugoid::ModeCharacteristics m = phugoid::characterize(r);
+    EXPECT_EQ(m.stability, phugoid::Stability::neutral);
+    EXPECT_FALSE(m.time_to_double_s.has_value());
+    EXPECT_FALSE(m.time_to_half_s.has_value());
+    // Three real roots: a middle one at 1e-19 is neutral.
+    phugoid::Roots real;
+    real.kind = phugoid::RootsKind::real;
+    real.s1 = -0.02;
+    real.s2 = 1e-19;
+    real.s3 = -0.06;
+    EXPECT_EQ(phugoid::characterize(real).stability, phugoid::Stability::neutral);
+    real.s2 = 1e-6;
+    EXPECT_EQ(phugoid::characterize(real).stability, phugoid::Stability::unstable);
+}
+
+}  // namespace

@@ -45,6 +45,8 @@ LinearModel linearize(const Aircraft& ac, const AtmosphereState& atm, const Trim
     m.U_F = gVE;
     m.Gamma_alpha = aero * ac.CL_alpha_per_rad + gVE;
     m.Gamma_F = gVE * t;
+    const double A3 = g * gVE * rho_H * (n_V - 2.0 * n_rho);
+    m.A3_trimmed = A3 == 0.0 ? 0.0 : A3;  // +0 where a factor vanishes, whatever rho_H's sign
     return m;
 }
 
@@ -79,7 +81,8 @@ double pressure_altitude_at(const Condition& cond, double dz_m) {
 
 Characteristic characteristic(const LinearModel& m) {
     const double V = m.speed_mps;
-    return {-m.U_V, -V * m.Gamma_H - m.U_gamma * m.Gamma_V, V * (m.U_V * m.Gamma_H - m.U_H * m.Gamma_V)};
+    const double A3 = m.A3_trimmed ? *m.A3_trimmed : V * (m.U_V * m.Gamma_H - m.U_H * m.Gamma_V);
+    return {-m.U_V, -V * m.Gamma_H - m.U_gamma * m.Gamma_V, A3};
 }
 
 Eigen::Vector3d nonlinear_rates(const Aircraft& ac, const Condition& cond, const TrimResult& tr,

@@ -19,6 +19,10 @@ struct LinearModel {
     double U_V = 0.0, U_H = 0.0, U_gamma = 0.0, Gamma_V = 0.0, Gamma_H = 0.0;
     // B's entries [1/s]; absent for a model given as a matrix without them.
     std::optional<double> U_alpha, U_F, Gamma_alpha, Gamma_F;
+    // A3 of a trimmed aircraft by its factored form g^2 rho_H (n_V - 2 n_rho) / (V_e E') [1/s^3]
+    // (docs/model.md §1.5): exactly 0 when n_V = 2 n_rho (rocket, ramjet), where the difference
+    // V (U_V Gamma_H - U_H Gamma_V) leaves rounding noise. Absent for a model given as a matrix.
+    std::optional<double> A3_trimmed;
 
     Eigen::Matrix3d A() const;
     std::optional<Eigen::Matrix<double, 3, 2>> B() const;
@@ -36,7 +40,7 @@ LinearModel linearize(const Aircraft& aircraft, const AtmosphereState& atmospher
 LinearModel linear_model_from_input(const LinearModelInput& input);
 
 // A1..A3 from A's entries (for the structure of A: A1 = -U_V, A2 = -V Gamma_H - U_gamma Gamma_V,
-// A3 = V (U_V Gamma_H - U_H Gamma_V)).
+// A3 = V (U_V Gamma_H - U_H Gamma_V)), A3 by the factored form when the model has it.
 Characteristic characteristic(const LinearModel& model);
 
 // The pressure altitude (the ISA argument) at a real height dz_m above the trim altitude.

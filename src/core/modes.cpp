@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 
 #include "core/constants.hpp"
@@ -210,27 +211,39 @@ Roots solve_characteristic(const Characteristic& c) {
     return roots;
 }
 
+double neutral_tolerance(const Roots& roots) {
+    double scale = std::abs(roots.s1);
+    if (roots.kind == RootsKind::oscillatory) scale = std::max(scale, modulus(roots.a, roots.b));
+    else scale = std::max({scale, std::abs(roots.s2), std::abs(roots.s3)});
+    return 64.0 * std::numeric_limits<double>::epsilon() * scale;
+}
+
 ModeCharacteristics characterize(const Roots& roots) {
     ModeCharacteristics m;
     const double ln2 = std::numbers::ln2;
-    double max_real = roots.s1;
+    const double tolerance = neutral_tolerance(roots);
+    const auto decays = [&](double rate) { return rate < -tolerance; };
+    const auto grows = [&](double rate) { return rate > tolerance; };
+    bool any_grows = grows(roots.s1), all_decay = decays(roots.s1);
     if (roots.kind == RootsKind::oscillatory) {
-        max_real = std::max(max_real, roots.a);
+        any_grows = any_grows || grows(roots.a);
+        all_decay = all_decay && decays(roots.a);
         m.period_s = 2.0 * pi / roots.b;
         m.natural_frequency_rad_s = modulus(roots.a, roots.b);
         m.damping_ratio = -roots.a / *m.natural_frequency_rad_s;
-        if (roots.a < 0.0) {
+        if (decays(roots.a)) {
             m.time_to_half_s = ln2 / -roots.a;
             m.cycles_to_half = *m.time_to_half_s / *m.period_s;
-        } else if (roots.a > 0.0) {
+        } else if (grows(roots.a)) {
             m.time_to_double_s = ln2 / roots.a;
         }
     } else {
-        max_real = std::max({max_real, roots.s2, roots.s3});
+        any_grows = any_grows || grows(roots.s2) || grows(roots.s3);
+        all_decay = all_decay && decays(roots.s2) && decays(roots.s3);
     }
-    if (roots.s1 < 0.0) m.time_to_half_aperiodic_s = ln2 / -roots.s1;
-    else if (roots.s1 > 0.0) m.time_to_double_aperiodic_s = ln2 / roots.s1;
-    m.stability = max_real < 0.0 ? Stability::stable : max_real == 0.0 ? Stability::neutral : Stability::unstable;
+    if (decays(roots.s1)) m.time_to_half_aperiodic_s = ln2 / -roots.s1;
+    else if (grows(roots.s1)) m.time_to_double_aperiodic_s = ln2 / roots.s1;
+    m.stability = any_grows ? Stability::unstable : all_decay ? Stability::stable : Stability::neutral;
     return m;
 }
 

@@ -34,10 +34,14 @@ Roots solve_characteristic(const Characteristic& c);
 
 enum class Stability { stable, neutral, unstable };
 
+// A real part within this of zero is rounding noise, neither decay nor growth: 64 ulp of the
+// largest |root| (the spectral radius, independent of the state's units).
+double neutral_tolerance(const Roots& roots);
+
 // Mode characteristics, defined for every kind of root: absent (null in the output) where a
 // quantity does not exist, never a division by zero.
 struct ModeCharacteristics {
-    Stability stability = Stability::stable;
+    Stability stability = Stability::stable;  // neutral when a real part is within neutral_tolerance of 0
     std::optional<double> period_s;                 // 2 pi / b
     std::optional<double> natural_frequency_rad_s;  // sqrt(a^2 + b^2)
     std::optional<double> damping_ratio;            // -a / omega_n
