@@ -30,7 +30,7 @@ Approximations approximate(const LinearModel& model, const Characteristic& c, co
         const double ratio = c.A3 / c.A2;
         const double a = 0.5 * (ratio - c.A1);
         const double b_squared = c.A2 + 2.0 * a * ratio - a * a;
-        set(ap.s1, true, -ratio, true, roots.s1);
+        set(ap.s1, true, 0.0 - ratio, true, roots.s1);  // +0, not -0, when A3 = 0
         set(ap.a, true, a, oscillatory, roots.a);
         set(ap.b, b_squared > 0.0, b_squared > 0.0 ? std::sqrt(b_squared) : 0.0, oscillatory, roots.b);
     }
