@@ -83,6 +83,7 @@ add_library(phugoid_io STATIC
   src/io/number_format.cpp
   src/io/render_analysis.cpp
   src/io/render_report.cpp
+  src/io/render_full_report.cpp
   src/io/render_atmosphere.cpp
   src/io/render_response.cpp
   src/io/fast_number.cpp

@@ -7,6 +7,7 @@
 #include "core/analysis.hpp"
 #include "io/case_loader.hpp"
 #include "io/render.hpp"
+#include "io/render_full_report.hpp"
 
 namespace phugoid::cli {
 
@@ -52,6 +53,7 @@ int run_analyze(const AnalyzeOptions& o, Streams s) {
                     [&] { return o.table == "responses" ? io::responses_table(an) : io::summary_table({&an}); },
                     [&] { return io::analysis_json(an); }},
                    o.precision, o.output, s);
+    for (const std::string& w : io::analysis_warnings(c, an)) s.err << "phugoid: warning: " << w << '\n';
     if (an.status != AnalysisStatus::ok)
         s.err << fmt::format("phugoid: error: {}: no trim at H = {} m, V = {} m/s: {}\n", fmt::join(o.files, " + "),
                              io::format_significant(an.atmosphere->altitude_m, 6),

@@ -119,7 +119,7 @@ int run_sweep(const SweepOptions& o, Streams s) {
     if (o.precision > 0) format.precision = o.precision;
     format.header = !o.no_header;
     format.decimal_comma = o.decimal_comma;
-    const io::SweepFormatter formatter(io::sweep_columns(axes, o.columns), format, axes);
+    const io::SweepFormatter formatter(io::sweep_columns(axes, o.columns, io::full_model_case(base)), format, axes);
 
     const std::unique_ptr<io::SweepSink> sink = io::sweep_sink(o.output.path, s.out);
     // Progress only where someone watches it and the rows do not already show it (they go to a

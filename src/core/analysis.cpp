@@ -31,6 +31,21 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
         an.shapes.aperiodic.V_over_gamma)
         an.shapes = {};
     an.responses.clear();
+    an.full_model_case = c.stability_derivatives.has_value() || (c.aircraft && c.aircraft->pitch);
+    if (!c.stability_derivatives) an.etkin.reset();
+    if (c.linear_model || c.stability_derivatives) an.full.reset();
+    if (c.stability_derivatives) {
+        an.atmosphere.reset();
+        an.trim.reset();
+        an.engine.reset();
+        an.model.reset();
+        an.characteristic = {};
+        an.roots = {};
+        an.modes = {};
+        an.approximations = {};
+        an.etkin = etkin_analysis(*c.stability_derivatives);
+        return;
+    }
     if (c.linear_model) {
         an.atmosphere.reset();
         an.trim.reset();
@@ -51,6 +66,7 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
         an.roots = {};
         an.modes = {};
         an.approximations = {};
+        an.full.reset();
         return;
     }
     an.model = linearize(ac, *an.atmosphere, *an.trim, cond.gravity_mps2);
@@ -65,7 +81,15 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
           std::isfinite(r.s2) && std::isfinite(r.s3))) {
         an.model.reset();
         an.status = AnalysisStatus::overflow;
+        an.full.reset();
+        return;
     }
+    if (!ac.pitch) {
+        an.full.reset();
+        return;
+    }
+    if (!an.full) an.full.emplace();
+    full_analysis(ac, *ac.pitch, cond, *an.atmosphere, *an.trim, *an.full);
 }
 
 std::string_view failure_message(const Analysis& an) {

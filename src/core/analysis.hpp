@@ -10,6 +10,8 @@
 #include "core/approximations.hpp"
 #include "core/atmosphere.hpp"
 #include "core/case.hpp"
+#include "core/etkin.hpp"
+#include "core/full_analysis.hpp"
 #include "core/linear_model.hpp"
 #include "core/modes.hpp"
 #include "core/response.hpp"
@@ -38,8 +40,19 @@ struct Analysis {
     ModeShapes shapes;
     Approximations approximations;
     std::vector<FreeResponse> responses;  // one per perturbation of the case
+    // The full longitudinal model (docs/model.md, the full-model section): present when the aircraft
+    // has pitch data and the trim succeeded; full->ok() false is its own typed outcome (singular E,
+    // overflow) beside a valid CG analysis.
+    std::optional<FullAnalysis> full;
+    // Etkin & Reid's stability-axis form, for a case given as stability derivatives (no trim, no CG
+    // model: `model` is absent).
+    std::optional<EtkinAnalysis> etkin;
+    // The case has pitch data or stability derivatives: the full-model output columns apply to it.
+    bool full_model_case = false;
 
     bool ok() const { return model.has_value(); }
+    // The full model or the Etkin form was computed and succeeded.
+    bool full_ok() const { return (full && full->ok()) || (etkin && etkin->ok()); }
 };
 
 // Why the analysis stopped, for a person (status != ok): the trim's message, or the overflow's.

@@ -1,6 +1,7 @@
 #include "io/columns.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 
 #include "core/constants.hpp"
@@ -23,6 +24,41 @@ bool trimmed(const Analysis& a) {
     return a.trim && a.trim->status == TrimStatus::ok && a.status != AnalysisStatus::overflow;
 }
 bool pair(const Analysis& a) { return a.ok() && a.roots.kind == RootsKind::oscillatory; }
+
+// The full model's (or the Etkin form's) modes, when computed.
+const FullModes* full_modes(const Analysis& a) {
+    if (a.full && a.full->ok()) return &a.full->modes;
+    if (a.etkin && a.etkin->ok()) return &a.etkin->modes;
+    return nullptr;
+}
+const Mode* full_phugoid(const Analysis& a) {
+    const FullModes* m = full_modes(a);
+    return m != nullptr ? &m->phugoid : nullptr;
+}
+const Mode* full_oscillatory_phugoid(const Analysis& a) {
+    const Mode* m = full_phugoid(a);
+    return m != nullptr && m->kind == ModeKind::oscillatory ? m : nullptr;
+}
+const Mode* short_period(const Analysis& a) {
+    const FullModes* m = full_modes(a);
+    return m != nullptr ? &m->short_period : nullptr;
+}
+const Mode* quasi_static_phugoid(const Analysis& a) {
+    if (a.full && a.full->ok()) return a.full->quasi_static ? &a.full->quasi_static->model.phugoid : nullptr;
+    if (a.etkin && a.etkin->ok()) return a.etkin->quasi_static ? &a.etkin->quasi_static->phugoid : nullptr;
+    return nullptr;
+}
+const ComparisonRow* cg_row(const Analysis& a) { return a.full && a.full->ok() ? &a.full->comparison.cg : nullptr; }
+
+std::string_view level_name(FlyingQualitiesLevel level) {
+    switch (level) {
+        case FlyingQualitiesLevel::level_1: return "1";
+        case FlyingQualitiesLevel::level_2: return "2";
+        case FlyingQualitiesLevel::level_3: return "3";
+        case FlyingQualitiesLevel::below_level_3: break;
+    }
+    return "below level 3";
+}
 
 constexpr auto registry = std::to_array<Column>({
     {"name", "", "the case's name", nullptr,
@@ -87,11 +123,113 @@ constexpr auto registry = std::to_array<Column>({
      [](const Analysis& a, double& v) { return a.ok() && put(v, a.approximations.period_lanchester_s.approx); }},
     {"status", "", "ok, or no_trim: and the reason", nullptr,
      [](const Analysis& a, std::string& scratch) { return status_text(a, scratch); }},
+    {"delta_e_deg", "deg", "full model: trim elevator -(Cm0 + Cm_alpha alpha_e)/Cm_delta (needs Cm_delta)",
+     [](const Analysis& a, double& v) {
+         return a.full && a.full->trim.delta_e_rad && put(v, *a.full->trim.delta_e_rad * constants::rad_deg);
+     },
+     nullptr, true},
+    {"static_margin", "1", "full model: static margin -Cm_alpha/CL_alpha [chords]",
+     [](const Analysis& a, double& v) { return a.full && put(v, a.full->trim.static_margin); }, nullptr, true},
+    {"s1_full", "1/s", "full model: the height root",
+     [](const Analysis& a, double& v) {
+         const FullModes* m = full_modes(a);
+         return m != nullptr && m->height && put(v, m->height->eigenvalue);
+     },
+     nullptr, true},
+    {"a_full", "1/s", "full model: real part of the phugoid pair",
+     [](const Analysis& a, double& v) {
+         const Mode* m = full_oscillatory_phugoid(a);
+         return m != nullptr && put(v, m->eigenvalues[0].real());
+     },
+     nullptr, true},
+    {"b_full", "rad/s", "full model: imaginary part of the phugoid pair (b > 0)",
+     [](const Analysis& a, double& v) {
+         const Mode* m = full_oscillatory_phugoid(a);
+         return m != nullptr && put(v, std::abs(m->eigenvalues[0].imag()));
+     },
+     nullptr, true},
+    {"natural_frequency_full_rad_s", "rad/s", "full model: phugoid natural frequency",
+     [](const Analysis& a, double& v) {
+         const Mode* m = full_phugoid(a);
+         return m != nullptr && put(v, m->natural_frequency_rad_s);
+     },
+     nullptr, true},
+    {"damping_ratio_full", "1", "full model: phugoid damping ratio",
+     [](const Analysis& a, double& v) {
+         const Mode* m = full_phugoid(a);
+         return m != nullptr && put(v, m->damping_ratio);
+     },
+     nullptr, true},
+    {"period_full_s", "s", "full model: phugoid period",
+     [](const Analysis& a, double& v) {
+         const Mode* m = full_phugoid(a);
+         return m != nullptr && put(v, m->period_s);
+     },
+     nullptr, true},
+    {"sp_natural_frequency_rad_s", "rad/s", "full model: short-period natural frequency",
+     [](const Analysis& a, double& v) {
+         const Mode* m = short_period(a);
+         return m != nullptr && put(v, m->natural_frequency_rad_s);
+     },
+     nullptr, true},
+    {"sp_damping_ratio", "1", "full model: short-period damping ratio",
+     [](const Analysis& a, double& v) {
+         const Mode* m = short_period(a);
+         return m != nullptr && put(v, m->damping_ratio);
+     },
+     nullptr, true},
+    {"period_qs_s", "s", "full model: phugoid period of the quasi-static reduction",
+     [](const Analysis& a, double& v) {
+         const Mode* m = quasi_static_phugoid(a);
+         return m != nullptr && put(v, m->period_s);
+     },
+     nullptr, true},
+    {"damping_ratio_qs", "1", "full model: phugoid damping ratio of the quasi-static reduction",
+     [](const Analysis& a, double& v) {
+         const Mode* m = quasi_static_phugoid(a);
+         return m != nullptr && put(v, m->damping_ratio);
+     },
+     nullptr, true},
+    {"period_error_cg", "1", "full model: the CG model's period error (T_cg - T_full)/T_full",
+     [](const Analysis& a, double& v) {
+         const ComparisonRow* r = cg_row(a);
+         return r != nullptr && put(v, r->rel_error_period);
+     },
+     nullptr, true},
+    {"damping_ratio_error_cg", "1", "full model: the CG model's damping-ratio error (zeta_cg - zeta_full)/zeta_full",
+     [](const Analysis& a, double& v) {
+         const ComparisonRow* r = cg_row(a);
+         return r != nullptr && put(v, r->rel_error_damping_ratio);
+     },
+     nullptr, true},
+    {"phugoid_level", "", "full model: MIL-F-8785C 3.2.1.2 phugoid level (1, 2, 3 or below level 3)", nullptr,
+     [](const Analysis& a, std::string&) -> std::string_view {
+         if (a.full && a.full->ok()) return level_name(a.full->flying_qualities.level);
+         if (a.etkin && a.etkin->ok()) return level_name(a.etkin->flying_qualities.level);
+         return {};
+     },
+     true},
+    {"phugoid_level_cg", "", "full model: MIL-F-8785C 3.2.1.2 level of the CG model's phugoid", nullptr,
+     [](const Analysis& a, std::string&) -> std::string_view {
+         return a.full && a.full->ok() ? level_name(a.full->cg_flying_qualities.level) : std::string_view();
+     },
+     true},
 });
+
+// The columns before the first full-model column.
+constexpr std::size_t cg_column_count = [] {
+    std::size_t n = 0;
+    while (n < registry.size() && !registry[n].full_model) ++n;
+    return n;
+}();
 
 }  // namespace
 
 std::span<const Column> columns() { return registry; }
+
+std::span<const Column> columns(bool full_model) {
+    return full_model ? std::span<const Column>(registry) : std::span<const Column>(registry).first(cg_column_count);
+}
 
 const Column* find_column(std::string_view name) {
     for (const Column& c : registry)
@@ -100,6 +238,11 @@ const Column* find_column(std::string_view name) {
 }
 
 std::string_view status_text(const Analysis& an, std::string& scratch) {
+    if (an.full && !an.full->ok())
+        return an.full->linearization.status == FullModelStatus::singular_descriptor
+                   ? "full_model: singular descriptor (CL_alpha_dot = -2mu)"
+                   : "full_model: numerical failure";
+    if (an.etkin && !an.etkin->ok()) return "stability_derivatives: singular descriptor (Cz_alpha_dot = 2mu)";
     switch (an.status) {
         case AnalysisStatus::ok: return "ok";
         case AnalysisStatus::overflow: return "no_trim: numerical failure";

@@ -21,6 +21,9 @@ struct Column {
     bool (*number)(const Analysis&, double& value) = nullptr;
     // Text: a view of the analysis, of a literal or of `scratch` (reused, so a row allocates nothing).
     std::string_view (*text)(const Analysis&, std::string& scratch) = nullptr;
+    // Written only for a case with pitch data or stability derivatives (Analysis::full_model_case),
+    // after status: a CG-only case keeps its columns.
+    bool full_model = false;
 
     std::optional<double> value(const Analysis& analysis) const {
         double x = 0.0;
@@ -28,8 +31,10 @@ struct Column {
     }
 };
 
-// In output order, from name to status.
+// Every column in output order: from name to status, then the full-model columns.
 std::span<const Column> columns();
+// The columns of one case: those to status, and the full-model columns when `full_model`.
+std::span<const Column> columns(bool full_model);
 const Column* find_column(std::string_view name);
 
 // "ok", or a short reason such as "no_trim: alpha 31.2 deg > alpha_max 26 deg": from the outcome's

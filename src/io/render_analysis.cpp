@@ -1,7 +1,10 @@
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "core/constants.hpp"
 #include "io/render.hpp"
+#include "io/render_full_report.hpp"
 
 namespace phugoid::io {
 namespace {
@@ -36,10 +39,11 @@ Cell column_cell(const Column& c, const Analysis& an) {
 
 Table summary_table(const std::vector<const Analysis*>& analyses) {
     Table t;
-    for (const Column& c : columns()) t.header.emplace_back(c.name);
+    const bool full = std::any_of(analyses.begin(), analyses.end(), [](const Analysis* a) { return a->full_model_case; });
+    for (const Column& c : columns(full)) t.header.emplace_back(c.name);
     for (const Analysis* an : analyses) {
         auto& row = t.rows.emplace_back();
-        for (const Column& c : columns()) row.push_back(column_cell(c, *an));
+        for (const Column& c : columns(full)) row.push_back(column_cell(c, *an));
     }
     return t;
 }
@@ -150,6 +154,7 @@ json analysis_json(const Analysis& an) {
     j["engine"] = an.engine ? json{{"n_V", an.engine->n_V}, {"n_rho", an.engine->n_rho},
                                    {"preset", an.engine->preset.empty() ? json(nullptr) : json(an.engine->preset)}}
                             : json(nullptr);
+    add_full_model_json(j, an);
     if (!an.ok()) {
         for (const char* k : {"linear_model", "characteristic", "roots", "approximations", "mode_shapes", "responses"})
             j[k] = nullptr;

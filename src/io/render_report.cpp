@@ -6,6 +6,7 @@
 
 #include "core/constants.hpp"
 #include "io/render.hpp"
+#include "io/render_full_report.hpp"
 
 namespace phugoid::io {
 namespace {
@@ -226,6 +227,7 @@ std::string analysis_text(const Case& c, const Analysis& an) {
     std::string out = header_text(c, an);
     if (an.atmosphere) out += atmosphere_text(c, an);
     if (an.trim) out += trim_text(an);
+    out += full_model_text(an);
     if (!an.ok()) return out;
     out += model_text(an) + roots_text(an) + approximations_text(an) + shapes_text(an) + responses_text(an);
     while (out.size() >= 2 && out[out.size() - 1] == '\n' && out[out.size() - 2] == '\n') out.pop_back();

@@ -31,10 +31,13 @@ void TextBuffer::grow(std::size_t n) {
     capacity_ = capacity;
 }
 
-std::vector<SweepColumn> sweep_columns(const std::vector<SweepAxis>& axes, const std::vector<std::string>& selection) {
+bool full_model_case(const Case& c) { return c.stability_derivatives || (c.aircraft && c.aircraft->pitch); }
+
+std::vector<SweepColumn> sweep_columns(const std::vector<SweepAxis>& axes, const std::vector<std::string>& selection,
+                                       bool full_model) {
     std::vector<SweepColumn> all;
     for (std::size_t k = 0; k < axes.size(); ++k) all.push_back({axes[k].key.path(), nullptr, k});
-    for (const Column& c : columns()) all.push_back({std::string(c.name), &c, 0});
+    for (const Column& c : columns(full_model)) all.push_back({std::string(c.name), &c, 0});
     if (selection.empty()) return all;
 
     std::vector<std::string> names;

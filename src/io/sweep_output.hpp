@@ -58,7 +58,11 @@ struct SweepColumn {
 // The columns of a sweep: one per varied key (named by the key), then those of columns(),
 // or the ones `selection` names, in its order. Throws InputError (located at --columns) for a name
 // that is neither, with the nearest name suggested.
-std::vector<SweepColumn> sweep_columns(const std::vector<SweepAxis>& axes, const std::vector<std::string>& selection);
+// `full_model`: the base case has pitch data or stability derivatives (the full-model columns apply).
+std::vector<SweepColumn> sweep_columns(const std::vector<SweepAxis>& axes, const std::vector<std::string>& selection,
+                                       bool full_model = false);
+// Whether the full-model columns apply to a case (it has pitch data or stability derivatives).
+bool full_model_case(const Case& c);
 
 enum class SweepFormat { csv, table, json_lines };
 

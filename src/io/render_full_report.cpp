@@ -1,0 +1,495 @@
+#include "io/render_full_report.hpp"
+
+#include <cmath>
+#include <span>
+
+#include <fmt/format.h>
+
+#include "core/constants.hpp"
+#include "io/number_format.hpp"
+
+namespace phugoid::io {
+namespace {
+
+using Row = std::vector<Cell>;
+using nlohmann::json;
+
+constexpr int digits = 6;
+
+std::string number(double x) { return format_significant(x, digits); }
+std::string section(const Table& t) { return to_text(t, digits) + '\n'; }
+
+Row quantity(std::string label, const std::optional<double>& x, std::string unit, std::string remark = {}) {
+    return {std::move(label), cell(x), std::move(unit), std::move(remark)};
+}
+
+std::string root_text(Complex s) {
+    if (s.imag() == 0.0) return number(s.real());
+    return fmt::format("{} ± {}i", number(s.real()), number(std::abs(s.imag())));
+}
+
+std::string mode_roots(const Mode& m) {
+    if (m.kind == ModeKind::oscillatory) return root_text(m.eigenvalues[0]);
+    return fmt::format("{}, {}", number(m.eigenvalues[0].real()), number(m.eigenvalues[1].real()));
+}
+
+// Time to half (or double) of a real mode: of its slower root (the one that governs the motion).
+Row mode_row(std::string label, const Mode& m) {
+    std::optional<double> half = m.time_to_half_s, twice = m.time_to_double_s;
+    if (m.kind == ModeKind::real) {
+        if (m.root_time_to_double_s[1]) twice = m.root_time_to_double_s[1];
+        else half = m.root_time_to_half_s[1];
+    }
+    return {std::move(label), mode_roots(m), cell(m.natural_frequency_rad_s), cell(m.damping_ratio), cell(m.period_s),
+            cell(half), cell(twice), cell(m.cycles_to_half)};
+}
+
+Table modes_table(const FullModes& modes) {
+    Table t{"Modes", {"", "roots [1/s]", "ω_n [rad/s]", "ζ", "T [s]", "t_half [s]", "t_double [s]", "cycles to half"}, {}, {}};
+    t.rows.push_back(mode_row("short period", modes.short_period));
+    t.rows.push_back(mode_row("phugoid", modes.phugoid));
+    if (modes.height) {
+        const HeightMode& h = *modes.height;
+        t.rows.push_back({std::string("height"), number(h.eigenvalue), Cell(), Cell(), Cell(), cell(h.time_to_half_s),
+                          cell(h.time_to_double_s), Cell()});
+    }
+    t.note = fmt::format("  mode separation ω_sp/ω_ph = {}", number(modes.mode_separation));
+    if (modes.phugoid.kind == ModeKind::real || modes.short_period.kind == ModeKind::real)
+        t.note += "\n  a real pair: ω_n and ζ (|ζ| ≥ 1) from s1 s2 when it is > 0; t_half, t_double of its slower root";
+    if (modes.height && modes.height->neutral) t.note += "\n  height root s = 0: altitude is neutrally stable (ρ_H = 0)";
+    if (!modes.conventional)
+        t.note += "\n  the modes are not well separated: \"short period\" and \"phugoid\" are names by convention only";
+    return t;
+}
+
+std::string percent(const std::optional<double>& e) {
+    if (!e) return "—";
+    const double p = *e * 100.0;
+    return std::abs(p) < 100.0 ? fmt::format("{:+.2f}%", p) : fmt::format("{:+.1f}%", p);
+}
+
+std::string fixed(const std::optional<double>& x, int decimals) {
+    return x ? fmt::format("{:.{}f}", *x, decimals) : std::string("—");
+}
+
+// -8.318e-4: three decimals, the exponent without padding.
+std::string scientific(const std::optional<double>& x) {
+    if (!x) return "—";
+    if (*x == 0.0) return "0";
+    const std::string s = fmt::format("{:.3e}", *x);
+    const std::size_t e = s.find('e');
+    const int exponent = std::stoi(s.substr(e + 1));
+    return s.substr(0, e) + fmt::format("e{}", exponent);
+}
+
+Row comparison_cells(std::string label, const ComparisonRow& r, bool full) {
+    auto err = [&](const std::optional<double>& e) { return full ? std::string("—") : percent(e); };
+    return {std::move(label),
+            fixed(r.natural_frequency_rad_s, 5),
+            fixed(r.damping_ratio, 5),
+            fixed(r.period_s, 3),
+            scientific(r.s1),
+            err(r.rel_error_natural_frequency),
+            err(r.rel_error_damping_ratio),
+            err(r.rel_error_period)};
+}
+
+Table comparison_header(std::string title) {
+    return {std::move(title), {"model", "wn", "zeta", "T [s]", "s1", "err wn", "err zeta", "err T"}, {}, {}};
+}
+
+std::string level_reason(const PhugoidFlyingQualities& fq, const Mode& m) {
+    std::string out = level_text(fq.level);
+    if (m.kind == ModeKind::oscillatory && m.damping_ratio) {
+        const std::string z = format_significant(*m.damping_ratio, 3);
+        switch (fq.level) {
+            case FlyingQualitiesLevel::level_1: return out + fmt::format(" (zeta {} >= 0.04)", z);
+            case FlyingQualitiesLevel::level_2: return out + fmt::format(" (zeta {} < 0.04)", z);
+            case FlyingQualitiesLevel::level_3:
+            case FlyingQualitiesLevel::below_level_3: break;
+        }
+        out += fmt::format(" (zeta {} < 0", z);
+    } else {
+        out += " (real roots";
+    }
+    if (fq.time_to_double_s) out += fmt::format(", T2 = {} s", number(*fq.time_to_double_s));
+    return out + ")";
+}
+
+std::string trim_extras_text(const FullAnalysis& f) {
+    Table t{"Full-model trim", {}, {}, {}};
+    const FullTrim& tr = f.trim;
+    if (tr.delta_e_rad)
+        t.rows.push_back(quantity("elevator δ_e", *tr.delta_e_rad * constants::rad_deg, "deg", "−(C_m0 + C_mα α_e)/C_mδ"));
+    else
+        t.rows.push_back({std::string("elevator δ_e"), std::string("—"), std::string("deg"), std::string("no Cm_delta: the moment is taken as trimmed")});
+    t.rows.push_back(quantity("static margin", tr.static_margin, "chords", "−C_mα/C_Lα"));
+    t.rows.push_back(quantity("speed-of-sound gradient a_H", tr.a_H_per_m, "1/m", "(1/a) da/dH"));
+    return section(t);
+}
+
+std::string full_matrices_text(const FullModel& m) {
+    const Matrix5d A = m.A();
+    const Matrix52d B = m.B();
+    Table t{"Full linear model  dX/dt = A X + B U,  X = (ΔV/V_e, ΔH, γ, Δα, q),  U = (Δδ_e, ΔF/F_e)",
+            {"", "ΔV/V_e", "ΔH [m]", "γ [rad]", "Δα [rad]", "q [rad/s]", "Δδ_e [rad]", "ΔF/F_e"}, {}, {}};
+    const char* rows[5] = {"d(ΔV/V_e)/dt [1/s]", "d(ΔH)/dt [m/s]", "dγ/dt [rad/s]", "dΔα/dt [rad/s]", "dq/dt [rad/s²]"};
+    for (int i = 0; i < 5; ++i) {
+        Row row{std::string(rows[i])};
+        for (int j = 0; j < 5; ++j) row.emplace_back(A(i, j) == 0.0 ? 0.0 : A(i, j));
+        for (int j = 0; j < 2; ++j) row.emplace_back(B(i, j) == 0.0 ? 0.0 : B(i, j));
+        t.rows.push_back(std::move(row));
+    }
+    t.note = fmt::format("  2μ = 4m/(ρSc̄) = {}, det E = D = 1 + C_Lα̇/(2μ) = {}", number(m.two_mu), number(m.D));
+    std::string out = section(t);
+
+    Table e{"", {"", "V̂", "H", "γ", "α", "q", "δ_e", "F̂"}, {}, {}};
+    auto line = [&](std::string label, std::initializer_list<Cell> cells) {
+        Row row{std::move(label)};
+        row.insert(row.end(), cells);
+        e.rows.push_back(std::move(row));
+    };
+    line("U (V̂ row)", {m.U_V, m.U_H, m.U_gamma, m.U_alpha, m.U_q, m.U_delta, m.U_F});
+    line("Γ (γ row)", {m.Gamma_V, m.Gamma_H, 0.0, m.Gamma_alpha, m.Gamma_q, m.Gamma_delta, m.Gamma_F});
+    line("Alpha (α row)", {m.Alpha_V, m.Alpha_H, 0.0, m.Alpha_alpha, m.Alpha_q, m.Alpha_delta, m.Alpha_F});
+    line("M (q row)", {m.M_V, m.M_H, 0.0, m.M_alpha, m.M_q, m.M_delta, m.M_F});
+    e.note = "  units: U, Γ, Alpha rows 1/s per V̂, rad, δ_e and F̂, 1/(m s) per H, 1 per q; M row 1/s² per V̂, rad, δ_e "
+             "and F̂, 1/(m s²) per H, 1/s per q";
+    return out + section(e);
+}
+
+std::string quintic_text(const Quintic& q) {
+    Table t{"Characteristic equation  s⁵ + c1 s⁴ + c2 s³ + c3 s² + c4 s + c5 = 0", {}, {}, {}};
+    const char* units[5] = {"1/s", "1/s²", "1/s³", "1/s⁴", "1/s⁵"};
+    for (std::size_t i = 0; i < 5; ++i) t.rows.push_back(quantity(fmt::format("c{}", i + 1), q.c[i], units[i]));
+    return section(t);
+}
+
+std::string full_text(const FullAnalysis& f) {
+    std::string out = trim_extras_text(f);
+    if (!f.ok()) {
+        Table t{"Full longitudinal model", {}, {}, {}};
+        t.note = fmt::format("  NOT COMPUTED: {}", f.linearization.message);
+        return out + section(t);
+    }
+    const FullModel& m = *f.linearization.model;
+    out += full_matrices_text(m) + quintic_text(f.characteristic) + section(modes_table(f.modes));
+
+    Table c = comparison_header("How good is the phugoid approximation? (relative errors against the full model)");
+    const FullComparison& r = f.comparison;
+    c.rows.push_back(comparison_cells("full model (5 states)", r.full, true));
+    c.rows.push_back(comparison_cells("quasi-static", r.quasi_static, false));
+    c.rows.push_back(comparison_cells("quasi-static, 1st order", r.quasi_static_1, false));
+    c.rows.push_back(comparison_cells("CG model (notes)", r.cg, false));
+    c.rows.push_back(comparison_cells("Lanchester", r.lanchester, false));
+    c.rows.push_back(comparison_cells("Phillips (2000, eq. 38)", r.phillips, false));
+    c.note = fmt::format("  MIL-F-8785C 3.2.1.2 phugoid: {}; CG model: {}",
+                         level_reason(f.flying_qualities, f.modes.phugoid), level_text(f.cg_flying_qualities.level));
+    if (f.quasi_static)
+        c.note += fmt::format("\n  quasi-static: D_qs = {}, Δα_qs = {} ΔV/V_e + {} ΔH [rad]", number(f.quasi_static->D_qs),
+                              number(f.quasi_static->k_V), number(f.quasi_static->k_H_per_m));
+    c.note += fmt::format("\n  Phillips: R_s = {}, R_D = {}, R_P = {}", number(f.phillips.R_s), number(f.phillips.R_D),
+                          number(f.phillips.R_P));
+    return out + section(c);
+}
+
+std::string etkin_text(const EtkinAnalysis& e) {
+    if (!e.ok()) {
+        Table t{"Stability-axis model (Etkin & Reid)", {}, {}, {}};
+        t.note = fmt::format("  NOT COMPUTED: {}", e.message);
+        return section(t);
+    }
+    const EtkinDimensional& d = e.dimensional;
+    Table dt{"Dimensional derivatives (Etkin & Reid Table 4.4; SI)", {}, {}, {}};
+    dt.rows.push_back(quantity("C_W = mg/(½ρu₀²S)", d.C_W, ""));
+    dt.rows.push_back(quantity("μ = 2m/(ρSc̄)", d.mu, ""));
+    dt.rows.push_back(quantity("X_u", d.X_u, "kg/s"));
+    dt.rows.push_back(quantity("X_w", d.X_w, "kg/s"));
+    dt.rows.push_back(quantity("Z_u", d.Z_u, "kg/s"));
+    dt.rows.push_back(quantity("Z_w", d.Z_w, "kg/s"));
+    dt.rows.push_back(quantity("Z_q", d.Z_q, "kg m/s"));
+    dt.rows.push_back(quantity("Z_ẇ", d.Z_wdot, "kg"));
+    dt.rows.push_back(quantity("M_u", d.M_u, "kg m/s"));
+    dt.rows.push_back(quantity("M_w", d.M_w, "kg m/s"));
+    dt.rows.push_back(quantity("M_q", d.M_q, "kg m²/s"));
+    dt.rows.push_back(quantity("M_ẇ", d.M_wdot, "kg m"));
+    std::string out = section(dt);
+
+    Table t{"Stability-axis model  dx/dt = A x,  x = (Δu, Δw, q, Δθ)", {"", "Δu [m/s]", "Δw [m/s]", "q [rad/s]", "Δθ [rad]"}, {}, {}};
+    const char* rows[4] = {"dΔu/dt [m/s²]", "dΔw/dt [m/s²]", "dq/dt [rad/s²]", "dΔθ/dt [rad/s]"};
+    for (int i = 0; i < 4; ++i) {
+        Row row{std::string(rows[i])};
+        for (int j = 0; j < 4; ++j) row.emplace_back(e.A(i, j) == 0.0 ? 0.0 : e.A(i, j));
+        t.rows.push_back(std::move(row));
+    }
+    out += section(t);
+
+    Table ce{"Characteristic equation  s⁴ + c1 s³ + c2 s² + c3 s + c4 = 0", {}, {}, {}};
+    const char* units[4] = {"1/s", "1/s²", "1/s³", "1/s⁴"};
+    for (std::size_t i = 0; i < 4; ++i) ce.rows.push_back(quantity(fmt::format("c{}", i + 1), e.characteristic[i], units[i]));
+    out += section(ce) + section(modes_table(e.modes));
+
+    Table c = comparison_header("How good is the phugoid approximation? (relative errors against the 4-state model)");
+    c.rows.push_back(comparison_cells("stability-axis model (4 states)", e.comparison.full, true));
+    c.rows.push_back(comparison_cells("quasi-static", e.comparison.quasi_static, false));
+    c.rows.push_back(comparison_cells("quasi-static, 1st order", e.comparison.quasi_static_1, false));
+    c.rows.push_back(comparison_cells("Lanchester", e.comparison.lanchester, false));
+    c.rows.push_back(comparison_cells("Phillips (2000, eq. 38)", e.comparison.phillips, false));
+    c.note = fmt::format("  MIL-F-8785C 3.2.1.2 phugoid: {}", level_reason(e.flying_qualities, e.modes.phugoid));
+    c.note += fmt::format("\n  Phillips: R_s = {}, R_D = {}, R_P = {}", number(e.phillips.R_s), number(e.phillips.R_D),
+                          number(e.phillips.R_P));
+    out += to_text(c, digits);
+    return out;
+}
+
+// The divergent real root of a statically unstable airplane (the largest real root > 0).
+std::optional<double> divergent_root(std::span<const Complex> roots) {
+    std::optional<double> s;
+    for (const Complex& r : roots)
+        if (r.imag() == 0.0 && r.real() > 0.0 && (!s || r.real() > *s)) s = r.real();
+    return s;
+}
+
+json value(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
+
+json matrix_json(const auto& m) {
+    json rows = json::array();
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+        json row = json::array();
+        for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j) == 0.0 ? 0.0 : m(i, j));
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+json eigenvalues_json(std::span<const Complex> roots) {
+    json out = json::array();
+    for (const Complex& r : roots) out.push_back({r.real(), r.imag()});
+    return out;
+}
+
+json mode_json(const Mode& m) {
+    return {{"kind", m.kind == ModeKind::oscillatory ? "oscillatory" : "real"},
+            {"eigenvalues", eigenvalues_json(m.eigenvalues)},
+            {"natural_frequency_rad_s", value(m.natural_frequency_rad_s)},
+            {"damping_ratio", value(m.damping_ratio)},
+            {"period_s", value(m.period_s)},
+            {"time_to_half_s", value(m.time_to_half_s)},
+            {"time_to_double_s", value(m.time_to_double_s)},
+            {"cycles_to_half", value(m.cycles_to_half)}};
+}
+
+json height_json(const HeightMode& h) {
+    return {{"eigenvalue", h.eigenvalue},
+            {"time_to_half_s", value(h.time_to_half_s)},
+            {"time_to_double_s", value(h.time_to_double_s)},
+            {"neutral", h.neutral}};
+}
+
+json modes_json(const FullModes& m) {
+    return {{"short_period", mode_json(m.short_period)},
+            {"phugoid", mode_json(m.phugoid)},
+            {"height", m.height ? height_json(*m.height) : json(nullptr)},
+            {"mode_separation", m.mode_separation},
+            {"conventional", m.conventional}};
+}
+
+json cubic_json(const CubicPhugoid& c) {
+    return {{"A", matrix_json(c.A)},
+            {"A1", c.characteristic.A1},
+            {"A2", c.characteristic.A2},
+            {"A3", c.characteristic.A3},
+            {"phugoid", mode_json(c.phugoid)},
+            {"height", height_json(c.height)}};
+}
+
+json row_json(const std::optional<ComparisonRow>& row) {
+    if (!row) return nullptr;
+    const ComparisonRow& r = *row;
+    return {{"natural_frequency_rad_s", value(r.natural_frequency_rad_s)},
+            {"damping_ratio", value(r.damping_ratio)},
+            {"period_s", value(r.period_s)},
+            {"s1", value(r.s1)},
+            {"rel_error_natural_frequency", value(r.rel_error_natural_frequency)},
+            {"rel_error_damping_ratio", value(r.rel_error_damping_ratio)},
+            {"rel_error_period", value(r.rel_error_period)},
+            {"rel_error_s1", value(r.rel_error_s1)}};
+}
+
+json level_json(const FlyingQualitiesLevel level) {
+    switch (level) {
+        case FlyingQualitiesLevel::level_1: return 1;
+        case FlyingQualitiesLevel::level_2: return 2;
+        case FlyingQualitiesLevel::level_3: return 3;
+        case FlyingQualitiesLevel::below_level_3: break;
+    }
+    return "below level 3";
+}
+
+json fq_json(const PhugoidFlyingQualities& fq) {
+    return {{"level", level_json(fq.level)}, {"time_to_double_s", value(fq.time_to_double_s)}};
+}
+
+json phillips_json(const Phillips& p) { return {{"R_s", p.R_s}, {"R_D", p.R_D}, {"R_P", p.R_P}}; }
+
+json full_model_json(const FullAnalysis& f) {
+    const FullModel& m = *f.linearization.model;
+    json entries = {{"U_V", m.U_V},         {"U_H", m.U_H},         {"U_gamma", m.U_gamma},   {"U_alpha", m.U_alpha},
+                    {"U_q", m.U_q},         {"U_delta", m.U_delta}, {"U_F", m.U_F},           {"Gamma_V", m.Gamma_V},
+                    {"Gamma_H", m.Gamma_H}, {"Gamma_alpha", m.Gamma_alpha}, {"Gamma_q", m.Gamma_q},
+                    {"Gamma_delta", m.Gamma_delta}, {"Gamma_F", m.Gamma_F}, {"Alpha_V", m.Alpha_V},
+                    {"Alpha_H", m.Alpha_H}, {"Alpha_alpha", m.Alpha_alpha}, {"Alpha_q", m.Alpha_q},
+                    {"Alpha_delta", m.Alpha_delta}, {"Alpha_F", m.Alpha_F}, {"M_V", m.M_V},
+                    {"M_H", m.M_H},         {"M_alpha", m.M_alpha}, {"M_q", m.M_q},           {"M_delta", m.M_delta},
+                    {"M_F", m.M_F}};
+    json primed = {{"Gamma_prime_V", m.Gamma_p_V},
+                   {"Gamma_prime_H", m.Gamma_p_H},
+                   {"Gamma_prime_alpha", m.Gamma_p_alpha},
+                   {"Gamma_prime_q", m.Gamma_p_q},
+                   {"Gamma_prime_alphadot", m.Gamma_p_alpha_dot},
+                   {"Gamma_prime_delta", m.Gamma_p_delta},
+                   {"Gamma_prime_F", m.Gamma_p_F},
+                   {"M_prime_V", m.M_p_V},
+                   {"M_prime_H", m.M_p_H},
+                   {"M_prime_alpha", m.M_p_alpha},
+                   {"M_prime_q", m.M_p_q},
+                   {"M_prime_alphadot", m.M_p_alpha_dot},
+                   {"M_prime_delta", m.M_p_delta}};
+    for (auto& [k, v] : entries.items())
+        if (v.get<double>() == 0.0) v = 0.0;
+    for (auto& [k, v] : primed.items())
+        if (v.get<double>() == 0.0) v = 0.0;
+    json c = json::array();
+    for (double x : f.characteristic.c) c.push_back(x == 0.0 ? 0.0 : x);
+    return {{"states", {"V_hat", "H_m", "gamma_rad", "alpha_rad", "q_rad_s"}},
+            {"controls", {"delta_e_rad", "F_hat"}},
+            {"two_mu", m.two_mu},
+            {"D", m.D},
+            {"entries", entries},
+            {"descriptor", {{"E", matrix_json(m.E())}, {"A_prime", matrix_json(m.A_prime())},
+                            {"B_prime", matrix_json(m.B_prime())}, {"entries", primed}}},
+            {"A", matrix_json(m.A())},
+            {"B", matrix_json(m.B())},
+            {"characteristic", c},
+            {"eigenvalues", eigenvalues_json(f.eigenvalues)},
+            {"modes", modes_json(f.modes)}};
+}
+
+void add_full_json(json& j, const FullAnalysis& f) {
+    if (j["atmosphere"].is_object()) j["atmosphere"]["a_H_per_m"] = f.trim.a_H_per_m;
+    if (j["trim"].is_object()) {
+        j["trim"]["delta_e_deg"] = f.trim.delta_e_rad ? json(*f.trim.delta_e_rad * constants::rad_deg) : json(nullptr);
+        j["trim"]["static_margin"] = f.trim.static_margin;
+    }
+    if (!f.ok()) {
+        j["full_model"] = {{"status", f.linearization.status == FullModelStatus::singular_descriptor ? "singular_descriptor" : "not_finite"},
+                           {"message", f.linearization.message}};
+        for (const char* k : {"quasi_static", "quasi_static_1", "cg_model", "comparison", "phillips", "flying_qualities"})
+            j[k] = nullptr;
+        return;
+    }
+    j["full_model"] = full_model_json(f);
+    if (f.quasi_static) {
+        const QuasiStatic& q = *f.quasi_static;
+        json qs = cubic_json(q.model);
+        qs["D_qs"] = q.D_qs;
+        qs["k_V"] = q.k_V;
+        qs["k_H_per_m"] = q.k_H_per_m;
+        j["quasi_static"] = qs;
+    } else {
+        j["quasi_static"] = nullptr;
+    }
+    j["quasi_static_1"] = f.quasi_static_1 ? cubic_json(*f.quasi_static_1) : json(nullptr);
+    json cg = cubic_json(f.cg);
+    const auto B = f.cg_linear.B();
+    cg["B"] = B ? matrix_json(*B) : json(nullptr);
+    j["cg_model"] = cg;
+    const FullComparison& r = f.comparison;
+    j["comparison"] = {{"full", row_json(r.full)},
+                       {"quasi_static", row_json(r.quasi_static)},
+                       {"quasi_static_1", row_json(r.quasi_static_1)},
+                       {"cg", row_json(r.cg)},
+                       {"lanchester", row_json(r.lanchester)},
+                       {"phillips", row_json(r.phillips)}};
+    j["phillips"] = phillips_json(f.phillips);
+    j["flying_qualities"] = {{"phugoid", fq_json(f.flying_qualities)}, {"cg_phugoid", fq_json(f.cg_flying_qualities)}};
+}
+
+json etkin_reduced_json(const std::optional<EtkinReduced>& r) {
+    if (!r) return nullptr;
+    return {{"A", matrix_json(r->A)}, {"characteristic", {r->characteristic[0], r->characteristic[1]}},
+            {"phugoid", mode_json(r->phugoid)}};
+}
+
+void add_etkin_json(json& j, const EtkinAnalysis& e) {
+    if (!e.ok()) {
+        j["stability_model"] = {{"status", "singular_descriptor"}, {"message", e.message}};
+        for (const char* k : {"quasi_static", "quasi_static_1", "comparison", "phillips", "flying_qualities"}) j[k] = nullptr;
+        return;
+    }
+    const EtkinDimensional& d = e.dimensional;
+    json c = json::array();
+    for (double x : e.characteristic) c.push_back(x);
+    j["stability_model"] = {{"states", {"u_mps", "w_mps", "q_rad_s", "theta_rad"}},
+                            {"A", matrix_json(e.A)},
+                            {"A_alpha", matrix_json(e.A_alpha)},
+                            {"dimensional", {{"C_W", d.C_W}, {"X_u", d.X_u}, {"X_w", d.X_w}, {"Z_u", d.Z_u},
+                                             {"Z_w", d.Z_w}, {"Z_q", d.Z_q}, {"Z_wdot", d.Z_wdot}, {"M_u", d.M_u},
+                                             {"M_w", d.M_w}, {"M_q", d.M_q}, {"M_wdot", d.M_wdot}, {"mu", d.mu}}},
+                            {"characteristic", c},
+                            {"eigenvalues", eigenvalues_json(e.eigenvalues)},
+                            {"modes", modes_json(e.modes)}};
+    j["quasi_static"] = etkin_reduced_json(e.quasi_static);
+    j["quasi_static_1"] = etkin_reduced_json(e.quasi_static_1);
+    j["comparison"] = {{"full", row_json(e.comparison.full)},
+                       {"quasi_static", row_json(e.comparison.quasi_static)},
+                       {"quasi_static_1", row_json(e.comparison.quasi_static_1)},
+                       {"cg", nullptr},
+                       {"lanchester", row_json(e.comparison.lanchester)},
+                       {"phillips", row_json(e.comparison.phillips)}};
+    j["phillips"] = phillips_json(e.phillips);
+    j["flying_qualities"] = {{"phugoid", fq_json(e.flying_qualities)}, {"cg_phugoid", nullptr}};
+}
+
+}  // namespace
+
+std::string level_text(FlyingQualitiesLevel level) {
+    switch (level) {
+        case FlyingQualitiesLevel::level_1: return "Level 1";
+        case FlyingQualitiesLevel::level_2: return "Level 2";
+        case FlyingQualitiesLevel::level_3: return "Level 3";
+        case FlyingQualitiesLevel::below_level_3: break;
+    }
+    return "below Level 3";
+}
+
+std::string full_model_text(const Analysis& an) {
+    if (an.full) return full_text(*an.full);
+    if (an.etkin) return etkin_text(*an.etkin);
+    return {};
+}
+
+void add_full_model_json(json& j, const Analysis& an) {
+    if (an.full) add_full_json(j, *an.full);
+    else if (an.etkin) add_etkin_json(j, *an.etkin);
+}
+
+std::vector<std::string> analysis_warnings(const Case& c, const Analysis& an) {
+    std::vector<std::string> out;
+    std::optional<double> Cm_alpha, s;
+    if (an.full && an.full->ok() && c.aircraft && c.aircraft->pitch) {
+        Cm_alpha = c.aircraft->pitch->Cm_alpha;
+        s = divergent_root(an.full->eigenvalues);
+    } else if (an.etkin && an.etkin->ok() && c.stability_derivatives) {
+        Cm_alpha = c.stability_derivatives->Cm_alpha;
+        s = divergent_root(an.etkin->eigenvalues);
+    }
+    if (Cm_alpha && *Cm_alpha > 0.0) {
+        out.push_back(fmt::format("statically unstable: C_malpha = {} > 0; {}", number(*Cm_alpha),
+                                  s ? fmt::format("the divergent root s = {} 1/s is reported", number(*s))
+                                    : std::string("no divergent real root")));
+    }
+    return out;
+}
+
+}  // namespace phugoid::io
