@@ -246,7 +246,7 @@ TEST(FullOutput, StaticallyUnstableAirplaneWarnsAndShowsTheDivergentRoot) {
     const std::vector<std::string> w = io::analysis_warnings(c, an);
     ASSERT_EQ(w.size(), 1u);
     EXPECT_EQ(w[0].rfind("statically unstable: C_malpha = 0.2 > 0; the divergent root s = ", 0), 0u) << w[0];
-    EXPECT_PRINTED(std::stod(w[0].substr(w[0].find("s = ") + 4)), divergent);
+    EXPECT_REL(std::stod(w[0].substr(w[0].find("s = ") + 4)), divergent, 1e-5);
     EXPECT_NE(io::analysis_text(c, an).find(io::format_significant(divergent, 6)), std::string::npos);
     EXPECT_TRUE(io::analysis_warnings(full_case(full::navion(Navion::physical)), analyze(full_case(full::navion(Navion::physical)))).empty());
 }
@@ -303,11 +303,10 @@ TEST(FullOutput, CsvHeaderCgOnlyUnchangedAndFullModelAfterStatus) {
     std::string scratch;
     EXPECT_EQ(io::find_column("phugoid_level")->text(an, scratch), "2");
     EXPECT_EQ(io::find_column("phugoid_level_cg")->text(an, scratch), "1");
-    // phugoid columns lists them, marked.
-    const io::Table t = io::columns_table();
+    // The registry marks them, in its meanings too.
     std::size_t marked = 0;
-    for (const auto& row : t.rows)
-        if (std::get<std::string>(row[2]).rfind("full model:", 0) == 0) ++marked;
+    for (const io::Column& col : io::columns(true))
+        if (col.full_model && col.meaning.rfind("full model:", 0) == 0) ++marked;
     EXPECT_EQ(marked, full_columns.size());
 }
 

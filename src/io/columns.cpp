@@ -225,7 +225,7 @@ constexpr std::size_t cg_column_count = [] {
 
 }  // namespace
 
-std::span<const Column> columns() { return registry; }
+std::span<const Column> columns() { return columns(false); }
 
 std::span<const Column> columns(bool full_model) {
     return full_model ? std::span<const Column>(registry) : std::span<const Column>(registry).first(cg_column_count);

@@ -31,7 +31,7 @@ struct Column {
     }
 };
 
-// Every column in output order: from name to status, then the full-model columns.
+// The columns of every case, in output order, from name to status.
 std::span<const Column> columns();
 // The columns of one case: those to status, and the full-model columns when `full_model`.
 std::span<const Column> columns(bool full_model);

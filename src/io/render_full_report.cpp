@@ -75,7 +75,7 @@ std::string fixed(const std::optional<double>& x, int decimals) {
 // -8.318e-4: three decimals, the exponent without padding.
 std::string scientific(const std::optional<double>& x) {
     if (!x) return "—";
-    if (*x == 0.0) return "0";
+    if (*x == 0.0 || !std::isfinite(*x)) return number(*x);
     const std::string s = fmt::format("{:.3e}", *x);
     const std::size_t e = s.find('e');
     const int exponent = std::stoi(s.substr(e + 1));
