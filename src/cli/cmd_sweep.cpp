@@ -112,7 +112,7 @@ int run_sweep(const SweepOptions& o, Streams s) {
     const auto points = io::shard_points(shard, grid.size());
     format.header = !o.no_header && shard.k == 1;
     format.decimal_comma = o.decimal_comma;
-    const io::SweepFormatter formatter(io::sweep_columns(axes, o.columns), format, axes);
+    const io::SweepFormatter formatter(io::sweep_columns(axes, o.columns, io::full_model_case(base)), format, axes);
 
     const std::unique_ptr<io::SweepSink> sink = io::sweep_sink(o.output.path, s.out);
     // Progress only where someone watches it and the rows do not already show it (they go to a
