@@ -77,6 +77,16 @@ TEST(CaseLoader, SetMachReplacesTheSpeedOfTheFiles) {
     EXPECT_DOUBLE_EQ(*c.condition->mach, 0.8);
 }
 
+TEST(CaseLoader, SetTrimsBlanksAroundTheKeyAndTheEquals) {
+    // Not a key "speed " (an unknown key) but condition.speed.
+    const Case c = Load(kMirage + kCondition, {{"condition.speed = 250"}, {" aircraft . mass\t=9 t"}});
+    EXPECT_DOUBLE_EQ(*c.condition->speed_mps, 250.0);
+    EXPECT_DOUBLE_EQ(c.aircraft->mass_kg, 9000.0);
+    // The error points at the key's first character and names the trimmed path.
+    EXPECT_EQ(ErrorOf(kMirage + kCondition, {{"  aircraft.engin = turbofan"}}).substr(0, 35),
+              "--set:1:12: aircraft.engin: unknown");
+}
+
 TEST(CaseLoaderErrors, ErrorInTheSecondFileNamesThatFile) {
     EXPECT_EQ(
         ErrorOf({"mirage.yaml", "trim.yaml"}, {kMirage, Replace(kCondition, "200 m/s", "200 m")}),
@@ -94,7 +104,7 @@ TEST(CaseLoaderErrors, SetErrorsPointIntoTheAssignment) {
     EXPECT_EQ(ErrorOf(text, {{"aircraft.mass="}}),
               "--set:1:15: aircraft.mass: expected a mass such as \"7400 kg\", got an empty value");
     EXPECT_EQ(ErrorOf(text, {{"aircraft.mass=[1"}}),
-              "--set:1:15: aircraft.mass: malformed YAML: end of sequence flow not found");
+              "--set:1:15: aircraft.mass: this '[' is never closed: a list written in brackets needs its ']'");
 }
 
 TEST(CaseLoaderErrors, SetNeedsKeyEqualsValue) {

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -162,6 +163,125 @@ TEST(Cli, AtmosphereInFeet) {
     const double T = std::strtod(r.out.c_str() + row + 6, &end);
     EXPECT_NEAR(T, 268.338, 1e-9);
     EXPECT_NEAR(std::strtod(end + 1, nullptr), 69681.7, 0.1);
+}
+
+bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
+TEST(CliMessages, UnknownCommandSuggestsTheNearest) {
+    const Result r = run({"anlyze", "x"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(starts_with(r.err, "phugoid: error: unknown command \"anlyze\"; did you mean \"analyze\"?\n")) << r.err;
+    EXPECT_TRUE(r.out.empty());
+    const Result none = run({});
+    EXPECT_EQ(none.code, 2);
+    EXPECT_TRUE(starts_with(none.err, "phugoid: error: a subcommand is required: analyze,")) << none.err;
+}
+
+TEST(CliMessages, EveryCommandLineErrorHasThePrefixAndExitsTwo) {
+    const std::string mirage = config("mirage-iii.yaml");
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+        {{"sweep", mirage, "--vary", "condition.speed=100:200:50", "--thread", "4"},
+         "phugoid sweep: unknown option \"--thread\"; did you mean \"--threads\"?"},
+        {{"analyze", mirage, "--precison=3"}, "phugoid analyze: unknown option \"--precison\"; did you mean \"--precision\"?"},
+        {{"analyze", mirage, "--format"}, "--format: a value is missing"},
+        {{"analyze", mirage, "--format", "xml"}, "--format: xml not in {table,csv,json}"},
+        {{"analyze"}, "analyze: no case file given"},
+        {{"step", mirage, "--perturbation", "abc"}, "--perturbation: expected a number, got \"abc\""},
+        {{"atmosphere", "extra"}, "atmosphere: unexpected argument \"extra\""},
+    };
+    for (const auto& [args, message] : cases) {
+        const Result r = run(args);
+        EXPECT_EQ(r.code, 2) << args.back();
+        EXPECT_TRUE(starts_with(r.err, "phugoid: error: " + message)) << r.err;
+        EXPECT_NE(r.err.find("--help' for"), std::string::npos) << r.err;
+        EXPECT_TRUE(r.out.empty()) << r.out;
+    }
+}
+
+TEST(CliMessages, OutputExtensionDecidesInAnyCaseAndOtherFilesGetCsv) {
+    const fs::path dir = scratch_dir("extensions");
+    const std::vector<std::pair<std::string, std::string>> files{
+        {"o.dat", "name,altitude_m,"}, {"o.tsv", "name,altitude_m,"}, {"o", "name,altitude_m,"},
+        {"o.CSV", "name,altitude_m,"}, {"o.Json", "{"},  {"o.TXT", "Level-flight trim"}};
+    for (const auto& [name, start] : files) {
+        const Result r = run({"analyze", config("mirage-iii.yaml"), "--output", (dir / name).string()}, true);
+        EXPECT_EQ(r.code, 0) << r.err;
+        const std::string text = read_file(dir / name);
+        EXPECT_TRUE(name == "o.TXT" ? text.find(start) != std::string::npos : starts_with(text, start)) << name << ": " << read_file(dir / name).substr(0, 80);
+    }
+    const Result r = run({"analyze", config("mirage-iii.yaml"), "--output", (dir / "f.csv").string(), "--format", "json"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(read_file(dir / "f.csv").front(), '{');  // --format wins
+}
+
+TEST(CliMessages, DecimalCommaOnEveryCsvCommandImpliesCsv) {
+    // ISA at 11 km: 216.65 K, 22632.0 Pa (ISO 2533), with ',' as the decimal mark and ';' between.
+    const Result atm = run({"atmosphere", "--from", "11 km", "--to", "11 km", "--decimal-comma"}, true);
+    EXPECT_EQ(atm.code, 0) << atm.err;
+    EXPECT_NE(atm.out.find("\n11000;216,65;22632,0"), std::string::npos) << atm.out;
+    const std::string mirage = config("mirage-iii.yaml");
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"analyze", mirage, "--decimal-comma"},
+          std::vector<std::string>{"response", mirage, "--decimal-comma"},
+          std::vector<std::string>{"step", mirage, "--dthrust", "0.1", "--decimal-comma"}}) {
+        const Result r = run(args, true);
+        EXPECT_EQ(r.code, 0) << r.err;
+        const std::string first_row = r.out.substr(r.out.find('\n') + 1, 40);
+        EXPECT_NE(first_row.find(';'), std::string::npos) << args[0] << ": " << r.out.substr(0, 200);
+        EXPECT_NE(first_row.find(','), std::string::npos) << args[0] << ": " << r.out.substr(0, 200);
+        EXPECT_EQ(r.out.find('.'), std::string::npos) << args[0];  // no decimal point anywhere
+    }
+    const Result json = run({"analyze", mirage, "--decimal-comma", "--format", "json"});
+    EXPECT_EQ(json.code, 2);
+    EXPECT_TRUE(starts_with(json.err, "phugoid: error: --decimal-comma: applies to CSV only")) << json.err;
+}
+
+TEST(CliMessages, OptionsThatWouldDoNothingAreAppliedOrRejected) {
+    const std::string mirage = config("mirage-iii.yaml");
+    const Result table = run({"analyze", mirage, "--precision", "3"}, true);
+    EXPECT_EQ(table.code, 2);
+    EXPECT_TRUE(starts_with(table.err, "phugoid: error: --precision: applies to CSV only")) << table.err;
+    const Result json = run({"response", mirage, "--precision", "3", "--format", "json"});
+    EXPECT_EQ(json.code, 2);
+    EXPECT_TRUE(starts_with(json.err, "phugoid: error: --precision: applies to CSV only")) << json.err;
+    const Result responses = run({"analyze", config("airbus-linear.yaml"), "--table", "responses"}, true);
+    EXPECT_EQ(responses.code, 0) << responses.err;
+    EXPECT_NE(responses.out.find("psi_cos_deg"), std::string::npos) << responses.out;
+    EXPECT_EQ(responses.out.find("Characteristic"), std::string::npos) << responses.out;
+    const Result responses_json = run({"analyze", mirage, "--table", "responses", "--format", "json"});
+    EXPECT_EQ(responses_json.code, 2);
+    EXPECT_TRUE(starts_with(responses_json.err, "phugoid: error: --table: applies to CSV and the table only"))
+        << responses_json.err;
+    // atmosphere's table honours --precision: 216.65 K to 3 digits is 217.
+    const Result atm = run({"atmosphere", "--from", "11 km", "--to", "11 km", "--precision", "3"}, true);
+    EXPECT_EQ(atm.code, 0) << atm.err;
+    EXPECT_NE(atm.out.find("217"), std::string::npos) << atm.out;
+    EXPECT_EQ(atm.out.find("216.65"), std::string::npos) << atm.out;
+}
+
+TEST(CliMessages, ApproximationErrorIsNeverMinusZero) {
+    // Constant density: a ≈ (A3/A2 − A1)/2 is exact up to rounding, a relative error of about -1e-16.
+    const Result r = run({"analyze", config("mirage-iii-constant-density.yaml"), "--format", "table"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out.find("-0.000 %"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("+0.000 %"), std::string::npos) << r.out;
+}
+
+TEST(CliMessages, ZeroPerturbationComponentHasNoPhase) {
+    // A zero perturbation: K = 0 for every variable, so no phase: null in JSON, empty in CSV.
+    const std::vector<std::string> base{"analyze", config("mirage-iii.yaml"), "--set", "perturbations=[{dV: 0 m/s}]"};
+    std::vector<std::string> json_args = base, csv_args = base;
+    json_args.insert(json_args.end(), {"--format", "json"});
+    csv_args.insert(csv_args.end(), {"--format", "csv", "--table", "responses"});
+    const Result json = run(json_args);
+    ASSERT_EQ(json.code, 0) << json.err;
+    EXPECT_NE(json.out.find("\"psi_deg\": null"), std::string::npos) << json.out;
+    EXPECT_NE(json.out.find("\"psi_cos_deg\": null"), std::string::npos) << json.out;
+    EXPECT_EQ(json.out.find("\"psi_cos_deg\": 180"), std::string::npos) << json.out;
+    const Result csv = run(csv_args);
+    ASSERT_EQ(csv.code, 0) << csv.err;
+    // name,perturbation,variable,A,B,C,K,psi_deg,psi_cos_deg: the last two fields empty.
+    EXPECT_NE(csv.out.find(",0,0,0,0,,\n"), std::string::npos) << csv.out;
 }
 
 }  // namespace

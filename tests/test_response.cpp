@@ -280,4 +280,20 @@ TEST(FreeResponse, ThreeRealRootsVandermondeOnKnownExponentials) {
     EXPECT_REL(v.A3, -0.5, 1e-9);
 }
 
+TEST(FreeResponse, ZeroComponentHasNoPhase) {
+    // K = 0: K sin(bt + psi) is zero for every psi, so there is no phase to report (atan2(0, 0)
+    // would give psi = 0 or -0 and psi_cos = 90 or 180 deg, breaking psi_cos = 90 deg - psi).
+    const phugoid::LinearModel sea = trimmed_model(mirage(), level_flight(0.0, 200.0));
+    const phugoid::Roots r = phugoid::solve_characteristic(phugoid::characteristic(sea));
+    ASSERT_EQ(r.kind, phugoid::RootsKind::oscillatory);
+    const phugoid::FreeResponse fr = phugoid::free_response(sea.A(), r, Eigen::Vector3d::Zero());
+    ASSERT_TRUE(fr.variables.has_value());
+    for (const phugoid::VariableResponse& v : *fr.variables) {
+        ASSERT_TRUE(v.K.has_value());
+        EXPECT_EQ(*v.K, 0.0);
+        EXPECT_FALSE(v.psi_rad.has_value());
+        EXPECT_FALSE(v.psi_cos_rad.has_value());
+    }
+}
+
 }  // namespace

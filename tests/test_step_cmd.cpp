@@ -88,4 +88,17 @@ TEST(StepCommand, BadStepsExitTwo) {
     EXPECT_NE(r.err.find("U_alpha"), std::string::npos) << r.err;
 }
 
+TEST(StepCommand, NoStepIsAnError) {
+    // Without a step nothing moves: a history of zeros would answer a question nobody asked.
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"step", config("mirage-iii.yaml")},
+          std::vector<std::string>{"step", config("mirage-iii.yaml"), "--dalpha", "0 deg", "--dthrust", "0"}}) {
+        const Result r = run(args);
+        EXPECT_EQ(r.code, 2);
+        EXPECT_EQ(r.err.rfind("phugoid: error: step: a step is needed: --dalpha", 0), 0u) << r.err;
+        EXPECT_NE(r.err.find("--dthrust"), std::string::npos) << r.err;
+        EXPECT_TRUE(r.out.empty());
+    }
+}
+
 }  // namespace

@@ -17,11 +17,12 @@ TEST(CaseLoaderErrors, DuplicateKey) {
 
 TEST(CaseLoaderErrors, MalformedYamlPointsAtTheMark) {
     EXPECT_EQ(ErrorOf("aircraft:\n  mass: 1\n    wing_area: 2\n"),
-              "mirage.yaml:3:14: malformed YAML: illegal map value");
+              "mirage.yaml:3:5: `wing_area` is indented by 4 spaces but `mass` above it by 2: keys of one mapping must line up, "
+              "and a nested one must follow a `key:` line");
     EXPECT_EQ(ErrorOf(kMirage + "perturbations: [{dV: 2 m/s}\n"),
-              "mirage.yaml:11:1: malformed YAML: end of sequence flow not found");
+              "mirage.yaml:10:16: this '[' is never closed: a list written in brackets needs its ']'");
     EXPECT_EQ(ErrorOf("aircraft:\n  mass: 1\n\tk: 2\n"),
-              "mirage.yaml:3:1: malformed YAML: illegal tab when looking for indentation");
+              "mirage.yaml:3:1: tab used for indentation; YAML needs spaces");
 }
 
 TEST(CaseLoaderErrors, DeepNestingIsAnInputError) {

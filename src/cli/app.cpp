@@ -1,6 +1,8 @@
 #include "cli/app.hpp"
 
+#include <algorithm>
 #include <ostream>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
@@ -21,6 +23,69 @@ std::string version_text() {
                        PHUGOID_YAML_CPP_VERSION, FMT_VERSION / 10000, FMT_VERSION / 100 % 100, FMT_VERSION % 100,
                        NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH);
 }
+
+namespace {
+
+// The subcommand being parsed when CLI11 threw, else the app itself.
+const CLI::App& active_command(const CLI::App& app) {
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App* c) { return c->parsed(); })) return *sub;
+    return app;
+}
+
+std::string command_name(const CLI::App& app, const CLI::App& command) {
+    return &command == &app ? std::string("phugoid") : "phugoid " + command.get_name();
+}
+
+std::string unknown_option(const CLI::App& app, const CLI::App& command, const std::string& argument) {
+    const std::string word = argument.substr(0, argument.find('='));
+    std::vector<std::string> names;
+    for (const CLI::Option* o : command.get_options()) {
+        for (const std::string& l : o->get_lnames()) names.push_back("--" + l);
+        for (const std::string& sn : o->get_snames()) names.push_back("-" + sn);
+    }
+    const std::vector<std::string_view> views(names.begin(), names.end());
+    return fmt::format("{}: unknown option {}{}", command_name(app, command), io::in_quotes(word), io::did_you_mean(word, views));
+}
+
+// CLI11's parse error in the words of phugoid's input errors: what was wrong, and the nearest
+// valid name for a misspelt command or option.
+std::string command_line_error(const CLI::App& app, const std::vector<std::string>& args, const CLI::ParseError& e) {
+    const CLI::App& command = active_command(app);
+    const std::string what = e.what();
+    const bool required = dynamic_cast<const CLI::RequiredError*>(&e) != nullptr;
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+        const std::size_t colon = what.find(": ");
+        const std::vector<std::string> extras =
+            CLI::detail::split(colon == std::string::npos ? what : what.substr(colon + 2), ' ');
+        const auto option = std::find_if(extras.begin(), extras.end(), [](const std::string& a) { return a.starts_with("-"); });
+        if (option != extras.end()) return unknown_option(app, command, *option);
+        return fmt::format("{}: unexpected argument {}", command.get_name(),
+                           io::in_quotes(extras.empty() ? what : extras.front()));
+    }
+    if (required && &command == &app) {
+        std::vector<std::string> names;
+        for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+        const std::vector<std::string_view> views(names.begin(), names.end());
+        if (args.size() > 1 && args[1].starts_with("-")) return unknown_option(app, app, args[1]);
+        if (args.size() > 1)
+            return fmt::format("unknown command {}{}", io::in_quotes(args[1]), io::did_you_mean(args[1], views));
+        return fmt::format("a subcommand is required: {}", fmt::join(names, ", "));
+    }
+    if (required && what == "files is required")
+        return fmt::format("{}: no case file given (e.g. {} configs/mirage-iii.yaml)", command.get_name(),
+                           command_name(app, command));
+    if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) != nullptr && what.ends_with(" missing"))
+        return fmt::format("{}: a value is missing", what.substr(0, what.find(':')));
+    if (dynamic_cast<const CLI::ConversionError*>(&e) != nullptr && what.starts_with("Could not convert: ")) {
+        const std::string rest = what.substr(std::string_view("Could not convert: ").size());
+        const std::size_t equals = rest.find(" = ");
+        if (equals != std::string::npos)
+            return fmt::format("{}: expected a number, got {}", rest.substr(0, equals), io::in_quotes(rest.substr(equals + 3)));
+    }
+    return io::printable(what);
+}
+
+}  // namespace
 
 int run(const std::vector<std::string>& args, Streams s) {
     CLI::App app{"phugoid: the phugoid (long-period) motion of an airplane, from level-flight trim to the roots of "
@@ -50,8 +115,15 @@ int run(const std::vector<std::string>& args, Streams s) {
     try {
         app.parse(static_cast<int>(argv.size()), argv.data());
     } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e, s.out, s.err);
-        return code == 0 ? exit_ok : exit_bad_input;
+        if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) {  // --help, --version
+            app.exit(e, s.out, s.err);
+            return exit_ok;
+        }
+        const CLI::App& command = active_command(app);
+        s.err << "phugoid: error: " << command_line_error(app, args, e) << '\n'
+              << fmt::format("Run '{} --help' for {}.\n", command_name(app, command),
+                             &command == &app ? "the commands" : "its options");
+        return exit_bad_input;
     }
 
     try {

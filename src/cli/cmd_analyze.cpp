@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "core/analysis.hpp"
 #include "io/case_loader.hpp"
+#include "io/input_error.hpp"
 #include "io/render.hpp"
 
 namespace phugoid::cli {
@@ -24,12 +25,16 @@ CLI::App* setup_analyze(CLI::App& app, AnalyzeOptions& o) {
                     "--set aircraft.engine=turbofan (repeatable)")
         ->allow_extra_args(false);
     cmd->add_option("--table", o.table,
-                    "with --format csv: summary (one row per case, default) or responses (the free-response "
-                    "coefficients, one row per perturbation and variable)")
+                    "summary (one row per case, default) or responses (the free-response coefficients, one row "
+                    "per perturbation and variable): the CSV's rows, or with a table that table alone instead of "
+                    "the report; not with JSON, which holds both")
         ->check(CLI::IsMember({"summary", "responses"}));
-    cmd->add_option("--precision", o.precision, "CSV significant digits (default: shortest round-trip)")
+    cmd->add_option("--precision", o.precision,
+                    "CSV significant digits (default: shortest round-trip); CSV only, an error with a table (6 "
+                    "digits) or JSON (exact)")
         ->check(CLI::Range(1, 17));
     add_output_options(*cmd, o.output);
+    add_decimal_comma_option(*cmd, o.output);
     cmd->footer(
         "Examples:\n"
         "  phugoid analyze configs/mirage-iii.yaml\n"
@@ -48,8 +53,12 @@ int run_analyze(const AnalyzeOptions& o, Streams s) {
     const Case c = io::load_case(sources, overrides);
     const Analysis an = analyze(c);
 
-    write_rendered({[&] { return io::analysis_text(c, an); },
-                    [&] { return o.table == "responses" ? io::responses_table(an) : io::summary_table({&an}); },
+    const bool responses = o.table == "responses";
+    if (responses && resolve_format(o.output, s.stdout_is_terminal) == Format::json)
+        throw io::InputError({"--table", 0, 0}, "",
+                             "applies to CSV and the table only: the JSON holds the summary and the responses");
+    write_rendered({[&] { return responses ? io::to_text(io::responses_table(an)) : io::analysis_text(c, an); },
+                    [&] { return responses ? io::responses_table(an) : io::summary_table({&an}); },
                     [&] { return io::analysis_json(an); }},
                    o.precision, o.output, s);
     if (an.status != AnalysisStatus::ok)

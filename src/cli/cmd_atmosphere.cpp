@@ -20,7 +20,12 @@ CLI::App* setup_atmosphere(CLI::App& app, AtmosphereOptions& o) {
     cmd->add_option("--step", o.step, "altitude step (> 0)")->capture_default_str();
     cmd->add_option("--isa-offset", o.isa_offset,
                     "temperature deviation (\"15 K\"); the altitude is then a pressure altitude")->capture_default_str();
+    cmd->add_option("--precision", o.precision,
+                    "significant digits of the table and of CSV (default: 6 in a table, shortest round-trip in "
+                    "CSV); not with JSON (exact)")
+        ->check(CLI::Range(1, 17));
     add_output_options(*cmd, o.output);
+    add_decimal_comma_option(*cmd, o.output);
     cmd->footer("Example:\n  phugoid atmosphere --from 0 --to \"40000 ft\" --step \"5000 ft\" --format csv");
     return cmd;
 }
@@ -45,9 +50,17 @@ int run_atmosphere(const AtmosphereOptions& o, Streams s) {
 
     const io::Table t = io::atmosphere_table(from, to, step, offset);
     std::string text;
-    switch (resolve_format(o.output, s.stdout_is_terminal)) {
-        case Format::table: text = io::to_text(t, 6); break;
-        case Format::csv: text = io::to_csv(t); break;
+    const Format format = resolve_format(o.output, s.stdout_is_terminal);
+    check_csv_only_options(format, format == Format::table ? 0 : o.precision, o.output);  // a table honours it
+    switch (format) {
+        case Format::table: text = io::to_text(t, o.precision > 0 ? o.precision : 6); break;
+        case Format::csv: {
+            io::CsvOptions csv;
+            if (o.precision > 0) csv.precision = o.precision;
+            csv.decimal_comma = o.output.decimal_comma;
+            text = io::to_csv(t, csv);
+            break;
+        }
         case Format::json: {
             nlohmann::json rows = nlohmann::json::array();
             for (const auto& row : t.rows) {

@@ -84,8 +84,12 @@ CLI::App* setup_response(CLI::App& app, ResponseOptions& o) {
                     "below 1e-8 of the motion's size")
         ->capture_default_str()
         ->check(CLI::Range(1e-14, 1e-3));
-    cmd->add_option("--precision", o.precision, "CSV significant digits (default: shortest round-trip)")->check(CLI::Range(1, 17));
+    cmd->add_option("--precision", o.precision,
+                    "CSV significant digits (default: shortest round-trip); CSV only, an error with a table (6 "
+                    "digits) or JSON (exact)")
+        ->check(CLI::Range(1, 17));
     add_output_options(*cmd, o.output);
+    add_decimal_comma_option(*cmd, o.output);
     cmd->footer(std::string(time_grid_help) +
                 "\n\nCSV columns: t_s,dV_hat,dV_mps,dH_m,gamma_rad,gamma_deg, then each one's _aperiodic and _oscillatory "
                 "parts, then with --nonlinear dV_hat_nonlinear,dV_mps_nonlinear,dH_m_nonlinear,gamma_rad_nonlinear,"

@@ -23,7 +23,9 @@ CLI::App* setup_step(CLI::App& app, StepOptions& o) {
         "the steady rates are reported instead.");
     cmd->add_option("files", o.files, "case files (YAML), merged in order; - reads standard input")->required();
     cmd->add_option("--set", o.overrides, "override a key after the files are merged (repeatable)")->allow_extra_args(false);
-    cmd->add_option("--dalpha", o.dalpha, "step in angle of attack, an angle such as \"1 deg\" (a bare number is rad)")
+    cmd->add_option("--dalpha", o.dalpha,
+                    "step in angle of attack, an angle such as \"1 deg\" (a bare number is rad); a step needs "
+                    "--dalpha and/or --dthrust")
         ->capture_default_str();
     cmd->add_option("--dthrust", o.dthrust, "step in thrust, dF/F_e (0.1 is +10 %)")->capture_default_str();
     cmd->add_option("--perturbation", o.perturbation,
@@ -36,8 +38,12 @@ CLI::App* setup_step(CLI::App& app, StepOptions& o) {
     cmd->add_option("--tolerance", o.tolerance, "the integrator's relative tolerance")
         ->capture_default_str()
         ->check(CLI::Range(1e-14, 1e-3));
-    cmd->add_option("--precision", o.precision, "CSV significant digits (default: shortest round-trip)")->check(CLI::Range(1, 17));
+    cmd->add_option("--precision", o.precision,
+                    "CSV significant digits (default: shortest round-trip); CSV only, an error with a table (6 "
+                    "digits) or JSON (exact)")
+        ->check(CLI::Range(1, 17));
     add_output_options(*cmd, o.output);
+    add_decimal_comma_option(*cmd, o.output);
     cmd->footer(std::string(time_grid_help) +
                 "\n\nTime to within 5 %: per variable, the last time |x - x_ss| exceeds 5 % of |x_ss - x0| (of the "
                 "largest |x - x_ss| when x_ss = x0, as for gamma from level flight); overall, the largest of them.\n"
@@ -70,6 +76,11 @@ int run_step(const StepOptions& o, Streams s) {
         throw io::InputError({"--perturbation", 0, 0}, "",
                              count == 0 ? std::string("the case has no perturbations")
                                         : fmt::format("expected 1 to {}, got {}", count, o.perturbation));
+    if (dalpha == 0.0 && dthrust == 0.0)
+        throw io::InputError({"step", 0, 0}, "",
+                             "a step is needed: --dalpha (an angle such as \"1 deg\") and/or --dthrust (dF/F_e, "
+                             "such as 0.1); without one nothing moves (for the free response to a perturbation, "
+                             "see phugoid response)");
     if (o.nonlinear && !l.c.aircraft)
         throw io::InputError({"--nonlinear", 0, 0}, "",
                              "the case is given as a linear_model (an A matrix): the nonlinear equations need an "

@@ -31,6 +31,7 @@ struct AtmosphereOptions {
     std::string to = "20000 m";
     std::string step = "1000 m";
     std::string isa_offset = "0 K";
+    int precision = 0;  // significant digits; 0: round-trip in CSV, 6 in a table
     OutputOptions output;
 };
 CLI::App* setup_atmosphere(CLI::App& app, AtmosphereOptions& options);

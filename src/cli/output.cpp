@@ -1,5 +1,6 @@
 #include "cli/output.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <ostream>
@@ -13,30 +14,44 @@
 namespace phugoid::cli {
 namespace {
 
-bool ends_with(std::string_view s, std::string_view suffix) {
-    return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
+// The file name's extension in lower case ("csv" for "o.CSV"), empty when there is none.
+std::string extension(std::string_view path) {
+    const std::size_t slash = path.find_last_of('/');
+    const std::string_view name = slash == std::string_view::npos ? path : path.substr(slash + 1);
+    const std::size_t dot = name.find_last_of('.');
+    if (dot == std::string_view::npos || dot == 0) return {};
+    std::string e(name.substr(dot + 1));
+    for (char& ch : e) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return e;
 }
 
 }  // namespace
 
 void add_output_options(CLI::App& command, OutputOptions& options) {
     command.add_option("--format", options.format,
-                       "table, csv or json (default: a table on a terminal, CSV when piped or redirected, "
-                       "or as the --output file's extension says)")
+                       "table, csv or json (default: a table on a terminal, CSV when piped or redirected; with "
+                       "--output the file's extension, in any case: .json JSON, .txt a table, any other CSV)")
         ->check(CLI::IsMember({"table", "csv", "json"}));
     command.add_option("-o,--output", options.path,
                        "write to this file instead of standard output; written atomically (a failed run "
                        "leaves no partial file)");
 }
 
+void add_decimal_comma_option(CLI::App& command, OutputOptions& options) {
+    command.add_flag("--decimal-comma", options.decimal_comma,
+                     "CSV for spreadsheets in locales such as pt_BR: ';' between fields and ',' as the decimal mark "
+                     "(CSV also on a terminal)");
+}
+
 Format resolve_format(const OutputOptions& o, bool stdout_is_terminal) {
     if (o.format == "table") return Format::table;
     if (o.format == "csv") return Format::csv;
     if (o.format == "json") return Format::json;
-    if (ends_with(o.path, ".csv")) return Format::csv;
-    if (ends_with(o.path, ".json")) return Format::json;
-    if (!o.path.empty()) return Format::table;
-    return stdout_is_terminal ? Format::table : Format::csv;
+    if (o.path.empty()) return stdout_is_terminal && !o.decimal_comma ? Format::table : Format::csv;
+    const std::string e = extension(o.path);
+    if (e == "json") return Format::json;
+    if (e == "txt") return Format::table;
+    return Format::csv;  // .csv, and any other file, as when standard output is redirected
 }
 
 double option_quantity(const std::string& option, const std::string& text, io::Dimension d) {
@@ -59,14 +74,28 @@ void write_output(const std::string& text, const OutputOptions& o, std::ostream&
     }
 }
 
+void check_csv_only_options(Format format, int precision, const OutputOptions& o) {
+    if (o.decimal_comma && format != Format::csv)
+        throw io::InputError({"--decimal-comma", 0, 0}, "", "applies to CSV only (--format csv)");
+    if (precision > 0 && format == Format::json)
+        throw io::InputError({"--precision", 0, 0}, "",
+                             "applies to CSV only: JSON numbers always read back to the exact doubles computed");
+    if (precision > 0 && format == Format::table)
+        throw io::InputError({"--precision", 0, 0}, "",
+                             "applies to CSV only: the table prints 6 significant digits (use --format csv)");
+}
+
 void write_rendered(const Renderers& r, int precision, const OutputOptions& o, Streams s) {
     std::string text;
-    switch (resolve_format(o, s.stdout_is_terminal)) {
+    const Format format = resolve_format(o, s.stdout_is_terminal);
+    check_csv_only_options(format, precision, o);
+    switch (format) {
         case Format::table: text = r.table(); break;
         case Format::json: text = r.json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n'; break;
         case Format::csv: {
             io::CsvOptions csv;
             if (precision > 0) csv.precision = precision;
+            csv.decimal_comma = o.decimal_comma;
             text = io::to_csv(r.csv(), csv);
             break;
         }

@@ -23,13 +23,18 @@ enum class Format { table, csv, json };
 struct OutputOptions {
     std::string format;  // "table", "csv", "json" or empty (chosen by resolve_format)
     std::string path;    // empty: standard output
+    bool decimal_comma = false;  // CSV with ';' between fields and ',' as the decimal mark
 };
 
 // Adds --format and --output to a subcommand.
 void add_output_options(CLI::App& command, OutputOptions& options);
 
-// The explicit --format; else the --output file's extension (.csv, .json); else a table on a
-// terminal and CSV otherwise (a pipe or a file).
+// Adds --decimal-comma (CSV for spreadsheets in locales such as pt_BR).
+void add_decimal_comma_option(CLI::App& command, OutputOptions& options);
+
+// The explicit --format; else, with --output, the file's extension in any case (.json: JSON, .txt:
+// a table, anything else, .csv or none: CSV, as for a redirected standard output); else a table on
+// a terminal and CSV otherwise (a pipe or a file), also on a terminal with --decimal-comma.
 Format resolve_format(const OutputOptions& options, bool stdout_is_terminal);
 
 // A command-line quantity such as --t-end "20 min" or --from "10000 ft", converted to SI by the
@@ -46,6 +51,10 @@ struct Renderers {
     std::function<io::Table()> csv;
     std::function<nlohmann::json()> json;
 };
+
+// Throws io::InputError for --precision (CSV significant digits) or --decimal-comma with a format
+// they do not apply to, rather than ignoring them.
+void check_csv_only_options(Format format, int precision, const OutputOptions& options);
 
 // Renders in the format resolve_format picks (CSV with `precision` significant digits, 0: the
 // shortest round-trip; JSON indented by 2) and writes the text as write_output does.

@@ -21,8 +21,10 @@ VariableResponse oscillatory_coefficients(const Roots& r, double x0, double x1, 
     v.B = B;
     v.C = C;
     v.K = std::hypot(B, C);
-    v.psi_rad = std::atan2(B, C);
-    v.psi_cos_rad = std::atan2(C, B);
+    if (*v.K > 0.0) {  // a zero component (K = 0) has no phase; atan2(+-0, +-0) would make one up
+        v.psi_rad = std::atan2(B, C);
+        v.psi_cos_rad = std::atan2(C, B);
+    }
     return v;
 }
 

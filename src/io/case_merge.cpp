@@ -59,18 +59,24 @@ Node parse_override(const std::string& assignment) {
              "expected KEY=VALUE such as \"condition.altitude=30000 ft\", got " + in_quotes(assignment));
     }
     reject_invalid_utf8("--set", assignment, 0);
-    const std::string key_path = assignment.substr(0, equals);
 
+    // Blanks around the key's parts and the '=' are not part of the key: "condition.speed = 250".
     std::vector<std::pair<std::string, Location>> keys;
     for (std::size_t start = 0; start <= equals;) {
         const std::size_t end = std::min(assignment.find('.', start), equals);
-        const Location where{"--set", 1, static_cast<int>(start) + 1};
-        if (end == start) {
-            fail(where, "", "expected a dotted key such as \"condition.altitude\", got " + in_quotes(key_path));
+        std::size_t first = start, last = end;
+        while (first < last && (assignment[first] == ' ' || assignment[first] == '\t')) ++first;
+        while (last > first && (assignment[last - 1] == ' ' || assignment[last - 1] == '\t')) --last;
+        const Location where{"--set", 1, static_cast<int>(first) + 1};
+        if (last == first) {
+            fail(where, "",
+                 "expected a dotted key such as \"condition.altitude\", got " + in_quotes(assignment.substr(0, equals)));
         }
-        keys.emplace_back(assignment.substr(start, end - start), where);
+        keys.emplace_back(assignment.substr(first, last - first), where);
         start = end + 1;
     }
+    std::string key_path;
+    for (const auto& key : keys) key_path = join(key_path, key.first);
 
     const std::string value_text = assignment.substr(equals + 1);
     const int column_offset = static_cast<int>(equals) + 1;

@@ -150,7 +150,10 @@ std::string approximations_text(const Analysis& an) {
     Table t{"Approximations (notes §10.4) against the exact values", {"", "approximation", "exact", "rel. error"}, {}, {}};
     auto row = [&](std::string label, const Estimate& e) {
         Cell err;
-        if (e.rel_error) err = fmt::format("{:+.3f} %", *e.rel_error * 100.0);
+        if (e.rel_error) {
+            const double percent = *e.rel_error * 100.0;
+            err = fmt::format("{:+.3f} %", std::abs(percent) < 0.0005 ? 0.0 : percent);  // +0.000 %, never -0.000 %
+        }
         if (e.approx || e.exact) t.rows.push_back({std::move(label), cell(e.approx), cell(e.exact), err});
     };
     row("s1 ≈ −A3/A2 [1/s]", ap.s1);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <optional>
 #include <utility>
+#include <vector>
 
 namespace phugoid::io {
 
@@ -166,10 +167,177 @@ Node to_tree(const YAML::Node& yaml, const Origin& origin, const std::string& pa
     return node;
 }
 
+std::vector<std::string_view> lines_of(std::string_view text) {
+    std::vector<std::string_view> lines;
+    for (std::size_t pos = 0; pos <= text.size();) {
+        const std::size_t end = std::min(text.find('\n', pos), text.size());
+        std::string_view line = text.substr(pos, end - pos);
+        if (line.ends_with('\r')) line.remove_suffix(1);
+        lines.push_back(line);
+        pos = end + 1;
+    }
+    return lines;
+}
+
+std::size_t indent_of(std::string_view line) { return std::min(line.find_first_not_of(' '), line.size()); }
+
+bool is_content(std::string_view line) {
+    const std::size_t start = line.find_first_not_of(" \t");
+    return start != std::string_view::npos && line[start] != '#';
+}
+
+// The line without its indentation and trailing comment or blanks, for quoting in a message.
+std::string_view trimmed(std::string_view line) {
+    const std::size_t start = line.find_first_not_of(" \t");
+    if (start == std::string_view::npos) return {};
+    line.remove_prefix(start);
+    const std::size_t comment = line.find(" #");
+    if (comment != std::string_view::npos) line = line.substr(0, comment);
+    return line.substr(0, line.find_last_not_of(" \t") + 1);
+}
+
+// A block-mapping key on this line ("key:" or "key: value"), not a list item or a flow.
+bool has_key_colon(std::string_view line) {
+    const std::string_view t = trimmed(line);
+    const std::size_t colon = t.find(':');
+    return colon != std::string_view::npos && (colon + 1 == t.size() || t[colon + 1] == ' ');
+}
+
+std::string key_of(std::string_view line) {
+    const std::string_view t = trimmed(line);
+    return std::string(t.substr(0, t.find(':')));
+}
+
+struct Explained {
+    int line = 0;  // 0-based in the origin's text
+    int column = 0;
+    std::string message;
+};
+
+// The first unmatched '[' or '{' outside quotes and comments, if the text never closes it.
+std::optional<Explained> unclosed_flow(const std::vector<std::string_view>& lines) {
+    std::vector<std::pair<char, std::pair<int, int>>> open;
+    for (std::size_t n = 0; n < lines.size(); ++n) {
+        char quote = 0;
+        for (std::size_t i = 0; i < lines[n].size(); ++i) {
+            const char ch = lines[n][i];
+            if (quote != 0) {
+                if (ch == quote) quote = 0;
+                continue;
+            }
+            if (ch == '#' && (i == 0 || lines[n][i - 1] == ' ')) break;
+            if (ch == '"' || ch == '\'') quote = ch;
+            else if (ch == '[' || ch == '{') open.push_back({ch, {static_cast<int>(n), static_cast<int>(i)}});
+            else if ((ch == ']' || ch == '}') && !open.empty()) open.pop_back();
+        }
+    }
+    if (open.empty()) return std::nullopt;
+    const auto& [bracket, at] = open.front();
+    return Explained{at.first, at.second,
+                     bracket == '[' ? "this '[' is never closed: a list written in brackets needs its ']'"
+                                    : "this '{' is never closed: a mapping written in braces needs its '}'"};
+}
+
+// yaml-cpp's message for the common mistakes, in words that point at what to fix: a tab in the
+// indentation, a key without its ':', a key indented off its mapping, an unclosed bracket.
+std::optional<Explained> explain(std::string_view text, const YAML::Exception& e) {
+    if (e.mark.is_null()) return std::nullopt;
+    const std::vector<std::string_view> lines = lines_of(text);
+    const auto at = static_cast<std::size_t>(std::min<int>(e.mark.line, static_cast<int>(lines.size()) - 1));
+    for (std::size_t n = 0; n <= at + 1 && n < lines.size(); ++n) {
+        const std::size_t tab = lines[n].find('\t');
+        if (tab != std::string_view::npos && tab < lines[n].find_first_not_of(" \t"))
+            return Explained{static_cast<int>(n), static_cast<int>(tab), "tab used for indentation; YAML needs spaces"};
+    }
+    if (e.msg.starts_with("end of sequence flow") || e.msg.starts_with("end of map flow")) return unclosed_flow(lines);
+    if (e.msg == YAML::ErrorMsg::BLOCK_ENTRY || e.msg.starts_with("illegal map value") ||
+        e.msg.starts_with("end of map not found")) {
+        // A line without its ':' continues the value above it, so yaml-cpp fails on the next key.
+        std::optional<std::size_t> missing;
+        for (std::size_t n = at; n-- > 0;) {
+            if (!is_content(lines[n])) continue;
+            if (has_key_colon(lines[n])) break;
+            if (trimmed(lines[n]).starts_with("- ") || trimmed(lines[n]) == "-") break;
+            missing = n;
+        }
+        if (missing) {
+            const std::string_view t = trimmed(lines[*missing]);
+            const std::size_t space = t.find(' ');
+            std::string hint;
+            if (space != std::string_view::npos)
+                hint = fmt::format(" (write `{}: {}`)", t.substr(0, space), t.substr(space + 1));
+            return Explained{static_cast<int>(*missing), static_cast<int>(indent_of(lines[*missing])),
+                             fmt::format("`{}` has no ':' after the key{}", printable(t), hint)};
+        }
+        const std::string_view here = lines[at];
+        if (has_key_colon(here)) {
+            for (std::size_t n = at; n-- > 0;) {
+                if (!is_content(lines[n]) || !has_key_colon(lines[n])) continue;
+                const std::size_t mine = indent_of(here), theirs = indent_of(lines[n]);
+                const bool opens_block = trimmed(lines[n]).ends_with(':');
+                if (mine == theirs || (opens_block && mine > theirs)) break;
+                return Explained{static_cast<int>(at), static_cast<int>(mine),
+                                 fmt::format("`{}` is indented by {} space{} but `{}` above it by {}: keys of one "
+                                             "mapping must line up, and a nested one must follow a `key:` line",
+                                             printable(key_of(here)), mine, mine == 1 ? "" : "s",
+                                             printable(key_of(lines[n])), theirs)};
+            }
+        }
+        if (e.msg.starts_with("illegal map value") && static_cast<std::size_t>(e.mark.column) < here.size() &&
+            here[static_cast<std::size_t>(e.mark.column)] == ':')
+            return Explained{e.mark.line, e.mark.column,
+                             "a second ': ' in a value; put the value in quotes if it contains one"};
+    }
+    return std::nullopt;
+}
+
+// A quoted scalar that runs to the end of the text: yaml-cpp 0.7 takes the rest of the file as its
+// value instead of failing, and the error would surface later as a missing key.
+std::optional<Explained> unclosed_quote(std::string_view text) {
+    char quote = 0;
+    std::size_t opened = 0;
+    char before = '\n';  // the last character that is not a blank, outside quotes
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char ch = text[i];
+        if (quote == '"') {
+            if (ch == '\\') ++i;
+            else if (ch == '"') quote = 0;
+            continue;
+        }
+        if (quote == '\'') {
+            if (ch == '\'' && i + 1 < text.size() && text[i + 1] == '\'') ++i;
+            else if (ch == '\'') quote = 0;
+            continue;
+        }
+        if (ch == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) {
+            i = std::min(text.find('\n', i), text.size()) - 1;
+            continue;
+        }
+        if ((ch == '"' || ch == '\'') && std::string_view("\n:-[{,").find(before) != std::string_view::npos) {
+            quote = ch;
+            opened = i;
+        }
+        if (ch != ' ' && ch != '\t' && ch != '\r') before = ch;
+    }
+    if (quote == 0) return std::nullopt;
+    const std::string_view head = text.substr(0, opened);
+    const std::size_t line_start = head.rfind('\n');
+    return Explained{static_cast<int>(std::count(head.begin(), head.end(), '\n')),
+                     static_cast<int>(opened - (line_start == std::string_view::npos ? 0 : line_start + 1)),
+                     fmt::format("this {} is never closed: the quoted value would run to the end of the text",
+                                 quote == '"' ? "'\"'" : "\"'\"")};
+}
+
+[[noreturn]] void fail_at(const Origin& origin, const Explained& x, const std::string& key_path) {
+    fail({origin.file, x.line + 1 + origin.line_offset, x.column + 1 + (x.line == 0 ? origin.column_offset : 0)},
+         key_path, x.message);
+}
+
 [[noreturn]] void fail_malformed(const Origin& origin, const YAML::Exception& e, const std::string& key_path) {
-    const bool too_deep = dynamic_cast<const YAML::DeepRecursion*>(&e) != nullptr;
-    fail(locate(origin, e.mark), key_path,
-         "malformed YAML: " + (too_deep ? std::string("nested too deeply") : printable(e.msg)));
+    if (dynamic_cast<const YAML::DeepRecursion*>(&e) != nullptr)
+        fail(locate(origin, e.mark), key_path, "malformed YAML: nested too deeply");
+    if (const std::optional<Explained> x = explain(origin.text, e)) fail_at(origin, *x, key_path);
+    fail(locate(origin, e.mark), key_path, "malformed YAML: " + printable(e.msg));
 }
 
 bool is_marker(std::string_view line, std::string_view marker) {
@@ -211,7 +379,9 @@ void reject_invalid_utf8(const std::string& name, std::string_view text, int col
 Node parse_yaml(const YamlText& source, const std::string& key_path) {
     const Origin origin{source.file, source.text, source.column_offset, source.line_offset};
     try {
-        return to_tree(YAML::Load(std::string(source.text)), origin, key_path);
+        const YAML::Node yaml = YAML::Load(std::string(source.text));
+        if (const std::optional<Explained> x = unclosed_quote(source.text)) fail_at(origin, *x, key_path);
+        return to_tree(yaml, origin, key_path);
     } catch (const YAML::Exception& e) {
         fail_malformed(origin, e, key_path);
     }

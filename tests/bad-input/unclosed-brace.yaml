@@ -1,0 +1,12 @@
+# An unclosed flow mapping.
+name: bad input
+aircraft:
+  mass: 7400 kg
+  wing_area: 36 m^2
+  CL_alpha: 0.0384615 /deg
+  CD0: 0.015
+  k: 0.4
+  engine: {n_V: 0, n_rho: 1
+condition:
+  altitude: 0 m
+  speed: 200 m/s
