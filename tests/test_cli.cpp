@@ -188,6 +188,7 @@ TEST(CliMessages, EveryCommandLineErrorHasThePrefixAndExitsTwo) {
         {{"analyze"}, "analyze: no case file given"},
         {{"step", mirage, "--perturbation", "abc"}, "--perturbation: expected a number, got \"abc\""},
         {{"atmosphere", "extra"}, "atmosphere: unexpected argument \"extra\""},
+        {{"--verison"}, "unknown option \"--verison\"; did you mean \"--version\"?"},
     };
     for (const auto& [args, message] : cases) {
         const Result r = run(args);

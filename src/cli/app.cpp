@@ -44,7 +44,8 @@ std::string unknown_option(const CLI::App& app, const CLI::App& command, const s
         for (const std::string& sn : o->get_snames()) names.push_back("-" + sn);
     }
     const std::vector<std::string_view> views(names.begin(), names.end());
-    return fmt::format("{}: unknown option {}{}", command_name(app, command), io::in_quotes(word), io::did_you_mean(word, views));
+    return fmt::format("{}unknown option {}{}", &command == &app ? "" : command_name(app, command) + ": ",
+                       io::in_quotes(word), io::did_you_mean(word, views));
 }
 
 // CLI11's parse error in the words of phugoid's input errors: what was wrong, and the nearest
