@@ -132,8 +132,12 @@ CLI::App* setup_response(CLI::App& app, ResponseOptions& o) {
         ->capture_default_str()
         ->check(CLI::Range(1e-14, 1e-3));
     add_model_option(*cmd, o.model);
-    cmd->add_option("--precision", o.precision, "CSV significant digits (default: shortest round-trip)")->check(CLI::Range(1, 17));
+    cmd->add_option("--precision", o.precision,
+                    "CSV significant digits (default: shortest round-trip); CSV only, an error with a table (6 "
+                    "digits) or JSON (exact)")
+        ->check(CLI::Range(1, 17));
     add_output_options(*cmd, o.output);
+    add_decimal_comma_option(*cmd, o.output);
     cmd->footer(std::string(time_grid_help) +
                 "\n\nWith --model full: the 5 states (dalpha = q = 0 at t = 0), the grid from the full model's phugoid "
                 "and height roots, CSV columns t_s,dV_hat,dV_mps,dH_m,gamma_rad,gamma_deg,dalpha_rad,dalpha_deg,q_rad_s,"

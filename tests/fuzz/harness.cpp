@@ -49,6 +49,12 @@ void check_case(const Case& c) {
 
 // What analyze promises: a result or a status, and no NaN/infinity in what it reports as ok.
 void check_analysis(const Analysis& an) {
+    if (an.etkin) {  // Etkin & Reid's derivatives: no trim and no CG model, the 4-state model only
+        if (an.etkin->ok())
+            for (const auto& s : an.etkin->eigenvalues) check(finite(s.real()) && finite(s.imag()), "finite roots");
+        (void)io::analysis_json(an).dump();
+        return;
+    }
     if (!an.ok()) {
         check(io::status_text(an) != "ok", "a failed analysis has a reason");
         return;
