@@ -47,6 +47,7 @@ add_library(phugoid_core STATIC
   src/core/atmosphere.cpp
   src/core/engine.cpp
   src/core/trim.cpp
+  src/core/trim_limits.cpp
   src/core/linear_model.cpp
   src/core/modes.cpp
   src/core/approximations.cpp
@@ -83,6 +84,7 @@ add_library(phugoid_io STATIC
   src/io/number_format.cpp
   src/io/render_analysis.cpp
   src/io/render_report.cpp
+  src/io/render_damp.cpp
   src/io/render_atmosphere.cpp
   src/io/render_response.cpp
   src/io/fast_number.cpp

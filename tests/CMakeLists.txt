@@ -36,6 +36,10 @@ add_executable(phugoid_tests
   test_full_model.cpp
   test_full_model_identities.cpp
   test_full_model_nonlinear.cpp
+  test_layer_crossing.cpp
+  test_mode_shape_phases.cpp
+  test_trim_limits.cpp
+  test_damp.cpp
   fuzz/harness.cpp)
 target_include_directories(phugoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phugoid_tests PRIVATE phugoid_cli GTest::gtest GTest::gtest_main phugoid_warnings)

@@ -52,10 +52,21 @@ int run_analyze(const AnalyzeOptions& o, Streams s) {
                     [&] { return o.table == "responses" ? io::responses_table(an) : io::summary_table({&an}); },
                     [&] { return io::analysis_json(an); }},
                    o.precision, o.output, s);
-    if (an.status != AnalysisStatus::ok)
-        s.err << fmt::format("phugoid: error: {}: no trim at H = {} m, V = {} m/s: {}\n", fmt::join(o.files, " + "),
+    if (an.status == AnalysisStatus::ok && c.aircraft && !c.aircraft->alpha_max_rad &&
+        an.trim->alpha_rad > suspicious_trim_alpha_rad)
+        s.err << fmt::format("phugoid: warning: {}: the trim angle of attack is {} deg, above 30 deg, and no alpha_max "
+                             "is given: linear lift and parabolic drag do not hold there\n",
+                             fmt::join(o.files, " + "), io::format_significant(an.trim->alpha_rad * constants::rad_deg, 6));
+    if (an.status != AnalysisStatus::ok) {
+        const bool too_slow = an.trim->status == TrimStatus::alpha_above_max && an.trim_limits &&
+                              an.trim_limits->min_speed_mps;
+        s.err << fmt::format("phugoid: error: {}: no trim at H = {} m, V = {} m/s: {}{}\n", fmt::join(o.files, " + "),
                              io::format_significant(an.atmosphere->altitude_m, 6),
-                             io::format_significant(an.trim->speed_mps, 6), failure_message(an));
+                             io::format_significant(an.trim->speed_mps, 6), failure_message(an),
+                             too_slow ? fmt::format("; the least speed that trims at alpha_max is {} m/s",
+                                                    io::format_significant(*an.trim_limits->min_speed_mps, 6))
+                                      : std::string());
+    }
     return exit_code(an.status);
 }
 

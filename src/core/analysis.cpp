@@ -81,6 +81,8 @@ std::string_view failure_message(const Analysis& an) {
 Analysis analyze(const Case& c) {
     Analysis an;
     analyze_summary(c, an);
+    if (c.aircraft && c.condition && an.atmosphere)
+        an.trim_limits = trim_limits(*c.aircraft, *an.atmosphere, c.condition->gravity_mps2);
     if (!an.ok()) return an;
     const Eigen::Matrix3d A = an.model->A();
     an.shapes = mode_shapes(A, an.roots);

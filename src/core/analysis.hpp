@@ -14,6 +14,7 @@
 #include "core/modes.hpp"
 #include "core/response.hpp"
 #include "core/trim.hpp"
+#include "core/trim_limits.hpp"
 
 namespace phugoid {
 
@@ -29,6 +30,7 @@ struct Analysis {
     // Present for a case given as aircraft + condition.
     std::optional<AtmosphereState> atmosphere;
     std::optional<TrimResult> trim;
+    std::optional<TrimLimits> trim_limits;  // analyze() only (not a sweep's summary)
     std::optional<Engine> engine;
     // Present when the trim succeeded, or for a case given as a linear model.
     std::optional<LinearModel> model;

@@ -28,6 +28,16 @@ inline bool isa_offset_in_range(double isa_offset_K) { return std::abs(isa_offse
 // boundary the layer above is used for rho_H. Precondition: isa_altitude_in_range(altitude_m).
 AtmosphereState isa(double altitude_m, double isa_offset_K = 0.0);
 
+// Real height between two pressure altitudes on a day
+// isa_offset_K off the ISA: z - z0 = integral of (T_isa(H) + offset)/T_isa(H) dH, in closed form
+// in each layer (docs/model.md §1): (H - H0) + offset/L ln(T_isa(H)/T_isa(H0)) for a lapse L != 0,
+// (1 + offset/T_b)(H - H0) for an isothermal layer. Outside the ISA's range the end layers extend.
+double height_between(double from_altitude_m, double to_altitude_m, double isa_offset_K);
+
+// The pressure altitude a real height dz_m above from_altitude_m reaches: height_between inverted
+// (layer by layer, Newton inside a layer). NaN when no real temperature reaches it (T <= 0).
+double pressure_altitude_above(double from_altitude_m, double dz_m, double isa_offset_K);
+
 // The atmosphere a condition asks for (ISA, or ISA values with rho_H = 0 for constant density).
 AtmosphereState atmosphere_at(const Condition& condition);
 

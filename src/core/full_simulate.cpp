@@ -7,6 +7,8 @@
 
 #include <boost/numeric/odeint.hpp>
 
+#include "core/layer_crossing.hpp"
+
 namespace phugoid {
 namespace {
 
@@ -32,7 +34,7 @@ Scaling scaling(double V, double g, double chord_m) {
 }
 
 FullSimulation integrate(const std::function<Vector5d(const Vector5d&)>& rates, const Scaling& sc, const Vector5d& x0,
-                         const std::vector<double>& times, double tolerance) {
+                         const std::vector<double>& times, double tolerance, std::vector<double> boundaries) {
     FullSimulation sim;
     if (times.empty()) return sim;
     State z = sc.to_scaled(x0);
@@ -43,6 +45,9 @@ FullSimulation integrate(const std::function<Vector5d(const Vector5d&)>& rates, 
         const Vector5d r = rates(sc.from_scaled(s));
         dsdt = sc.to_scaled(r);
     };
+    // Layer boundaries in the scaled height; a step ending within 100 absolute tolerances of one ends on it.
+    for (double& b : boundaries) b *= sc.factor(1);
+    const auto scaled_height = [](const State& s) { return s[1]; };
     auto stepper = odeint::make_dense_output(tolerance * size, tolerance, odeint::runge_kutta_dopri5<State>());
     stepper.initialize(z, times.front(), 1e-3);
     sim.states.push_back(x0);
@@ -58,7 +63,7 @@ FullSimulation integrate(const std::function<Vector5d(const Vector5d&)>& rates, 
             sim.ok = false;
             break;
         }
-        stepper.do_step(rhs);
+        step_without_crossing(stepper, rhs, boundaries, 100.0 * tolerance * size, scaled_height);
         const State& s = stepper.current_state();
         if (!std::all_of(s.begin(), s.end(), [](double v) { return std::isfinite(v); })) {
             sim.ok = false;
@@ -74,7 +79,8 @@ FullSimulation full_simulate(const Aircraft& ac, const PitchData& p, const Condi
                              const Vector5d& x0, const Eigen::Vector2d& u, const std::vector<double>& times,
                              double tolerance) {
     const auto rates = [&](const Vector5d& x) { return full_nonlinear_rates(ac, p, cond, tr, x, u); };
-    return integrate(rates, scaling(tr.speed_mps, cond.gravity_mps2, p.chord_m), x0, times, tolerance);
+    return integrate(rates, scaling(tr.speed_mps, cond.gravity_mps2, p.chord_m), x0, times, tolerance,
+                     layer_boundary_heights(cond));
 }
 
 FullSimulation full_simulate_linear(const FullModel& f, const Vector5d& x0, const Eigen::Vector2d& u,
@@ -83,7 +89,7 @@ FullSimulation full_simulate_linear(const FullModel& f, const Vector5d& x0, cons
     const Vector5d Bu = f.B() * u;
     const auto rates = [&](const Vector5d& x) -> Vector5d { return A * x + Bu; };
     const double chord = 2.0 * f.speed_mps * f.tau;
-    return integrate(rates, scaling(f.speed_mps, f.gravity_mps2, chord), x0, times, tolerance);
+    return integrate(rates, scaling(f.speed_mps, f.gravity_mps2, chord), x0, times, tolerance, {});
 }
 
 }  // namespace phugoid

@@ -65,16 +65,7 @@ LinearModel linear_model_from_input(const LinearModelInput& in) {
 }
 
 double pressure_altitude_at(const Condition& cond, double dz_m) {
-    if (cond.isa_offset_K == 0.0) return cond.altitude_m + dz_m;
-    // dz = (T/T_isa) dH_p (docs/model.md §1), integrated by the midpoint rule: the error is
-    // O(dz^3), far below what a phugoid excursion of a few hundred metres needs.
-    double H = cond.altitude_m + dz_m;
-    for (int i = 0; i < 4; ++i) {
-        const double mid = 0.5 * (cond.altitude_m + H);
-        const double T_isa = isa(mid, 0.0).temperature_K;
-        H = cond.altitude_m + dz_m * T_isa / (T_isa + cond.isa_offset_K);
-    }
-    return H;
+    return pressure_altitude_above(cond.altitude_m, dz_m, cond.isa_offset_K);
 }
 
 Characteristic characteristic(const LinearModel& m) {

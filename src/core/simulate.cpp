@@ -9,6 +9,7 @@
 
 #include "core/atmosphere.hpp"
 #include "core/constants.hpp"
+#include "core/layer_crossing.hpp"
 #include "core/linear_model.hpp"
 
 namespace phugoid {
@@ -29,16 +30,9 @@ std::string at_time(const char* what, double t) {
     return text;
 }
 
-// The real-height limits of the ISA's range (-5 km .. 84 852 m of pressure altitude) about the trim.
+// The real-height limit of the ISA's range (-5 km .. 84 852 m of pressure altitude) about the trim.
 double height_limit(const Condition& cond, double pressure_altitude_m) {
-    if (cond.isa_offset_K == 0.0) return pressure_altitude_m - cond.altitude_m;
-    // pressure_altitude_at is increasing in dz: bisect for the height that maps to the limit.
-    double lo = -3.0 * 1e5, hi = 3.0 * 1e5;
-    for (int i = 0; i < 200 && hi - lo > 1e-6; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (pressure_altitude_at(cond, mid) < pressure_altitude_m ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
+    return height_between(cond.altitude_m, pressure_altitude_m, cond.isa_offset_K);
 }
 
 struct Rates {
@@ -91,6 +85,10 @@ Simulation simulate(const Aircraft& ac, const Condition& cond, const TrimResult&
         if (s[0] <= -0.95) return "the speed fell below 5 % of V_e";
         return nullptr;
     };
+    // Layer boundaries in the scaled height; a step ending within 100 absolute tolerances of one ends on it.
+    std::vector<double> boundaries = layer_boundary_heights(cond);
+    for (double& b : boundaries) b /= L;
+    const auto scaled_height = [](const State& s) { return s[1]; };
     auto stepper = odeint::make_dense_output(sim.absolute_tolerance, sim.relative_tolerance,
                                              odeint::runge_kutta_dopri5<State>());
     State z{x0(0), x0(1) / L, x0(2)};
@@ -120,7 +118,7 @@ Simulation simulate(const Aircraft& ac, const Condition& cond, const TrimResult&
                 sim.message = at_time("the integrator took too many steps", stepper.current_time());
                 break;
             }
-            stepper.do_step(rates);
+            step_without_crossing(stepper, rates, boundaries, 100.0 * sim.absolute_tolerance, scaled_height);
             ++sim.steps;
         }
     } catch (const Stop& stop) {

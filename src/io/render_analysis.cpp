@@ -1,6 +1,8 @@
 #include <fmt/format.h>
 
 #include "core/constants.hpp"
+#include "io/phase_forms.hpp"
+#include "io/render_damp.hpp"
 #include "io/render.hpp"
 
 namespace phugoid::io {
@@ -144,6 +146,9 @@ json analysis_json(const Analysis& an) {
                      {"residual", ok_only(t.residual)},
                      {"iterations", t.iterations},
                      {"status", status_text(an)}};
+        const TrimLimits limits = an.trim_limits.value_or(TrimLimits{});
+        j["trim"]["min_speed_mps"] = value(limits.min_speed_mps);
+        j["trim"]["best_E_prime_speed_mps"] = value(limits.best_E_prime_speed_mps);
     } else {
         j["trim"] = nullptr;
     }
@@ -151,7 +156,8 @@ json analysis_json(const Analysis& an) {
                                    {"preset", an.engine->preset.empty() ? json(nullptr) : json(an.engine->preset)}}
                             : json(nullptr);
     if (!an.ok()) {
-        for (const char* k : {"linear_model", "characteristic", "roots", "approximations", "mode_shapes", "responses"})
+        for (const char* k :
+             {"linear_model", "characteristic", "roots", "damp", "approximations", "mode_shapes", "responses"})
             j[k] = nullptr;
         return j;
     }
@@ -194,6 +200,7 @@ json analysis_json(const Analysis& an) {
                   {"cycles_to_half", value(mc.cycles_to_half)},
                   {"stable", mc.stability == Stability::stable},
                   {"stability", stability_name(mc.stability)}};
+    j["damp"] = damp_json(an);
 
     const Approximations& ap = an.approximations;
     j["approximations"] = {{"s1", estimate_json(ap.s1)},
@@ -226,7 +233,12 @@ json analysis_json(const Analysis& an) {
                              {"V_over_gamma", value(ps.V_over_gamma)},
                              {"phase_H_minus_V_deg", value(ps.phase_H_minus_V_deg)},
                              {"phase_H_minus_gamma_deg", value(ps.phase_H_minus_gamma_deg)},
-                             {"phase_gamma_minus_V_deg", value(ps.phase_gamma_minus_V_deg)}};
+                             {"phase_gamma_minus_V_deg", value(ps.phase_gamma_minus_V_deg)},
+                             {"phase_H_minus_V_cosine_form_deg", value(cosine_form_difference_deg(ps.phase_H_minus_V_deg))},
+                             {"phase_H_minus_gamma_cosine_form_deg",
+                              value(cosine_form_difference_deg(ps.phase_H_minus_gamma_deg))},
+                             {"phase_gamma_minus_V_cosine_form_deg",
+                              value(cosine_form_difference_deg(ps.phase_gamma_minus_V_deg))}};
     } else {
         shapes["phugoid"] = nullptr;
     }

@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 
 #include "core/constants.hpp"
+#include "io/phase_forms.hpp"
+#include "io/render_damp.hpp"
 #include "io/render.hpp"
 
 namespace phugoid::io {
@@ -59,6 +61,16 @@ std::string atmosphere_text(const Case& c, const Analysis& an) {
     return section(t);
 }
 
+// The trim's limits at this altitude, one line: the least speed at alpha_max and that of least thrust.
+std::string trim_limits_line(const Analysis& an) {
+    if (!an.trim_limits) return {};
+    const TrimLimits& l = *an.trim_limits;
+    const auto speed = [](const std::optional<double>& v) { return v ? number(*v) + " m/s" : std::string("none"); };
+    return fmt::format("\n  limits: least speed (at α_max) {}; speed of least thrust (best E' cos(α+α_F)) {}",
+                       l.alpha_max_rad ? speed(l.min_speed_mps) : std::string("— (no alpha_max)"),
+                       speed(l.best_E_prime_speed_mps));
+}
+
 std::string trim_text(const Analysis& an) {
     const TrimResult& r = *an.trim;
     Table t{"Level-flight trim", {}, {}, {}};
@@ -67,7 +79,7 @@ std::string trim_text(const Analysis& an) {
     t.rows.push_back(quantity("dynamic pressure q", r.dynamic_pressure_Pa, "Pa"));
     if (r.status != TrimStatus::ok || an.status == AnalysisStatus::overflow) {
         if (r.status == TrimStatus::alpha_above_max) t.rows.push_back(quantity("angle of attack α_e", r.alpha_rad * rad_to_deg, "deg"));
-        t.note = fmt::format("  NO TRIM: {}", failure_message(an));
+        t.note = fmt::format("  NO TRIM: {}", failure_message(an)) + trim_limits_line(an);
         return section(t);
     }
     t.rows.push_back(quantity("angle of attack α_e", r.alpha_rad * rad_to_deg, "deg"));
@@ -76,7 +88,8 @@ std::string trim_text(const Analysis& an) {
     t.rows.push_back(quantity("C_Dα = 2k C_L C_Lα", r.CD_alpha_per_rad, "1/rad"));
     t.rows.push_back(quantity("thrust F_e", r.thrust_N, "N"));
     t.rows.push_back(quantity("E' = C_L/C_D + tan(α_e+α_F)", r.E_prime, ""));
-    t.note = fmt::format("  solver: {} iterations, relative residual {}", r.iterations, format_significant(r.residual, 2));
+    t.note = fmt::format("  solver: {} iterations, relative residual {}", r.iterations, format_significant(r.residual, 2)) +
+             trim_limits_line(an);
     return section(t);
 }
 
@@ -168,15 +181,21 @@ std::string approximations_text(const Analysis& an) {
 std::string shapes_text(const Analysis& an) {
     const AperiodicShape& a = an.shapes.aperiodic;
     Table t{"Mode shapes (eigenvector ratios; V is ΔV/V_e, H in m, γ in rad; independent of the initial condition)",
-            {"", "aperiodic (A ratios)", "phugoid (K ratios)", "phugoid phase [deg]"}, {}, {}};
+            {"", "aperiodic (A ratios)", "phugoid (K ratios)", "phugoid phase", "sine form [deg]", "cosine form [deg]"},
+            {},
+            {}};
     const std::optional<PhugoidShape>& p = an.shapes.phugoid;
-    auto pick = [&](auto member) -> Cell { return p ? cell((*p).*member) : Cell(); };
-    t.rows.push_back({std::string("H/V"), cell(a.H_over_V), pick(&PhugoidShape::H_over_V), pick(&PhugoidShape::phase_H_minus_V_deg)});
-    t.rows.push_back({std::string("H/γ"), cell(a.H_over_gamma), pick(&PhugoidShape::H_over_gamma),
-                      pick(&PhugoidShape::phase_H_minus_gamma_deg)});
-    t.rows.push_back({std::string("V/γ"), cell(a.V_over_gamma), pick(&PhugoidShape::V_over_gamma),
-                      pick(&PhugoidShape::phase_gamma_minus_V_deg)});
-    t.note = "  phases: ψ_H − ψ_V, ψ_H − ψ_γ, ψ_γ − ψ_V of x = K e^{at} sin(bt + ψ), in (−180°, 180°]";
+    auto pick = [&](auto member) -> std::optional<double> { return p ? (*p).*member : std::nullopt; };
+    auto row = [&](const char* ratio, const std::optional<double>& aperiodic, const std::optional<double>& phugoid,
+                   const char* difference, const std::optional<double>& sine_deg) {
+        t.rows.push_back({std::string(ratio), cell(aperiodic), cell(phugoid), p ? Cell(std::string(difference)) : Cell(),
+                          cell(sine_deg), cell(cosine_form_difference_deg(sine_deg))});
+    };
+    row("H/V", a.H_over_V, pick(&PhugoidShape::H_over_V), "ψ_H − ψ_V", pick(&PhugoidShape::phase_H_minus_V_deg));
+    row("H/γ", a.H_over_gamma, pick(&PhugoidShape::H_over_gamma), "ψ_H − ψ_γ", pick(&PhugoidShape::phase_H_minus_gamma_deg));
+    row("V/γ", a.V_over_gamma, pick(&PhugoidShape::V_over_gamma), "ψ_γ − ψ_V", pick(&PhugoidShape::phase_gamma_minus_V_deg));
+    t.note = "  sine form: x = K e^{at} sin(bt + ψ), in (−180°, 180°]; cosine form, the notes': x = K e^{at} cos(bt − ψ),\n"
+             "  a difference the negative of the sine form's, in [0°, 360°)";
     return section(t);
 }
 
@@ -227,7 +246,7 @@ std::string analysis_text(const Case& c, const Analysis& an) {
     if (an.atmosphere) out += atmosphere_text(c, an);
     if (an.trim) out += trim_text(an);
     if (!an.ok()) return out;
-    out += model_text(an) + roots_text(an) + approximations_text(an) + shapes_text(an) + responses_text(an);
+    out += model_text(an) + roots_text(an) + damp_text(an) + approximations_text(an) + shapes_text(an) + responses_text(an);
     while (out.size() >= 2 && out[out.size() - 1] == '\n' && out[out.size() - 2] == '\n') out.pop_back();
     return out;
 }

@@ -1,0 +1,65 @@
+#include "io/render_damp.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "io/number_format.hpp"
+
+namespace phugoid::io {
+
+std::vector<RootDamping> damp(const Roots& roots) {
+    std::vector<RootDamping> out;
+    for (const std::complex<double>& s : roots.eigenvalues()) {
+        RootDamping d;
+        d.s = s;
+        d.natural_frequency_rad_s = std::abs(s);
+        if (d.natural_frequency_rad_s > 0.0) d.damping_ratio = -s.real() / d.natural_frequency_rad_s;
+        if (s.real() != 0.0) d.time_constant_s = -1.0 / s.real();
+        if (s.imag() != 0.0) d.period_s = 2.0 * std::numbers::pi / std::abs(s.imag());
+        if (s.real() < 0.0) d.time_to_half_s = std::numbers::ln2 / -s.real();
+        if (s.real() > 0.0) d.time_to_double_s = std::numbers::ln2 / s.real();
+        out.push_back(d);
+    }
+    return out;
+}
+
+std::string damp_text(const Analysis& an) {
+    Table t{"Roots one by one (as damp() in MATLAB and python-control)",
+            {"", "root s [1/s]", "ω_n = |s| [rad/s]", "ζ = −Re s/|s|", "τ = −1/Re s [s]", "period [s]",
+             "time to half [s]", "time to double [s]"},
+            {},
+            {}};
+    const bool osc = an.roots.kind == RootsKind::oscillatory;
+    const char* labels[] = {"s1 (aperiodic)", osc ? "a + ib (phugoid)" : "s2", osc ? "a − ib (phugoid)" : "s3"};
+    const std::vector<RootDamping> roots = damp(an.roots);
+    for (std::size_t i = 0; i < roots.size(); ++i) {
+        const RootDamping& d = roots[i];
+        const std::string s = d.s.imag() == 0.0 ? format_significant(d.s.real(), 6)
+                                                : fmt::format("{} {} {}i", format_significant(d.s.real(), 6),
+                                                              d.s.imag() < 0.0 ? "−" : "+",
+                                                              format_significant(std::abs(d.s.imag()), 6));
+        t.rows.push_back({std::string(labels[i]), s, d.natural_frequency_rad_s, cell(d.damping_ratio),
+                          cell(d.time_constant_s), cell(d.period_s), cell(d.time_to_half_s), cell(d.time_to_double_s)});
+    }
+    t.note = "  ζ = −sign(s) for a real root; τ < 0 and a time to double for a growing one";
+    return to_text(t, 6) + '\n';
+}
+
+nlohmann::json damp_json(const Analysis& an) {
+    const auto value = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); };
+    nlohmann::json out = nlohmann::json::array();
+    for (const RootDamping& d : damp(an.roots))
+        out.push_back({{"re", d.s.real()},
+                       {"im", d.s.imag()},
+                       {"natural_frequency_rad_s", d.natural_frequency_rad_s},
+                       {"damping_ratio", value(d.damping_ratio)},
+                       {"time_constant_s", value(d.time_constant_s)},
+                       {"period_s", value(d.period_s)},
+                       {"time_to_half_s", value(d.time_to_half_s)},
+                       {"time_to_double_s", value(d.time_to_double_s)}});
+    return out;
+}
+
+}  // namespace phugoid::io
