@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iomanip>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -89,6 +91,12 @@ TEST(PressureAltitudeMap, RealHeightMapsToThePressureAltitudeOfTheQuadrature) {
     EXPECT_EQ(phugoid::pressure_altitude_above(11000.0, -100.0, 0.0), 10900.0);
 }
 
+std::string scientific(double x) {
+    std::ostringstream s;
+    s << std::scientific << std::setprecision(2) << x;
+    return s.str();
+}
+
 // Classical RK4 with a fixed step, the independent oracle of the integrations; samples every `every` steps.
 template <int N>
 using Vec = Eigen::Matrix<double, N, 1>;
@@ -135,7 +143,7 @@ TEST(LayerCrossing, NonlinearHistoryFrom10950mMatchesFineRk4) {
         EXPECT_LT(low + 10950.0, 11000.0);  // the motion does cross the boundary
         EXPECT_GT(high + 10950.0, 11000.0);
         EXPECT_LT(error / size, phugoid::integrator_accuracy) << "ISA" << offset_K;
-        RecordProperty("relative_error_isa" + std::to_string(static_cast<int>(offset_K)), std::to_string(error / size));
+        RecordProperty("relative_error_isa" + std::to_string(static_cast<int>(offset_K)), scientific(error / size));
     }
 }
 
@@ -173,8 +181,8 @@ TEST(LayerCrossing, FullNonlinearHistoryFrom10950mMatchesFineRk4) {
     }
     EXPECT_LT(low + 10950.0, 11000.0);
     EXPECT_GT(high + 10950.0, 11000.0);
-    EXPECT_LT(error / size, 1e-8);
-    RecordProperty("relative_error", std::to_string(error / size));
+    EXPECT_LT(error / size, 1e-9);  // 8.5e-9 with steps across the kink, 1.3e-10 restarted there
+    RecordProperty("relative_error", scientific(error / size));
 }
 
 }  // namespace
