@@ -335,7 +335,7 @@ TEST(CaseLoaderErrors, LinearModelMissingKey) {
               "mirage.yaml:2:3: linear_model: missing required key \"Gamma_H\" (a number)");
 }
 
-// ---- The full model's pitch data in `aircraft` (docs/model.md, full model: input) ----
+// ---- The full model's pitch data in `aircraft` (docs/model.md §4.2) ----
 
 // Lines 10-13 after kMirage; the condition then starts at line 14.
 const std::string kPitch = R"(  chord: 5 m
@@ -454,7 +454,7 @@ TEST(PitchInputErrors, SingularDescriptorNamesClAlphaDotAndTwoMu) {
     EXPECT_TRUE(Load(Replace(singular, "altitude: 0 m", "altitude: 3000 m")).aircraft->pitch);
 }
 
-// ---- Etkin & Reid's stability derivatives (docs/model.md, Etkin & Reid form) ----
+// ---- Etkin & Reid's stability derivatives (docs/model.md §4.8) ----
 
 // Etkin & Reid's 747 at 40 000 ft; lines 1-18.
 const std::string kDerivatives = R"(name: Boeing 747

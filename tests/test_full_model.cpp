@@ -1,4 +1,4 @@
-// The full longitudinal model against the published cases of the full-model section of
+// The full longitudinal model against the published cases of docs/model.md §4
 // docs/model.md: Nelson's Navion (three variants), NASA CR-2144's 747 FC2 (three variants, and the
 // comparison table), Etkin & Reid's 747 at 40 000 ft (stability-derivative form); relative tolerance
 // 1e-4 unless stated. Also the flying-qualities levels and the singular descriptor.

@@ -1,5 +1,5 @@
 // The full model in `analyze` and `sweep`: the text report, the JSON keys and the CSV columns,
-// against the full-model section of docs/model.md (its 747 FC2 comparison table) and the core.
+// against docs/model.md §4 (its 747 FC2 comparison table) and the core.
 #include <string>
 #include <vector>
 
@@ -100,7 +100,7 @@ TEST(FullOutput, AnalysisCarriesTheCoreFullAnalysis) {
     EXPECT_EQ(plain.roots.a, an.roots.a);
 }
 
-// Spec table of the full-model section (747 FC2, physical model), as printed.
+// The comparison table of docs/model.md §4.6 for the 747 FC2 (physical model), as printed.
 TEST(FullOutput, ComparisonTableOf747Fc2AsPublished) {
     const Case c = full_case(full::boeing_fc2(Fc2::physical));
     const std::string text = io::analysis_text(c, analyze(c));

@@ -1,5 +1,5 @@
 // The shipped configs of the full model load through io::load_case and give the values their
-// comments quote, which are the reference results of the full-model section of docs/model.md
+// comments quote, which are the reference results of docs/model.md §4
 // (30-digit oracle; relative tolerance 1e-4). The published numbers are Nelson's, Etkin & Reid's
 // and NASA CR-2144's.
 #include <gtest/gtest.h>

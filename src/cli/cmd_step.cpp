@@ -132,7 +132,7 @@ int run_step(const StepOptions& o, Streams s) {
                                         : fmt::format("expected 1 to {}, got {}", count, o.perturbation));
     if (dalpha == 0.0 && dthrust == 0.0)
         throw io::InputError({"step", 0, 0}, "",
-                             "a step is needed: --dalpha (an angle such as \"1 deg\") and/or --dthrust (dF/F_e, "
+                             "a step is needed: --dalpha (an angle such as \"1 deg\"; with --model full, --delevator) and/or --dthrust (dF/F_e, "
                              "such as 0.1); without one nothing moves (for the free response to a perturbation, "
                              "see phugoid response)");
     if (o.nonlinear && !l.c.aircraft)

@@ -59,7 +59,8 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
         ->check(CLI::Range(1, 17));
     cmd->add_flag("--no-header", o.no_header, "no header row (CSV) or headings (table)");
     cmd->add_flag("--decimal-comma", o.decimal_comma,
-                  "CSV for spreadsheets in locales such as pt_BR: ';' between fields and ',' as the decimal mark");
+                  "CSV for spreadsheets in locales such as pt_BR: ';' between fields and ',' as the decimal mark "
+                  "(CSV also on a terminal)");
     cmd->add_option("--threads", o.threads, "threads computing the rows (default: the cores available)")
         ->check(CLI::Range(1, 1024));
     cmd->add_option("--shard", o.shard,
@@ -98,7 +99,7 @@ int run_sweep(const SweepOptions& o, Streams s) {
     const Grid grid(sizes);
 
     io::SweepFormatOptions format;
-    switch (resolve_format(o.output, s.stdout_is_terminal)) {
+    switch (resolve_format({o.output.format, o.output.path, o.decimal_comma}, s.stdout_is_terminal)) {
         case Format::csv: format.format = io::SweepFormat::csv; break;
         case Format::table: format.format = io::SweepFormat::table; break;
         case Format::json: format.format = io::SweepFormat::json_lines; break;

@@ -42,7 +42,7 @@ struct Analysis {
     ModeShapes shapes;
     Approximations approximations;
     std::vector<FreeResponse> responses;  // one per perturbation of the case
-    // The full longitudinal model (docs/model.md, the full-model section): present when the aircraft
+    // The full longitudinal model (docs/model.md §4): present when the aircraft
     // has pitch data and the trim succeeded; full->ok() false is its own typed outcome (singular E,
     // overflow) beside a valid CG analysis.
     std::optional<FullAnalysis> full;

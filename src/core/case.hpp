@@ -22,7 +22,7 @@ struct Aircraft {
     std::optional<double> alpha_max_rad;         // trim above it is infeasible
     Engine engine;
     // Pitch data (chord, I_y, C_m derivatives...): present, the full longitudinal model is built
-    // beside the CG model (docs/model.md, full model).
+    // beside the CG model (docs/model.md §4).
     std::optional<PitchData> pitch;
 };
 

@@ -1,5 +1,5 @@
 // Etkin & Reid's stability-axis form of the longitudinal model (Etkin & Reid 1996, Table 4.4 and
-// eq. 4.9,18; the full-model section of docs/model.md): state x = (du [m/s], dw [m/s], q, dtheta),
+// eq. 4.9,18; docs/model.md §4): state x = (du [m/s], dw [m/s], q, dtheta),
 // no altitude state, X_q and X_wdot neglected. Its modes, the reduced phugoids with the slow states
 // (du, dgamma), Phillips's approximation with the mu-derivatives, and Lanchester's.
 #pragma once

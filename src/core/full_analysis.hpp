@@ -1,4 +1,4 @@
-// The whole full-model analysis of a trimmed case (the full-model section of docs/model.md): the
+// The whole full-model analysis of a trimmed case (docs/model.md §4): the
 // trim extras, the linear model, the quintic, its modes, the reduced phugoids, the classical
 // approximations, the comparison against the full model and the flying-qualities levels.
 #pragma once

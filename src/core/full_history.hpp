@@ -1,5 +1,5 @@
 // Time histories of the full longitudinal model (phugoid response --model full): the linear free
-// response X(t) = e^{At} X0 of the 5-state model (the full-model section of docs/model.md), in modal
+// response X(t) = e^{At} X0 of the 5-state model (docs/model.md §4), in modal
 // form, beside the nonlinear equations integrated from the same state.
 #pragma once
 

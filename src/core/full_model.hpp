@@ -44,7 +44,7 @@ FullTrim full_trim(const Aircraft& aircraft, const PitchData& pitch, const Condi
 inline constexpr double singular_descriptor_tolerance = 1e-12;
 double two_mu(const Aircraft& aircraft, const PitchData& pitch, double density_kg_m3);
 
-// Entries of the linear model; names as in the full-model section of docs/model.md. `_p` marks a
+// Entries of the linear model; names as in docs/model.md §4. `_p` marks a
 // descriptor (primed) entry, before the alpha_dot coupling is solved. Units: per unit V_hat, per
 // metre, per radian, per rad/s, per unit F_hat; the V_hat row in 1/s, the gamma and alpha rows in
 // rad/s, the q row in rad/s^2.

@@ -1,6 +1,6 @@
 // Roots of the full model's characteristic quintic (and of the Etkin form's quartic) and their
-// classification into short period, phugoid and height modes (the full-model section of
-// docs/model.md): real roots have |Im s| <= 1e-12 max|s|; the height root is the real root of
+// classification into short period, phugoid and height modes (docs/model.md
+// §4.5): real roots have |Im s| <= 1e-12 max|s|; the height root is the real root of
 // smallest modulus; the other real roots pair up in order of modulus; of the two units left the one
 // of larger characteristic frequency (|s| of a pair, sqrt|s_a s_b| of two reals) is the short period.
 #pragma once

@@ -1,5 +1,5 @@
-// The nonlinear rigid-body longitudinal equations of the full model (the full-model section of
-// docs/model.md): flat earth, still air, wind axes, quasi-steady aerodynamics, thrust through the CG.
+// The nonlinear rigid-body longitudinal equations of the full model (docs/model.md
+// §4.2): flat earth, still air, wind axes, quasi-steady aerodynamics, thrust through the CG.
 //     m dV/dt     = F cos(alpha + alpha_F) - D - m g sin(gamma)
 //     m V dgamma/dt = F sin(alpha + alpha_F) + L - m g cos(gamma)
 //     dalpha/dt   = q - dgamma/dt

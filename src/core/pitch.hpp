@@ -1,4 +1,4 @@
-// The inputs of the full longitudinal model (the full-model section of docs/model.md): the pitch
+// The inputs of the full longitudinal model (docs/model.md §4): the pitch
 // data an aircraft may carry, and Etkin & Reid's nondimensional stability-axis derivatives.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Reduced phugoid models of the full model and the classical approximations it is compared with
-// (the full-model section of docs/model.md): the quasi-static (residualized) phugoid, its first
+// (docs/model.md §4): the quasi-static (residualized) phugoid, its first
 // slow-manifold correction, the CG model of the notes, Lanchester and Phillips (J. Aircraft 37(1),
 // 2000, eq. 38), and the comparison rows with signed relative errors against the full model.
 #pragma once

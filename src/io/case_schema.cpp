@@ -241,7 +241,7 @@ const std::array linear_model_table{
                             "9.80665 m/s^2", "g in the equations of motion"},
 };
 
-// The full model's keys in `aircraft` (docs/model.md, full model: input); chord, pitch_inertia,
+// The full model's keys in `aircraft` (docs/model.md §4.2); chord, pitch_inertia,
 // Cm_alpha and Cm_q are required together (read_pitch).
 using PD = PitchData;
 const std::array pitch_table{
@@ -275,7 +275,7 @@ const std::array pitch_table{
 // The keys that enable the full model, all four together.
 constexpr std::array<std::string_view, 4> pitch_enabling_keys{"chord", "pitch_inertia", "Cm_alpha", "Cm_q"};
 
-// Etkin & Reid's nondimensional stability-axis derivatives (docs/model.md, Etkin & Reid form);
+// Etkin & Reid's nondimensional stability-axis derivatives (docs/model.md §4.8);
 // `_u` per du/u0, `_q` and `_alpha_dot` per rad of q_hat, alpha_dot_hat. Trailing comments: the
 // meaning; the default.
 using SD = StabilityDerivatives;

@@ -1,4 +1,4 @@
-// The full longitudinal model's part of `phugoid analyze` (docs/model.md, the full-model section):
+// The full longitudinal model's part of `phugoid analyze` (docs/model.md §4):
 // text sections, JSON keys and the warnings for stderr. Empty for a case without pitch data.
 #pragma once
 

@@ -519,7 +519,7 @@ const char* const full_state_keys[5] = {"V_hat", "H_m", "gamma_rad", "dalpha_rad
 json full_integrator_json(const FullSimulation& sim, double tolerance) {
     return {{"status", sim.ok ? "ok" : "failed"},
             {"message", sim.ok ? json(nullptr) : json("the integration stopped (a non-finite state or too many steps)")},
-            {"equations", "full nonlinear longitudinal equations (docs/model.md, the full model)"},
+            {"equations", "full nonlinear longitudinal equations (docs/model.md §4.2)"},
             {"method", "Boost.Odeint runge_kutta_dopri5, controlled, dense output"},
             {"relative_tolerance", tolerance}};
 }
