@@ -22,7 +22,7 @@ namespace {
 using namespace phugoid;
 using namespace phugoid::test;
 
-// interface.md's summary columns and their SI units, written out independently of the registry.
+// The README's ("Output") summary columns and their SI units, written out independently of the registry.
 const std::vector<std::pair<std::string, std::string>> expected_columns{
     {"name", ""},           {"altitude_m", "m"},      {"speed_mps", "m/s"},     {"mach", "1"},
     {"density_kg_m3", "kg/m^3"}, {"rho_H_per_m", "1/m"}, {"alpha_deg", "deg"},   {"CL", "1"},

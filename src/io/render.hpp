@@ -1,4 +1,4 @@
-// Renders analyses as text tables, CSV and JSON with the names of interface.md. Pure: returns
+// Renders analyses as text tables, CSV and JSON with the names of the README ("Output"). Pure: returns
 // text or JSON; the command layer decides where it goes.
 #pragma once
 
