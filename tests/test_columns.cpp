@@ -31,6 +31,19 @@ const std::vector<std::pair<std::string, std::string>> expected_columns{
     {"s1", "1/s"},          {"a", "1/s"},             {"b", "rad/s"},           {"period_s", "s"},
     {"damping_ratio", "1"}, {"time_to_half_s", "s"},  {"s1_approx", "1/s"},     {"a_approx", "1/s"},
     {"b_approx", "rad/s"},  {"period_approx_s", "s"}, {"period_lanchester_s", "s"}, {"status", ""}};
+// The full model's columns (written after status for a case with pitch data), docs/model.md §4.
+const std::vector<std::pair<std::string, std::string>> expected_full_columns{
+    {"delta_e_deg", "deg"}, {"static_margin", "1"}, {"s1_full", "1/s"}, {"a_full", "1/s"}, {"b_full", "rad/s"},
+    {"natural_frequency_full_rad_s", "rad/s"}, {"damping_ratio_full", "1"}, {"period_full_s", "s"},
+    {"sp_natural_frequency_rad_s", "rad/s"}, {"sp_damping_ratio", "1"}, {"period_qs_s", "s"},
+    {"damping_ratio_qs", "1"}, {"period_error_cg", "1"}, {"damping_ratio_error_cg", "1"}, {"phugoid_level", ""},
+    {"phugoid_level_cg", ""}};
+// What `phugoid columns` lists: both, in that order.
+std::vector<std::pair<std::string, std::string>> listed_columns() {
+    std::vector<std::pair<std::string, std::string>> all = expected_columns;
+    all.insert(all.end(), expected_full_columns.begin(), expected_full_columns.end());
+    return all;
+}
 
 std::vector<std::string> lines(const std::string& text) {
     std::vector<std::string> out;
@@ -103,43 +116,47 @@ TEST(ColumnRegistry, SweepColumnsSelectionIsValidatedWithASuggestion) {
 }
 
 TEST(ColumnsCommand, CsvListsNameUnitAndMeaning) {
+    const auto listed = listed_columns();
     const Result r = run({"columns", "--format", "csv"});
     ASSERT_EQ(r.code, 0) << r.err;
     const std::vector<std::string> rows = lines(r.out);
-    ASSERT_EQ(rows.size(), expected_columns.size() + 1);
+    ASSERT_EQ(rows.size(), listed.size() + 1);
     EXPECT_EQ(rows[0], "name,unit,meaning");
-    for (std::size_t j = 0; j < expected_columns.size(); ++j) {
-        const auto& [name, unit] = expected_columns[j];
+    for (std::size_t j = 0; j < listed.size(); ++j) {
+        const auto& [name, unit] = listed[j];
         EXPECT_EQ(rows[j + 1].rfind(name + "," + unit + ",", 0), 0u) << rows[j + 1];
     }
 }
 
 TEST(ColumnsCommand, JsonIsAnArrayOfObjects) {
+    const auto listed = listed_columns();
     const Result r = run({"columns", "--format", "json"});
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
     ASSERT_TRUE(j.is_array());
-    ASSERT_EQ(j.size(), expected_columns.size());
+    ASSERT_EQ(j.size(), listed.size());
     for (std::size_t k = 0; k < j.size(); ++k) {
-        const auto& [name, unit] = expected_columns[k];
+        const auto& [name, unit] = listed[k];
         EXPECT_EQ(j[k].at("name"), name);
         if (unit.empty())
             EXPECT_TRUE(j[k].at("unit").is_null()) << name;
         else
             EXPECT_EQ(j[k].at("unit"), unit);
         EXPECT_FALSE(j[k].at("meaning").get<std::string>().empty()) << name;
+        EXPECT_EQ(j[k].at("full_model").get<bool>(), k >= phugoid::io::columns().size()) << name;
     }
 }
 
 TEST(ColumnsCommand, TableIsTheDefaultOnATerminal) {
+    const auto listed = listed_columns();
     const Result r = run({"columns"}, true);
     ASSERT_EQ(r.code, 0) << r.err;
     const std::vector<std::string> rows = lines(r.out);
-    ASSERT_GE(rows.size(), expected_columns.size() + 1);
+    ASSERT_GE(rows.size(), listed.size() + 1);
     EXPECT_EQ(rows[0].rfind("  name", 0), 0u) << rows[0];
     EXPECT_NE(rows[0].find("unit"), std::string::npos);
     EXPECT_NE(rows[0].find("meaning"), std::string::npos);
-    for (const auto& [name, unit] : expected_columns) EXPECT_NE(r.out.find("\n  " + name + " "), std::string::npos) << name;
+    for (const auto& [name, unit] : listed) EXPECT_NE(r.out.find("\n  " + name + " "), std::string::npos) << name;
     // Piped, the same command writes CSV, as every command does.
     EXPECT_EQ(run({"columns"}, false).out, run({"columns", "--format", "csv"}).out);
     EXPECT_NE(run({"--help"}).out.find("columns"), std::string::npos);
@@ -157,8 +174,9 @@ TEST(ColumnsCommand, ReadmeColumnReferenceMatches) {
                                     [](const std::string& l) { return l.find("Columns, in order:") != std::string::npos; });
     ASSERT_NE(start, readme.end());
     const nlohmann::json listed = nlohmann::json::parse(run({"columns", "--format", "json"}).out);
-    std::string names;
+    std::string names;  // the CSV header of a case without pitch data
     for (const auto& c : listed) {
+        if (c.at("full_model").get<bool>()) continue;
         if (!names.empty()) names += ',';
         names += c.at("name").get<std::string>();
     }

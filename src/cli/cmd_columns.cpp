@@ -13,7 +13,8 @@ CLI::App* setup_columns(CLI::App& app, ColumnsOptions& o) {
     CLI::App* cmd = app.add_subcommand(
         "columns",
         "The columns of `analyze --format csv` and of `sweep` (which writes one column per varied key before "
-        "them), in order: name, unit (SI; 1 for a pure number, empty for text) and meaning.");
+        "them), in order: name, unit (SI; 1 for a pure number, empty for text) and meaning. The last ones, whose "
+        "meaning starts with \"full model:\", follow `status` only for a case with pitch data.");
     add_output_options(*cmd, o.output);
     cmd->footer("Example:\n  phugoid columns --format csv");
     return cmd;
@@ -26,10 +27,11 @@ int run_columns(const ColumnsOptions& o, Streams s) {
         case Format::csv: text = io::to_csv(io::columns_table()); break;
         case Format::json: {
             nlohmann::json rows = nlohmann::json::array();
-            for (const io::Column& c : io::columns()) {
+            for (const io::Column& c : io::columns(true)) {
                 rows.push_back({{"name", c.name},
                                 {"unit", c.unit.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.unit)},
-                                {"meaning", c.meaning}});
+                                {"meaning", c.meaning},
+                                {"full_model", c.full_model}});
             }
             text = rows.dump(2) + '\n';
             break;

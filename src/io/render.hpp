@@ -20,7 +20,8 @@ namespace phugoid::io {
 Cell column_cell(const Column& column, const Analysis& analysis);
 // One row per analysis, with the columns of columns.hpp.
 Table summary_table(const std::vector<const Analysis*>& analyses);
-// phugoid columns: name, unit, meaning, one row per column (unit empty for text).
+// phugoid columns: name, unit, meaning, one row per column (unit empty for text), the full-model
+// columns (written for a case with pitch data) last.
 Table columns_table();
 // name,perturbation,variable,A,B,C,K,psi_deg,psi_cos_deg: one row per perturbation and variable.
 Table responses_table(const Analysis& analysis);

@@ -53,7 +53,7 @@ Table summary_table(const std::vector<const Analysis*>& analyses) {
 Table columns_table() {
     Table t;
     t.header = {"name", "unit", "meaning"};
-    for (const Column& c : columns())
+    for (const Column& c : columns(true))
         t.rows.push_back({std::string(c.name), std::string(c.unit), std::string(c.meaning)});
     return t;
 }
