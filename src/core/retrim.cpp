@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include "core/atmosphere.hpp"
+#include "core/damped_newton.hpp"
 #include "core/linear_model.hpp"
 
 namespace phugoid {
@@ -46,38 +47,7 @@ Retrim nonlinear_retrim(const Aircraft& ac, const Condition& cond, const TrimRes
     Eigen::Vector2d y = climb ? Eigen::Vector2d(guess(0), guess(2)) : Eigen::Vector2d(guess(0), guess(1) / p.L);
     if (!p.feasible(y)) y.setZero();
     Eigen::Vector2d F = p.residual(y);
-    constexpr double tolerance = 1e-13;
-    constexpr int max_iterations = 60;
-    for (out.iterations = 0; out.iterations < max_iterations && F.cwiseAbs().maxCoeff() > tolerance; ++out.iterations) {
-        Eigen::Matrix2d J;
-        for (int j = 0; j < 2; ++j) {
-            const double h = 1e-6 * (1.0 + std::abs(y(j)));
-            Eigen::Vector2d yp = y, ym = y;
-            yp(j) += h;
-            ym(j) -= h;
-            // Central differences; one-sided where a side leaves the feasible region.
-            if (p.feasible(yp) && p.feasible(ym)) J.col(j) = (p.residual(yp) - p.residual(ym)) / (2.0 * h);
-            else if (p.feasible(yp)) J.col(j) = (p.residual(yp) - F) / h;
-            else J.col(j) = (F - p.residual(ym)) / h;
-        }
-        if (!(std::abs(J.determinant()) > 0.0)) break;
-        const Eigen::Vector2d delta = J.partialPivLu().solve(-F);
-        // Backtracking: halve the step until it stays feasible and reduces the residual.
-        double lambda = 1.0;
-        bool accepted = false;
-        for (int k = 0; k < 40; ++k, lambda *= 0.5) {
-            const Eigen::Vector2d trial = y + lambda * delta;
-            if (!p.feasible(trial)) continue;
-            const Eigen::Vector2d Ft = p.residual(trial);
-            if (Ft.cwiseAbs().maxCoeff() < (1.0 - 1e-4 * lambda) * F.cwiseAbs().maxCoeff()) {
-                y = trial;
-                F = Ft;
-                accepted = true;
-                break;
-            }
-        }
-        if (!accepted) break;
-    }
+    out.iterations = damped_newton<2>(p, y, F, 1e-13, 60);
     out.residual = F.cwiseAbs().maxCoeff();
     out.state = p.state(y);
     if (climb) out.climb_rate_mps = tr.speed_mps * (1.0 + y(0)) * std::sin(y(1));
