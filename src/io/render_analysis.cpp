@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/constants.hpp"
+#include "io/json_values.hpp"
 #include "io/phase_forms.hpp"
 #include "io/render_damp.hpp"
 #include "io/render.hpp"
@@ -17,8 +18,6 @@ std::optional<double> scaled(const std::optional<double>& x, double factor) {
     if (x) return *x * factor;
     return std::nullopt;
 }
-
-json value(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
 
 const char* kind_name(RootsKind k) { return k == RootsKind::oscillatory ? "oscillatory" : "real"; }
 
@@ -108,16 +107,6 @@ json response_json(const FreeResponse& fr, double speed_mps) {
     r["V_mps"] = variable_json(v[0], speed_mps);
     r["gamma_deg"] = variable_json(v[2], constants::rad_deg);
     return r;
-}
-
-json matrix_json(const auto& m) {
-    json rows = json::array();
-    for (Eigen::Index i = 0; i < m.rows(); ++i) {
-        json row = json::array();
-        for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j) == 0.0 ? 0.0 : m(i, j));
-        rows.push_back(row);
-    }
-    return rows;
 }
 
 }  // namespace

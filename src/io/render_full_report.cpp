@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/constants.hpp"
+#include "io/json_values.hpp"
 #include "io/number_format.hpp"
 
 namespace phugoid::io {
@@ -248,18 +249,6 @@ std::optional<double> divergent_root(std::span<const Complex> roots) {
     for (const Complex& r : roots)
         if (r.imag() == 0.0 && r.real() > 0.0 && (!s || r.real() > *s)) s = r.real();
     return s;
-}
-
-json value(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
-
-json matrix_json(const auto& m) {
-    json rows = json::array();
-    for (Eigen::Index i = 0; i < m.rows(); ++i) {
-        json row = json::array();
-        for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j) == 0.0 ? 0.0 : m(i, j));
-        rows.push_back(row);
-    }
-    return rows;
 }
 
 json eigenvalues_json(std::span<const Complex> roots) {
