@@ -92,6 +92,7 @@ add_library(phugoid_io STATIC
   src/io/render_damp.cpp
   src/io/render_atmosphere.cpp
   src/io/render_response.cpp
+  src/io/render_step.cpp
   src/io/fast_number.cpp
   src/io/sweep_spec.cpp
   src/io/columns.cpp

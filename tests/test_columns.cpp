@@ -2,7 +2,9 @@
 // columns` are derived from, the README's reference to it, and status text from the outcome's
 // enums rather than from its message.
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -30,7 +32,13 @@ const std::vector<std::pair<std::string, std::string>> expected_columns{
     {"n_rho", "1"},         {"A1", "1/s"},            {"A2", "1/s^2"},          {"A3", "1/s^3"},
     {"s1", "1/s"},          {"a", "1/s"},             {"b", "rad/s"},           {"period_s", "s"},
     {"damping_ratio", "1"}, {"time_to_half_s", "s"},  {"s1_approx", "1/s"},     {"a_approx", "1/s"},
-    {"b_approx", "rad/s"},  {"period_approx_s", "s"}, {"period_lanchester_s", "s"}, {"status", ""}};
+    {"b_approx", "rad/s"},  {"period_approx_s", "s"}, {"period_lanchester_s", "s"}, {"status", ""},
+    // After status (the contract's columns keep their positions): the table of `damp`.
+    {"natural_frequency_rad_s", "rad/s"}, {"time_to_double_s", "s"}, {"cycles_to_half", "1"},
+    {"time_to_half_s1_s", "s"}, {"time_to_double_s1_s", "s"}, {"stability", ""}, {"rel_error_s1", "1"},
+    {"rel_error_a", "1"}, {"rel_error_b", "1"}, {"rel_error_period", "1"}, {"rel_error_period_lanchester", "1"}};
+// The contract's columns, name to status.
+constexpr std::size_t contract_column_count = 28;
 // The full model's columns (written after status for a case with pitch data), docs/model.md §4.
 const std::vector<std::pair<std::string, std::string>> expected_full_columns{
     {"delta_e_deg", "deg"}, {"static_margin", "1"}, {"s1_full", "1/s"}, {"a_full", "1/s"}, {"b_full", "rad/s"},
@@ -59,6 +67,39 @@ std::string joined_names() {
         out += name;
     }
     return out;
+}
+
+std::vector<std::string> csv_fields(const std::string& line) {
+    std::vector<std::string> out(1);
+    for (const char c : line) {
+        if (c == ',') out.emplace_back();
+        else out.back() += c;
+    }
+    return out;
+}
+
+// `phugoid analyze CONFIG --set ... --format csv`: its one row, keyed by the header.
+std::map<std::string, std::string> analyze_row(const std::string& file, const std::vector<std::string>& sets = {}) {
+    std::vector<std::string> args{"analyze", config(file), "--format", "csv"};
+    for (const std::string& s : sets) args.insert(args.end(), {"--set", s});
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    const std::vector<std::string> l = lines(r.out);
+    std::map<std::string, std::string> row;
+    if (l.size() != 2) return row;
+    const std::vector<std::string> header = csv_fields(l[0]), fields = csv_fields(l[1]);
+    EXPECT_EQ(header.size(), fields.size()) << l[1];
+    for (std::size_t j = 0; j < std::min(header.size(), fields.size()); ++j) row[header[j]] = fields[j];
+    return row;
+}
+
+double number(const std::map<std::string, std::string>& row, const std::string& column) {
+    const auto it = row.find(column);
+    if (it == row.end() || it->second.empty()) {
+        ADD_FAILURE() << column << " is missing or empty";
+        return std::nan("");
+    }
+    return std::stod(it->second);
 }
 
 Analysis mirage_with(const std::vector<std::string>& overrides) {
@@ -93,7 +134,13 @@ TEST(ColumnRegistry, AnalyzeAndSweepCsvHaveEveryColumnWithTheSameValues) {
     ASSERT_EQ(lines(swept.out).size(), 2u);
     EXPECT_EQ(lines(swept.out)[0], "name," + joined_names());
     EXPECT_EQ(lines(swept.out)[1], name + "," + row);
-    EXPECT_EQ(row.find(",,"), std::string::npos) << "the reference case fills every column: " << row;
+    // The reference case fills every column but the two times to double (it decays).
+    const std::vector<std::string> fields = csv_fields(row);
+    ASSERT_EQ(fields.size(), expected_columns.size());
+    for (std::size_t j = 0; j < fields.size(); ++j) {
+        const std::string& column = expected_columns[j].first;
+        EXPECT_EQ(fields[j].empty(), column == "time_to_double_s" || column == "time_to_double_s1_s") << column;
+    }
 }
 
 TEST(ColumnRegistry, SweepColumnsSelectionIsValidatedWithASuggestion) {
@@ -253,6 +300,117 @@ TEST(OutcomeStatus, OverflowHidesTheTrimNumbersAndExitsThree) {
     EXPECT_EQ(r.code, cli::exit_no_trim);
     EXPECT_NE(r.out.find("NO TRIM: numerical failure"), std::string::npos) << r.out;
     EXPECT_NE(r.err.find("numerical failure: the characteristic equation overflows"), std::string::npos) << r.err;
+}
+
+}  // namespace
+
+namespace {
+
+using namespace phugoid;
+using namespace phugoid::test;
+
+constexpr double ln2 = 0.69314718055994530942;
+
+// Issue 11: the damping columns at the notes' condition, from the spec's printed roots
+// (docs/model.md §3.1: s1 = -3.50827e-3, a = -8.77322e-3, b = 0.0746539, 6 digits).
+TEST(DampColumns, MirageIiiAgreesWithTheSpecsRoots) {
+    const auto row = analyze_row("mirage-iii.yaml");
+    const double s1 = -3.50827e-3, a = -8.77322e-3, b = 0.0746539;
+    EXPECT_REL(number(row, "natural_frequency_rad_s"), std::sqrt(a * a + b * b), 2e-6);
+    EXPECT_PRINTED(number(row, "natural_frequency_rad_s"), 0.0751676);
+    EXPECT_REL(number(row, "cycles_to_half"), (ln2 / -a) / (2.0 * pi / b), 3e-6);
+    EXPECT_REL(number(row, "time_to_half_s1_s"), ln2 / -s1, 3e-6);
+    EXPECT_PRINTED(number(row, "time_to_half_s1_s"), 197.575);
+    EXPECT_EQ(row.at("time_to_double_s"), "");
+    EXPECT_EQ(row.at("time_to_double_s1_s"), "");
+    EXPECT_EQ(row.at("stability"), "stable");
+    EXPECT_PRINTED(number(row, "rel_error_s1"), -1.08e-2);  // the spec's -1.08 %
+    EXPECT_PRINTED(number(row, "rel_error_a"), 2.15e-3);    // +0.215 %
+}
+
+// Each rel_error_* is (approx - exact)/exact of the columns the CSV prints beside it (signed:
+// s1's approximation is smaller in magnitude, Lanchester's period longer).
+TEST(DampColumns, RelativeErrorsAreThoseOfThePrintedColumns) {
+    for (const std::vector<std::string>& sets : std::vector<std::vector<std::string>>{
+             {}, {"condition.altitude=9000", "condition.speed=250"}, {"aircraft.engine=turboprop"}}) {
+        const auto row = analyze_row("mirage-iii.yaml", sets);
+        SCOPED_TRACE(sets.empty() ? "notes' condition" : sets[0]);
+        const auto rel = [&](const char* approx, const char* exact) {
+            return (number(row, approx) - number(row, exact)) / number(row, exact);
+        };
+        EXPECT_REL(number(row, "rel_error_s1"), rel("s1_approx", "s1"), 1e-12);
+        EXPECT_REL(number(row, "rel_error_a"), rel("a_approx", "a"), 1e-12);
+        EXPECT_REL(number(row, "rel_error_b"), rel("b_approx", "b"), 1e-12);
+        EXPECT_REL(number(row, "rel_error_period"), rel("period_approx_s", "period_s"), 1e-12);
+        EXPECT_REL(number(row, "rel_error_period_lanchester"), rel("period_lanchester_s", "period_s"), 1e-12);
+        EXPECT_LT(number(row, "rel_error_s1"), 0.0);
+        EXPECT_GT(number(row, "rel_error_period_lanchester"), 0.0);
+    }
+}
+
+// The rocket: A3 = 0, so s1 = 0 exactly (README, "Conventions"): neutral, no time to half or
+// double of s1, and no relative error of an approximation of zero.
+TEST(DampColumns, RocketIsNeutral) {
+    const auto row = analyze_row("mirage-iii.yaml", {"aircraft.engine=rocket", "condition.speed=250",
+                                                     "condition.altitude=3000"});
+    EXPECT_EQ(number(row, "A3"), 0.0);
+    EXPECT_EQ(row.at("stability"), "neutral");
+    for (const char* column : {"time_to_half_s1_s", "time_to_double_s1_s", "rel_error_s1", "time_to_double_s"})
+        EXPECT_EQ(row.at(column), "") << column;
+    const double a = number(row, "a"), b = number(row, "b");
+    EXPECT_LT(a, 0.0);
+    EXPECT_REL(number(row, "natural_frequency_rad_s"), std::sqrt(a * a + b * b), 1e-15);
+    EXPECT_REL(number(row, "cycles_to_half"), (ln2 / -a) / (2.0 * pi / b), 1e-14);
+}
+
+// n_V > 2 n_rho with rho_H < 0 makes A3 = g^2 rho_H (n_V - 2 n_rho)/(V E') < 0, and A3 = -s1 omega_n^2
+// (docs/model.md §1.5, §1.6) then s1 > 0: the height mode grows, unstable, a time to double, no time to half.
+TEST(DampColumns, GrowingHeightModeIsUnstable) {
+    const auto row = analyze_row("mirage-iii.yaml", {"aircraft.engine.n_V=1", "aircraft.engine.n_rho=0"});
+    const double s1 = number(row, "s1");
+    EXPECT_GT(s1, 0.0);
+    EXPECT_LT(number(row, "A3"), 0.0);
+    EXPECT_EQ(row.at("stability"), "unstable");
+    EXPECT_EQ(row.at("time_to_half_s1_s"), "");
+    EXPECT_REL(number(row, "time_to_double_s1_s"), ln2 / s1, 1e-15);
+}
+
+// --columns selects the new columns in every sweep format, with the same numbers.
+TEST(DampColumns, SweepSelectsThemInCsvTableAndJson) {
+    const std::string selection =
+        "condition.speed,natural_frequency_rad_s,cycles_to_half,time_to_half_s1_s,time_to_double_s1_s,stability,"
+        "rel_error_period";
+    const auto sweep = [&](const char* format) {
+        return run({"sweep", config("mirage-iii.yaml"), "--vary", "condition.speed=150:250:50", "--columns", selection,
+                    "--format", format});
+    };
+    const Result csv = sweep("csv"), table = sweep("table"), json = sweep("json");
+    ASSERT_EQ(csv.code, 0) << csv.err;
+    ASSERT_EQ(table.code, 0) << table.err;
+    ASSERT_EQ(json.code, 0) << json.err;
+    const std::vector<std::string> csv_lines = lines(csv.out), json_lines = lines(json.out);
+    ASSERT_EQ(csv_lines.size(), 4u);
+    ASSERT_EQ(json_lines.size(), 3u);
+    EXPECT_EQ(csv_lines[0], selection);
+    const std::vector<std::string> table_lines = lines(table.out);
+    ASSERT_GE(table_lines.size(), 4u);
+    for (const std::string& name : csv_fields(selection)) EXPECT_NE(table_lines[0].find(name), std::string::npos) << name;
+    for (std::size_t k = 0; k < 3; ++k) {
+        const std::vector<std::string> f = csv_fields(csv_lines[k + 1]);
+        ASSERT_EQ(f.size(), 7u);
+        const nlohmann::json j = nlohmann::json::parse(json_lines[k]);
+        const auto analyzed = analyze_row("mirage-iii.yaml", {"condition.speed=" + f[0]});
+        EXPECT_EQ(f[1], analyzed.at("natural_frequency_rad_s"));
+        EXPECT_EQ(j.at("natural_frequency_rad_s").get<double>(), std::stod(f[1]));
+        EXPECT_EQ(j.at("cycles_to_half").get<double>(), std::stod(f[2]));
+        EXPECT_EQ(j.at("time_to_half_s1_s").get<double>(), std::stod(f[3]));
+        EXPECT_EQ(f[4], "");
+        EXPECT_TRUE(j.at("time_to_double_s1_s").is_null());
+        EXPECT_EQ(f[5], "stable");
+        EXPECT_EQ(j.at("stability"), "stable");
+        EXPECT_EQ(j.at("rel_error_period").get<double>(), std::stod(f[6]));
+        EXPECT_NE(table_lines[k + 1].find("stable"), std::string::npos) << table_lines[k + 1];
+    }
 }
 
 }  // namespace

@@ -285,7 +285,8 @@ std::vector<std::string> header_of(const std::string& csv) {
 
 TEST(FullOutput, CsvHeaderCgOnlyUnchangedAndFullModelAfterStatus) {
     const std::vector<std::string> cg = header_of(csv_of(analyze(aircraft_case(mirage(), level_flight(0.0, 150.0)))));
-    EXPECT_EQ(cg.back(), "status");
+    EXPECT_EQ(cg.back(), "rel_error_period_lanchester");  // the damping columns follow status
+    EXPECT_EQ(cg.at(27), "status");
     for (const std::string& n : full_columns) EXPECT_EQ(std::find(cg.begin(), cg.end(), n), cg.end()) << n;
     const Analysis an = analyze(full_case(full::boeing_fc2(Fc2::physical)));
     const std::vector<std::string> h = header_of(csv_of(an));

@@ -331,7 +331,11 @@ TEST(SweepSpec, LinearModelCaseTakesItsOwnKeys) {
 constexpr const char* all_sweep_columns_after_name =
     "name,altitude_m,speed_mps,mach,density_kg_m3,rho_H_per_m,alpha_deg,CL,CD,thrust_N,E_prime,n_V,n_rho,A1,A2,A3,"
     "s1,a,b,period_s,damping_ratio,time_to_half_s,s1_approx,a_approx,b_approx,period_approx_s,"
-    "period_lanchester_s,status";
+    "period_lanchester_s,status,natural_frequency_rad_s,time_to_double_s,cycles_to_half,time_to_half_s1_s,"
+    "time_to_double_s1_s,stability,rel_error_s1,rel_error_a,rel_error_b,rel_error_period,rel_error_period_lanchester";
+
+// Of analyze's 39 columns, status is the 28th (the contract's last), before the damping columns.
+constexpr std::size_t analyze_column_count = 39, status_column = 27;
 
 TEST(SweepCommand, EveryAnalyzeColumnHasADirectExtractor) {
     for (const io::Column& c : io::columns())
@@ -536,14 +540,15 @@ TEST(SweepCommand, FailedPointsKeepTheirRowAndExitFour) {
     const std::vector<std::string> rows = lines(r.out);
     ASSERT_EQ(rows.size(), 4u);
     const std::vector<std::string> failed = fields(rows[1]);
-    ASSERT_EQ(failed.size(), 29u);
+    ASSERT_EQ(failed.size(), 1 + analyze_column_count);
     EXPECT_EQ(failed[0], "50");
     EXPECT_EQ(failed[1], "Mirage III");
-    EXPECT_EQ(failed.back().rfind("no_trim: alpha ", 0), 0u) << failed.back();
-    EXPECT_NE(failed.back().find("> alpha_max 26 deg"), std::string::npos);
+    const std::string& status = failed[1 + status_column];
+    EXPECT_EQ(status.rfind("no_trim: alpha ", 0), 0u) << status;
+    EXPECT_NE(status.find("> alpha_max 26 deg"), std::string::npos);
     EXPECT_TRUE(failed[8].empty() && failed[17].empty()) << rows[1];  // CL, s1
-    EXPECT_EQ(fields(rows[2]).back(), "ok");  // the sweep goes on
-    EXPECT_EQ(fields(rows[3]).back().rfind("no_trim", 0), 0u);
+    EXPECT_EQ(fields(rows[2])[1 + status_column], "ok");  // the sweep goes on
+    EXPECT_EQ(fields(rows[3])[1 + status_column].rfind("no_trim", 0), 0u);
     EXPECT_NE(r.err.find("2 of 3 points"), std::string::npos) << r.err;
 }
 
@@ -569,7 +574,8 @@ TEST(SweepCommand, RowsEqualAnalyzeForEveryKindOfFailedPoint) {
                               sets);
     const Result r = sweep({"aircraft.thrust_angle=0,89 deg"}, {"--set", "condition.speed=250", "--format", "csv"});
     EXPECT_EQ(r.code, 4);
-    EXPECT_EQ(fields(lines(r.out).at(2)).back(), "no_trim: no level-flight solution");
+    // The key varied with a unit has two columns (SI and deg) before analyze's.
+    EXPECT_EQ(fields(lines(r.out).at(2)).at(2 + status_column), "no_trim: no level-flight solution");
 }
 
 TEST(SweepCommand, OutputIsIdenticalForAnyNumberOfThreads) {
@@ -633,7 +639,7 @@ TEST(SweepCommand, JsonLinesHaveOneObjectPerPointWithNulls) {
     EXPECT_EQ(ok["name"], "Mirage III");
     EXPECT_EQ(ok["n_V"], -0.5);
     EXPECT_EQ(ok["status"], "ok");
-    EXPECT_EQ(ok.size(), 30u);  // two varied keys and the 28 columns
+    EXPECT_EQ(ok.size(), 2 + analyze_column_count);  // two varied keys and analyze's columns
 }
 
 TEST(SweepCommand, TableIsAligned) {

@@ -123,6 +123,28 @@ constexpr auto registry = std::to_array<Column>({
      [](const Analysis& a, double& v) { return a.ok() && put(v, a.approximations.period_lanchester_s.approx); }},
     {"status", "", "ok, or no_trim: and the reason", nullptr,
      [](const Analysis& a, std::string& scratch) { return status_text(a, scratch); }},
+    {"natural_frequency_rad_s", "rad/s", "phugoid natural frequency sqrt(a^2 + b^2)",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.modes.natural_frequency_rad_s); }},
+    {"time_to_double_s", "s", "phugoid time to double amplitude ln 2/a (a growing pair)",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.modes.time_to_double_s); }},
+    {"cycles_to_half", "1", "phugoid cycles to half amplitude, time_to_half_s/period_s",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.modes.cycles_to_half); }},
+    {"time_to_half_s1_s", "s", "height mode's time to half ln 2/-s1 (s1 < 0)",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.modes.time_to_half_aperiodic_s); }},
+    {"time_to_double_s1_s", "s", "height mode's time to double ln 2/s1 (s1 > 0)",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.modes.time_to_double_aperiodic_s); }},
+    {"stability", "", "stable, neutral (a root with zero real part) or unstable (a growing root)", nullptr,
+     [](const Analysis& a, std::string&) { return a.ok() ? stability_text(a.modes.stability) : std::string_view(); }},
+    {"rel_error_s1", "1", "relative error (s1_approx - s1)/s1",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.approximations.s1.rel_error); }},
+    {"rel_error_a", "1", "relative error (a_approx - a)/a",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.approximations.a.rel_error); }},
+    {"rel_error_b", "1", "relative error (b_approx - b)/b",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.approximations.b.rel_error); }},
+    {"rel_error_period", "1", "relative error (period_approx_s - period_s)/period_s",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.approximations.period_s.rel_error); }},
+    {"rel_error_period_lanchester", "1", "relative error (period_lanchester_s - period_s)/period_s",
+     [](const Analysis& a, double& v) { return a.ok() && put(v, a.approximations.period_lanchester_s.rel_error); }},
     {"delta_e_deg", "deg", "full model: trim elevator -(Cm0 + Cm_alpha alpha_e)/Cm_delta (needs Cm_delta)",
      [](const Analysis& a, double& v) {
          return a.full && a.full->trim.delta_e_rad && put(v, *a.full->trim.delta_e_rad * constants::rad_deg);
@@ -264,6 +286,15 @@ std::string_view status_text(const Analysis& an, std::string& scratch) {
         case TrimStatus::ok: break;
     }
     return "no_trim: no level-flight solution";
+}
+
+std::string_view stability_text(Stability s) {
+    switch (s) {
+        case Stability::stable: return "stable";
+        case Stability::neutral: return "neutral";
+        case Stability::unstable: break;
+    }
+    return "unstable";
 }
 
 std::string status_text(const Analysis& an) {

@@ -22,7 +22,7 @@ struct Column {
     // Text: a view of the analysis, of a literal or of `scratch` (reused, so a row allocates nothing).
     std::string_view (*text)(const Analysis&, std::string& scratch) = nullptr;
     // Written only for a case with pitch data or stability derivatives (Analysis::full_model_case),
-    // after status: a CG-only case keeps its columns.
+    // after the columns of every case: a CG-only case keeps its columns.
     bool full_model = false;
 
     std::optional<double> value(const Analysis& analysis) const {
@@ -31,9 +31,10 @@ struct Column {
     }
 };
 
-// The columns of every case, in output order, from name to status.
+// The columns of every case, in output order: name to status (the contract's), then the damping
+// columns of `damp` (natural_frequency_rad_s to rel_error_period_lanchester).
 std::span<const Column> columns();
-// The columns of one case: those to status, and the full-model columns when `full_model`.
+// The columns of one case: those of every case, and the full-model columns when `full_model`.
 std::span<const Column> columns(bool full_model);
 const Column* find_column(std::string_view name);
 
@@ -41,5 +42,8 @@ const Column* find_column(std::string_view name);
 // enums and stored numbers only, never from a message.
 std::string_view status_text(const Analysis& analysis, std::string& scratch);
 std::string status_text(const Analysis& analysis);
+
+// "stable", "neutral" or "unstable": the CSV column and the JSON roots.stability.
+std::string_view stability_text(Stability stability);
 
 }  // namespace phugoid::io

@@ -21,15 +21,6 @@ std::optional<double> scaled(const std::optional<double>& x, double factor) {
 
 const char* kind_name(RootsKind k) { return k == RootsKind::oscillatory ? "oscillatory" : "real"; }
 
-const char* stability_name(Stability s) {
-    switch (s) {
-        case Stability::stable: return "stable";
-        case Stability::neutral: return "neutral";
-        case Stability::unstable: return "unstable";
-    }
-    return "unstable";
-}
-
 }  // namespace
 
 Cell column_cell(const Column& c, const Analysis& an) {
@@ -193,7 +184,7 @@ json analysis_json(const Analysis& an) {
                   {"time_to_double_aperiodic_s", value(mc.time_to_double_aperiodic_s)},
                   {"cycles_to_half", value(mc.cycles_to_half)},
                   {"stable", mc.stability == Stability::stable},
-                  {"stability", stability_name(mc.stability)}};
+                  {"stability", stability_text(mc.stability)}};
     j["damp"] = damp_json(an);
 
     const Approximations& ap = an.approximations;

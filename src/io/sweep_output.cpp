@@ -95,7 +95,7 @@ std::string_view SweepFormatter::text_field(std::size_t j, const Analysis& analy
         cache.raw.assign(raw);
         cache.field.clear();
         if (options_.format == SweepFormat::json_lines)
-            cache.field = json_string(cache.raw);
+            cache.field = cache.raw.empty() ? std::string("null") : json_string(cache.raw);  // as CSV's empty field
         else
             append_csv_field(cache.field, cache.raw, separator_);
         cache.valid = true;
