@@ -375,6 +375,35 @@ TEST(DampColumns, GrowingHeightModeIsUnstable) {
     EXPECT_REL(number(row, "time_to_double_s1_s"), ln2 / s1, 1e-15);
 }
 
+// n_V = 3 > 2 makes U_V = (n_V - 2) g/(V_e E') > 0 (docs/model.md §1.4): at 100 m/s the phugoid grows, a > 0,
+// a time to double ln 2/a, no time to half nor cycles to half.
+TEST(DampColumns, GrowingPhugoidIsUnstable) {
+    const auto row = analyze_row("mirage-iii.yaml", {"aircraft.engine.n_V=3", "aircraft.engine.n_rho=0",
+                                                     "condition.speed=100"});
+    const double a = number(row, "a");
+    EXPECT_GT(a, 0.0);
+    EXPECT_LT(number(row, "damping_ratio"), 0.0);
+    EXPECT_EQ(row.at("stability"), "unstable");
+    EXPECT_REL(number(row, "time_to_double_s"), ln2 / a, 1e-15);
+    EXPECT_EQ(row.at("time_to_half_s"), "");
+    EXPECT_EQ(row.at("cycles_to_half"), "");
+}
+
+// A point without a trim has no damping columns: empty in CSV, null in JSON, "-" in a table.
+TEST(DampColumns, FailedPointLeavesThemEmpty) {
+    const std::string selection = "condition.speed,stability,natural_frequency_rad_s,rel_error_s1";
+    const auto sweep = [&](const char* format) {
+        return run({"sweep", config("mirage-iii.yaml"), "--vary", "condition.speed=50", "--columns", selection,
+                    "--format", format});
+    };
+    EXPECT_EQ(lines(sweep("csv").out).at(1), "50,,,");
+    EXPECT_EQ(lines(sweep("json").out).at(0),
+              R"({"condition.speed":50,"stability":null,"natural_frequency_rad_s":null,"rel_error_s1":null})");
+    const std::vector<std::string> table = lines(sweep("table").out);
+    ASSERT_EQ(table.size(), 2u);
+    EXPECT_EQ(std::count(table[1].begin(), table[1].end(), '-'), 3) << table[1];
+}
+
 // --columns selects the new columns in every sweep format, with the same numbers.
 TEST(DampColumns, SweepSelectsThemInCsvTableAndJson) {
     const std::string selection =

@@ -26,7 +26,8 @@ const char* kind_name(RootsKind k) { return k == RootsKind::oscillatory ? "oscil
 Cell column_cell(const Column& c, const Analysis& an) {
     if (c.number != nullptr) return cell(c.value(an));
     std::string scratch;
-    return std::string(c.text(an, scratch));
+    const std::string_view text = c.text(an, scratch);
+    return text.empty() ? Cell() : Cell(std::string(text));  // absent: "-" in a table, as a number
 }
 
 Table summary_table(const std::vector<const Analysis*>& analyses) {
