@@ -52,7 +52,7 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
         ->allow_extra_args(false);
     cmd->add_option("--columns", o.columns,
                     "the columns to write, in this order, comma-separated (default: the varied keys, then "
-                    "name,altitude_m,...,status as analyze)")
+                    "analyze's CSV columns; 'phugoid columns' lists them all)")
         ->delimiter(',');
     cmd->add_option("--precision", o.precision,
                     "significant digits, correctly rounded (default: shortest round-trip; table: 6)")
