@@ -86,6 +86,7 @@ add_library(phugoid_io STATIC
   src/io/case_key.cpp
   src/io/case_loader.cpp
   src/io/number_format.cpp
+  src/io/i18n.cpp
   src/io/render_analysis.cpp
   src/io/render_report.cpp
   src/io/render_full_report.cpp
@@ -100,6 +101,21 @@ target_sources(phugoid_io PRIVATE src/io/atomic_file.cpp src/io/sweep_sink.cpp)
 target_include_directories(phugoid_io PUBLIC src)
 target_link_libraries(phugoid_io PUBLIC phugoid_core fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp phugoid_warnings)
+
+# The Portuguese catalog (GNU gettext, Debian's gettext package): src/i18n/pt_BR.po compiled by msgfmt
+# into the build tree, where the tests find it, and installed under share/locale (io/i18n.cpp).
+include(GNUInstallDirs)
+find_program(MSGFMT msgfmt REQUIRED)
+set(PHUGOID_CATALOG ${PROJECT_BINARY_DIR}/locale/pt_BR/LC_MESSAGES/phugoid.mo)
+add_custom_command(OUTPUT ${PHUGOID_CATALOG}
+                   COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/locale/pt_BR/LC_MESSAGES
+                   COMMAND ${MSGFMT} --check --output-file=${PHUGOID_CATALOG} ${PROJECT_SOURCE_DIR}/src/i18n/pt_BR.po
+                   DEPENDS ${PROJECT_SOURCE_DIR}/src/i18n/pt_BR.po
+                   COMMENT "Compiling the Portuguese catalog phugoid.mo")
+add_custom_target(phugoid_catalog ALL DEPENDS ${PHUGOID_CATALOG})
+add_dependencies(phugoid_io phugoid_catalog)
+target_compile_definitions(phugoid_io PRIVATE PHUGOID_BUILD_LOCALEDIR="${PROJECT_BINARY_DIR}/locale"
+                                              PHUGOID_INSTALL_LOCALEDIR="${CMAKE_INSTALL_LOCALEDIR}")
 
 # The command layer, runnable in-process (tests call it without a shell).
 add_library(phugoid_cli STATIC
@@ -149,10 +165,10 @@ add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/phugoid.1
                    COMMENT "Generating the man page phugoid(1)")
 add_custom_target(phugoid_manpage ALL DEPENDS ${PROJECT_BINARY_DIR}/phugoid.1)
 
-# `cmake --install build --prefix P`: the binary, its man page, bash and zsh completion, and under
-# share/phugoid the example cases and the gnuplot scripts.
-include(GNUInstallDirs)
+# `cmake --install build --prefix P`: the binary, its man page, its Portuguese catalog, bash and zsh
+# completion, and under share/phugoid the example cases and the gnuplot scripts.
 install(TARGETS phugoid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PHUGOID_CATALOG} DESTINATION ${CMAKE_INSTALL_LOCALEDIR}/pt_BR/LC_MESSAGES)
 install(FILES ${PROJECT_BINARY_DIR}/phugoid.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES scripts/completion/phugoid.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME phugoid)

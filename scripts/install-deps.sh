@@ -10,6 +10,7 @@ packages=(
   libboost-dev
   clang libclang-rt-14-dev
   gnuplot-nox hyperfine man-db
+  gettext gettext-base
 )
 
 missing=()

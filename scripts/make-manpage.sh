@@ -56,6 +56,7 @@ order; \fB\-\-set\fR KEY=VALUE overrides a key). Quantities are SI numbers or st
 such as "7400 kg" or "30000 ft". Output is a table on a terminal, CSV when piped or redirected, or
 JSON (\fB\-\-format\fR).
 ROFF
+printf '%s\n' "$top" | sed -n '/^Options:$/,/^$/p' | command_help
 printf '.SH COMMANDS\n'
 for c in $commands; do
   printf '.SS %s\n' "$c"
@@ -86,7 +87,18 @@ the case has no trim (infeasible flight condition); the CSV or JSON record is st
 .TP
 .B 4
 \fBphugoid sweep\fR finished with some points failed; every row is still written
+.SH ENVIRONMENT
+.TP
+.B LANGUAGE, LC_ALL, LC_MESSAGES, LANG
+the first that is set chooses the reports' language when \fB\-\-lang\fR is not given: Brazilian
+Portuguese when it starts with pt (pt_BR.UTF-8), else English
+.TP
+.B PHUGOID_LOCALEDIR
+the directory of pt_BR/LC_MESSAGES/phugoid.mo, instead of share/locale beside the binary
 .SH FILES
+.TP
+.I share/locale/pt_BR/LC_MESSAGES/phugoid.mo
+the Brazilian Portuguese catalog (GNU gettext) of the reports' labels
 .TP
 .I share/phugoid/configs/
 example cases: the Mirage III and the Airbus of the course notes

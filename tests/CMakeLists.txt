@@ -45,12 +45,15 @@ add_executable(phugoid_tests
   test_mode_shape_phases.cpp
   test_trim_limits.cpp
   test_damp.cpp
+  test_i18n.cpp
   fuzz/harness.cpp)
 target_include_directories(phugoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phugoid_tests PRIVATE phugoid_cli GTest::gtest GTest::gtest_main phugoid_warnings)
 target_compile_definitions(phugoid_tests PRIVATE
   PHUGOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(phugoid_tests DISCOVERY_TIMEOUT 60)
+# Every test runs in English whatever the caller's locale (a test that wants Portuguese asks for it).
+set(PHUGOID_TEST_LOCALE "LANGUAGE=unset:;LC_ALL=unset:;LC_MESSAGES=unset:;LANG=set:C.UTF-8")
+gtest_discover_tests(phugoid_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "${PHUGOID_TEST_LOCALE}")
 
 # The binary itself, as a user runs it: exit code and message for each shipped config and each
 # file of the bad-input corpus.
@@ -78,3 +81,7 @@ add_test(NAME cli.readme_commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_commands.sh $<TARGET_FILE:phugoid> ${PROJECT_SOURCE_DIR})
 # cmake --install into a scratch prefix: the installed binary, man page and completion work.
 add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/install.sh ${PROJECT_BINARY_DIR})
+# The Portuguese catalog is complete and matches the sources; LANG, LANGUAGE and --lang choose the language.
+add_test(NAME cli.i18n COMMAND bash tests/cli/i18n.sh $<TARGET_FILE:phugoid> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+get_directory_property(phugoid_cli_tests TESTS)
+set_tests_properties(${phugoid_cli_tests} PROPERTIES ENVIRONMENT_MODIFICATION "${PHUGOID_TEST_LOCALE}")

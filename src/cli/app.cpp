@@ -13,6 +13,7 @@
 #include "cli/cmd_step.hpp"
 #include "cli/cmd_sweep.hpp"
 #include "cli/commands.hpp"
+#include "io/i18n.hpp"
 #include "io/input_error.hpp"
 #include "io/input_warning.hpp"
 
@@ -99,7 +100,18 @@ int run(const std::vector<std::string>& args, Streams s) {
     bool strict = false;
     app.add_flag("--strict", strict,
                  "make input warnings (a bare number that is implausible in SI units) errors, exit status 2");
-    app.fallthrough();  // --strict may also follow the command
+    std::string lang;
+    app.add_option("--lang", lang,
+                   "the reports' labels in en (English) or pt (Brazilian Portuguese, also pt_BR); default: the first "
+                   "of LANGUAGE, LC_ALL, LC_MESSAGES and LANG that is set, Portuguese when it starts with pt. "
+                   "Numbers, CSV headers, JSON keys and error messages are the same in both")
+        ->type_name("LANG")
+        ->check(CLI::Validator(
+            [](const std::string& v) {
+                return io::parse_language(v) ? std::string() : fmt::format("unknown language {} (en or pt)", io::in_quotes(v));
+            },
+            "", "language"));
+    app.fallthrough();  // --strict and --lang may also follow the command
     app.footer("Run 'phugoid COMMAND --help' for a command's options, 'phugoid keys' for the case-file keys,\n"
                "'phugoid units' for the units, 'phugoid columns' for the output columns, 'man phugoid' for all.\n"
                "Exit status: 0 ok, 1 I/O error, 2 bad command line or input, 3 no trim, 4 sweep with failed points.");
@@ -139,6 +151,10 @@ int run(const std::vector<std::string>& args, Streams s) {
         return exit_bad_input;
     }
 
+    const io::LanguageScope language(lang.empty() ? io::language_from_environment() : *io::parse_language(lang));
+    if (!lang.empty() && !language.has_catalog())
+        s.err << "phugoid: warning: the Portuguese catalog phugoid.mo is not installed (or set PHUGOID_LOCALEDIR): "
+                 "the report stays in English\n";
     const io::WarningScope warnings([&](const io::InputError& w) {
         if (strict) throw io::InputError(w.where(), w.key_path(), w.message() + " (an error under --strict)");
         s.err << "phugoid: warning: " << w.what() << '\n';

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "io/i18n.hpp"
 #include "io/number_format.hpp"
 
 namespace phugoid::io {
@@ -26,13 +27,13 @@ std::vector<RootDamping> damp(const Roots& roots) {
 }
 
 std::string damp_text(const Analysis& an) {
-    Table t{"Roots one by one (as damp() in MATLAB and python-control)",
-            {"", "root s [1/s]", "ω_n = |s| [rad/s]", "ζ = −Re s/|s|", "τ = −1/Re s [s]", "period [s]",
-             "time to half [s]", "time to double [s]"},
+    Table t{tr("Roots one by one (as damp() in MATLAB and python-control)"),
+            {"", tr("root s [1/s]"), "ω_n = |s| [rad/s]", "ζ = −Re s/|s|", "τ = −1/Re s [s]", tr("period [s]"),
+             tr("time to half [s]"), tr("time to double [s]")},
             {},
             {}};
     const bool osc = an.roots.kind == RootsKind::oscillatory;
-    const char* labels[] = {"s1 (aperiodic)", osc ? "a + ib (phugoid)" : "s2", osc ? "a − ib (phugoid)" : "s3"};
+    const char* labels[] = {tr("s1 (aperiodic)"), osc ? tr("a + ib (phugoid)") : "s2", osc ? tr("a − ib (phugoid)") : "s3"};
     const std::vector<RootDamping> roots = damp(an.roots);
     for (std::size_t i = 0; i < roots.size(); ++i) {
         const RootDamping& d = roots[i];
@@ -43,7 +44,7 @@ std::string damp_text(const Analysis& an) {
         t.rows.push_back({std::string(labels[i]), s, d.natural_frequency_rad_s, cell(d.damping_ratio),
                           cell(d.time_constant_s), cell(d.period_s), cell(d.time_to_half_s), cell(d.time_to_double_s)});
     }
-    t.note = "  ζ = −sign(s) for a real root; τ < 0 and a time to double for a growing one";
+    t.note = tr("  ζ = −sign(s) for a real root; τ < 0 and a time to double for a growing one");
     return to_text(t, 6) + '\n';
 }
 

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/constants.hpp"
+#include "io/i18n.hpp"
 #include "io/json_values.hpp"
 #include "io/number_format.hpp"
 
@@ -46,20 +47,21 @@ Row mode_row(std::string label, const Mode& m) {
 }
 
 Table modes_table(const FullModes& modes) {
-    Table t{"Modes", {"", "roots [1/s]", "ω_n [rad/s]", "ζ", "T [s]", "t_half [s]", "t_double [s]", "cycles to half"}, {}, {}};
-    t.rows.push_back(mode_row("short period", modes.short_period));
-    t.rows.push_back(mode_row("phugoid", modes.phugoid));
+    Table t{tr("Modes"), {"", tr("roots [1/s]"), "ω_n [rad/s]", "ζ", "T [s]", "t_half [s]", "t_double [s]", tr("cycles to half")},
+            {}, {}};
+    t.rows.push_back(mode_row(tr("short period"), modes.short_period));
+    t.rows.push_back(mode_row(tr("phugoid"), modes.phugoid));
     if (modes.height) {
         const HeightMode& h = *modes.height;
-        t.rows.push_back({std::string("height"), number(h.eigenvalue), Cell(), Cell(), Cell(), cell(h.time_to_half_s),
+        t.rows.push_back({std::string(tr("height")), number(h.eigenvalue), Cell(), Cell(), Cell(), cell(h.time_to_half_s),
                           cell(h.time_to_double_s), Cell()});
     }
-    t.note = fmt::format("  mode separation ω_sp/ω_ph = {}", number(modes.mode_separation));
+    t.note = "  " + fmt::format(fmt::runtime(tr("mode separation ω_sp/ω_ph = {}")), number(modes.mode_separation));
     if (modes.phugoid.kind == ModeKind::real || modes.short_period.kind == ModeKind::real)
-        t.note += "\n  a real pair: ω_n and ζ (|ζ| ≥ 1) from s1 s2 when it is > 0; t_half, t_double of its slower root";
-    if (modes.height && modes.height->neutral) t.note += "\n  height root s = 0: altitude is neutrally stable (ρ_H = 0)";
+        t.note += std::string("\n  ") + tr("a real pair: ω_n and ζ (|ζ| ≥ 1) from s1 s2 when it is > 0; t_half, t_double of its slower root");
+    if (modes.height && modes.height->neutral) t.note += std::string("\n  ") + tr("height root s = 0: altitude is neutrally stable (ρ_H = 0)");
     if (!modes.conventional)
-        t.note += "\n  the modes are not well separated: \"short period\" and \"phugoid\" are names by convention only";
+        t.note += std::string("\n  ") + tr("the modes are not well separated: \"short period\" and \"phugoid\" are names by convention only");
     return t;
 }
 
@@ -96,7 +98,7 @@ Row comparison_cells(std::string label, const ComparisonRow& r, bool full) {
 }
 
 Table comparison_header(std::string title) {
-    return {std::move(title), {"model", "wn", "zeta", "T [s]", "s1", "err wn", "err zeta", "err T"}, {}, {}};
+    return {std::move(title), {tr("model"), "wn", "zeta", "T [s]", "s1", tr("err wn"), tr("err zeta"), tr("err T")}, {}, {}};
 }
 
 std::string level_reason(const PhugoidFlyingQualities& fq, const Mode& m) {
@@ -111,28 +113,29 @@ std::string level_reason(const PhugoidFlyingQualities& fq, const Mode& m) {
         }
         out += fmt::format(" (zeta {} < 0", z);
     } else {
-        out += " (real roots";
+        out += tr(" (real roots");
     }
     if (fq.time_to_double_s) out += fmt::format(", T2 = {} s", number(*fq.time_to_double_s));
     return out + ")";
 }
 
 std::string trim_extras_text(const FullAnalysis& f) {
-    Table t{"Full-model trim", {}, {}, {}};
-    const FullTrim& tr = f.trim;
-    if (tr.delta_e_rad)
-        t.rows.push_back(quantity("elevator δ_e", *tr.delta_e_rad * constants::rad_deg, "deg", "−(C_m0 + C_mα α_e)/C_mδ"));
+    Table t{tr("Full-model trim"), {}, {}, {}};
+    const FullTrim& trim = f.trim;
+    if (trim.delta_e_rad)
+        t.rows.push_back(quantity(tr("elevator δ_e"), *trim.delta_e_rad * constants::rad_deg, "deg", "−(C_m0 + C_mα α_e)/C_mδ"));
     else
-        t.rows.push_back({std::string("elevator δ_e"), std::string("—"), std::string("deg"), std::string("no Cm_delta: the moment is taken as trimmed")});
-    t.rows.push_back(quantity("static margin", tr.static_margin, "chords", "−C_mα/C_Lα"));
-    t.rows.push_back(quantity("speed-of-sound gradient a_H", tr.a_H_per_m, "1/m", "(1/a) da/dH"));
+        t.rows.push_back({std::string(tr("elevator δ_e")), std::string("—"), std::string("deg"),
+                          std::string(tr("no Cm_delta: the moment is taken as trimmed"))});
+    t.rows.push_back(quantity(tr("static margin"), trim.static_margin, tr("chords"), "−C_mα/C_Lα"));
+    t.rows.push_back(quantity(tr("speed-of-sound gradient a_H"), trim.a_H_per_m, "1/m", "(1/a) da/dH"));
     return section(t);
 }
 
 std::string full_matrices_text(const FullModel& m) {
     const Matrix5d A = m.A();
     const Matrix52d B = m.B();
-    Table t{"Full linear model  dX/dt = A X + B U,  X = (ΔV/V_e, ΔH, γ, Δα, q),  U = (Δδ_e, ΔF/F_e)",
+    Table t{tr("Full linear model  dX/dt = A X + B U,  X = (ΔV/V_e, ΔH, γ, Δα, q),  U = (Δδ_e, ΔF/F_e)"),
             {"", "ΔV/V_e", "ΔH [m]", "γ [rad]", "Δα [rad]", "q [rad/s]", "Δδ_e [rad]", "ΔF/F_e"}, {}, {}};
     const char* rows[5] = {"d(ΔV/V_e)/dt [1/s]", "d(ΔH)/dt [m/s]", "dγ/dt [rad/s]", "dΔα/dt [rad/s]", "dq/dt [rad/s²]"};
     for (int i = 0; i < 5; ++i) {
@@ -150,17 +153,17 @@ std::string full_matrices_text(const FullModel& m) {
         row.insert(row.end(), cells);
         e.rows.push_back(std::move(row));
     };
-    line("U (V̂ row)", {m.U_V, m.U_H, m.U_gamma, m.U_alpha, m.U_q, m.U_delta, m.U_F});
-    line("Γ (γ row)", {m.Gamma_V, m.Gamma_H, 0.0, m.Gamma_alpha, m.Gamma_q, m.Gamma_delta, m.Gamma_F});
-    line("Alpha (α row)", {m.Alpha_V, m.Alpha_H, 0.0, m.Alpha_alpha, m.Alpha_q, m.Alpha_delta, m.Alpha_F});
-    line("M (q row)", {m.M_V, m.M_H, 0.0, m.M_alpha, m.M_q, m.M_delta, m.M_F});
-    e.note = "  units: U, Γ, Alpha rows 1/s per V̂, rad, δ_e and F̂, 1/(m s) per H, 1 per q; M row 1/s² per V̂, rad, δ_e "
-             "and F̂, 1/(m s²) per H, 1/s per q";
+    line(tr("U (V̂ row)"), {m.U_V, m.U_H, m.U_gamma, m.U_alpha, m.U_q, m.U_delta, m.U_F});
+    line(tr("Γ (γ row)"), {m.Gamma_V, m.Gamma_H, 0.0, m.Gamma_alpha, m.Gamma_q, m.Gamma_delta, m.Gamma_F});
+    line(tr("Alpha (α row)"), {m.Alpha_V, m.Alpha_H, 0.0, m.Alpha_alpha, m.Alpha_q, m.Alpha_delta, m.Alpha_F});
+    line(tr("M (q row)"), {m.M_V, m.M_H, 0.0, m.M_alpha, m.M_q, m.M_delta, m.M_F});
+    e.note = tr("  units: U, Γ, Alpha rows 1/s per V̂, rad, δ_e and F̂, 1/(m s) per H, 1 per q; M row 1/s² per V̂, rad, "
+                "δ_e and F̂, 1/(m s²) per H, 1/s per q");
     return out + section(e);
 }
 
 std::string quintic_text(const Quintic& q) {
-    Table t{"Characteristic equation  s⁵ + c1 s⁴ + c2 s³ + c3 s² + c4 s + c5 = 0", {}, {}, {}};
+    Table t{tr("Characteristic equation  s⁵ + c1 s⁴ + c2 s³ + c3 s² + c4 s + c5 = 0"), {}, {}, {}};
     const char* units[5] = {"1/s", "1/s²", "1/s³", "1/s⁴", "1/s⁵"};
     for (std::size_t i = 0; i < 5; ++i) t.rows.push_back(quantity(fmt::format("c{}", i + 1), q.c[i], units[i]));
     return section(t);
@@ -169,25 +172,25 @@ std::string quintic_text(const Quintic& q) {
 std::string full_text(const FullAnalysis& f) {
     std::string out = trim_extras_text(f);
     if (!f.ok()) {
-        Table t{"Full longitudinal model", {}, {}, {}};
-        t.note = fmt::format("  NOT COMPUTED: {}", f.linearization.message);
+        Table t{tr("Full longitudinal model"), {}, {}, {}};
+        t.note = "  " + fmt::format(fmt::runtime(tr("NOT COMPUTED: {}")), f.linearization.message);
         return out + section(t);
     }
     const FullModel& m = *f.linearization.model;
     out += full_matrices_text(m) + quintic_text(f.characteristic) + section(modes_table(f.modes));
 
-    Table c = comparison_header("How good is the phugoid approximation? (relative errors against the full model)");
+    Table c = comparison_header(tr("How good is the phugoid approximation? (relative errors against the full model)"));
     const FullComparison& r = f.comparison;
-    c.rows.push_back(comparison_cells("full model (5 states)", r.full, true));
-    c.rows.push_back(comparison_cells("quasi-static", r.quasi_static, false));
-    c.rows.push_back(comparison_cells("quasi-static, 1st order", r.quasi_static_1, false));
-    c.rows.push_back(comparison_cells("CG model (notes)", r.cg, false));
+    c.rows.push_back(comparison_cells(tr("full model (5 states)"), r.full, true));
+    c.rows.push_back(comparison_cells(tr("quasi-static"), r.quasi_static, false));
+    c.rows.push_back(comparison_cells(tr("quasi-static, 1st order"), r.quasi_static_1, false));
+    c.rows.push_back(comparison_cells(tr("CG model (notes)"), r.cg, false));
     c.rows.push_back(comparison_cells("Lanchester", r.lanchester, false));
     c.rows.push_back(comparison_cells("Phillips (2000, eq. 38)", r.phillips, false));
-    c.note = fmt::format("  MIL-F-8785C 3.2.1.2 phugoid: {}; CG model: {}",
+    c.note = "  " + fmt::format(fmt::runtime(tr("MIL-F-8785C 3.2.1.2 phugoid: {}; CG model: {}")),
                          level_reason(f.flying_qualities, f.modes.phugoid), level_text(f.cg_flying_qualities.level));
     if (f.quasi_static)
-        c.note += fmt::format("\n  quasi-static: D_qs = {}, Δα_qs = {} ΔV/V_e + {} ΔH [rad]", number(f.quasi_static->D_qs),
+        c.note += "\n  " + fmt::format(fmt::runtime(tr("quasi-static: D_qs = {}, Δα_qs = {} ΔV/V_e + {} ΔH [rad]")), number(f.quasi_static->D_qs),
                               number(f.quasi_static->k_V), number(f.quasi_static->k_H_per_m));
     c.note += fmt::format("\n  Phillips: R_s = {}, R_D = {}, R_P = {}", number(f.phillips.R_s), number(f.phillips.R_D),
                           number(f.phillips.R_P));
@@ -196,12 +199,12 @@ std::string full_text(const FullAnalysis& f) {
 
 std::string etkin_text(const EtkinAnalysis& e) {
     if (!e.ok()) {
-        Table t{"Stability-axis model (Etkin & Reid)", {}, {}, {}};
-        t.note = fmt::format("  NOT COMPUTED: {}", e.message);
+        Table t{tr("Stability-axis model (Etkin & Reid)"), {}, {}, {}};
+        t.note = "  " + fmt::format(fmt::runtime(tr("NOT COMPUTED: {}")), e.message);
         return section(t);
     }
     const EtkinDimensional& d = e.dimensional;
-    Table dt{"Dimensional derivatives (Etkin & Reid Table 4.4; SI)", {}, {}, {}};
+    Table dt{tr("Dimensional derivatives (Etkin & Reid Table 4.4; SI)"), {}, {}, {}};
     dt.rows.push_back(quantity("C_W = mg/(½ρu₀²S)", d.C_W, ""));
     dt.rows.push_back(quantity("μ = 2m/(ρSc̄)", d.mu, ""));
     dt.rows.push_back(quantity("X_u", d.X_u, "kg/s"));
@@ -216,7 +219,7 @@ std::string etkin_text(const EtkinAnalysis& e) {
     dt.rows.push_back(quantity("M_ẇ", d.M_wdot, "kg m"));
     std::string out = section(dt);
 
-    Table t{"Stability-axis model  dx/dt = A x,  x = (Δu, Δw, q, Δθ)", {"", "Δu [m/s]", "Δw [m/s]", "q [rad/s]", "Δθ [rad]"}, {}, {}};
+    Table t{tr("Stability-axis model  dx/dt = A x,  x = (Δu, Δw, q, Δθ)"), {"", "Δu [m/s]", "Δw [m/s]", "q [rad/s]", "Δθ [rad]"}, {}, {}};
     const char* rows[4] = {"dΔu/dt [m/s²]", "dΔw/dt [m/s²]", "dq/dt [rad/s²]", "dΔθ/dt [rad/s]"};
     for (int i = 0; i < 4; ++i) {
         Row row{std::string(rows[i])};
@@ -225,18 +228,18 @@ std::string etkin_text(const EtkinAnalysis& e) {
     }
     out += section(t);
 
-    Table ce{"Characteristic equation  s⁴ + c1 s³ + c2 s² + c3 s + c4 = 0", {}, {}, {}};
+    Table ce{tr("Characteristic equation  s⁴ + c1 s³ + c2 s² + c3 s + c4 = 0"), {}, {}, {}};
     const char* units[4] = {"1/s", "1/s²", "1/s³", "1/s⁴"};
     for (std::size_t i = 0; i < 4; ++i) ce.rows.push_back(quantity(fmt::format("c{}", i + 1), e.characteristic[i], units[i]));
     out += section(ce) + section(modes_table(e.modes));
 
-    Table c = comparison_header("How good is the phugoid approximation? (relative errors against the 4-state model)");
-    c.rows.push_back(comparison_cells("stability-axis model (4 states)", e.comparison.full, true));
-    c.rows.push_back(comparison_cells("quasi-static", e.comparison.quasi_static, false));
-    c.rows.push_back(comparison_cells("quasi-static, 1st order", e.comparison.quasi_static_1, false));
+    Table c = comparison_header(tr("How good is the phugoid approximation? (relative errors against the 4-state model)"));
+    c.rows.push_back(comparison_cells(tr("stability-axis model (4 states)"), e.comparison.full, true));
+    c.rows.push_back(comparison_cells(tr("quasi-static"), e.comparison.quasi_static, false));
+    c.rows.push_back(comparison_cells(tr("quasi-static, 1st order"), e.comparison.quasi_static_1, false));
     c.rows.push_back(comparison_cells("Lanchester", e.comparison.lanchester, false));
     c.rows.push_back(comparison_cells("Phillips (2000, eq. 38)", e.comparison.phillips, false));
-    c.note = fmt::format("  MIL-F-8785C 3.2.1.2 phugoid: {}", level_reason(e.flying_qualities, e.modes.phugoid));
+    c.note = "  " + fmt::format(fmt::runtime(tr("MIL-F-8785C 3.2.1.2 phugoid: {}")), level_reason(e.flying_qualities, e.modes.phugoid));
     c.note += fmt::format("\n  Phillips: R_s = {}, R_D = {}, R_P = {}", number(e.phillips.R_s), number(e.phillips.R_D),
                           number(e.phillips.R_P));
     out += to_text(c, digits);
@@ -444,12 +447,12 @@ void add_etkin_json(json& j, const EtkinAnalysis& e) {
 
 std::string level_text(FlyingQualitiesLevel level) {
     switch (level) {
-        case FlyingQualitiesLevel::level_1: return "Level 1";
-        case FlyingQualitiesLevel::level_2: return "Level 2";
-        case FlyingQualitiesLevel::level_3: return "Level 3";
+        case FlyingQualitiesLevel::level_1: return tr("Level 1");
+        case FlyingQualitiesLevel::level_2: return tr("Level 2");
+        case FlyingQualitiesLevel::level_3: return tr("Level 3");
         case FlyingQualitiesLevel::below_level_3: break;
     }
-    return "below Level 3";
+    return tr("below Level 3");
 }
 
 std::string full_model_text(const Analysis& an) {

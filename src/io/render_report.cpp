@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/constants.hpp"
+#include "io/i18n.hpp"
 #include "io/phase_forms.hpp"
 #include "io/render_damp.hpp"
 #include "io/render.hpp"
@@ -27,21 +28,21 @@ std::string number(double x) { return format_significant(x, digits); }
 std::string section(Table t) { return to_text(t, digits) + '\n'; }
 
 std::string header_text(const Case& c, const Analysis& an) {
-    std::string out = fmt::format("phugoid analysis: {}\n\n", an.name);
+    std::string out = fmt::format(fmt::runtime(tr("phugoid analysis: {}")), an.name) + "\n\n";
     if (!c.aircraft) return out;
     const Aircraft& ac = *c.aircraft;
-    Table t{"Aircraft", {}, {}, {}};
-    t.rows.push_back(quantity("mass m", ac.mass_kg, "kg"));
-    t.rows.push_back(quantity("wing area S", ac.wing_area_m2, "m²"));
-    t.rows.push_back(quantity("thrust angle α_F", ac.thrust_angle_rad * rad_to_deg, "deg"));
-    t.rows.push_back(quantity("zero-α lift C_L0", ac.CL0, ""));
-    t.rows.push_back(quantity("lift slope C_Lα", ac.CL_alpha_per_rad, "1/rad",
+    Table t{tr("Aircraft"), {}, {}, {}};
+    t.rows.push_back(quantity(tr("mass m"), ac.mass_kg, "kg"));
+    t.rows.push_back(quantity(tr("wing area S"), ac.wing_area_m2, "m²"));
+    t.rows.push_back(quantity(tr("thrust angle α_F"), ac.thrust_angle_rad * rad_to_deg, "deg"));
+    t.rows.push_back(quantity(tr("zero-α lift C_L0"), ac.CL0, ""));
+    t.rows.push_back(quantity(tr("lift slope C_Lα"), ac.CL_alpha_per_rad, "1/rad",
                               fmt::format("= {} /deg", number(ac.CL_alpha_per_rad / rad_to_deg))));
-    t.rows.push_back(quantity("zero-lift drag C_D0", ac.CD0, "", "C_D = C_D0 + k C_L²"));
-    t.rows.push_back(quantity("induced drag factor k", ac.k, ""));
+    t.rows.push_back(quantity(tr("zero-lift drag C_D0"), ac.CD0, "", "C_D = C_D0 + k C_L²"));
+    t.rows.push_back(quantity(tr("induced drag factor k"), ac.k, ""));
     if (ac.alpha_max_rad) t.rows.push_back(quantity("alpha_max", *ac.alpha_max_rad * rad_to_deg, "deg"));
-    const std::string engine = ac.engine.preset.empty() ? std::string("explicit exponents") : ac.engine.preset;
-    t.rows.push_back({std::string("engine"), engine, std::string(),
+    const std::string engine = ac.engine.preset.empty() ? std::string(tr("explicit exponents")) : ac.engine.preset;
+    t.rows.push_back({std::string(tr("engine")), engine, std::string(),
                       fmt::format("n_V = {}, n_ρ = {}: F/F_e = (V/V_e)^n_V (ρ/ρ_e)^n_ρ", number(ac.engine.n_V),
                                   number(ac.engine.n_rho))});
     return out + section(t);
@@ -50,15 +51,15 @@ std::string header_text(const Case& c, const Analysis& an) {
 std::string atmosphere_text(const Case& c, const Analysis& an) {
     const AtmosphereState& s = *an.atmosphere;
     const Condition& cond = *c.condition;
-    std::string model = cond.atmosphere == AtmosphereModel::isa ? "ISA" : "ISA values, constant density (ρ_H = 0)";
-    if (cond.isa_offset_K != 0.0) model += fmt::format(", ISA{}{} K (pressure altitude)", cond.isa_offset_K > 0.0 ? "+" : "", number(cond.isa_offset_K));
-    Table t{fmt::format("Atmosphere ({})", model), {}, {}, {}};
-    t.rows.push_back(quantity("altitude H_e", s.altitude_m, "m", "geopotential"));
-    t.rows.push_back(quantity("temperature T", s.temperature_K, "K"));
-    t.rows.push_back(quantity("pressure p", s.pressure_Pa, "Pa"));
-    t.rows.push_back(quantity("density ρ", s.density_kg_m3, "kg/m³"));
-    t.rows.push_back(quantity("density gradient ρ_H", s.rho_H_per_m, "1/m", "(1/ρ) dρ/dH"));
-    t.rows.push_back(quantity("speed of sound", s.speed_of_sound_mps, "m/s"));
+    std::string model = cond.atmosphere == AtmosphereModel::isa ? "ISA" : tr("ISA values, constant density (ρ_H = 0)");
+    if (cond.isa_offset_K != 0.0) model += fmt::format(fmt::runtime(tr(", ISA{}{} K (pressure altitude)")), cond.isa_offset_K > 0.0 ? "+" : "", number(cond.isa_offset_K));
+    Table t{fmt::format(fmt::runtime(tr("Atmosphere ({})")), model), {}, {}, {}};
+    t.rows.push_back(quantity(tr("altitude H_e"), s.altitude_m, "m", tr("geopotential")));
+    t.rows.push_back(quantity(tr("temperature T"), s.temperature_K, "K"));
+    t.rows.push_back(quantity(tr("pressure p"), s.pressure_Pa, "Pa"));
+    t.rows.push_back(quantity(tr("density ρ"), s.density_kg_m3, "kg/m³"));
+    t.rows.push_back(quantity(tr("density gradient ρ_H"), s.rho_H_per_m, "1/m", "(1/ρ) dρ/dH"));
+    t.rows.push_back(quantity(tr("speed of sound"), s.speed_of_sound_mps, "m/s"));
     return section(t);
 }
 
@@ -66,30 +67,30 @@ std::string atmosphere_text(const Case& c, const Analysis& an) {
 std::string trim_limits_line(const Analysis& an) {
     if (!an.trim_limits) return {};
     const TrimLimits& l = *an.trim_limits;
-    const auto speed = [](const std::optional<double>& v) { return v ? number(*v) + " m/s" : std::string("none"); };
-    return fmt::format("\n  limits: least speed (at α_max) {}; speed of least thrust (best E' cos(α+α_F)) {}",
-                       l.alpha_max_rad ? speed(l.min_speed_mps) : std::string("— (no alpha_max)"),
-                       speed(l.best_E_prime_speed_mps));
+    const auto speed = [](const std::optional<double>& v) { return v ? number(*v) + " m/s" : std::string(tr("none")); };
+    return "\n  " + fmt::format(fmt::runtime(tr("limits: least speed (at α_max) {}; speed of least thrust (best E' cos(α+α_F)) {}")),
+                              l.alpha_max_rad ? speed(l.min_speed_mps) : std::string(tr("— (no alpha_max)")),
+                              speed(l.best_E_prime_speed_mps));
 }
 
 std::string trim_text(const Analysis& an) {
     const TrimResult& r = *an.trim;
-    Table t{"Level-flight trim", {}, {}, {}};
-    t.rows.push_back(quantity("speed V_e", r.speed_mps, "m/s"));
+    Table t{tr("Level-flight trim"), {}, {}, {}};
+    t.rows.push_back(quantity(tr("speed V_e"), r.speed_mps, "m/s"));
     t.rows.push_back(quantity("Mach", r.mach, ""));
-    t.rows.push_back(quantity("dynamic pressure q", r.dynamic_pressure_Pa, "Pa"));
+    t.rows.push_back(quantity(tr("dynamic pressure q"), r.dynamic_pressure_Pa, "Pa"));
     if (r.status != TrimStatus::ok || an.status == AnalysisStatus::overflow) {
-        if (r.status == TrimStatus::alpha_above_max) t.rows.push_back(quantity("angle of attack α_e", r.alpha_rad * rad_to_deg, "deg"));
-        t.note = fmt::format("  NO TRIM: {}", failure_message(an)) + trim_limits_line(an);
+        if (r.status == TrimStatus::alpha_above_max) t.rows.push_back(quantity(tr("angle of attack α_e"), r.alpha_rad * rad_to_deg, "deg"));
+        t.note = "  " + fmt::format(fmt::runtime(tr("NO TRIM: {}")), failure_message(an)) + trim_limits_line(an);
         return section(t);
     }
-    t.rows.push_back(quantity("angle of attack α_e", r.alpha_rad * rad_to_deg, "deg"));
-    t.rows.push_back(quantity("lift coefficient C_L", r.CL, ""));
-    t.rows.push_back(quantity("drag coefficient C_D", r.CD, ""));
+    t.rows.push_back(quantity(tr("angle of attack α_e"), r.alpha_rad * rad_to_deg, "deg"));
+    t.rows.push_back(quantity(tr("lift coefficient C_L"), r.CL, ""));
+    t.rows.push_back(quantity(tr("drag coefficient C_D"), r.CD, ""));
     t.rows.push_back(quantity("C_Dα = 2k C_L C_Lα", r.CD_alpha_per_rad, "1/rad"));
-    t.rows.push_back(quantity("thrust F_e", r.thrust_N, "N"));
+    t.rows.push_back(quantity(tr("thrust F_e"), r.thrust_N, "N"));
     t.rows.push_back(quantity("E' = C_L/C_D + tan(α_e+α_F)", r.E_prime, ""));
-    t.note = fmt::format("  solver: {} iterations, relative residual {}", r.iterations, format_significant(r.residual, 2)) +
+    t.note = "  " + fmt::format(fmt::runtime(tr("solver: {} iterations, relative residual {}")), r.iterations, format_significant(r.residual, 2)) +
              trim_limits_line(an);
     return section(t);
 }
@@ -98,7 +99,7 @@ std::string model_text(const Analysis& an) {
     const LinearModel& m = *an.model;
     const Eigen::Matrix3d A = m.A();
     const auto B = m.B();
-    Table t{"Linear model  dX/dt = A X + B U,  X = (ΔV/V_e, ΔH, γ),  U = (Δα, ΔF/F_e)", {}, {}, {}};
+    Table t{tr("Linear model  dX/dt = A X + B U,  X = (ΔV/V_e, ΔH, γ),  U = (Δα, ΔF/F_e)"), {}, {}, {}};
     t.header = {"", "ΔV/V_e", "ΔH [m]", "γ [rad]"};
     if (B) t.header.insert(t.header.end(), {"Δα [rad]", "ΔF/F_e"});
     const char* rows[3] = {"d(ΔV/V_e)/dt [1/s]", "d(ΔH)/dt [m/s]", "dγ/dt [rad/s]"};
@@ -125,43 +126,45 @@ std::string model_text(const Analysis& an) {
 
 std::string roots_text(const Analysis& an) {
     const Characteristic& c = an.characteristic;
-    Table ce{"Characteristic equation  s³ + A1 s² + A2 s + A3 = 0", {}, {}, {}};
+    Table ce{tr("Characteristic equation  s³ + A1 s² + A2 s + A3 = 0"), {}, {}, {}};
     ce.rows.push_back(quantity("A1", c.A1, "1/s"));
     ce.rows.push_back(quantity("A2", c.A2, "1/s²"));
     ce.rows.push_back(quantity("A3", c.A3, "1/s³"));
 
     const Roots& r = an.roots;
     const ModeCharacteristics& m = an.modes;
-    const char* stability = m.stability == Stability::stable ? "stable" : m.stability == Stability::neutral ? "neutral" : "UNSTABLE";
-    Table t{fmt::format("Roots ({})", stability), {}, {}, {}};
-    t.rows.push_back(quantity("aperiodic root s1", r.s1, "1/s"));
+    const char* stability = m.stability == Stability::stable     ? tr("stable")
+                             : m.stability == Stability::neutral ? tr("neutral")
+                                                                 : tr("UNSTABLE");
+    Table t{fmt::format(fmt::runtime(tr("Roots ({})")), stability), {}, {}, {}};
+    t.rows.push_back(quantity(tr("aperiodic root s1"), r.s1, "1/s"));
     if (r.kind == RootsKind::oscillatory) {
-        t.rows.push_back({std::string("phugoid pair a ± ib"), fmt::format("{} ± {}i", number(r.a), number(r.b)),
+        t.rows.push_back({std::string(tr("phugoid pair a ± ib")), fmt::format("{} ± {}i", number(r.a), number(r.b)),
                           std::string("1/s"), std::string()});
-        t.rows.push_back(quantity("period T = 2π/b", m.period_s, "s"));
-        t.rows.push_back(quantity("natural frequency ω_n", m.natural_frequency_rad_s, "rad/s"));
-        t.rows.push_back(quantity("damping ratio ζ = −a/ω_n", m.damping_ratio, ""));
+        t.rows.push_back(quantity(tr("period T = 2π/b"), m.period_s, "s"));
+        t.rows.push_back(quantity(tr("natural frequency ω_n"), m.natural_frequency_rad_s, "rad/s"));
+        t.rows.push_back(quantity(tr("damping ratio ζ = −a/ω_n"), m.damping_ratio, ""));
         if (m.time_to_half_s) {
-            t.rows.push_back(quantity("phugoid time to half amplitude", m.time_to_half_s, "s"));
-            t.rows.push_back(quantity("cycles to half amplitude", m.cycles_to_half, ""));
+            t.rows.push_back(quantity(tr("phugoid time to half amplitude"), m.time_to_half_s, "s"));
+            t.rows.push_back(quantity(tr("cycles to half amplitude"), m.cycles_to_half, ""));
         } else if (m.time_to_double_s) {
-            t.rows.push_back(quantity("phugoid time to DOUBLE amplitude", m.time_to_double_s, "s"));
+            t.rows.push_back(quantity(tr("phugoid time to DOUBLE amplitude"), m.time_to_double_s, "s"));
         } else {
-            t.rows.push_back({std::string("phugoid amplitude"), std::string("constant (a = 0)"), std::string(), std::string()});
+            t.rows.push_back({std::string(tr("phugoid amplitude")), std::string(tr("constant (a = 0)")), std::string(), std::string()});
         }
     } else {
-        t.rows.push_back({std::string("other roots s2, s3"), fmt::format("{}, {}", number(r.s2), number(r.s3)),
-                          std::string("1/s"), std::string("three real roots: no oscillation")});
+        t.rows.push_back({std::string(tr("other roots s2, s3")), fmt::format("{}, {}", number(r.s2), number(r.s3)),
+                          std::string("1/s"), std::string(tr("three real roots: no oscillation"))});
     }
-    if (m.time_to_half_aperiodic_s) t.rows.push_back(quantity("aperiodic time to half", m.time_to_half_aperiodic_s, "s"));
-    else if (m.time_to_double_aperiodic_s) t.rows.push_back(quantity("aperiodic time to DOUBLE", m.time_to_double_aperiodic_s, "s"));
-    else t.rows.push_back({std::string("aperiodic mode"), std::string("neutral (s1 = 0)"), std::string(), std::string()});
+    if (m.time_to_half_aperiodic_s) t.rows.push_back(quantity(tr("aperiodic time to half"), m.time_to_half_aperiodic_s, "s"));
+    else if (m.time_to_double_aperiodic_s) t.rows.push_back(quantity(tr("aperiodic time to DOUBLE"), m.time_to_double_aperiodic_s, "s"));
+    else t.rows.push_back({std::string(tr("aperiodic mode")), std::string(tr("neutral (s1 = 0)")), std::string(), std::string()});
     return section(ce) + section(t);
 }
 
 std::string approximations_text(const Analysis& an) {
     const Approximations& ap = an.approximations;
-    Table t{"Approximations (notes §10.4) against the exact values", {"", "approximation", "exact", "rel. error"}, {}, {}};
+    Table t{tr("Approximations (notes §10.4) against the exact values"), {"", tr("approximation"), tr("exact"), tr("rel. error")}, {}, {}};
     auto row = [&](std::string label, const Estimate& e) {
         Cell err;
         if (e.rel_error) {
@@ -184,8 +187,8 @@ std::string approximations_text(const Analysis& an) {
 
 std::string shapes_text(const Analysis& an) {
     const AperiodicShape& a = an.shapes.aperiodic;
-    Table t{"Mode shapes (eigenvector ratios; V is ΔV/V_e, H in m, γ in rad; independent of the initial condition)",
-            {"", "aperiodic (A ratios)", "phugoid (K ratios)", "phugoid phase", "sine form [deg]", "cosine form [deg]"},
+    Table t{tr("Mode shapes (eigenvector ratios; V is ΔV/V_e, H in m, γ in rad; independent of the initial condition)"),
+            {"", tr("aperiodic (A ratios)"), tr("phugoid (K ratios)"), tr("phugoid phase"), tr("sine form [deg]"), tr("cosine form [deg]")},
             {},
             {}};
     const std::optional<PhugoidShape>& p = an.shapes.phugoid;
@@ -198,8 +201,8 @@ std::string shapes_text(const Analysis& an) {
     row("H/V", a.H_over_V, pick(&PhugoidShape::H_over_V), "ψ_H − ψ_V", pick(&PhugoidShape::phase_H_minus_V_deg));
     row("H/γ", a.H_over_gamma, pick(&PhugoidShape::H_over_gamma), "ψ_H − ψ_γ", pick(&PhugoidShape::phase_H_minus_gamma_deg));
     row("V/γ", a.V_over_gamma, pick(&PhugoidShape::V_over_gamma), "ψ_γ − ψ_V", pick(&PhugoidShape::phase_gamma_minus_V_deg));
-    t.note = "  sine form: x = K e^{at} sin(bt + ψ), in (−180°, 180°]; cosine form, the notes': x = K e^{at} cos(bt − ψ),\n"
-             "  a difference the negative of the sine form's, in [0°, 360°)";
+    t.note = tr("  sine form: x = K e^{at} sin(bt + ψ), in (−180°, 180°]; cosine form, the notes': x = K e^{at} cos(bt − ψ),\n"
+                "  a difference the negative of the sine form's, in [0°, 360°)");
     return section(t);
 }
 
@@ -209,18 +212,18 @@ std::string responses_text(const Analysis& an) {
     const bool osc = an.roots.kind == RootsKind::oscillatory;
     for (std::size_t i = 0; i < an.responses.size(); ++i) {
         const FreeResponse& fr = an.responses[i];
-        Table t{fmt::format("Free response {}: ΔV = {} m/s (ΔV/V_e = {}), ΔH = {} m, γ = {} deg", i + 1, number(fr.x0(0) * V),
+        Table t{fmt::format(fmt::runtime(tr("Free response {}: ΔV = {} m/s (ΔV/V_e = {}), ΔH = {} m, γ = {} deg")), i + 1, number(fr.x0(0) * V),
                             number(fr.x0(0)), number(fr.x0(1)), number(fr.x0(2) * rad_to_deg)),
                 {}, {}, {}};
         if (!fr.variables) {
-            t.note = "  repeated roots: the response is not a sum of distinct exponentials";
+            t.note = tr("  repeated roots: the response is not a sum of distinct exponentials");
             out += section(t);
             continue;
         }
         if (osc) {
             t.header = {"", "A", "B", "C", "K", "ψ [deg]", "ψ_cos [deg]"};
-            t.note = "  x = A e^{s1 t} + e^{at} (B cos bt + C sin bt) = A e^{s1 t} + K e^{at} sin(bt + ψ)\n"
-                     "  ψ_cos: the same as K e^{at} cos(bt − ψ_cos), the phase the notes' Airbus table prints";
+            t.note = tr("  x = A e^{s1 t} + e^{at} (B cos bt + C sin bt) = A e^{s1 t} + K e^{at} sin(bt + ψ)\n"
+                        "  ψ_cos: the same as K e^{at} cos(bt − ψ_cos), the phase the notes' Airbus table prints");
         } else {
             t.header = {"", "A (e^{s1 t})", "A2 (e^{s2 t})", "A3 (e^{s3 t})"};
             t.note = "  x = A e^{s1 t} + A2 e^{s2 t} + A3 e^{s3 t}";
@@ -235,9 +238,10 @@ std::string responses_text(const Analysis& an) {
             else t.rows.push_back({std::string(l.label), v.A * l.factor, s(v.A2), s(v.A3)});
         }
         if (fr.ill_conditioned)
-            t.note += fmt::format("\n  WARNING: the roots nearly coincide (relative separation {}): these coefficients "
-                                  "are large, cancel and are only as good as the roots; time histories use e^(At) x0",
-                                  format_significant(fr.root_separation, 2));
+            t.note += "\n  " + fmt::format(fmt::runtime(tr("WARNING: the roots nearly coincide (relative separation {}): "
+                                                       "these coefficients are large, cancel and are only as good as the "
+                                                       "roots; time histories use e^(At) x0")),
+                                             format_significant(fr.root_separation, 2));
         out += section(t);
     }
     return out;

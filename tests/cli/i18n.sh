@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The Portuguese catalog and the binary's choice of language, as a user meets them:
+#   the msgids of src/i18n/pt_BR.po and phugoid.pot are exactly the strings the sources mark with tr()
+#   (xgettext), every one translated; LANG=pt_BR.UTF-8 (no pt_BR locale need be generated), LANG=C and
+#   no LANG at all choose the language as documented; the CSV and JSON are the same bytes in each.
+# usage: tests/cli/i18n.sh PHUGOID (from the source tree)
+set -euo pipefail
+phugoid=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+xgettext --language=C++ -k -ktr --from-code=UTF-8 --no-location -o "$dir/sources.pot" src/io/*.cpp src/cli/*.cpp
+msgcmp src/i18n/pt_BR.po "$dir/sources.pot" || fail "a string marked tr() in the sources has no translation in pt_BR.po"
+msgcmp --use-untranslated "$dir/sources.pot" src/i18n/pt_BR.po || fail "pt_BR.po has a msgid the sources no longer use"
+msgcmp --use-untranslated src/i18n/phugoid.pot "$dir/sources.pot" &&
+  msgcmp --use-untranslated "$dir/sources.pot" src/i18n/phugoid.pot || fail "src/i18n/phugoid.pot is stale (see src/i18n/README.md)"
+stats=$(msgfmt --check --statistics -o /dev/null src/i18n/pt_BR.po 2>&1)
+[[ $stats =~ ^[0-9]+\ translated\ messages\.$ ]] || fail "pt_BR.po is not complete: $stats"
+
+unset LANGUAGE LC_ALL LC_MESSAGES
+report() { "$phugoid" analyze configs/mirage-iii.yaml --format table "$@"; }
+english=$(env -u LANG "$phugoid" analyze configs/mirage-iii.yaml --format table)
+grep -q "^Roots (stable)" <<<"$english" || fail "no LANG: not English"
+[ "$(LANG=C report)" = "$english" ] || fail "LANG=C: not English"
+[ "$(LANG=C.UTF-8 report)" = "$english" ] || fail "LANG=C.UTF-8: not English"
+LANG=pt_BR.UTF-8 report | grep -q "^Raízes (estáveis)" || fail "LANG=pt_BR.UTF-8: not Portuguese"
+LANGUAGE=pt_BR LANG=C report | grep -q "^Raízes (estáveis)" || fail "LANGUAGE=pt_BR: not Portuguese"
+LANG=C report --lang pt | grep -q "período T = 2π/b" || fail "--lang pt: not Portuguese"
+[ "$(LANG=pt_BR.UTF-8 report --lang en)" = "$english" ] || fail "--lang en does not override LANG=pt_BR.UTF-8"
+for format in csv json; do
+  LANG=C "$phugoid" analyze configs/navion.yaml --format $format > "$dir/en.$format"
+  LANG=pt_BR.UTF-8 "$phugoid" analyze configs/navion.yaml --format $format > "$dir/pt.$format"
+  "$phugoid" analyze configs/navion.yaml --format $format --lang pt > "$dir/lang-pt.$format"
+  cmp "$dir/en.$format" "$dir/pt.$format" && cmp "$dir/en.$format" "$dir/lang-pt.$format" || fail "$format differs by language"
+done
+set +e
+"$phugoid" analyze configs/mirage-iii.yaml --lang xx > "$dir/out" 2> "$dir/err"
+code=$?
+set -e
+[ $code -eq 2 ] && grep -q 'unknown language "xx"' "$dir/err" || fail "--lang xx: exit $code, $(cat "$dir/err")"
+echo "catalog complete, language chosen as documented, CSV and JSON identical"

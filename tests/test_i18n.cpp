@@ -1,0 +1,192 @@
+// --lang and the environment choose the report's language (io/i18n.hpp); only labels change: the
+// numbers, the CSV and the JSON are the same bytes in English and in Portuguese.
+#include <charconv>
+#include <cstdlib>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "io/i18n.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using namespace phugoid::test;
+using phugoid::io::Language;
+using phugoid::io::language_from;
+using phugoid::io::parse_language;
+
+// Sets the locale variables for the scope (nullptr unsets one), then puts back what was there.
+class Environment {
+public:
+    Environment(const char* language, const char* lc_all, const char* lc_messages, const char* lang) {
+        const char* values[] = {language, lc_all, lc_messages, lang};
+        for (std::size_t i = 0; i < 4; ++i) {
+            if (const char* old = std::getenv(names[i])) saved[i] = old;
+            if (values[i]) setenv(names[i], values[i], 1);
+            else unsetenv(names[i]);
+        }
+    }
+    ~Environment() {
+        for (std::size_t i = 0; i < 4; ++i) {
+            if (saved[i]) setenv(names[i], saved[i]->c_str(), 1);
+            else unsetenv(names[i]);
+        }
+    }
+    Environment(const Environment&) = delete;
+    Environment& operator=(const Environment&) = delete;
+
+private:
+    static constexpr const char* names[4] = {"LANGUAGE", "LC_ALL", "LC_MESSAGES", "LANG"};
+    std::optional<std::string> saved[4];
+};
+
+Result table(std::vector<std::string> args) { return run(std::move(args), true); }
+
+// The words of `text` that read whole as numbers (3, -0.00350827, 84.1642, 1.98223e-05), in order;
+// brackets and punctuation around a word are dropped, and symbols such as s1 or A2 are not numbers.
+std::vector<double> numbers(const std::string& text) {
+    std::vector<double> out;
+    std::istringstream in(text);
+    for (std::string w; in >> w;) {
+        while (!w.empty() && std::string_view("(),;:").find(w.back()) != std::string_view::npos) w.pop_back();
+        while (!w.empty() && std::string_view("(").find(w.front()) != std::string_view::npos) w.erase(0, 1);
+        double x = 0.0;
+        const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), x);
+        if (!w.empty() && ec == std::errc() && end == w.data() + w.size()) out.push_back(x);
+    }
+    return out;
+}
+
+// The UTF-8 code points of s (what a terminal shows, for these texts).
+std::size_t width(std::string_view s) {
+    std::size_t n = 0;
+    for (char c : s) n += (static_cast<unsigned char>(c) & 0xC0U) != 0x80U;
+    return n;
+}
+
+TEST(Language, ParsesEnPtAndPtBrOnly) {
+    EXPECT_EQ(parse_language("en"), Language::en);
+    EXPECT_EQ(parse_language("pt"), Language::pt);
+    EXPECT_EQ(parse_language("pt_BR"), Language::pt);
+    EXPECT_EQ(parse_language("xx"), std::nullopt);
+    EXPECT_EQ(parse_language("PT"), std::nullopt);
+    EXPECT_EQ(parse_language(""), std::nullopt);
+}
+
+TEST(Language, TheFirstSetVariableDecidesInGnuOrder) {
+    EXPECT_EQ(language_from(nullptr, nullptr, nullptr, nullptr), Language::en);
+    EXPECT_EQ(language_from(nullptr, nullptr, nullptr, "pt_BR.UTF-8"), Language::pt);
+    EXPECT_EQ(language_from(nullptr, nullptr, nullptr, "C"), Language::en);
+    EXPECT_EQ(language_from(nullptr, nullptr, "pt_PT.UTF-8", "en_US.UTF-8"), Language::pt);
+    EXPECT_EQ(language_from(nullptr, "en_US.UTF-8", "pt_BR.UTF-8", "pt_BR.UTF-8"), Language::en);
+    EXPECT_EQ(language_from("pt_BR:en", nullptr, nullptr, "C"), Language::pt);  // with no pt_BR locale generated
+    EXPECT_EQ(language_from("en", nullptr, nullptr, "pt_BR.UTF-8"), Language::en);
+    EXPECT_EQ(language_from("", "", nullptr, "pt_BR.UTF-8"), Language::pt);  // empty counts as unset
+}
+
+TEST(Portuguese, AnalyzeReportUsesTheNotesWordsAndTheSameNumbers) {
+    const Environment clean(nullptr, nullptr, nullptr, "C");
+    const Result en = table({"analyze", config("mirage-iii.yaml")});
+    const Result pt = table({"analyze", config("mirage-iii.yaml"), "--lang", "pt"});
+    ASSERT_EQ(pt.code, 0) << pt.err;
+    EXPECT_TRUE(pt.err.empty()) << pt.err;
+    for (const char* words : {"Equilíbrio em voo horizontal", "ângulo de ataque α_e", "tração F_e", "Raízes (estáveis)",
+                              "raiz aperiódica s1", "período T = 2π/b", "fator de amortecimento ζ",
+                              "tempo para reduzir à metade", "coeficiente de sustentação C_L", "Resposta livre 1"})
+        EXPECT_NE(pt.out.find(words), std::string::npos) << words << "\n" << pt.out;
+    EXPECT_EQ(pt.out.find("Roots"), std::string::npos) << pt.out;
+    // The notes' Mirage III: T = 2π/0.07465 = 84.16 s, the same number in both languages.
+    EXPECT_NE(pt.out.find("período T = 2π/b                                                   84.1642  s"), std::string::npos)
+        << pt.out;
+    EXPECT_NE(en.out.find("84.1642"), std::string::npos);
+    const std::vector<double> en_numbers = numbers(en.out), pt_numbers = numbers(pt.out);
+    EXPECT_GT(en_numbers.size(), 150u);
+    EXPECT_EQ(pt_numbers, en_numbers);
+}
+
+TEST(Portuguese, CsvAndJsonAreTheSameBytesInEveryLanguage) {
+    for (const char* file : {"mirage-iii.yaml", "navion.yaml", "boeing-747-etkin.yaml"}) {
+        for (const char* format : {"csv", "json"}) {
+            const Environment clean(nullptr, nullptr, nullptr, "C");
+            const Result en = run({"analyze", config(file), "--format", format, "--lang", "en"});
+            const Result pt = run({"analyze", config(file), "--format", format, "--lang", "pt"});
+            ASSERT_EQ(en.code, 0) << en.err;
+            EXPECT_EQ(pt.out, en.out) << file << " " << format;
+            const Environment brazil(nullptr, nullptr, nullptr, "pt_BR.UTF-8");
+            EXPECT_EQ(run({"analyze", config(file), "--format", format}).out, en.out) << file << " " << format;
+        }
+    }
+}
+
+TEST(Portuguese, LangPtBrInTheEnvironmentAndLangEnOverridesIt) {
+    std::string english;
+    {
+        const Environment clean(nullptr, nullptr, nullptr, nullptr);
+        english = table({"analyze", config("mirage-iii.yaml")}).out;
+        EXPECT_NE(english.find("Roots (stable)"), std::string::npos) << english;
+    }
+    const Environment brazil(nullptr, nullptr, nullptr, "pt_BR.UTF-8");
+    const Result pt = table({"analyze", config("mirage-iii.yaml")});
+    EXPECT_NE(pt.out.find("Raízes (estáveis)"), std::string::npos) << pt.out;
+    EXPECT_EQ(table({"analyze", config("mirage-iii.yaml"), "--lang", "en"}).out, english);
+    EXPECT_EQ(table({"--lang", "en", "analyze", config("mirage-iii.yaml")}).out, english);
+}
+
+TEST(Portuguese, LanguageVariableWorksWithACLocale) {
+    const Environment language(("pt_BR"), nullptr, nullptr, "C");
+    EXPECT_NE(table({"analyze", config("mirage-iii.yaml")}).out.find("Raízes (estáveis)"), std::string::npos);
+}
+
+// Guards against the Portuguese of one run leaking into the next (LANGUAGE is restored).
+TEST(Portuguese, ARunInPortugueseLeavesTheNextInEnglish) {
+    const Environment clean(nullptr, nullptr, nullptr, "C");
+    const std::string before = table({"analyze", config("mirage-iii.yaml")}).out;
+    EXPECT_NE(table({"analyze", config("mirage-iii.yaml"), "--lang", "pt"}).out.find("Raízes"), std::string::npos);
+    EXPECT_EQ(std::getenv("LANGUAGE"), nullptr);
+    EXPECT_EQ(table({"analyze", config("mirage-iii.yaml")}).out, before);
+    EXPECT_EQ(phugoid::io::current_language(), Language::en);
+}
+
+TEST(Portuguese, UnknownLanguageIsABadCommandLine) {
+    const Result r = run({"analyze", config("mirage-iii.yaml"), "--lang", "xx"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_NE(r.err.find("--lang: unknown language \"xx\" (en or pt)"), std::string::npos) << r.err;
+}
+
+TEST(Portuguese, FullModelAndStabilityAxisReports) {
+    const Environment clean(nullptr, nullptr, nullptr, "C");
+    const Result full = table({"analyze", config("navion.yaml"), "--lang", "pt"});
+    ASSERT_EQ(full.code, 0) << full.err;
+    for (const char* words : {"Equilíbrio do modelo completo", "profundor δ_e", "margem estática", "Modos", "período curto",
+                              "fugoide", "modelo do CG (notas)", "Nível 1", "Modelo linear completo"})
+        EXPECT_NE(full.out.find(words), std::string::npos) << words << "\n" << full.out;
+    const Result etkin = table({"analyze", config("boeing-747-etkin.yaml"), "--lang", "pt"});
+    for (const char* words : {"Derivadas dimensionais", "Modelo em eixos de estabilidade", "Equação característica  s⁴"})
+        EXPECT_NE(etkin.out.find(words), std::string::npos) << words << "\n" << etkin.out;
+    EXPECT_EQ(numbers(full.out), numbers(table({"analyze", config("navion.yaml")}).out));
+}
+
+// Accented labels pad by code points: the numbers of a section end in one column, as in English.
+TEST(Portuguese, TablesStayAlignedWithAccentedLabels) {
+    const Environment clean(nullptr, nullptr, nullptr, "C");
+    const std::string out = table({"analyze", config("mirage-iii.yaml"), "--lang", "pt"}).out;
+    const std::size_t start = out.find("Atmosfera (ISA)\n");
+    ASSERT_NE(start, std::string::npos) << out;
+    std::istringstream in(out.substr(start));
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::size_t> ends;  // the column just after each row's number
+    while (std::getline(in, line) && !line.empty()) {
+        const std::size_t unit = line.find("  ", line.find_first_not_of(' ', line.find("  ", 2)));
+        ends.push_back(width(std::string_view(line).substr(0, unit)));
+    }
+    ASSERT_EQ(ends.size(), 6u) << out;  // altitude, temperatura, pressão, densidade, gradiente, velocidade do som
+    for (std::size_t e : ends) EXPECT_EQ(e, ends.front()) << out.substr(start, 600);
+}
+
+}  // namespace
