@@ -17,12 +17,12 @@ set grid lc rgb "#dddddd"
 set key top right opaque box lc rgb "#bbbbbb"
 set autoscale xfix
 set output out . "." . fmt
-set multiplot layout 2,1 title name . "\nthe CG model's phugoid against the full model (relative error)"
+set multiplot layout 2,1 title name . "\n" . tr("the CG model's phugoid against the full model (relative error)")
 set xlabel ""
-set ylabel "period error [%]"
+set ylabel tr("period error [%]")
 plot data using "speed_mps":(100 * column("period_error_cg")) with lines lw 2 lc rgb '#1f77b4' title '(T_CG − T)/T'
 set xlabel "V_e [m/s]"
-set ylabel "ζ error [%]"
+set ylabel tr("ζ error [%]")
 plot data using "speed_mps":(100 * column("damping_ratio_error_cg")) with lines lw 2 lc rgb '#d62728' title '(ζ_CG − ζ)/ζ'
 unset multiplot
 unset output

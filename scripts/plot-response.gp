@@ -27,12 +27,14 @@ has(c) = strstrt("," . header . ",", "," . c . ",") > 0
 nonlinear = has("dV_mps_nonlinear")
 
 # One panel: the linear column c and, when present, its nonlinear twin.
-lin = "with lines lw 2 lc rgb '#1f77b4' title 'linear'"
-non = "with lines lw 2 dt 2 lc rgb '#d62728' title 'nonlinear'"
+L_linear = tr("linear")
+L_nonlinear = tr("nonlinear")
+lin = "with lines lw 2 lc rgb '#1f77b4' title L_linear"
+non = "with lines lw 2 dt 2 lc rgb '#d62728' title L_nonlinear"
 set macros
 
 set output out . "-speed-gamma." . fmt
-set multiplot layout 2,1 title name . "\nfree response: speed and flight-path angle"
+set multiplot layout 2,1 title name . "\n" . tr("free response: speed and flight-path angle")
 set xlabel ""
 set ylabel "ΔV [m/s]"
 if (nonlinear) { plot csv using "t_s":"dV_mps" @lin, "" using "t_s":"dV_mps_nonlinear" @non } else { plot csv using "t_s":"dV_mps" @lin }
@@ -42,22 +44,22 @@ if (nonlinear) { plot csv using "t_s":"gamma_deg" @lin, "" using "t_s":"gamma_de
 unset multiplot
 
 set output out . "-height." . fmt
-set title name . "\nfree response: height" . note
+set title name . "\n" . tr("free response: height") . note
 set ylabel "ΔH [m]"
 if (nonlinear) { plot csv using "t_s":"dH_m" @lin, "" using "t_s":"dH_m_nonlinear" @non } else { plot csv using "t_s":"dH_m" @lin }
 unset title
 
 set output out . "-modes." . fmt
-set multiplot layout 2,1 title name . "\nthe two modes: aperiodic A exp(s1 t) and oscillatory exp(at) (B cos bt + C sin bt)"
+set multiplot layout 2,1 title name . "\n" . tr("the two modes: aperiodic A exp(s1 t) and oscillatory exp(at) (B cos bt + C sin bt)")
 set xlabel ""
 set ylabel "ΔV [m/s]"
-plot csv using "t_s":"dV_mps" with lines lw 2 lc rgb "#444444" title "total", \
-     ""  using "t_s":"dV_mps_aperiodic" with lines lw 2 lc rgb "#2ca02c" title "aperiodic", \
-     ""  using "t_s":"dV_mps_oscillatory" with lines lw 2 lc rgb "#9467bd" title "oscillatory (phugoid)"
+plot csv using "t_s":"dV_mps" with lines lw 2 lc rgb "#444444" title tr("total"), \
+     ""  using "t_s":"dV_mps_aperiodic" with lines lw 2 lc rgb "#2ca02c" title tr("aperiodic"), \
+     ""  using "t_s":"dV_mps_oscillatory" with lines lw 2 lc rgb "#9467bd" title tr("oscillatory (phugoid)")
 set xlabel "t [s]"
 set ylabel "ΔH [m]"
-plot csv using "t_s":"dH_m" with lines lw 2 lc rgb "#444444" title "total", \
-     ""  using "t_s":"dH_m_aperiodic" with lines lw 2 lc rgb "#2ca02c" title "aperiodic", \
-     ""  using "t_s":"dH_m_oscillatory" with lines lw 2 lc rgb "#9467bd" title "oscillatory (phugoid)"
+plot csv using "t_s":"dH_m" with lines lw 2 lc rgb "#444444" title tr("total"), \
+     ""  using "t_s":"dH_m_aperiodic" with lines lw 2 lc rgb "#2ca02c" title tr("aperiodic"), \
+     ""  using "t_s":"dH_m_oscillatory" with lines lw 2 lc rgb "#9467bd" title tr("oscillatory (phugoid)")
 unset multiplot
 unset output

@@ -25,8 +25,13 @@ set offsets 0, 0, graph 0.06, graph 0.06
 header = system(sprintf("head -n 1 '%s'", csv))
 nonlinear = strstrt("," . header . ",", ",dV_mps_nonlinear,") > 0
 
-lin = "with lines lw 2 lc rgb '#1f77b4' title 'linear'"
-non = "with lines lw 2 dt 2 lc rgb '#d62728' title 'nonlinear'"
+L_linear = tr("linear")
+L_nonlinear = tr("nonlinear")
+lin = "with lines lw 2 lc rgb '#1f77b4' title L_linear"
+non = "with lines lw 2 dt 2 lc rgb '#d62728' title L_nonlinear"
+L_Vss = tr("linear X_ss: %.4g m/s")
+L_Hss = tr("linear X_ss: %.5g m")
+L_Gss = tr("linear X_ss: %.4g deg")
 ss = "with lines lw 1.5 dt 3 lc rgb '#2ca02c'"
 set macros
 
@@ -38,20 +43,20 @@ v = exists("Vss") ? Vss : NaN
 c = "dV_mps"
 @key
 if (nonlinear) {
-  if (v == v) { plot csv using "t_s":"dV_mps" @lin, "" using "t_s":"dV_mps_nonlinear" @non, v @ss title sprintf("linear X_ss: %.4g m/s", v) } \
+  if (v == v) { plot csv using "t_s":"dV_mps" @lin, "" using "t_s":"dV_mps_nonlinear" @non, v @ss title sprintf(L_Vss, v) } \
   else { plot csv using "t_s":"dV_mps" @lin, "" using "t_s":"dV_mps_nonlinear" @non }
 } else {
-  if (v == v) { plot csv using "t_s":"dV_mps" @lin, v @ss title sprintf("linear X_ss: %.4g m/s", v) } else { plot csv using "t_s":"dV_mps" @lin }
+  if (v == v) { plot csv using "t_s":"dV_mps" @lin, v @ss title sprintf(L_Vss, v) } else { plot csv using "t_s":"dV_mps" @lin }
 }
 set ylabel "ΔH [m]"
 v = exists("Hss") ? Hss : NaN
 c = "dH_m"
 @key
 if (nonlinear) {
-  if (v == v) { plot csv using "t_s":"dH_m" @lin, "" using "t_s":"dH_m_nonlinear" @non, v @ss title sprintf("linear X_ss: %.5g m", v) } \
+  if (v == v) { plot csv using "t_s":"dH_m" @lin, "" using "t_s":"dH_m_nonlinear" @non, v @ss title sprintf(L_Hss, v) } \
   else { plot csv using "t_s":"dH_m" @lin, "" using "t_s":"dH_m_nonlinear" @non }
 } else {
-  if (v == v) { plot csv using "t_s":"dH_m" @lin, v @ss title sprintf("linear X_ss: %.5g m", v) } else { plot csv using "t_s":"dH_m" @lin }
+  if (v == v) { plot csv using "t_s":"dH_m" @lin, v @ss title sprintf(L_Hss, v) } else { plot csv using "t_s":"dH_m" @lin }
 }
 set xlabel "t [s]"
 set ylabel "γ [deg]"
@@ -59,10 +64,10 @@ v = exists("Gss") ? Gss : NaN
 c = "gamma_deg"
 @key
 if (nonlinear) {
-  if (v == v) { plot csv using "t_s":"gamma_deg" @lin, "" using "t_s":"gamma_deg_nonlinear" @non, v @ss title sprintf("linear X_ss: %.4g deg", v) } \
+  if (v == v) { plot csv using "t_s":"gamma_deg" @lin, "" using "t_s":"gamma_deg_nonlinear" @non, v @ss title sprintf(L_Gss, v) } \
   else { plot csv using "t_s":"gamma_deg" @lin, "" using "t_s":"gamma_deg_nonlinear" @non }
 } else {
-  if (v == v) { plot csv using "t_s":"gamma_deg" @lin, v @ss title sprintf("linear X_ss: %.4g deg", v) } else { plot csv using "t_s":"gamma_deg" @lin }
+  if (v == v) { plot csv using "t_s":"gamma_deg" @lin, v @ss title sprintf(L_Gss, v) } else { plot csv using "t_s":"gamma_deg" @lin }
 }
 unset multiplot
 unset output

@@ -2,7 +2,7 @@
 if (!exists("fmt")) fmt = "svg"
 if (!exists("xcol")) xcol = "speed_mps"
 if (!exists("xlabel")) xlabel = xcol
-if (!exists("xwhat")) xwhat = xcol
+if (!exists("xwhat")) xwhat = "against " . xcol
 if (!exists("xcat")) xcat = 0
 if (!exists("ng")) ng = 1
 if (!exists("titles")) titles = ""
@@ -26,5 +26,6 @@ set offsets (xcat ? 0.5 : 0), (xcat ? 0.5 : 0), graph 0.06, graph 0.06
 # A key outside on the right, as wide as its longest entry (keychars characters, about 7 px each).
 if (!exists("keychars")) keychars = 16
 if (titles ne "") { set key outside right top box width 1; rm = 1 - (keychars * 7.2 + 70) / W } else { unset key }
-# The figure's title: the case (name), what is plotted, and the note on a second line.
-figtitle(what) = (name eq "" ? "" : name . ": ") . what . " against " . xwhat . (note eq "" ? "" : "\n(" . note . ")")
+# The figure's title: the case (name), what is plotted against what (xwhat, "against the speed"), and
+# the note on a second line.
+figtitle(what) = (name eq "" ? "" : name . ": ") . what . " " . xwhat . (note eq "" ? "" : "\n(" . note . ")")

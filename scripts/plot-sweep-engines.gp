@@ -10,12 +10,12 @@ load dir . "plot-sweep-common.gp"
 load dir . "plot-terminal.gp"
 set output out . "." . fmt
 
-set multiplot layout 2,1 title figtitle("the phugoid a ± ib")
-set ylabel "damping a [1/s]"
+set multiplot layout 2,1 title figtitle(tr("the phugoid a ± ib"))
+set ylabel tr("damping a [1/s]")
 set xlabel ""
 plot for [i = 1:ng] data index (i - 1) using (X(0)):(column("a")) @xt with @style linewidth 2 linecolor i title T(i)
 set xlabel xlabel
-set ylabel "period T = 2π/b [s]"
+set ylabel tr("period T = 2π/b [s]")
 plot for [i = 1:ng] data index (i - 1) using (X(0)):(column("period_s")) @xt with @style linewidth 2 linecolor i title T(i)
 unset multiplot
 unset output

@@ -15,17 +15,17 @@ rm = 0.97
 load dir . "plot-terminal.gp"
 set output out . "." . fmt
 
-set title figtitle("the phugoid period and its approximations")
+set title figtitle(tr("the phugoid period and its approximations"))
 set xlabel xlabel
-set ylabel "period [s]"
+set ylabel tr("period [s]")
 # Legend: the curve's own entry, or the kind of curve alone when there is a single one.
 K(i, what) = T(i) eq "" ? what : what . ", " . T(i)
 nl = lanchester_each ? ng : 1
 plot for [i = 1:ng] data index (i - 1) using (X(0)):(column("period_s")) @xt \
-       with @style linewidth 2.5 linecolor i title K(i, "exact 2π/b"), \
+       with @style linewidth 2.5 linecolor i title K(i, tr("exact 2π/b")), \
      for [i = 1:ng] data index (i - 1) using (X(0)):(column("period_approx_s")) @xt \
        with lines linewidth 1.5 dashtype 2 linecolor i title K(i, "2π/√(g(2g/V²−ρ_H))"), \
      for [i = 1:nl] data index (i - 1) using (X(0)):(column("period_lanchester_s")) @xt \
        with lines linewidth 1.5 dashtype 3 linecolor rgb "black" \
-       title (lanchester_each ? K(i, "Lanchester π√2 V/g") : "Lanchester π√2 V/g" . (ng > 1 ? " (the same for every curve)" : ""))
+       title (lanchester_each ? K(i, "Lanchester π√2 V/g") : "Lanchester π√2 V/g" . (ng > 1 ? tr(" (the same for every curve)") : ""))
 unset output

@@ -16,7 +16,7 @@ load dir . "plot-sweep-common.gp"
 load dir . "plot-terminal.gp"
 set output out . "." . fmt
 
-set title figtitle("the aperiodic root s1")
+set title figtitle(tr("the aperiodic root s1"))
 set xlabel xlabel
 set ylabel "s1 [1/s]"
 plot for [i = 1:ng] data index (i - 1) using (X(0)):(column("s1")) @xt with @style linewidth 2 linecolor i title T(i)

@@ -11,6 +11,11 @@ if (fmt eq "svg") {
 } else {
   print sprintf("unknown fmt '%s' (svg, png or pdf)", fmt); exit status 2
 } } }
+# tr(s): the label s in the language `lang` (plots.sh --lang: en, or pt with the phugoid catalog
+# under `localedir`), by GNU gettext; C.UTF-8 because a pt_BR locale need not be generated.
+if (!exists("lang")) lang = "en"
+if (!exists("localedir")) localedir = ""
+tr(s) = lang eq "pt" ? system(sprintf("LC_ALL=C.UTF-8 LANGUAGE=pt_BR TEXTDOMAINDIR='%s' gettext -d phugoid -- \"%s\"", localedir, s)) : s
 # Fixed left and right margins, so that the panels of a multiplot share their time or speed axis.
 if (!exists("lm")) lm = 0.09
 if (!exists("rm")) rm = 0.97

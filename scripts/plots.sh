@@ -3,12 +3,13 @@
 #   the free response of each case (speed and γ, height, the two modes; linear and nonlinear),
 #   the responses to a thrust step and an angle-of-attack step (linear and nonlinear),
 #   and the parameter studies of the notes' §10.4 from phugoid sweep.
-# usage: scripts/plots.sh [--phugoid PATH] [--out DIR] [--formats svg,png,pdf] [--readme]
-#        scripts/plots.sh [--out DIR] [--formats ...] --sweep CSV [--sweep CSV ...]
+# usage: scripts/plots.sh [--phugoid PATH] [--out DIR] [--formats svg,png,pdf] [--lang en|pt] [--readme]
+#        scripts/plots.sh [--out DIR] [--formats ...] [--lang en|pt] --sweep CSV [--sweep CSV ...]
 #   defaults: build/phugoid, build/plots, all three formats; --readme also copies the README's
 #   figures (SVG) to scripts/figures/. --sweep plots only the given `phugoid sweep --format csv`
 #   files, whatever keys they vary: <out>/<file>-s1, -a-T and -period, one curve per value of the
-#   varied keys other than the x axis (the numeric key with the most values).
+#   varied keys other than the x axis (the numeric key with the most values). --lang pt labels the
+#   figures in Brazilian Portuguese (default: as phugoid --lang, from LANGUAGE, LC_ALL, LC_MESSAGES, LANG).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 phugoid=build/phugoid
@@ -16,6 +17,7 @@ out=build/plots
 readme=0
 formats="svg,png,pdf"
 sweeps=()
+lang=""
 while [ $# -gt 0 ]; do
   case $1 in
     --phugoid) phugoid=$2; shift 2 ;;
@@ -23,10 +25,37 @@ while [ $# -gt 0 ]; do
     --formats) formats=$2; shift 2 ;;
     --readme) readme=1; shift ;;
     --sweep) sweeps+=("$2"); shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    --lang) lang=$2; shift 2 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "plots.sh: unknown argument $1 (try --help)" >&2; exit 2 ;;
   esac
 done
+# The labels' language, chosen as phugoid chooses it; Portuguese from the phugoid catalog by the gettext
+# command (gettext-base), found beside the binary, installed (share/locale) or in $PHUGOID_LOCALEDIR.
+if [ -z "$lang" ]; then
+  lang=en
+  for v in "${LANGUAGE:-}" "${LC_ALL:-}" "${LC_MESSAGES:-}" "${LANG:-}"; do
+    [ -n "$v" ] && { [[ $v == pt* ]] && lang=pt; break; }
+  done
+fi
+case $lang in
+  en) ;;
+  pt|pt_BR) lang=pt ;;
+  *) echo "plots.sh: unknown language $lang (en or pt)" >&2; exit 2 ;;
+esac
+localedir=""
+if [ "$lang" = pt ]; then
+  for d in "${PHUGOID_LOCALEDIR:-}" "$(dirname "$phugoid")/locale" "$(dirname "$phugoid")/../share/locale" ../locale; do
+    [ -n "$d" ] && [ -s "$d/pt_BR/LC_MESSAGES/phugoid.mo" ] && { localedir=$(cd "$d" && pwd); break; }
+  done
+  command -v gettext >/dev/null || localedir=""
+  [ -n "$localedir" ] ||
+    { echo "plots.sh: warning: no Portuguese catalog phugoid.mo (or no gettext command): labels in English" >&2; lang=en; }
+fi
+# t TEXT: TEXT in the labels' language.
+t() {
+  if [ "$lang" = pt ]; then LC_ALL=C.UTF-8 LANGUAGE=pt_BR TEXTDOMAINDIR=$localedir gettext -d phugoid -- "$1"; else printf '%s' "$1"; fi
+}
 command -v gnuplot >/dev/null || { echo "plots.sh: gnuplot is not installed (scripts/install-deps.sh installs gnuplot-nox)" >&2; exit 1; }
 for f in ${formats//,/ }; do
   case $f in
@@ -46,7 +75,7 @@ trap 'rm -rf "$data"' EXIT
 # gp SCRIPT VARIABLES: runs a plotting script once per format. VARIABLES is gnuplot code (-e).
 gp() {
   local f
-  for f in ${formats//,/ }; do gnuplot -e "fmt='$f'; $2" "scripts/$1"; done
+  for f in ${formats//,/ }; do gnuplot -e "fmt='$f'; lang='$lang'; localedir=$(gq "$localedir"); $2" "scripts/$1"; done
 }
 # A text as a gnuplot single-quoted string ('' is a quote inside one).
 gq() { printf "'%s'" "${1//\'/\'\'}"; }
@@ -158,7 +187,7 @@ label_of() {
     condition.mach) echo "M = $v" ;;
     condition.isa_offset) echo "ISA $( [[ $v == -* ]] && echo "$v" || echo "+$v") K" ;;
     condition.gravity) echo "g = $v m/s²" ;;
-    condition.atmosphere|aircraft.engine) [[ $v =~ ^[a-z_]+$ ]] && echo "${v//_/ }" || echo "$v" ;;
+    condition.atmosphere|aircraft.engine) [[ $v =~ ^[a-z_]+$ ]] && preset_name "$v" || echo "$v" ;;
     aircraft.mass) echo "m = $v kg" ;;
     aircraft.wing_area) echo "S = $v m²" ;;
     aircraft.CD0) echo "C_D0 = $v" ;;
@@ -173,39 +202,53 @@ label_of() {
     *) echo "${k##*.} = $v" ;;
   esac
 }
-axis_of() {  # axis_of KEY: "label|what"
+# against SYMBOL: "against SYMBOL" in the labels' language.
+against() { printf "$(t 'against %s')" "$1"; }
+axis_of() {  # axis_of KEY: "label|against what"
   case $1 in
-    condition.altitude) echo "altitude H [m]|the altitude" ;;
-    condition.speed) echo "speed Vₑ [m/s]|the speed" ;;
-    condition.mach) echo "Mach number M|the Mach number" ;;
-    condition.isa_offset) echo "ISA temperature offset ΔT [K]|the ISA offset" ;;
-    condition.gravity) echo "g [m/s²]|g" ;;
-    condition.atmosphere) echo "atmosphere|the atmosphere" ;;
-    aircraft.engine) echo "engine|the engine" ;;
-    aircraft.mass) echo "mass m [kg]|the mass" ;;
-    aircraft.wing_area) echo "wing area S [m²]|the wing area" ;;
-    aircraft.CD0) echo "C_D0|C_D0" ;;
-    aircraft.CL0) echo "C_L0|C_L0" ;;
-    aircraft.CL_alpha) echo "C_Lα [1/rad]|C_Lα" ;;
-    aircraft.k) echo "induced-drag factor k|k" ;;
-    aircraft.thrust_angle) echo "thrust angle α_F [rad]|α_F" ;;
-    aircraft.alpha_max) echo "α_max [rad]|α_max" ;;
-    aircraft.engine.n_V) echo "n_V|n_V" ;;
-    aircraft.engine.n_rho) echo "n_ρ|n_ρ" ;;
-    speed_mps) echo "speed Vₑ [m/s]|the speed" ;;
-    altitude_m) echo "altitude H [m]|the altitude" ;;
-    mach) echo "Mach number M|the Mach number" ;;
-    *) echo "$1|$1" ;;
+    condition.altitude|altitude_m) echo "$(t 'altitude H [m]')|$(t 'against the altitude')" ;;
+    condition.speed|speed_mps) echo "$(t 'speed Vₑ [m/s]')|$(t 'against the speed')" ;;
+    condition.mach|mach) echo "$(t 'Mach number M')|$(t 'against the Mach number')" ;;
+    condition.isa_offset) echo "$(t 'ISA temperature offset ΔT [K]')|$(t 'against the ISA offset')" ;;
+    condition.gravity) echo "g [m/s²]|$(against g)" ;;
+    condition.atmosphere) echo "$(t 'atmosphere')|$(t 'against the atmosphere')" ;;
+    aircraft.engine) echo "$(t 'engine')|$(t 'against the engine')" ;;
+    aircraft.mass) echo "$(t 'mass m [kg]')|$(t 'against the mass')" ;;
+    aircraft.wing_area) echo "$(t 'wing area S [m²]')|$(t 'against the wing area')" ;;
+    aircraft.CD0) echo "C_D0|$(against C_D0)" ;;
+    aircraft.CL0) echo "C_L0|$(against C_L0)" ;;
+    aircraft.CL_alpha) echo "C_Lα [1/rad]|$(against C_Lα)" ;;
+    aircraft.k) echo "$(t 'induced-drag factor k')|$(against k)" ;;
+    aircraft.thrust_angle) echo "$(t 'thrust angle α_F [rad]')|$(against α_F)" ;;
+    aircraft.alpha_max) echo "α_max [rad]|$(against α_max)" ;;
+    aircraft.engine.n_V) echo "n_V|$(against n_V)" ;;
+    aircraft.engine.n_rho) echo "n_ρ|$(against n_ρ)" ;;
+    *) echo "$1|$(against "$1")" ;;
   esac
+}
+preset_name() {  # preset_name NAME: an engine or atmosphere preset in words
+  case $1 in
+    rocket) t 'rocket' ;;
+    ramjet) t 'ramjet' ;;
+    supersonic_jet) t 'supersonic jet' ;;
+    subsonic_jet) t 'subsonic jet' ;;
+    turbofan) t 'turbofan' ;;
+    turboprop) t 'turboprop' ;;
+    piston) t 'piston' ;;
+    isa) echo "ISA" ;;
+    constant_density) t 'constant density' ;;
+    *) echo "${1//_/ }" ;;
+  esac
+  echo
 }
 engine_of() {  # engine_of N_V N_RHO: the preset's name, or the exponents
   case "$1 $2" in
-    "0 0") echo "rocket" ;;
-    "2 1") echo "ramjet" ;;
-    "1 1") echo "supersonic jet" ;;
-    "0 1") echo "subsonic jet" ;;
-    "-0.5 1") echo "turbofan" ;;
-    "-1 1") echo "turboprop or piston" ;;
+    "0 0") preset_name rocket ;;
+    "2 1") preset_name ramjet ;;
+    "1 1") preset_name supersonic_jet ;;
+    "0 1") preset_name subsonic_jet ;;
+    "-0.5 1") preset_name turbofan ;;
+    "-1 1") t 'turboprop or piston'; echo ;;
     *) echo "n_V = $1, n_ρ = $2" ;;
   esac
 }
@@ -296,7 +339,7 @@ sweep_figure() {
   [ "$ng" -ge 1 ] || { echo "plots.sh: $csv has no rows: no $kind figure" >&2; return 0; }
   local axis xlabel xwhat note=""
   axis=$(axis_of "$x"); xlabel=${axis%%|*}; xwhat=${axis#*|}
-  [ "$failed" -gt 0 ] && note="$failed of $rows points have no trim (status in the CSV) and are left out"
+  [ "$failed" -gt 0 ] && note=$(printf "$(t '%s of %s points have no trim (status in the CSV) and are left out')" "$failed" "$rows")
   local script=plot-sweep-s1.gp
   [ "$kind" = engines ] && script=plot-sweep-engines.gp
   [ "$kind" = period ] && script=plot-sweep-period.gp
@@ -321,7 +364,7 @@ for case in mirage-iii mirage-iii-12km mirage-iii-constant-density; do
   "$phugoid" response "configs/$case.yaml" --nonlinear --format csv --output "$data/$case.csv"
   name=$(heading response "configs/$case.yaml")
   note=""
-  [ "$case" = mirage-iii ] && note=" (the notes' Figure 1)"
+  [ "$case" = mirage-iii ] && note=" $(t "(the notes' Figure 1)")"
   gp plot-response.gp "csv=$(gq "$data/$case.csv"); out=$(gq "$out/$case-response"); name=$(gq "$name"); note=$(gq "$note")"
 done
 # The Airbus is given as a matrix: linear only, its three initial conditions (a), (b), (c).
@@ -346,7 +389,7 @@ step_plot() {  # step_plot NAME ARGS...
   [ -n "$v" ] && ss="$ss Vss=($v)*($ve);"
   [ -n "$h" ] && ss="$ss Hss=$h;"
   [ -n "$g" ] && ss="$ss Gss=($g)*180/pi;"
-  title="$(heading step configs/mirage-iii.yaml "$@")"$'\n'"step response (dotted: the linear new equilibrium X_ss = −A⁻¹BU)"
+  title="$(heading step configs/mirage-iii.yaml "$@")"$'\n'"$(t 'step response (dotted: the linear new equilibrium X_ss = −A⁻¹BU)')"
   gp plot-step.gp "csv=$(gq "$data/$name.csv"); out=$(gq "$out/$name"); name=$(gq "$title");$ss"
 }
 step_plot mirage-iii-step-thrust --dthrust 0.1

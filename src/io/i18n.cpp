@@ -53,27 +53,32 @@ std::optional<std::string> catalog_directory() {
 }
 
 LanguageScope::LanguageScope(Language language) : previous_(current) {
-    if (const char* l = std::getenv("LANGUAGE")) previous_LANGUAGE_ = l;
     current = Language::en;
     if (language == Language::en) return;
     const std::optional<std::string> dir = catalog_directory();
-    // glibc ignores LANGUAGE when LC_MESSAGES is "C", and pt_BR.UTF-8 may not be generated: C.UTF-8 is
-    // built in. LC_NUMERIC is never touched, so numbers keep their '.'.
-    if (!dir || (std::setlocale(LC_MESSAGES, "C.UTF-8") == nullptr && std::setlocale(LC_MESSAGES, "pt_BR.UTF-8") == nullptr)) {
+    if (!dir) {
         has_catalog_ = false;
         return;
     }
+    // glibc ignores LANGUAGE when LC_MESSAGES is "C", and pt_BR.UTF-8 may not be generated: C.UTF-8 is
+    // built in. LC_NUMERIC is never touched, so numbers keep their '.'.
+    if (const char* m = std::setlocale(LC_MESSAGES, nullptr)) previous_messages_ = m;
+    if (std::setlocale(LC_MESSAGES, "C.UTF-8") == nullptr) std::setlocale(LC_MESSAGES, "pt_BR.UTF-8");
+    if (const char* l = std::getenv("LANGUAGE")) previous_LANGUAGE_ = l;
+    setenv("LANGUAGE", "pt_BR", 1);
+    changed_ = true;
     bindtextdomain(domain, dir->c_str());
     bind_textdomain_codeset(domain, "UTF-8");  // the report is UTF-8 whatever LC_CTYPE says
-    setenv("LANGUAGE", "pt_BR", 1);
     has_catalog_ = *dgettext(domain, "") != '\0';  // the catalog's header entry: it was found and read
     if (has_catalog_) current = Language::pt;
 }
 
 LanguageScope::~LanguageScope() {
     current = previous_;
+    if (!changed_) return;
     if (previous_LANGUAGE_) setenv("LANGUAGE", previous_LANGUAGE_->c_str(), 1);
     else unsetenv("LANGUAGE");
+    if (previous_messages_) std::setlocale(LC_MESSAGES, previous_messages_->c_str());
 }
 
 Language current_language() { return current; }

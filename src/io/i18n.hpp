@@ -25,7 +25,8 @@ Language language_from_environment();
 std::optional<std::string> catalog_directory();
 
 // Selects `language` for tr() for the scope's lifetime, then restores the previous one. Portuguese
-// needs the catalog: without one the scope stays English and `has_catalog()` is false.
+// needs the catalog: without one the scope stays English and `has_catalog()` is false. Portuguese
+// sets LANGUAGE=pt_BR and LC_MESSAGES=C.UTF-8 for the scope (the process's: one scope at a time).
 class LanguageScope {
 public:
     explicit LanguageScope(Language language);
@@ -37,7 +38,8 @@ public:
 
 private:
     Language previous_;
-    std::optional<std::string> previous_LANGUAGE_;
+    bool changed_ = false;  // LANGUAGE and LC_MESSAGES, to be put back
+    std::optional<std::string> previous_LANGUAGE_, previous_messages_;
     bool has_catalog_ = true;
 };
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The Portuguese catalog and the binary's choice of language, as a user meets them:
-#   the msgids of src/i18n/pt_BR.po and phugoid.pot are exactly the strings the sources mark with tr()
-#   (xgettext), every one translated; LANG=pt_BR.UTF-8 (no pt_BR locale need be generated), LANG=C and
+#   the msgids of src/i18n/pt_BR.po and phugoid.pot are exactly the strings the sources and the plotting
+#   scripts mark for translation (src/i18n/extract.sh), every one translated; LANG=pt_BR.UTF-8 (no pt_BR locale need be generated), LANG=C and
 #   no LANG at all choose the language as documented; the CSV and JSON are the same bytes in each.
 # usage: tests/cli/i18n.sh PHUGOID (from the source tree)
 set -euo pipefail
@@ -10,7 +10,7 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
-xgettext --language=C++ -k -ktr --from-code=UTF-8 --no-location -o "$dir/sources.pot" src/io/*.cpp src/cli/*.cpp
+bash src/i18n/extract.sh "$dir/sources.pot"
 msgcmp src/i18n/pt_BR.po "$dir/sources.pot" || fail "a string marked tr() in the sources has no translation in pt_BR.po"
 msgcmp --use-untranslated "$dir/sources.pot" src/i18n/pt_BR.po || fail "pt_BR.po has a msgid the sources no longer use"
 msgcmp --use-untranslated src/i18n/phugoid.pot "$dir/sources.pot" &&

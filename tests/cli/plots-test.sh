@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # scripts.Plots: scripts/plots.sh draws every figure of the shipped configs in SVG, PNG and PDF, and
 # the figures of sweeps over other keys (three altitudes, the speed alone, engines against Mach with
-# --columns), each without a gnuplot error or warning, one curve per value of the other varied key.
+# --columns), each without a gnuplot error or warning, one curve per value of the other varied key;
+# with --lang pt (or LANG=pt_BR.UTF-8) the titles, axes and legends are in Portuguese.
 # usage: tests/cli/plots-test.sh PHUGOID (from the source tree); exit 77 (skipped) without gnuplot.
 set -euo pipefail
 phugoid=$1
@@ -53,4 +54,14 @@ n=$(grep -c ">H = [0-9]* m<" "$dir/sweeps/altitudes-s1.svg")
 [ "$n" -eq 3 ] || fail "altitudes-s1.svg has $n altitude legend entries, not 3"
 grep -q ">turbofan<" "$dir/sweeps/no-altitude-a-T.svg" || fail "no turbofan curve"
 grep -q "against the altitude" "$dir/sweeps/only-altitude-s1.svg" || fail "only-altitude-s1.svg is not against the altitude"
-echo "all figures complete, no gnuplot messages"
+
+# Portuguese labels from the phugoid catalog, with --lang pt or a pt_BR locale that need not exist.
+plots --phugoid "$phugoid" --out "$dir/pt" --formats svg --lang pt
+grep -q "resposta livre: altitude (Figura 1 das notas)" "$dir/pt/mirage-iii-response-height.svg" || fail "no Portuguese title"
+grep -q ">não linear<" "$dir/pt/mirage-iii-response-height.svg" || fail "no Portuguese legend"
+grep -q ">velocidade Vₑ \[m/s\]<" "$dir/pt/sweep-engines.svg" || fail "no Portuguese axis label"
+grep -q ">jato puro subsônico<" "$dir/pt/sweep-engines.svg" || fail "no Portuguese engine name"
+grep -q "Figure 1\|>nonlinear<\|against" "$dir"/pt/*.svg && fail "English words left in a Portuguese figure"
+LANG=pt_BR.UTF-8 plots --phugoid "$phugoid" --out "$dir/pt-env" --formats svg --sweep "$dir/only-altitude.csv"
+grep -q "a raiz aperiódica s1 em função da altitude" "$dir/pt-env/only-altitude-s1.svg" || fail "LANG=pt_BR.UTF-8: not Portuguese"
+echo "all figures complete, no gnuplot messages, in English and in Portuguese"
