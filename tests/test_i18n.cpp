@@ -2,6 +2,7 @@
 // numbers, the CSV and the JSON are the same bytes in English and in Portuguese.
 #include <charconv>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -100,7 +101,8 @@ TEST(Portuguese, AnalyzeReportUsesTheNotesWordsAndTheSameNumbers) {
         EXPECT_NE(pt.out.find(words), std::string::npos) << words << "\n" << pt.out;
     EXPECT_EQ(pt.out.find("Roots"), std::string::npos) << pt.out;
     // The notes' Mirage III: T = 2π/0.07465 = 84.16 s, the same number in both languages.
-    EXPECT_NE(pt.out.find("período T = 2π/b                                                   84.1642  s"), std::string::npos)
+    EXPECT_NE(pt.out.find("período T = 2π/b                                                   84.1642  s"),
+              std::string::npos)
         << pt.out;
     EXPECT_NE(en.out.find("84.1642"), std::string::npos);
     const std::vector<double> en_numbers = numbers(en.out), pt_numbers = numbers(pt.out);
@@ -137,7 +139,7 @@ TEST(Portuguese, LangPtBrInTheEnvironmentAndLangEnOverridesIt) {
 }
 
 TEST(Portuguese, LanguageVariableWorksWithACLocale) {
-    const Environment language(("pt_BR"), nullptr, nullptr, "C");
+    const Environment language("pt_BR", nullptr, nullptr, "C");
     EXPECT_NE(table({"analyze", config("mirage-iii.yaml")}).out.find("Raízes (estáveis)"), std::string::npos);
 }
 
@@ -162,13 +164,29 @@ TEST(Portuguese, FullModelAndStabilityAxisReports) {
     const Environment clean(nullptr, nullptr, nullptr, "C");
     const Result full = table({"analyze", config("navion.yaml"), "--lang", "pt"});
     ASSERT_EQ(full.code, 0) << full.err;
-    for (const char* words : {"Equilíbrio do modelo completo", "profundor δ_e", "margem estática", "Modos", "período curto",
-                              "fugoide", "modelo do CG (notas)", "Nível 1", "Modelo linear completo"})
+    for (const char* words : {"Equilíbrio do modelo completo", "profundor δ_e", "margem estática", "Modos",
+                              "período curto", "fugoide", "modelo do CG (notas)", "Nível 1", "Modelo linear completo"})
         EXPECT_NE(full.out.find(words), std::string::npos) << words << "\n" << full.out;
     const Result etkin = table({"analyze", config("boeing-747-etkin.yaml"), "--lang", "pt"});
-    for (const char* words : {"Derivadas dimensionais", "Modelo em eixos de estabilidade", "Equação característica  s⁴"})
+    for (const char* words :
+         {"Derivadas dimensionais", "Modelo em eixos de estabilidade", "Equação característica  s⁴"})
         EXPECT_NE(etkin.out.find(words), std::string::npos) << words << "\n" << etkin.out;
     EXPECT_EQ(numbers(full.out), numbers(table({"analyze", config("navion.yaml")}).out));
+}
+
+TEST(Portuguese, PhugoidLocaledirNamesTheCatalogsDirectory) {
+    namespace fs = std::filesystem;
+    const std::optional<std::string> build = phugoid::io::catalog_directory();  // the build tree's, in a test
+    ASSERT_TRUE(build);
+    const fs::path dir = fs::temp_directory_path() / "phugoid-test-localedir";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "pt_BR" / "LC_MESSAGES");
+    setenv("PHUGOID_LOCALEDIR", dir.c_str(), 1);
+    EXPECT_EQ(phugoid::io::catalog_directory(), build);  // no catalog there: the next place is tried
+    fs::copy_file(fs::path(*build) / "pt_BR" / "LC_MESSAGES" / "phugoid.mo", dir / "pt_BR" / "LC_MESSAGES" / "phugoid.mo");
+    EXPECT_EQ(phugoid::io::catalog_directory(), dir.string());
+    unsetenv("PHUGOID_LOCALEDIR");
+    fs::remove_all(dir);
 }
 
 // Accented labels pad by code points: the numbers of a section end in one column, as in English.

@@ -108,7 +108,8 @@ int run(const std::vector<std::string>& args, Streams s) {
         ->type_name("LANG")
         ->check(CLI::Validator(
             [](const std::string& v) {
-                return io::parse_language(v) ? std::string() : fmt::format("unknown language {} (en or pt)", io::in_quotes(v));
+                return io::parse_language(v) ? std::string()
+                                             : fmt::format("unknown language {} (en or pt)", io::in_quotes(v));
             },
             "", "language"));
     app.fallthrough();  // --strict and --lang may also follow the command

@@ -36,7 +36,8 @@ Language language_from(const char* language, const char* lc_all, const char* lc_
 }
 
 Language language_from_environment() {
-    return language_from(std::getenv("LANGUAGE"), std::getenv("LC_ALL"), std::getenv("LC_MESSAGES"), std::getenv("LANG"));
+    return language_from(std::getenv("LANGUAGE"), std::getenv("LC_ALL"), std::getenv("LC_MESSAGES"),
+                         std::getenv("LANG"));
 }
 
 std::optional<std::string> catalog_directory() {

@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include <fmt/format.h>
+
 namespace phugoid::io {
 
 enum class Language { en, pt };
@@ -47,5 +49,11 @@ Language current_language();
 
 // The translation of `msgid` in the current language; `msgid` itself in English.
 const char* tr(const char* msgid);
+
+// A translated fmt format string, formatted: trf("Roots ({})", tr("stable")).
+template <typename... Args>
+std::string trf(const char* format, const Args&... args) {
+    return fmt::vformat(tr(format), fmt::make_format_args(args...));
+}
 
 }  // namespace phugoid::io

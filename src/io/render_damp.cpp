@@ -33,7 +33,8 @@ std::string damp_text(const Analysis& an) {
             {},
             {}};
     const bool osc = an.roots.kind == RootsKind::oscillatory;
-    const char* labels[] = {tr("s1 (aperiodic)"), osc ? tr("a + ib (phugoid)") : "s2", osc ? tr("a − ib (phugoid)") : "s3"};
+    const char* labels[] = {tr("s1 (aperiodic)"), osc ? tr("a + ib (phugoid)") : "s2",
+                            osc ? tr("a − ib (phugoid)") : "s3"};
     const std::vector<RootDamping> roots = damp(an.roots);
     for (std::size_t i = 0; i < roots.size(); ++i) {
         const RootDamping& d = roots[i];

@@ -47,21 +47,26 @@ Row mode_row(std::string label, const Mode& m) {
 }
 
 Table modes_table(const FullModes& modes) {
-    Table t{tr("Modes"), {"", tr("roots [1/s]"), "ω_n [rad/s]", "ζ", "T [s]", "t_half [s]", "t_double [s]", tr("cycles to half")},
-            {}, {}};
+    Table t{tr("Modes"),
+            {"", tr("roots [1/s]"), "ω_n [rad/s]", "ζ", "T [s]", "t_half [s]", "t_double [s]", tr("cycles to half")},
+            {},
+            {}};
     t.rows.push_back(mode_row(tr("short period"), modes.short_period));
     t.rows.push_back(mode_row(tr("phugoid"), modes.phugoid));
     if (modes.height) {
         const HeightMode& h = *modes.height;
-        t.rows.push_back({std::string(tr("height")), number(h.eigenvalue), Cell(), Cell(), Cell(), cell(h.time_to_half_s),
-                          cell(h.time_to_double_s), Cell()});
+        t.rows.push_back({std::string(tr("height")), number(h.eigenvalue), Cell(), Cell(), Cell(),
+                          cell(h.time_to_half_s), cell(h.time_to_double_s), Cell()});
     }
-    t.note = "  " + fmt::format(fmt::runtime(tr("mode separation ω_sp/ω_ph = {}")), number(modes.mode_separation));
+    t.note = "  " + trf("mode separation ω_sp/ω_ph = {}", number(modes.mode_separation));
     if (modes.phugoid.kind == ModeKind::real || modes.short_period.kind == ModeKind::real)
-        t.note += std::string("\n  ") + tr("a real pair: ω_n and ζ (|ζ| ≥ 1) from s1 s2 when it is > 0; t_half, t_double of its slower root");
-    if (modes.height && modes.height->neutral) t.note += std::string("\n  ") + tr("height root s = 0: altitude is neutrally stable (ρ_H = 0)");
+        t.note += std::string("\n  ") +
+                  tr("a real pair: ω_n and ζ (|ζ| ≥ 1) from s1 s2 when it is > 0; t_half, t_double of its slower root");
+    if (modes.height && modes.height->neutral)
+        t.note += std::string("\n  ") + tr("height root s = 0: altitude is neutrally stable (ρ_H = 0)");
     if (!modes.conventional)
-        t.note += std::string("\n  ") + tr("the modes are not well separated: \"short period\" and \"phugoid\" are names by convention only");
+        t.note += std::string("\n  ") +
+                  tr("the modes are not well separated: \"short period\" and \"phugoid\" are names by convention only");
     return t;
 }
 
@@ -98,7 +103,10 @@ Row comparison_cells(std::string label, const ComparisonRow& r, bool full) {
 }
 
 Table comparison_header(std::string title) {
-    return {std::move(title), {tr("model"), "wn", "zeta", "T [s]", "s1", tr("err wn"), tr("err zeta"), tr("err T")}, {}, {}};
+    return {std::move(title),
+            {tr("model"), "wn", "zeta", "T [s]", "s1", tr("err wn"), tr("err zeta"), tr("err T")},
+            {},
+            {}};
 }
 
 std::string level_reason(const PhugoidFlyingQualities& fq, const Mode& m) {
@@ -123,7 +131,8 @@ std::string trim_extras_text(const FullAnalysis& f) {
     Table t{tr("Full-model trim"), {}, {}, {}};
     const FullTrim& trim = f.trim;
     if (trim.delta_e_rad)
-        t.rows.push_back(quantity(tr("elevator δ_e"), *trim.delta_e_rad * constants::rad_deg, "deg", "−(C_m0 + C_mα α_e)/C_mδ"));
+        t.rows.push_back(
+            quantity(tr("elevator δ_e"), *trim.delta_e_rad * constants::rad_deg, "deg", "−(C_m0 + C_mα α_e)/C_mδ"));
     else
         t.rows.push_back({std::string(tr("elevator δ_e")), std::string("—"), std::string("deg"),
                           std::string(tr("no Cm_delta: the moment is taken as trimmed"))});
@@ -157,8 +166,9 @@ std::string full_matrices_text(const FullModel& m) {
     line(tr("Γ (γ row)"), {m.Gamma_V, m.Gamma_H, 0.0, m.Gamma_alpha, m.Gamma_q, m.Gamma_delta, m.Gamma_F});
     line(tr("Alpha (α row)"), {m.Alpha_V, m.Alpha_H, 0.0, m.Alpha_alpha, m.Alpha_q, m.Alpha_delta, m.Alpha_F});
     line(tr("M (q row)"), {m.M_V, m.M_H, 0.0, m.M_alpha, m.M_q, m.M_delta, m.M_F});
-    e.note = tr("  units: U, Γ, Alpha rows 1/s per V̂, rad, δ_e and F̂, 1/(m s) per H, 1 per q; M row 1/s² per V̂, rad, "
-                "δ_e and F̂, 1/(m s²) per H, 1/s per q");
+    e.note =
+        tr("  units: U, Γ, Alpha rows 1/s per V̂, rad, δ_e and F̂, 1/(m s) per H, 1 per q; M row 1/s² per V̂, rad, "
+           "δ_e and F̂, 1/(m s²) per H, 1/s per q");
     return out + section(e);
 }
 
@@ -173,7 +183,7 @@ std::string full_text(const FullAnalysis& f) {
     std::string out = trim_extras_text(f);
     if (!f.ok()) {
         Table t{tr("Full longitudinal model"), {}, {}, {}};
-        t.note = "  " + fmt::format(fmt::runtime(tr("NOT COMPUTED: {}")), f.linearization.message);
+        t.note = "  " + trf("NOT COMPUTED: {}", f.linearization.message);
         return out + section(t);
     }
     const FullModel& m = *f.linearization.model;
@@ -187,11 +197,11 @@ std::string full_text(const FullAnalysis& f) {
     c.rows.push_back(comparison_cells(tr("CG model (notes)"), r.cg, false));
     c.rows.push_back(comparison_cells("Lanchester", r.lanchester, false));
     c.rows.push_back(comparison_cells("Phillips (2000, eq. 38)", r.phillips, false));
-    c.note = "  " + fmt::format(fmt::runtime(tr("MIL-F-8785C 3.2.1.2 phugoid: {}; CG model: {}")),
-                         level_reason(f.flying_qualities, f.modes.phugoid), level_text(f.cg_flying_qualities.level));
+    c.note = "  " + trf("MIL-F-8785C 3.2.1.2 phugoid: {}; CG model: {}",
+                        level_reason(f.flying_qualities, f.modes.phugoid), level_text(f.cg_flying_qualities.level));
     if (f.quasi_static)
-        c.note += "\n  " + fmt::format(fmt::runtime(tr("quasi-static: D_qs = {}, Δα_qs = {} ΔV/V_e + {} ΔH [rad]")), number(f.quasi_static->D_qs),
-                              number(f.quasi_static->k_V), number(f.quasi_static->k_H_per_m));
+        c.note += "\n  " + trf("quasi-static: D_qs = {}, Δα_qs = {} ΔV/V_e + {} ΔH [rad]", number(f.quasi_static->D_qs),
+                               number(f.quasi_static->k_V), number(f.quasi_static->k_H_per_m));
     c.note += fmt::format("\n  Phillips: R_s = {}, R_D = {}, R_P = {}", number(f.phillips.R_s), number(f.phillips.R_D),
                           number(f.phillips.R_P));
     return out + section(c);
@@ -200,7 +210,7 @@ std::string full_text(const FullAnalysis& f) {
 std::string etkin_text(const EtkinAnalysis& e) {
     if (!e.ok()) {
         Table t{tr("Stability-axis model (Etkin & Reid)"), {}, {}, {}};
-        t.note = "  " + fmt::format(fmt::runtime(tr("NOT COMPUTED: {}")), e.message);
+        t.note = "  " + trf("NOT COMPUTED: {}", e.message);
         return section(t);
     }
     const EtkinDimensional& d = e.dimensional;
@@ -219,7 +229,10 @@ std::string etkin_text(const EtkinAnalysis& e) {
     dt.rows.push_back(quantity("M_ẇ", d.M_wdot, "kg m"));
     std::string out = section(dt);
 
-    Table t{tr("Stability-axis model  dx/dt = A x,  x = (Δu, Δw, q, Δθ)"), {"", "Δu [m/s]", "Δw [m/s]", "q [rad/s]", "Δθ [rad]"}, {}, {}};
+    Table t{tr("Stability-axis model  dx/dt = A x,  x = (Δu, Δw, q, Δθ)"),
+            {"", "Δu [m/s]", "Δw [m/s]", "q [rad/s]", "Δθ [rad]"},
+            {},
+            {}};
     const char* rows[4] = {"dΔu/dt [m/s²]", "dΔw/dt [m/s²]", "dq/dt [rad/s²]", "dΔθ/dt [rad/s]"};
     for (int i = 0; i < 4; ++i) {
         Row row{std::string(rows[i])};
@@ -233,13 +246,14 @@ std::string etkin_text(const EtkinAnalysis& e) {
     for (std::size_t i = 0; i < 4; ++i) ce.rows.push_back(quantity(fmt::format("c{}", i + 1), e.characteristic[i], units[i]));
     out += section(ce) + section(modes_table(e.modes));
 
-    Table c = comparison_header(tr("How good is the phugoid approximation? (relative errors against the 4-state model)"));
+    Table c =
+        comparison_header(tr("How good is the phugoid approximation? (relative errors against the 4-state model)"));
     c.rows.push_back(comparison_cells(tr("stability-axis model (4 states)"), e.comparison.full, true));
     c.rows.push_back(comparison_cells(tr("quasi-static"), e.comparison.quasi_static, false));
     c.rows.push_back(comparison_cells(tr("quasi-static, 1st order"), e.comparison.quasi_static_1, false));
     c.rows.push_back(comparison_cells("Lanchester", e.comparison.lanchester, false));
     c.rows.push_back(comparison_cells("Phillips (2000, eq. 38)", e.comparison.phillips, false));
-    c.note = "  " + fmt::format(fmt::runtime(tr("MIL-F-8785C 3.2.1.2 phugoid: {}")), level_reason(e.flying_qualities, e.modes.phugoid));
+    c.note = "  " + trf("MIL-F-8785C 3.2.1.2 phugoid: {}", level_reason(e.flying_qualities, e.modes.phugoid));
     c.note += fmt::format("\n  Phillips: R_s = {}, R_D = {}, R_P = {}", number(e.phillips.R_s), number(e.phillips.R_D),
                           number(e.phillips.R_P));
     out += to_text(c, digits);

@@ -28,7 +28,7 @@ std::string number(double x) { return format_significant(x, digits); }
 std::string section(Table t) { return to_text(t, digits) + '\n'; }
 
 std::string header_text(const Case& c, const Analysis& an) {
-    std::string out = fmt::format(fmt::runtime(tr("phugoid analysis: {}")), an.name) + "\n\n";
+    std::string out = trf("phugoid analysis: {}", an.name) + "\n\n";
     if (!c.aircraft) return out;
     const Aircraft& ac = *c.aircraft;
     Table t{tr("Aircraft"), {}, {}, {}};
@@ -52,8 +52,9 @@ std::string atmosphere_text(const Case& c, const Analysis& an) {
     const AtmosphereState& s = *an.atmosphere;
     const Condition& cond = *c.condition;
     std::string model = cond.atmosphere == AtmosphereModel::isa ? "ISA" : tr("ISA values, constant density (ρ_H = 0)");
-    if (cond.isa_offset_K != 0.0) model += fmt::format(fmt::runtime(tr(", ISA{}{} K (pressure altitude)")), cond.isa_offset_K > 0.0 ? "+" : "", number(cond.isa_offset_K));
-    Table t{fmt::format(fmt::runtime(tr("Atmosphere ({})")), model), {}, {}, {}};
+    if (cond.isa_offset_K != 0.0)
+        model += trf(", ISA{}{} K (pressure altitude)", cond.isa_offset_K > 0.0 ? "+" : "", number(cond.isa_offset_K));
+    Table t{trf("Atmosphere ({})", model), {}, {}, {}};
     t.rows.push_back(quantity(tr("altitude H_e"), s.altitude_m, "m", tr("geopotential")));
     t.rows.push_back(quantity(tr("temperature T"), s.temperature_K, "K"));
     t.rows.push_back(quantity(tr("pressure p"), s.pressure_Pa, "Pa"));
@@ -68,9 +69,9 @@ std::string trim_limits_line(const Analysis& an) {
     if (!an.trim_limits) return {};
     const TrimLimits& l = *an.trim_limits;
     const auto speed = [](const std::optional<double>& v) { return v ? number(*v) + " m/s" : std::string(tr("none")); };
-    return "\n  " + fmt::format(fmt::runtime(tr("limits: least speed (at α_max) {}; speed of least thrust (best E' cos(α+α_F)) {}")),
-                              l.alpha_max_rad ? speed(l.min_speed_mps) : std::string(tr("— (no alpha_max)")),
-                              speed(l.best_E_prime_speed_mps));
+    return "\n  " + trf("limits: least speed (at α_max) {}; speed of least thrust (best E' cos(α+α_F)) {}",
+                        l.alpha_max_rad ? speed(l.min_speed_mps) : std::string(tr("— (no alpha_max)")),
+                        speed(l.best_E_prime_speed_mps));
 }
 
 std::string trim_text(const Analysis& an) {
@@ -80,8 +81,9 @@ std::string trim_text(const Analysis& an) {
     t.rows.push_back(quantity("Mach", r.mach, ""));
     t.rows.push_back(quantity(tr("dynamic pressure q"), r.dynamic_pressure_Pa, "Pa"));
     if (r.status != TrimStatus::ok || an.status == AnalysisStatus::overflow) {
-        if (r.status == TrimStatus::alpha_above_max) t.rows.push_back(quantity(tr("angle of attack α_e"), r.alpha_rad * rad_to_deg, "deg"));
-        t.note = "  " + fmt::format(fmt::runtime(tr("NO TRIM: {}")), failure_message(an)) + trim_limits_line(an);
+        if (r.status == TrimStatus::alpha_above_max)
+            t.rows.push_back(quantity(tr("angle of attack α_e"), r.alpha_rad * rad_to_deg, "deg"));
+        t.note = "  " + trf("NO TRIM: {}", failure_message(an)) + trim_limits_line(an);
         return section(t);
     }
     t.rows.push_back(quantity(tr("angle of attack α_e"), r.alpha_rad * rad_to_deg, "deg"));
@@ -90,7 +92,8 @@ std::string trim_text(const Analysis& an) {
     t.rows.push_back(quantity("C_Dα = 2k C_L C_Lα", r.CD_alpha_per_rad, "1/rad"));
     t.rows.push_back(quantity(tr("thrust F_e"), r.thrust_N, "N"));
     t.rows.push_back(quantity("E' = C_L/C_D + tan(α_e+α_F)", r.E_prime, ""));
-    t.note = "  " + fmt::format(fmt::runtime(tr("solver: {} iterations, relative residual {}")), r.iterations, format_significant(r.residual, 2)) +
+    t.note = "  " +
+             trf("solver: {} iterations, relative residual {}", r.iterations, format_significant(r.residual, 2)) +
              trim_limits_line(an);
     return section(t);
 }
@@ -136,7 +139,7 @@ std::string roots_text(const Analysis& an) {
     const char* stability = m.stability == Stability::stable     ? tr("stable")
                              : m.stability == Stability::neutral ? tr("neutral")
                                                                  : tr("UNSTABLE");
-    Table t{fmt::format(fmt::runtime(tr("Roots ({})")), stability), {}, {}, {}};
+    Table t{trf("Roots ({})", stability), {}, {}, {}};
     t.rows.push_back(quantity(tr("aperiodic root s1"), r.s1, "1/s"));
     if (r.kind == RootsKind::oscillatory) {
         t.rows.push_back({std::string(tr("phugoid pair a ± ib")), fmt::format("{} ± {}i", number(r.a), number(r.b)),
@@ -150,21 +153,29 @@ std::string roots_text(const Analysis& an) {
         } else if (m.time_to_double_s) {
             t.rows.push_back(quantity(tr("phugoid time to DOUBLE amplitude"), m.time_to_double_s, "s"));
         } else {
-            t.rows.push_back({std::string(tr("phugoid amplitude")), std::string(tr("constant (a = 0)")), std::string(), std::string()});
+            t.rows.push_back({std::string(tr("phugoid amplitude")), std::string(tr("constant (a = 0)")), std::string(),
+                              std::string()});
         }
     } else {
         t.rows.push_back({std::string(tr("other roots s2, s3")), fmt::format("{}, {}", number(r.s2), number(r.s3)),
                           std::string("1/s"), std::string(tr("three real roots: no oscillation"))});
     }
-    if (m.time_to_half_aperiodic_s) t.rows.push_back(quantity(tr("aperiodic time to half"), m.time_to_half_aperiodic_s, "s"));
-    else if (m.time_to_double_aperiodic_s) t.rows.push_back(quantity(tr("aperiodic time to DOUBLE"), m.time_to_double_aperiodic_s, "s"));
-    else t.rows.push_back({std::string(tr("aperiodic mode")), std::string(tr("neutral (s1 = 0)")), std::string(), std::string()});
+    if (m.time_to_half_aperiodic_s)
+        t.rows.push_back(quantity(tr("aperiodic time to half"), m.time_to_half_aperiodic_s, "s"));
+    else if (m.time_to_double_aperiodic_s)
+        t.rows.push_back(quantity(tr("aperiodic time to DOUBLE"), m.time_to_double_aperiodic_s, "s"));
+    else
+        t.rows.push_back(
+            {std::string(tr("aperiodic mode")), std::string(tr("neutral (s1 = 0)")), std::string(), std::string()});
     return section(ce) + section(t);
 }
 
 std::string approximations_text(const Analysis& an) {
     const Approximations& ap = an.approximations;
-    Table t{tr("Approximations (notes §10.4) against the exact values"), {"", tr("approximation"), tr("exact"), tr("rel. error")}, {}, {}};
+    Table t{tr("Approximations (notes §10.4) against the exact values"),
+            {"", tr("approximation"), tr("exact"), tr("rel. error")},
+            {},
+            {}};
     auto row = [&](std::string label, const Estimate& e) {
         Cell err;
         if (e.rel_error) {
@@ -188,7 +199,8 @@ std::string approximations_text(const Analysis& an) {
 std::string shapes_text(const Analysis& an) {
     const AperiodicShape& a = an.shapes.aperiodic;
     Table t{tr("Mode shapes (eigenvector ratios; V is ΔV/V_e, H in m, γ in rad; independent of the initial condition)"),
-            {"", tr("aperiodic (A ratios)"), tr("phugoid (K ratios)"), tr("phugoid phase"), tr("sine form [deg]"), tr("cosine form [deg]")},
+            {"", tr("aperiodic (A ratios)"), tr("phugoid (K ratios)"), tr("phugoid phase"), tr("sine form [deg]"),
+             tr("cosine form [deg]")},
             {},
             {}};
     const std::optional<PhugoidShape>& p = an.shapes.phugoid;
@@ -201,8 +213,9 @@ std::string shapes_text(const Analysis& an) {
     row("H/V", a.H_over_V, pick(&PhugoidShape::H_over_V), "ψ_H − ψ_V", pick(&PhugoidShape::phase_H_minus_V_deg));
     row("H/γ", a.H_over_gamma, pick(&PhugoidShape::H_over_gamma), "ψ_H − ψ_γ", pick(&PhugoidShape::phase_H_minus_gamma_deg));
     row("V/γ", a.V_over_gamma, pick(&PhugoidShape::V_over_gamma), "ψ_γ − ψ_V", pick(&PhugoidShape::phase_gamma_minus_V_deg));
-    t.note = tr("  sine form: x = K e^{at} sin(bt + ψ), in (−180°, 180°]; cosine form, the notes': x = K e^{at} cos(bt − ψ),\n"
-                "  a difference the negative of the sine form's, in [0°, 360°)");
+    t.note = tr(
+        "  sine form: x = K e^{at} sin(bt + ψ), in (−180°, 180°]; cosine form, the notes': x = K e^{at} cos(bt − ψ),\n"
+        "  a difference the negative of the sine form's, in [0°, 360°)");
     return section(t);
 }
 
@@ -212,9 +225,11 @@ std::string responses_text(const Analysis& an) {
     const bool osc = an.roots.kind == RootsKind::oscillatory;
     for (std::size_t i = 0; i < an.responses.size(); ++i) {
         const FreeResponse& fr = an.responses[i];
-        Table t{fmt::format(fmt::runtime(tr("Free response {}: ΔV = {} m/s (ΔV/V_e = {}), ΔH = {} m, γ = {} deg")), i + 1, number(fr.x0(0) * V),
-                            number(fr.x0(0)), number(fr.x0(1)), number(fr.x0(2) * rad_to_deg)),
-                {}, {}, {}};
+        Table t{trf("Free response {}: ΔV = {} m/s (ΔV/V_e = {}), ΔH = {} m, γ = {} deg", i + 1, number(fr.x0(0) * V),
+                    number(fr.x0(0)), number(fr.x0(1)), number(fr.x0(2) * rad_to_deg)),
+                {},
+                {},
+                {}};
         if (!fr.variables) {
             t.note = tr("  repeated roots: the response is not a sum of distinct exponentials");
             out += section(t);
@@ -238,10 +253,10 @@ std::string responses_text(const Analysis& an) {
             else t.rows.push_back({std::string(l.label), v.A * l.factor, s(v.A2), s(v.A3)});
         }
         if (fr.ill_conditioned)
-            t.note += "\n  " + fmt::format(fmt::runtime(tr("WARNING: the roots nearly coincide (relative separation {}): "
-                                                       "these coefficients are large, cancel and are only as good as the "
-                                                       "roots; time histories use e^(At) x0")),
-                                             format_significant(fr.root_separation, 2));
+            t.note += "\n  " + trf("WARNING: the roots nearly coincide (relative separation {}): "
+                                   "these coefficients are large, cancel and are only as good as the "
+                                   "roots; time histories use e^(At) x0",
+                                   format_significant(fr.root_separation, 2));
         out += section(t);
     }
     return out;
