@@ -6,13 +6,17 @@ _phugoid() {
     prev=${COMP_WORDS[COMP_CWORD - 1]}
     cmd=""
     for ((i = 1; i < COMP_CWORD; i++)); do
-        case ${COMP_WORDS[i]} in -*) ;; *) cmd=${COMP_WORDS[i]}; break ;; esac
+        case ${COMP_WORDS[i]} in --lang) ((i++)) ;; -*) ;; *) cmd=${COMP_WORDS[i]}; break ;; esac
     done
     local bin=${COMP_WORDS[0]}
+    if [[ $prev == --lang ]]; then
+        mapfile -t COMPREPLY < <(compgen -W "en pt" -- "$cur")
+        return
+    fi
     if [[ -z $cmd ]]; then
         local commands
         commands=$("$bin" --help 2>/dev/null | awk '/^Subcommands:/ {on = 1; next} on && /^  [a-z]/ {print $1}')
-        mapfile -t COMPREPLY < <(compgen -W "$commands --help --version" -- "$cur")
+        mapfile -t COMPREPLY < <(compgen -W "$commands --help --version --strict --lang" -- "$cur")
         return
     fi
     case $prev in
