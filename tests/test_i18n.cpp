@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -66,6 +67,35 @@ std::vector<double> numbers(const std::string& text) {
 std::size_t width(std::string_view s) {
     std::size_t n = 0;
     for (char c : s) n += (static_cast<unsigned char>(c) & 0xC0U) != 0x80U;
+    return n;
+}
+
+// The entries of a PO file (msgid, msgstr), without the header; C escapes undone.
+std::vector<std::pair<std::string, std::string>> po_entries(const std::string& path) {
+    std::ifstream in(path);
+    std::vector<std::pair<std::string, std::string>> out;
+    std::string* field = nullptr;
+    const auto text = [](const std::string& quoted) {
+        std::string t;
+        for (std::size_t i = quoted.find('"') + 1; i + 1 < quoted.size(); ++i) {
+            if (quoted[i] == '\\' && i + 2 < quoted.size()) t += quoted[++i] == 'n' ? '\n' : quoted[i];
+            else t += quoted[i];
+        }
+        return t;
+    };
+    for (std::string line; std::getline(in, line);) {
+        if (line.starts_with("msgid ")) field = &out.emplace_back().first;
+        else if (line.starts_with("msgstr ")) field = &out.back().second;
+        else if (!line.starts_with("\"")) field = nullptr;
+        if (field) *field += text(line);
+    }
+    if (!out.empty() && out.front().first.empty()) out.erase(out.begin());
+    return out;
+}
+
+std::size_t count(std::string_view s, std::string_view what) {
+    std::size_t n = 0;
+    for (std::size_t i = s.find(what); i != std::string_view::npos; i = s.find(what, i + what.size())) ++n;
     return n;
 }
 
@@ -187,6 +217,23 @@ TEST(Portuguese, PhugoidLocaledirNamesTheCatalogsDirectory) {
     EXPECT_EQ(phugoid::io::catalog_directory(), dir.string());
     unsetenv("PHUGOID_LOCALEDIR");
     fs::remove_all(dir);
+}
+
+// A translation keeps the fmt placeholders, the printf conversions, the line breaks and the indent of
+// its English (the report's layout), and the compiled catalog gives it back through tr().
+TEST(Portuguese, EveryTranslationKeepsPlaceholdersAndLayout) {
+    const auto entries = po_entries(std::string(PHUGOID_SOURCE_DIR) + "/src/i18n/pt_BR.po");
+    ASSERT_GT(entries.size(), 150u);
+    const Environment clean(nullptr, nullptr, nullptr, "C");
+    const phugoid::io::LanguageScope portuguese(Language::pt);
+    ASSERT_TRUE(portuguese.has_catalog());
+    for (const auto& [en, pt] : entries) {
+        EXPECT_FALSE(pt.empty()) << en;
+        for (const char* mark : {"{}", "%s", "%.4g", "%.5g", "\n"})
+            EXPECT_EQ(count(pt, mark), count(en, mark)) << mark << " in " << en << "\n" << pt;
+        EXPECT_EQ(pt.find_first_not_of(' '), en.find_first_not_of(' ')) << en << "\n" << pt;
+        EXPECT_EQ(std::string(phugoid::io::tr(en.c_str())), pt);
+    }
 }
 
 // Accented labels pad by code points: the numbers of a section end in one column, as in English.
