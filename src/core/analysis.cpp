@@ -23,7 +23,7 @@ Eigen::Vector3d perturbation_state(const Perturbation& p, double speed_mps) {
 
 void analyze_summary(const Case& c, Analysis& an) { analyze_summary(c, an, nullptr); }
 
-void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosphere) {
+void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosphere, FullParts full_parts) {
     // Every member is assigned or reset, once (a sweep calls this a million times).
     an.name = c.name;
     an.status = AnalysisStatus::ok;
@@ -89,7 +89,7 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
         return;
     }
     if (!an.full) an.full.emplace();
-    full_analysis(ac, *ac.pitch, cond, *an.atmosphere, *an.trim, *an.full);
+    full_analysis(ac, *ac.pitch, cond, *an.atmosphere, *an.trim, *an.full, full_parts);
 }
 
 std::string_view failure_message(const Analysis& an) {

@@ -70,7 +70,9 @@ Analysis analyze(const Case& c);
 // Overwrites `out` in place, so that a sweep reuses one Analysis per thread without allocating.
 void analyze_summary(const Case& c, Analysis& out);
 // The same with `atmosphere` = atmosphere_at(*c.condition) already computed (a sweep keeps it while
-// only the speed or the aircraft varies); null computes it.
-void analyze_summary(const Case& c, Analysis& out, const AtmosphereState* atmosphere);
+// only the speed or the aircraft varies); null computes it. `full_parts`: what of the full model a
+// sweep's columns read (the rest of `out.full` is left empty; the values computed do not change).
+void analyze_summary(const Case& c, Analysis& out, const AtmosphereState* atmosphere,
+                     FullParts full_parts = full_part_all);
 
 }  // namespace phugoid

@@ -7,7 +7,7 @@
 namespace phugoid {
 
 void full_analysis(const Aircraft& ac, const PitchData& p, const Condition& cond, const AtmosphereState& atm,
-                   const TrimResult& tr, FullAnalysis& out) {
+                   const TrimResult& tr, FullAnalysis& out, FullParts parts) {
     out.trim = full_trim(ac, p, cond, atm, tr);
     out.linearization = full_linearize(ac, p, cond, atm, tr);
     if (!out.ok()) return;
@@ -25,27 +25,44 @@ void full_analysis(const Aircraft& ac, const PitchData& p, const Condition& cond
         return;
     }
     out.modes = classify_modes(out.eigenvalues);
-    out.quasi_static = quasi_static(f, p);
-    out.quasi_static_1 = quasi_static_1(f);
-    out.cg_linear = linearize(ac, atm, tr, cond.gravity_mps2);
-    out.cg = cubic_phugoid(out.cg_linear);
-    out.lanchester = lanchester(tr.speed_mps, cond.gravity_mps2, tr.CL, tr.CD);
-    out.phillips = phillips(ac, p, atm, tr, cond.gravity_mps2);
+    if (parts & full_part_comparison) parts |= full_part_all;
+    if (parts & full_part_cg_flying_qualities) parts |= full_part_cg;
+    const auto asked = [parts](FullPart part) { return (parts & part) != 0; };
+    out.quasi_static = asked(full_part_quasi_static) ? quasi_static(f, p) : std::nullopt;
+    out.quasi_static_1 = asked(full_part_quasi_static_1) ? quasi_static_1(f) : std::nullopt;
+    if (asked(full_part_cg)) {
+        out.cg_linear = linearize(ac, atm, tr, cond.gravity_mps2);
+        out.cg = cubic_phugoid(out.cg_linear);
+    } else {
+        out.cg_linear = {};
+        out.cg = {};
+    }
+    out.lanchester = asked(full_part_lanchester) ? lanchester(tr.speed_mps, cond.gravity_mps2, tr.CL, tr.CD) : Lanchester{};
+    out.phillips = asked(full_part_phillips) ? phillips(ac, p, atm, tr, cond.gravity_mps2) : Phillips{};
 
     FullComparison& cmp = out.comparison;
-    const std::optional<double> s_h = out.modes.height ? std::optional(out.modes.height->eigenvalue) : std::nullopt;
-    cmp.full = comparison_row(out.modes.phugoid, s_h);
-    cmp.quasi_static = out.quasi_static ? comparison_row(out.quasi_static->model.phugoid, out.quasi_static->model.height.eigenvalue)
-                                        : ComparisonRow{};
-    cmp.quasi_static_1 = out.quasi_static_1 ? comparison_row(out.quasi_static_1->phugoid, out.quasi_static_1->height.eigenvalue)
-                                            : ComparisonRow{};
-    cmp.cg = comparison_row(out.cg.phugoid, out.cg.height.eigenvalue);
-    cmp.lanchester = comparison_row(out.lanchester);
-    cmp.phillips = comparison_row(out.phillips);
-    for (ComparisonRow* row : {&cmp.quasi_static, &cmp.quasi_static_1, &cmp.cg, &cmp.lanchester, &cmp.phillips})
-        compare_with(*row, cmp.full);
-    out.flying_qualities = phugoid_flying_qualities(out.modes.phugoid);
-    out.cg_flying_qualities = phugoid_flying_qualities(out.cg.phugoid);
+    if (asked(full_part_comparison)) {
+        const std::optional<double> s_h =
+            out.modes.height ? std::optional(out.modes.height->eigenvalue) : std::nullopt;
+        cmp.full = comparison_row(out.modes.phugoid, s_h);
+        cmp.quasi_static = out.quasi_static
+                               ? comparison_row(out.quasi_static->model.phugoid, out.quasi_static->model.height.eigenvalue)
+                               : ComparisonRow{};
+        cmp.quasi_static_1 = out.quasi_static_1
+                                 ? comparison_row(out.quasi_static_1->phugoid, out.quasi_static_1->height.eigenvalue)
+                                 : ComparisonRow{};
+        cmp.cg = comparison_row(out.cg.phugoid, out.cg.height.eigenvalue);
+        cmp.lanchester = comparison_row(out.lanchester);
+        cmp.phillips = comparison_row(out.phillips);
+        for (ComparisonRow* row : {&cmp.quasi_static, &cmp.quasi_static_1, &cmp.cg, &cmp.lanchester, &cmp.phillips})
+            compare_with(*row, cmp.full);
+    } else {
+        cmp = {};
+    }
+    out.flying_qualities =
+        asked(full_part_flying_qualities) ? phugoid_flying_qualities(out.modes.phugoid) : PhugoidFlyingQualities{};
+    out.cg_flying_qualities =
+        asked(full_part_cg_flying_qualities) ? phugoid_flying_qualities(out.cg.phugoid) : PhugoidFlyingQualities{};
 }
 
 FullAnalysis full_analysis(const Aircraft& ac, const PitchData& p, const Condition& cond, const AtmosphereState& atm,

@@ -166,16 +166,17 @@ Quintic characteristic(const FullModel& f) {
     Matrix5d A = f.A();
     A.row(fs_H) *= h;
     A.col(fs_H) /= h;
-    // Faddeev-LeVerrier: M_k = A M_{k-1} + c_{k-1} I, c_k = -tr(A M_k)/k.
+    // Faddeev-LeVerrier: M_1 = I, M_k = A M_{k-1} + c_{k-1} I, c_k = -tr(A M_k)/k; each A M_k is
+    // formed once and reused for M_{k+1} (three 5x5 products).
     Quintic q;
-    Matrix5d Mk = Matrix5d::Identity();
-    double ck = 1.0;
-    for (int k = 1; k <= 4; ++k) {
-        if (k > 1) Mk = A * Mk + ck * Matrix5d::Identity();
-        const Matrix5d AM = A * Mk;
-        ck = -AM.trace() / k;
-        q.c[static_cast<std::size_t>(k - 1)] = ck;
-    }
+    const Matrix5d I = Matrix5d::Identity();
+    q.c[0] = -A.trace();
+    Matrix5d AM = A * (A + q.c[0] * I);
+    q.c[1] = -AM.trace() / 2.0;
+    AM = A * (AM + q.c[1] * I);
+    q.c[2] = -AM.trace() / 3.0;
+    AM = A * (AM + q.c[2] * I);
+    q.c[3] = -AM.trace() / 4.0;
     const bool H_column_vanishes = f.U_H == 0.0 && f.Gamma_H == 0.0 && f.Alpha_H == 0.0 && f.M_H == 0.0;
     if (H_column_vanishes) {
         q.c[4] = 0.0;

@@ -183,37 +183,37 @@ constexpr auto registry = std::to_array<Column>({
          const Mode* m = quasi_static_phugoid(a);
          return m != nullptr && put(v, m->period_s);
      },
-     nullptr, true},
+     nullptr, true, full_part_quasi_static},
     {"damping_ratio_qs", "1", "full model: phugoid damping ratio of the quasi-static reduction",
      [](const Analysis& a, double& v) {
          const Mode* m = quasi_static_phugoid(a);
          return m != nullptr && put(v, m->damping_ratio);
      },
-     nullptr, true},
+     nullptr, true, full_part_quasi_static},
     {"period_error_cg", "1", "full model: the CG model's period error (T_cg - T_full)/T_full",
      [](const Analysis& a, double& v) {
          const ComparisonRow* r = cg_row(a);
          return r != nullptr && put(v, r->rel_error_period);
      },
-     nullptr, true},
+     nullptr, true, full_part_comparison},
     {"damping_ratio_error_cg", "1", "full model: the CG model's damping-ratio error (zeta_cg - zeta_full)/zeta_full",
      [](const Analysis& a, double& v) {
          const ComparisonRow* r = cg_row(a);
          return r != nullptr && put(v, r->rel_error_damping_ratio);
      },
-     nullptr, true},
+     nullptr, true, full_part_comparison},
     {"phugoid_level", "", "full model: MIL-F-8785C 3.2.1.2 phugoid level (1, 2, 3 or below level 3)", nullptr,
      [](const Analysis& a, std::string&) -> std::string_view {
          if (a.full && a.full->ok()) return level_name(a.full->flying_qualities.level);
          if (a.etkin && a.etkin->ok()) return level_name(a.etkin->flying_qualities.level);
          return {};
      },
-     true},
+     true, full_part_flying_qualities},
     {"phugoid_level_cg", "", "full model: MIL-F-8785C 3.2.1.2 level of the CG model's phugoid", nullptr,
      [](const Analysis& a, std::string&) -> std::string_view {
          return a.full && a.full->ok() ? level_name(a.full->cg_flying_qualities.level) : std::string_view();
      },
-     true},
+     true, full_part_cg_flying_qualities},
 });
 
 // The columns before the first full-model column.

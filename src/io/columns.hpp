@@ -24,6 +24,9 @@ struct Column {
     // Written only for a case with pitch data or stability derivatives (Analysis::full_model_case),
     // after status: a CG-only case keeps its columns.
     bool full_model = false;
+    // A full-model column: the parts of the full analysis its reader needs beyond the modes (a
+    // sweep computes only those of its columns).
+    FullParts full_parts = full_part_none;
 
     std::optional<double> value(const Analysis& analysis) const {
         double x = 0.0;

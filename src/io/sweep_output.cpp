@@ -73,6 +73,13 @@ SweepFormatter::SweepFormatter(std::vector<SweepColumn> columns, SweepFormatOpti
     }
 }
 
+FullParts SweepFormatter::full_parts() const {
+    FullParts parts = full_part_none;
+    for (const SweepColumn& c : columns_)
+        if (c.column != nullptr) parts |= c.column->full_parts;
+    return parts;
+}
+
 char* SweepFormatter::number(char* p, double x) const {
     return significant_ != nullptr ? significant_(p, x, decimal_mark_) : write_shortest(p, x, decimal_mark_);
 }

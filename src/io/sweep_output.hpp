@@ -88,6 +88,8 @@ public:
     // Ends a block of rows: a table aligns and writes it (with its header and a blank line
     // between blocks: `first` tells whether it is the first); CSV and JSON rows are already out.
     void end_block(TextBuffer& out, bool first);
+    // The parts of the full analysis the columns read (analyze_summary's full_parts).
+    FullParts full_parts() const;
 
 private:
     // The CSV or JSON form of a text column's value, escaped once per distinct value.

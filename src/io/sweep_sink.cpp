@@ -111,6 +111,7 @@ std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, cons
                          std::pair<std::size_t, std::size_t> points, const SweepFormatter& formatter,
                          std::size_t threads, SweepSink& sink, Progress& progress) {
     std::atomic<std::size_t> failures{0};
+    const FullParts full_parts = formatter.full_parts();
     // Each thread has its own copy of the case, the formatter and an atmosphere cache.
     auto make_worker = [&] {
         return [&, point = base, rows = formatter, analysis = Analysis{}, atmospheres = AtmosphereCache{},
@@ -120,7 +121,7 @@ std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, cons
             grid.indices(chunk.begin, indices);
             for (std::size_t p = chunk.begin; p < chunk.end; ++p) {
                 for (std::size_t a = 0; a < axes.size(); ++a) axes[a].set(point, indices[a]);
-                analyze_summary(point, analysis, atmospheres.at(point));
+                analyze_summary(point, analysis, atmospheres.at(point), full_parts);
                 if (analysis.status != AnalysisStatus::ok) ++failed;
                 rows.row(text, analysis, indices);
                 grid.next(indices);

@@ -1,6 +1,7 @@
 // Google Benchmark of one full-model point (issue 10): trim, the 5x5 A, the quintic and its roots,
 // the mode classification, the three reduced phugoids (quasi-static, first order, CG model),
-// Lanchester and Phillips; and each root method alone. The budget is 2 us per point on one core.
+// Lanchester and Phillips; the same with the modes only (a sweep's usual columns); and each root
+// method alone. The budget is 2 us per point on one core.
 // Build with -DPHUGOID_BUILD_BENCHMARKS=ON; run on a quiet machine.
 #include <benchmark/benchmark.h>
 
@@ -62,6 +63,22 @@ void FullModelPoint(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(FullModelPoint);
+
+// The same computing only what the modes' columns read (a sweep of s1_full, the phugoid's and
+// the short period's omega_n, zeta and period): no reductions, comparison or levels.
+void FullModelPointModesOnly(benchmark::State& state) {
+    const Fc2 c;
+    const AtmosphereState atm = atmosphere_at(c.condition);
+    FullAnalysis out;
+    std::size_t i = 0;
+    for (auto _ : state) {
+        const TrimResult tr = trim(c.aircraft, atm, speed_at(i++), c.condition.gravity_mps2);
+        full_analysis(c.aircraft, c.pitch, c.condition, atm, tr, out, full_part_none);
+        benchmark::DoNotOptimize(out.modes.phugoid.damping_ratio);
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(FullModelPointModesOnly);
 
 // The same with the atmosphere computed at every point (a sweep over altitude).
 void FullModelPointWithAtmosphere(benchmark::State& state) {
