@@ -28,20 +28,29 @@ void full_analysis(const Aircraft& ac, const PitchData& p, const Condition& cond
     if (parts & full_part_comparison) parts |= full_part_all;
     if (parts & full_part_cg_flying_qualities) parts |= full_part_cg;
     const auto asked = [parts](FullPart part) { return (parts & part) != 0; };
+    // Empties what an earlier call set and this one does not (once: a sweep asks the same each time).
+    const auto stale = [&out, parts](FullPart part) { return (out.parts & part) != 0 && (parts & part) == 0; };
+    if (stale(full_part_cg)) {
+        out.cg_linear = {};
+        out.cg = {};
+    }
+    if (stale(full_part_lanchester)) out.lanchester = {};
+    if (stale(full_part_phillips)) out.phillips = {};
+    if (stale(full_part_comparison)) out.comparison = {};
+    if (stale(full_part_flying_qualities)) out.flying_qualities = {};
+    if (stale(full_part_cg_flying_qualities)) out.cg_flying_qualities = {};
+    out.parts = parts;
+
     out.quasi_static = asked(full_part_quasi_static) ? quasi_static(f, p) : std::nullopt;
     out.quasi_static_1 = asked(full_part_quasi_static_1) ? quasi_static_1(f) : std::nullopt;
     if (asked(full_part_cg)) {
         out.cg_linear = linearize(ac, atm, tr, cond.gravity_mps2);
         out.cg = cubic_phugoid(out.cg_linear);
-    } else {
-        out.cg_linear = {};
-        out.cg = {};
     }
-    out.lanchester = asked(full_part_lanchester) ? lanchester(tr.speed_mps, cond.gravity_mps2, tr.CL, tr.CD) : Lanchester{};
-    out.phillips = asked(full_part_phillips) ? phillips(ac, p, atm, tr, cond.gravity_mps2) : Phillips{};
-
-    FullComparison& cmp = out.comparison;
+    if (asked(full_part_lanchester)) out.lanchester = lanchester(tr.speed_mps, cond.gravity_mps2, tr.CL, tr.CD);
+    if (asked(full_part_phillips)) out.phillips = phillips(ac, p, atm, tr, cond.gravity_mps2);
     if (asked(full_part_comparison)) {
+        FullComparison& cmp = out.comparison;
         const std::optional<double> s_h =
             out.modes.height ? std::optional(out.modes.height->eigenvalue) : std::nullopt;
         cmp.full = comparison_row(out.modes.phugoid, s_h);
@@ -56,13 +65,9 @@ void full_analysis(const Aircraft& ac, const PitchData& p, const Condition& cond
         cmp.phillips = comparison_row(out.phillips);
         for (ComparisonRow* row : {&cmp.quasi_static, &cmp.quasi_static_1, &cmp.cg, &cmp.lanchester, &cmp.phillips})
             compare_with(*row, cmp.full);
-    } else {
-        cmp = {};
     }
-    out.flying_qualities =
-        asked(full_part_flying_qualities) ? phugoid_flying_qualities(out.modes.phugoid) : PhugoidFlyingQualities{};
-    out.cg_flying_qualities =
-        asked(full_part_cg_flying_qualities) ? phugoid_flying_qualities(out.cg.phugoid) : PhugoidFlyingQualities{};
+    if (asked(full_part_flying_qualities)) out.flying_qualities = phugoid_flying_qualities(out.modes.phugoid);
+    if (asked(full_part_cg_flying_qualities)) out.cg_flying_qualities = phugoid_flying_qualities(out.cg.phugoid);
 }
 
 FullAnalysis full_analysis(const Aircraft& ac, const PitchData& p, const Condition& cond, const AtmosphereState& atm,

@@ -17,6 +17,23 @@
 
 namespace phugoid {
 
+// The parts of a FullAnalysis beyond the trim, the linear model, the quintic and the modes (always
+// computed: they decide ok()), as bits to OR together: a sweep asks only for what its columns read.
+// A part not asked for is left empty (nullopt, or default values).
+enum FullPart : unsigned {
+    full_part_none = 0,
+    full_part_quasi_static = 1u << 0,
+    full_part_quasi_static_1 = 1u << 1,
+    full_part_cg = 1u << 2,                // cg_linear and cg
+    full_part_lanchester = 1u << 3,
+    full_part_phillips = 1u << 4,
+    full_part_comparison = 1u << 5,        // all the rows: implies every part above
+    full_part_flying_qualities = 1u << 6,  // of the full model's phugoid
+    full_part_cg_flying_qualities = 1u << 7,
+    full_part_all = (1u << 8) - 1,
+};
+using FullParts = unsigned;
+
 struct FullComparison {
     ComparisonRow full, quasi_static, quasi_static_1, cg, lanchester, phillips;
 };
@@ -35,26 +52,10 @@ struct FullAnalysis {
     Phillips phillips;
     FullComparison comparison;
     PhugoidFlyingQualities flying_qualities, cg_flying_qualities;
+    FullParts parts = full_part_none;  // the parts above that are set (the others are empty)
 
     bool ok() const { return linearization.status == FullModelStatus::ok; }
 };
-
-// The parts of a FullAnalysis beyond the trim, the linear model, the quintic and the modes (always
-// computed: they decide ok()), as bits to OR together: a sweep asks only for what its columns read.
-// A part not asked for is left empty (nullopt, or default values).
-enum FullPart : unsigned {
-    full_part_none = 0,
-    full_part_quasi_static = 1u << 0,
-    full_part_quasi_static_1 = 1u << 1,
-    full_part_cg = 1u << 2,                // cg_linear and cg
-    full_part_lanchester = 1u << 3,
-    full_part_phillips = 1u << 4,
-    full_part_comparison = 1u << 5,        // all the rows: implies every part above
-    full_part_flying_qualities = 1u << 6,  // of the full model's phugoid
-    full_part_cg_flying_qualities = 1u << 7,
-    full_part_all = (1u << 8) - 1,
-};
-using FullParts = unsigned;
 
 // Precondition: trim.status == ok.
 FullAnalysis full_analysis(const Aircraft& aircraft, const PitchData& pitch, const Condition& condition,
