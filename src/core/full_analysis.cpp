@@ -54,9 +54,8 @@ void full_analysis(const Aircraft& ac, const PitchData& p, const Condition& cond
         const std::optional<double> s_h =
             out.modes.height ? std::optional(out.modes.height->eigenvalue) : std::nullopt;
         cmp.full = comparison_row(out.modes.phugoid, s_h);
-        cmp.quasi_static = out.quasi_static
-                               ? comparison_row(out.quasi_static->model.phugoid, out.quasi_static->model.height.eigenvalue)
-                               : ComparisonRow{};
+        const CubicPhugoid* qs = out.quasi_static ? &out.quasi_static->model : nullptr;
+        cmp.quasi_static = qs != nullptr ? comparison_row(qs->phugoid, qs->height.eigenvalue) : ComparisonRow{};
         cmp.quasi_static_1 = out.quasi_static_1
                                  ? comparison_row(out.quasi_static_1->phugoid, out.quasi_static_1->height.eigenvalue)
                                  : ComparisonRow{};
