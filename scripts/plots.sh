@@ -2,7 +2,8 @@
 # Produces every figure for the shipped configs (gnuplot from Debian's gnuplot-nox; SVG, PNG and PDF):
 #   the free response of each case (speed and γ, height, the two modes; linear and nonlinear),
 #   the responses to a thrust step and an angle-of-attack step (linear and nonlinear),
-#   and the parameter studies of the notes' §10.4 from phugoid sweep.
+#   the parameter studies of the notes' §10.4 from phugoid sweep, and the CG model's errors against
+#   the full model over speed (the 747 in approach, from phugoid sweep).
 # usage: scripts/plots.sh [--phugoid PATH] [--out DIR] [--formats svg,png,pdf] [--readme]
 #        scripts/plots.sh [--out DIR] [--formats ...] --sweep CSV [--sweep CSV ...]
 #   defaults: build/phugoid, build/plots, all three formats; --readme also copies the README's
@@ -23,7 +24,7 @@ while [ $# -gt 0 ]; do
     --formats) formats=$2; shift 2 ;;
     --readme) readme=1; shift ;;
     --sweep) sweeps+=("$2"); shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "plots.sh: unknown argument $1 (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -368,11 +369,17 @@ sweep_figure s1 "$data/altitudes.csv" "$out/sweep-s1-vs-speed"
 sweep_figure engines "$data/engines.csv" "$out/sweep-engines"
 sweep_figure period "$data/periods.csv" "$out/sweep-period"
 
+# ---- the full model: the CG model's period and damping-ratio errors against speed (747 in approach) ----
+"$phugoid" sweep configs/boeing-747-approach.yaml --vary condition.speed=85:140:0.5 \
+  --columns speed_mps,period_error_cg,damping_ratio_error_cg --format csv --output "$data/full-errors-747.csv"
+gp plot-full-errors.gp "data=$(gq "$data/full-errors-747.csv"); out=$(gq "$out/full-errors-747"); \
+  name=$(gq "Boeing 747 (CR-2144 FC2 data), sea level, ISA, jet law")"
+
 # ---- the figures the README shows ----
 if [ "$readme" = 1 ]; then
   mkdir -p scripts/figures
   for f in mirage-iii-response-speed-gamma mirage-iii-response-height mirage-iii-response-modes \
-           mirage-iii-step-thrust mirage-iii-step-alpha sweep-s1-vs-speed sweep-engines sweep-period; do
+           mirage-iii-step-thrust mirage-iii-step-alpha sweep-s1-vs-speed sweep-engines sweep-period full-errors-747; do
     cp "$out/$f.svg" scripts/figures/
   done
 fi

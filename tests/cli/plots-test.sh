@@ -12,7 +12,8 @@ fail() { echo "FAIL: $*"; exit 1; }
 # Runs plots.sh with ARGS; fails on a non-zero exit or any message from gnuplot.
 plots() {
   scripts/plots.sh "$@" >"$dir/log" 2>&1 || { cat "$dir/log"; fail "plots.sh $* exited non-zero"; }
-  if grep -Ei "warning|error|line [0-9]+:" "$dir/log"; then fail "gnuplot complained (above)"; fi
+  # (the listing of the figures at the end is not a message: full-errors-747.svg)
+  if grep -Ei "warning|error|line [0-9]+:" "$dir/log" | grep -Ev '\.(svg|png|pdf)$'; then fail "gnuplot complained (above)"; fi
 }
 # A complete figure: an SVG ends with </svg>, a PNG starts with its signature, a PDF ends with %%EOF.
 complete() {
@@ -27,9 +28,10 @@ plots --phugoid "$phugoid" --out "$dir/all"
 for ext in svg png pdf; do
   n=$(find "$dir/all" -name "*.$ext" | wc -l)
   echo "$n $ext figures"
-  [ "$n" -eq 23 ] || fail "expected 23 $ext figures (6 cases x 3, 2 steps, 3 sweeps), got $n"
+  [ "$n" -eq 24 ] || fail "expected 24 $ext figures (6 cases x 3, 2 steps, 3 sweeps, the full model's errors), got $n"
 done
 for f in "$dir"/all/*; do complete "$f"; done
+grep -q "(T_CG − T)/T" "$dir/all/full-errors-747.svg" || fail "full-errors-747.svg has no period-error curve"
 # Titles from the data: only the notes' case is the notes' Figure 1.
 grep -q "Figure 1" "$dir/all/mirage-iii-response-height.svg" || fail "the notes' case lost its Figure 1 title"
 if grep -l "Figure 1" "$dir"/all/*-height.svg | grep -v "/mirage-iii-response-height.svg"; then fail "Figure 1 on another case"; fi
