@@ -6,6 +6,14 @@
 # polar (its U_V needs E' = 16.7, above the polar's maximum), so the CG rows here differ from it.
 # Their C_Lq = -0.7 and C_Lalpha_dot = -3 have unusual signs; they are used as given. The notes'
 # C_Lalpha = 4.982 /rad is their alpha/11.5 deg rounded. Model: the full-model section of docs/model.md.
+#   published (the notes' worked example, CG model from their A matrix): s^3 + 0.58871e-2 s^2
+#             + 0.59606e-2 s + 0.69543e-5 (printed e-6, a misprint); s1 -1.1678e-3, a -2.35963e-3,
+#             b 7.71328e-2 (7.71329e-2 rounded), T = 2 pi/b = 81.459 s; configs/airbus-linear.yaml
+#             reproduces them
+#   computed, this file (CG model): A1 6.35601e-3, A2 5.95955e-3, A3 7.50829e-6; s1 -1.26124e-3,
+#             a -2.54738e-3, b 0.0771144, T 81.4787 s, zeta 0.0330158
+#   computed, this file (full model): phugoid omega_n 0.0735113 rad/s, zeta 0.0238187, T 85.4966 s
+#             (MIL-F-8785C Level 2); short period 1.50832 rad/s, zeta 0.350261; height root -1.26122e-3
 name: Airbus (notes, with pitch data)
 aircraft:
   mass: 120000 kg

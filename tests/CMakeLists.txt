@@ -42,6 +42,7 @@ add_executable(phugoid_tests
   test_full_response.cpp
   test_full_output.cpp
   test_full_parts.cpp
+  test_airbus_configs.cpp
   test_layer_crossing.cpp
   test_mode_shape_phases.cpp
   test_trim_limits.cpp
