@@ -50,34 +50,26 @@ struct Fc2 {
 // Speeds 80..120 m/s, so that no two consecutive points are the same.
 double speed_at(std::size_t i) { return 80.0 + 0.04 * static_cast<double>(i % 1000); }
 
-void FullModelPoint(benchmark::State& state) {
+// Trim and full analysis of `parts` at a new speed per iteration.
+void full_model_points(benchmark::State& state, FullParts parts) {
     const Fc2 c;
     const AtmosphereState atm = atmosphere_at(c.condition);
     FullAnalysis out;
     std::size_t i = 0;
     for (auto _ : state) {
         const TrimResult tr = trim(c.aircraft, atm, speed_at(i++), c.condition.gravity_mps2);
-        full_analysis(c.aircraft, c.pitch, c.condition, atm, tr, out);
+        full_analysis(c.aircraft, c.pitch, c.condition, atm, tr, out, parts);
         benchmark::DoNotOptimize(out.modes.phugoid.damping_ratio);
     }
     state.SetItemsProcessed(state.iterations());
 }
+
+void FullModelPoint(benchmark::State& state) { full_model_points(state, full_part_all); }
 BENCHMARK(FullModelPoint);
 
-// The same computing only what the modes' columns read (a sweep of s1_full, the phugoid's and
-// the short period's omega_n, zeta and period): no reductions, comparison or levels.
-void FullModelPointModesOnly(benchmark::State& state) {
-    const Fc2 c;
-    const AtmosphereState atm = atmosphere_at(c.condition);
-    FullAnalysis out;
-    std::size_t i = 0;
-    for (auto _ : state) {
-        const TrimResult tr = trim(c.aircraft, atm, speed_at(i++), c.condition.gravity_mps2);
-        full_analysis(c.aircraft, c.pitch, c.condition, atm, tr, out, full_part_none);
-        benchmark::DoNotOptimize(out.modes.phugoid.damping_ratio);
-    }
-    state.SetItemsProcessed(state.iterations());
-}
+// Only what the modes' columns read (a sweep of s1_full, the phugoid's and the short period's
+// omega_n, zeta and period): no reductions, comparison or levels.
+void FullModelPointModesOnly(benchmark::State& state) { full_model_points(state, full_part_none); }
 BENCHMARK(FullModelPointModesOnly);
 
 // The same with the atmosphere computed at every point (a sweep over altitude).
