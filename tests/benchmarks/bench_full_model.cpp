@@ -1,6 +1,7 @@
 // Google Benchmark of one full-model point (issue 10): trim, the 5x5 A, the quintic and its roots,
 // the mode classification, the three reduced phugoids (quasi-static, first order, CG model),
-// Lanchester and Phillips; and each root method alone. The budget is 2 us per point on one core.
+// Lanchester and Phillips; the same with the modes only (a sweep's usual columns); and each root
+// method alone. The budget is 2 us per point on one core.
 // Build with -DPHUGOID_BUILD_BENCHMARKS=ON; run on a quiet machine.
 #include <benchmark/benchmark.h>
 
@@ -49,19 +50,27 @@ struct Fc2 {
 // Speeds 80..120 m/s, so that no two consecutive points are the same.
 double speed_at(std::size_t i) { return 80.0 + 0.04 * static_cast<double>(i % 1000); }
 
-void FullModelPoint(benchmark::State& state) {
+// Trim and full analysis of `parts` at a new speed per iteration.
+void full_model_points(benchmark::State& state, FullParts parts) {
     const Fc2 c;
     const AtmosphereState atm = atmosphere_at(c.condition);
     FullAnalysis out;
     std::size_t i = 0;
     for (auto _ : state) {
         const TrimResult tr = trim(c.aircraft, atm, speed_at(i++), c.condition.gravity_mps2);
-        full_analysis(c.aircraft, c.pitch, c.condition, atm, tr, out);
+        full_analysis(c.aircraft, c.pitch, c.condition, atm, tr, out, parts);
         benchmark::DoNotOptimize(out.modes.phugoid.damping_ratio);
     }
     state.SetItemsProcessed(state.iterations());
 }
+
+void FullModelPoint(benchmark::State& state) { full_model_points(state, full_part_all); }
 BENCHMARK(FullModelPoint);
+
+// Only what the modes' columns read (a sweep of s1_full, the phugoid's and the short period's
+// omega_n, zeta and period): no reductions, comparison or levels.
+void FullModelPointModesOnly(benchmark::State& state) { full_model_points(state, full_part_none); }
+BENCHMARK(FullModelPointModesOnly);
 
 // The same with the atmosphere computed at every point (a sweep over altitude).
 void FullModelPointWithAtmosphere(benchmark::State& state) {
