@@ -49,7 +49,8 @@ FullLinearization full_linearize(const Aircraft& ac, const PitchData& p, const C
 
     const double V = tr.speed_mps, g = cond.gravity_mps2;
     const double S = ac.wing_area_m2, m = ac.mass_kg, c = p.chord_m;
-    const double t = std::tan(tr.alpha_rad + ac.thrust_angle_rad);
+    const double theta = tr.alpha_rad + ac.thrust_angle_rad;
+    const double t = theta == tr.theta_rad ? tr.tan_theta : std::tan(theta);  // the trim's, as linearize() uses
     const double n_V = ac.engine.n_V, n_rho = ac.engine.n_rho;
     const double rho_H = atm.rho_H_per_m;
     FullModel f;

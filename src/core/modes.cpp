@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "core/constants.hpp"
 
@@ -173,6 +174,33 @@ double cardano_real_root(const Characteristic& c) {
     return y - shift;
 }
 
+// The real root by Newton's method from -A3/A2, the root of the cubic's two lowest-order terms:
+// for the phugoid's cubic it is within a few per cent of s1, so a handful of steps converge and no
+// cube root or trigonometry is needed. Empty when the iteration does not settle (a start far from
+// any root, where Newton's method can wander): then Cardano's formula gives the start.
+std::optional<double> newton_from_estimate(const Characteristic& c) {
+    if (c.A3 == 0.0) return 0.0;
+    if (c.A2 == 0.0) return std::nullopt;
+    double s = -c.A3 / c.A2;
+    double residual = std::abs(cubic(c, s));
+    for (int i = 0; i < 16; ++i) {
+        const double d = cubic_derivative(c, s);
+        if (d == 0.0) return std::nullopt;
+        const double next = s - cubic(c, s) / d;
+        const double next_residual = std::abs(cubic(c, next));
+        if (!(next_residual < residual)) {
+            // Converged when the step was already tiny (the residual is at rounding level); a large
+            // step that raised the residual means a start outside the basin.
+            if (std::abs(next - s) <= 1e-9 * std::abs(s)) return s;
+            return std::nullopt;
+        }
+        s = next;
+        residual = next_residual;
+        if (residual == 0.0) return s;
+    }
+    return std::nullopt;
+}
+
 }  // namespace
 
 std::array<std::complex<double>, 3> Roots::eigenvalues() const {
@@ -181,15 +209,23 @@ std::array<std::complex<double>, 3> Roots::eigenvalues() const {
 }
 
 Roots solve_characteristic(const Characteristic& c) {
-    const double r = polish(c, cardano_real_root(c));
+    const std::optional<double> estimate = newton_from_estimate(c);
+    const double r = estimate ? *estimate : polish(c, cardano_real_root(c));
     // Deflate: s^3 + A1 s^2 + A2 s + A3 = (s - r)(s^2 + P s + Q).
-    const double P = c.A1 + r;
-    const double Q = c.A2 + r * P;
+    // Forward deflation (P from A1, Q from A2) is stable when r is the smallest root, as s1 usually
+    // is; when |r| exceeds the pair's modulus sqrt(Q), the backward form (Q = -A3/r from the
+    // constant term, P = (Q - A2)/r) is the stable one.
+    double P = c.A1 + r;
+    double Q = c.A2 + r * P;
+    if (r * r > std::abs(Q)) {
+        Q = -c.A3 / r;
+        P = (Q - c.A2) / r;
+    }
     const double disc = P * P - 4.0 * Q;
 
     Roots roots;
     if (disc < 0.0) {
-        const std::complex<double> z = polish_pair(c, std::complex<double>(-0.5 * P, 0.5 * std::sqrt(-disc)));
+        const std::complex<double> z = std::abs(P) > 1e300 ? polish_pair(c, {}) : std::complex<double>(-0.5 * P, 0.5 * std::sqrt(-disc));
         roots.kind = RootsKind::oscillatory;
         roots.s1 = r;
         roots.a = z.real();

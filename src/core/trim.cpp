@@ -28,11 +28,19 @@ struct LevelFlightResidual {
     double operator()(double alpha) const {
         return CL(alpha) + CD(alpha) * std::tan(alpha + ac.thrust_angle_rad) - weight_coefficient;
     }
-    double derivative(double alpha) const {
+    // f and f' = C_Lalpha + C_Dalpha tan + C_D/cos^2 from one sine and cosine (tan = sin/cos), the
+    // cost of a Newton step being mostly its trigonometry.
+    struct ValueAndSlope {
+        double value, slope;
+    };
+    ValueAndSlope value_and_slope(double alpha) const {
         const double theta = alpha + ac.thrust_angle_rad;
-        const double c = std::cos(theta);
-        const double CD_alpha = 2.0 * ac.k * CL(alpha) * ac.CL_alpha_per_rad;
-        return ac.CL_alpha_per_rad + CD_alpha * std::tan(theta) + CD(alpha) / (c * c);
+        const double sin_theta = std::sin(theta), cos_theta = std::cos(theta);
+        const double tan_theta = sin_theta / cos_theta;
+        const double cl = CL(alpha), cd = ac.CD0 + ac.k * cl * cl;
+        const double CD_alpha = 2.0 * ac.k * cl * ac.CL_alpha_per_rad;
+        return {cl + cd * tan_theta - weight_coefficient,
+                ac.CL_alpha_per_rad + CD_alpha * tan_theta + cd / (cos_theta * cos_theta)};
     }
     // f(hi) > 0 without the tangent, when a bound proves it: for alpha + alpha_F in [1.5, 1.5707963262]
     // (below pi/2), tan >= tan(1.5) = 14.10 > 14, and with C_D >= 0 every rounded step of
@@ -60,10 +68,9 @@ struct Bracket {
 double polish_root(const LevelFlightResidual& f, Bracket b, double x, int& iterations) {
     constexpr int max_iterations = 200;
     for (iterations = 1; iterations <= max_iterations; ++iterations) {
-        const double fx = f(x);
+        const auto [fx, fp] = f.value_and_slope(x);
         if (fx == 0.0) return x;
         if (fx < 0.0) b.lo = x; else b.hi = x;
-        const double fp = f.derivative(x);
         double next = x - fx / fp;
         if (!(next > b.lo && next < b.hi)) next = 0.5 * (b.lo + b.hi);
         const double step = std::abs(next - x);
@@ -138,11 +145,12 @@ TrimResult trim(const Aircraft& ac, const AtmosphereState& atm, double speed_mps
     r.CL = f.CL(alpha);
     r.CD = f.CD(alpha);
     r.CD_alpha_per_rad = 2.0 * ac.k * r.CL * ac.CL_alpha_per_rad;
-    r.thrust_N = r.dynamic_pressure_Pa * ac.wing_area_m2 * r.CD / std::cos(theta);
+    const double sin_theta = std::sin(theta), cos_theta = std::cos(theta);
+    r.thrust_N = r.dynamic_pressure_Pa * ac.wing_area_m2 * r.CD / cos_theta;
     r.theta_rad = theta;
-    r.tan_theta = std::tan(theta);
+    r.tan_theta = sin_theta / cos_theta;
     r.E_prime = r.CL / r.CD + r.tan_theta;
-    r.residual = f(alpha) / f.weight_coefficient;
+    r.residual = (r.CL + r.CD * r.tan_theta - f.weight_coefficient) / f.weight_coefficient;
     if (!(std::abs(r.residual) < 1e-10))
         return fail(TrimStatus::not_converged, "the trim solver did not converge");
     // E' > 0 by the trim identity F_e cos(alpha_e + alpha_F) = q S C_D = m g/E'; a weight so small (or a
