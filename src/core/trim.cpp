@@ -32,6 +32,7 @@ struct LevelFlightResidual {
     // cost of a Newton step being mostly its trigonometry.
     struct ValueAndSlope {
         double value, slope;
+        double curvature;  // |f''| bounded above, for the convergence test
     };
     ValueAndSlope value_and_slope(double alpha) const {
         const double theta = alpha + ac.thrust_angle_rad;
@@ -39,8 +40,12 @@ struct LevelFlightResidual {
         const double tan_theta = sin_theta / cos_theta;
         const double cl = CL(alpha), cd = ac.CD0 + ac.k * cl * cl;
         const double CD_alpha = 2.0 * ac.k * cl * ac.CL_alpha_per_rad;
-        return {cl + cd * tan_theta - weight_coefficient,
-                ac.CL_alpha_per_rad + CD_alpha * tan_theta + cd / (cos_theta * cos_theta)};
+        const double sec2 = 1.0 / (cos_theta * cos_theta);
+        // f'' = 2 k C_Lalpha^2 tan + 2 C_Dalpha sec^2 + 2 C_D sec^2 tan
+        const double curvature = 2.0 * (std::abs(ac.k * ac.CL_alpha_per_rad * ac.CL_alpha_per_rad * tan_theta) +
+                                        std::abs(CD_alpha) * sec2 + std::abs(cd * tan_theta) * sec2);
+        return {cl + cd * tan_theta - weight_coefficient, ac.CL_alpha_per_rad + CD_alpha * tan_theta + cd * sec2,
+                curvature};
     }
     // f(hi) > 0 without the tangent, when a bound proves it: for alpha + alpha_F in [1.5, 1.5707963262]
     // (below pi/2), tan >= tan(1.5) = 14.10 > 14, and with C_D >= 0 every rounded step of
@@ -68,18 +73,40 @@ struct Bracket {
 double polish_root(const LevelFlightResidual& f, Bracket b, double x, int& iterations) {
     constexpr int max_iterations = 200;
     for (iterations = 1; iterations <= max_iterations; ++iterations) {
-        const auto [fx, fp] = f.value_and_slope(x);
+        const auto [fx, fp, curvature] = f.value_and_slope(x);
         if (fx == 0.0) return x;
         if (fx < 0.0) b.lo = x; else b.hi = x;
         double next = x - fx / fp;
-        if (!(next > b.lo && next < b.hi)) next = 0.5 * (b.lo + b.hi);
+        const bool newton = next > b.lo && next < b.hi;
+        if (!newton) next = 0.5 * (b.lo + b.hi);
         const double step = std::abs(next - x);
         x = next;
-        if (step <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(x), 1e-3)) return x;
+        const double scale = std::max(std::abs(x), 1e-3);
+        if (step <= 4.0 * std::numeric_limits<double>::epsilon() * scale) return x;
+        // Newton's error after a small step h is about |f''/(2 f')| h^2: once that is below a
+        // quarter of an ulp (with a factor 16 to spare), the next step could not move x, so it is
+        // not taken.
+        if (newton && step <= 1e-6 * scale &&
+            16.0 * curvature * step * step <= 0.5 * std::abs(fp) * std::numeric_limits<double>::epsilon() * scale)
+            return x;
         if (b.hi - b.lo <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(x), 1e-3))
             return x;
     }
     return x;
+}
+
+// Where the lift alone carries the weight, corrected by one step of f linearized there with
+// tan(theta) ~ theta + theta^3/3: within about 1e-6 of the trim for a thrust line near the
+// flight path, which saves the Newton iterations that the drag-thrust term would cost.
+double start_estimate(const LevelFlightResidual& f) {
+    const Aircraft& ac = f.ac;
+    const double alpha = (f.weight_coefficient - ac.CL0) / ac.CL_alpha_per_rad;
+    const double theta = alpha + ac.thrust_angle_rad;
+    if (!(std::abs(theta) < 0.3)) return alpha;
+    const double t = theta * (1.0 + theta * theta / 3.0);
+    const double cd = f.CD(alpha);
+    const double slope = ac.CL_alpha_per_rad + 2.0 * ac.k * f.CL(alpha) * ac.CL_alpha_per_rad * t + cd * (1.0 + t * t);
+    return alpha - cd * t / slope;
 }
 
 }  // namespace
@@ -135,7 +162,7 @@ TrimResult trim(const Aircraft& ac, const AtmosphereState& atm, double speed_mps
 
     double alpha = bracket->lo;
     if (bracket->hi > bracket->lo) {
-        const double guess = (f.weight_coefficient - ac.CL0) / ac.CL_alpha_per_rad;
+        const double guess = start_estimate(f);
         const double start = (guess > bracket->lo && guess < bracket->hi) ? guess : 0.5 * (bracket->lo + bracket->hi);
         alpha = polish_root(f, *bracket, start, r.iterations);
     }
