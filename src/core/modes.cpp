@@ -43,88 +43,14 @@ T polish(const Characteristic& c, T s) {
     return best;
 }
 
-// |x| within [2^-300, 2^300] or zero: products and quotients of a few such numbers neither
-// overflow nor underflow.
-bool tame(double x) {
-    const double m = std::abs(x);
-    return m == 0.0 || (m >= 0x1p-300 && m <= 0x1p300);
-}
-
-// sqrt(x^2 + y^2) as glibc's hypot computes it (2.35 and later, without FMA): the rounded sqrt
-// corrected by one Newton step on the exact residual; values outside [2^-511, 2^511] go to
-// std::hypot, whose scaling they need. Inlined because the pair's Newton steps call it per point.
+// sqrt(x^2 + y^2): the plain formula (within an ulp) where the squares can neither overflow nor
+// underflow, std::hypot's scaling elsewhere; std::hypot itself costs several times more per point.
 double modulus(double x, double y) {
-    double ax = std::abs(x), ay = std::abs(y);
-    if (ax < ay) std::swap(ax, ay);
-    if (!(ax <= 0x1p511 && ay >= 0x1p-511)) return std::hypot(x, y);
-    if (ay <= ax * 0x1p-54) return ax + ay;
-    double h = std::sqrt(ax * ax + ay * ay);
-    double t1, t2;
-    if (h <= 2.0 * ay) {
-        const double delta = h - ay;
-        t1 = ax * (2.0 * delta - ax);
-        t2 = (delta - 2.0 * (ax - ay)) * delta;
-    } else {
-        const double delta = h - ax;
-        t1 = 2.0 * delta * (ax - 2.0 * ay);
-        t2 = (4.0 * delta - ay) * ay + delta * delta;
-    }
-    h -= (t1 + t2) / (2.0 * h);
-    return h;
-}
-
-// (a + ib)/(c + id) by Smith's algorithm in the form of libgcc's __divdc3, which std::complex's
-// operator/ calls: for tame operands its scalings by powers of two are exact and change nothing,
-// so the quotient is the same to the bit; other operands go to operator/.
-std::complex<double> quotient(std::complex<double> num, std::complex<double> den) {
-    const double a = num.real(), b = num.imag(), c = den.real(), d = den.imag();
-    if (!(tame(a) && tame(b) && tame(c) && tame(d)) || (c == 0.0 && d == 0.0)) return num / den;
-    if (std::abs(c) < std::abs(d)) {
-        const double ratio = c / d;
-        const double denom = c * ratio + d;
-        if (std::abs(ratio) > 0x1p-1022) return {(a * ratio + b) / denom, (b * ratio - a) / denom};
-        return {(c * (a / d) + b) / denom, (c * (b / d) - a) / denom};
-    }
-    const double ratio = d / c;
-    const double denom = d * ratio + c;
-    if (std::abs(ratio) > 0x1p-1022) return {(b * ratio + a) / denom, (b - a * ratio) / denom};
-    return {(a + d * (b / c)) / denom, (b - d * (a / c)) / denom};
-}
-
-// polish() for the complex pair, with the products written out (x u - y v, x v + y u: what the
-// compiler's inline complex product gives for finite values) and the quotient and modulus above.
-std::complex<double> polish_pair(const Characteristic& c, std::complex<double> s0) {
-    auto cubic_at = [&](double x, double y) {
-        // ((s + A1) s + A2) s + A3
-        double re = x + c.A1, im = y;
-        double pr = re * x - im * y, pi_ = re * y + im * x;
-        re = pr + c.A2;
-        im = pi_;
-        pr = re * x - im * y;
-        pi_ = re * y + im * x;
-        return std::complex<double>(pr + c.A3, pi_);
-    };
-    auto derivative_at = [&](double x, double y) {
-        // (3 s + 2 A1) s + A2
-        const double re = 3.0 * x + 2.0 * c.A1, im = 3.0 * y;
-        return std::complex<double>(re * x - im * y + c.A2, re * y + im * x);
-    };
-    if (!(tame(s0.real()) && tame(s0.imag()) && tame(c.A1) && tame(c.A2) && tame(c.A3))) return polish(c, s0);
-    std::complex<double> s = s0, best = s0;
-    std::complex<double> f = cubic_at(s.real(), s.imag());
-    double best_residual = modulus(f.real(), f.imag());
-    for (int i = 0; i < 8 && best_residual > 0.0; ++i) {
-        const std::complex<double> d = derivative_at(s.real(), s.imag());
-        if (d == 0.0) break;
-        const std::complex<double> step = quotient(f, d);
-        s = {s.real() - step.real(), s.imag() - step.imag()};
-        f = cubic_at(s.real(), s.imag());
-        const double residual = modulus(f.real(), f.imag());
-        if (!(residual < best_residual)) break;
-        best = s;
-        best_residual = residual;
-    }
-    return best;
+    const double ax = std::abs(x), ay = std::abs(y);
+    const double big = std::max(ax, ay);
+    // The smaller square loses at most 2^-74 of big^2 to gradual underflow.
+    if (big <= 0x1p500 && big >= 0x1p-500) return std::sqrt(ax * ax + ay * ay);
+    return std::hypot(x, y);
 }
 
 // cbrt(x) as glibc's cbrt computes it (a degree-6 polynomial start, one Halley step, the exponent
@@ -187,6 +113,12 @@ std::optional<double> newton_from_estimate(const Characteristic& c) {
         const double d = cubic_derivative(c, s);
         if (d == 0.0) return std::nullopt;
         const double next = s - cubic(c, s) / d;
+        // Newton's next error is about |f''/(2 f')| h^2 for a step h, f'' = 6 s + 2 A1: once that
+        // is far below an ulp of s, the next step could not move s.
+        const double h = std::abs(next - s);
+        if (h <= 1e-6 * std::abs(next) && 16.0 * std::abs(3.0 * next + c.A1) * h * h <=
+                                              0.5 * std::abs(d) * std::numeric_limits<double>::epsilon() * std::abs(next))
+            return next;
         const double next_residual = std::abs(cubic(c, next));
         if (!(next_residual < residual)) {
             // Converged when the step was already tiny (the residual is at rounding level); a large
@@ -225,7 +157,7 @@ Roots solve_characteristic(const Characteristic& c) {
 
     Roots roots;
     if (disc < 0.0) {
-        const std::complex<double> z = std::abs(P) > 1e300 ? polish_pair(c, {}) : std::complex<double>(-0.5 * P, 0.5 * std::sqrt(-disc));
+        const std::complex<double> z(-0.5 * P, 0.5 * std::sqrt(-disc));
         roots.kind = RootsKind::oscillatory;
         roots.s1 = r;
         roots.a = z.real();

@@ -37,10 +37,10 @@ struct LevelFlightResidual {
     ValueAndSlope value_and_slope(double alpha) const {
         const double theta = alpha + ac.thrust_angle_rad;
         const double sin_theta = std::sin(theta), cos_theta = std::cos(theta);
-        const double tan_theta = sin_theta / cos_theta;
+        const double sec = 1.0 / cos_theta;  // one division for tan and sec^2
+        const double tan_theta = sin_theta * sec, sec2 = sec * sec;
         const double cl = CL(alpha), cd = ac.CD0 + ac.k * cl * cl;
         const double CD_alpha = 2.0 * ac.k * cl * ac.CL_alpha_per_rad;
-        const double sec2 = 1.0 / (cos_theta * cos_theta);
         // f'' = 2 k C_Lalpha^2 tan + 2 C_Dalpha sec^2 + 2 C_D sec^2 tan
         const double curvature = 2.0 * (std::abs(ac.k * ac.CL_alpha_per_rad * ac.CL_alpha_per_rad * tan_theta) +
                                         std::abs(CD_alpha) * sec2 + std::abs(cd * tan_theta) * sec2);
