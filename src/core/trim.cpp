@@ -15,6 +15,19 @@ namespace {
 constexpr double half_pi = std::numbers::pi / 2.0;
 using constants::rad_deg;
 
+// sin and cos of the thrust line's angle theta = alpha + alpha_F.
+struct Direction {
+    double sin = 0.0, cos = 1.0;
+};
+
+// f and f' = C_Lalpha + C_Dalpha tan + C_D/cos^2 from one sine and cosine (tan = sin/cos), the
+// cost of a Newton step being mostly its trigonometry.
+struct ValueAndSlope {
+    double value, slope;
+    double curvature;  // |f''| bounded above, for the convergence test
+    Direction direction;
+};
+
 // f(alpha) = C_L + C_D tan(alpha + alpha_F) - m g/(q S), zero at the trim, and its derivative.
 struct LevelFlightResidual {
     const Aircraft& ac;
@@ -28,24 +41,18 @@ struct LevelFlightResidual {
     double operator()(double alpha) const {
         return CL(alpha) + CD(alpha) * std::tan(alpha + ac.thrust_angle_rad) - weight_coefficient;
     }
-    // f and f' = C_Lalpha + C_Dalpha tan + C_D/cos^2 from one sine and cosine (tan = sin/cos), the
-    // cost of a Newton step being mostly its trigonometry.
-    struct ValueAndSlope {
-        double value, slope;
-        double curvature;  // |f''| bounded above, for the convergence test
-    };
-    ValueAndSlope value_and_slope(double alpha) const {
+        ValueAndSlope value_and_slope(double alpha) const {
         const double theta = alpha + ac.thrust_angle_rad;
-        const double sin_theta = std::sin(theta), cos_theta = std::cos(theta);
-        const double sec = 1.0 / cos_theta;  // one division for tan and sec^2
-        const double tan_theta = sin_theta * sec, sec2 = sec * sec;
+        const Direction d{std::sin(theta), std::cos(theta)};
+        const double sec = 1.0 / d.cos;  // one division for tan and sec^2
+        const double tan_theta = d.sin * sec, sec2 = sec * sec;
         const double cl = CL(alpha), cd = ac.CD0 + ac.k * cl * cl;
         const double CD_alpha = 2.0 * ac.k * cl * ac.CL_alpha_per_rad;
         // f'' = 2 k C_Lalpha^2 tan + 2 C_Dalpha sec^2 + 2 C_D sec^2 tan
         const double curvature = 2.0 * (std::abs(ac.k * ac.CL_alpha_per_rad * ac.CL_alpha_per_rad * tan_theta) +
                                         std::abs(CD_alpha) * sec2 + std::abs(cd * tan_theta) * sec2);
         return {cl + cd * tan_theta - weight_coefficient, ac.CL_alpha_per_rad + CD_alpha * tan_theta + cd * sec2,
-                curvature};
+                curvature, d};
     }
     // f(hi) > 0 without the tangent, when a bound proves it: for alpha + alpha_F in [1.5, 1.5707963262]
     // (below pi/2), tan >= tan(1.5) = 14.10 > 14, and with C_D >= 0 every rounded step of
@@ -68,31 +75,45 @@ struct Bracket {
     double lo, hi;  // f(lo) < 0 <= f(hi)
 };
 
+// The root and the direction of the thrust line there.
+struct Root {
+    double alpha = 0.0;
+    Direction direction;
+};
+
+// sin and cos at theta + h from those at theta, for the last tiny Newton step h (|h| <= 1e-6 rad):
+// the Taylor terms beyond h^2 are below 1e-19 and the result is within an ulp, without the
+// sincos call that the step would otherwise cost.
+Direction advance(Direction d, double h) {
+    const double half_h2 = 0.5 * h * h;
+    return {d.sin + (d.cos * h - d.sin * half_h2), d.cos - (d.sin * h + d.cos * half_h2)};
+}
+
 // Newton's method kept inside a sign-change bracket: a step that leaves it is replaced by
 // bisection, so convergence to the bracketed root is guaranteed.
-double polish_root(const LevelFlightResidual& f, Bracket b, double x, int& iterations) {
+Root polish_root(const LevelFlightResidual& f, Bracket b, double x, int& iterations) {
     constexpr int max_iterations = 200;
+    constexpr double eps = std::numeric_limits<double>::epsilon();
     for (iterations = 1; iterations <= max_iterations; ++iterations) {
-        const auto [fx, fp, curvature] = f.value_and_slope(x);
-        if (fx == 0.0) return x;
+        const auto [fx, fp, curvature, direction] = f.value_and_slope(x);
+        if (fx == 0.0) return {x, direction};
         if (fx < 0.0) b.lo = x; else b.hi = x;
         double next = x - fx / fp;
         const bool newton = next > b.lo && next < b.hi;
         if (!newton) next = 0.5 * (b.lo + b.hi);
-        const double step = std::abs(next - x);
-        x = next;
-        const double scale = std::max(std::abs(x), 1e-3);
-        if (step <= 4.0 * std::numeric_limits<double>::epsilon() * scale) return x;
+        const double step = next - x;
+        const double scale = std::max(std::abs(next), 1e-3);
         // Newton's error after a small step h is about |f''/(2 f')| h^2: once that is below a
-        // quarter of an ulp (with a factor 16 to spare), the next step could not move x, so it is
-        // not taken.
-        if (newton && step <= 1e-6 * scale &&
-            16.0 * curvature * step * step <= 0.5 * std::abs(fp) * std::numeric_limits<double>::epsilon() * scale)
-            return x;
-        if (b.hi - b.lo <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(x), 1e-3))
-            return x;
+        // quarter of an ulp (with a factor 16 to spare), a further step could not move x.
+        const bool converged =
+            std::abs(step) <= 4.0 * eps * scale || b.hi - b.lo <= 4.0 * eps * scale ||
+            (newton && std::abs(step) <= 1e-6 * scale &&
+             16.0 * curvature * step * step <= 0.5 * std::abs(fp) * eps * scale);
+        if (converged && std::abs(step) <= 1e-6) return {next, advance(direction, step)};
+        x = next;
     }
-    return x;
+    const double theta = x + f.ac.thrust_angle_rad;
+    return {x, {std::sin(theta), std::cos(theta)}};
 }
 
 // Where the lift alone carries the weight, corrected by one step of f linearized there with
@@ -160,22 +181,25 @@ TrimResult trim(const Aircraft& ac, const AtmosphereState& atm, double speed_mps
     }
     if (!bracket) bracket = Bracket{monotone_from, hi};
 
-    double alpha = bracket->lo;
+    Root root;
     if (bracket->hi > bracket->lo) {
         const double guess = start_estimate(f);
         const double start = (guess > bracket->lo && guess < bracket->hi) ? guess : 0.5 * (bracket->lo + bracket->hi);
-        alpha = polish_root(f, *bracket, start, r.iterations);
+        root = polish_root(f, *bracket, start, r.iterations);
+    } else {
+        const double theta = bracket->lo + ac.thrust_angle_rad;
+        root = {bracket->lo, {std::sin(theta), std::cos(theta)}};
     }
 
+    const double alpha = root.alpha;
     const double theta = alpha + ac.thrust_angle_rad;
     r.alpha_rad = alpha;
     r.CL = f.CL(alpha);
     r.CD = f.CD(alpha);
     r.CD_alpha_per_rad = 2.0 * ac.k * r.CL * ac.CL_alpha_per_rad;
-    const double sin_theta = std::sin(theta), cos_theta = std::cos(theta);
-    r.thrust_N = r.dynamic_pressure_Pa * ac.wing_area_m2 * r.CD / cos_theta;
+    r.thrust_N = r.dynamic_pressure_Pa * ac.wing_area_m2 * r.CD / root.direction.cos;
     r.theta_rad = theta;
-    r.tan_theta = sin_theta / cos_theta;
+    r.tan_theta = root.direction.sin / root.direction.cos;
     r.E_prime = r.CL / r.CD + r.tan_theta;
     r.residual = (r.CL + r.CD * r.tan_theta - f.weight_coefficient) / f.weight_coefficient;
     if (!(std::abs(r.residual) < 1e-10))
