@@ -11,7 +11,7 @@ void summarize_model(Analysis& an, const std::optional<PhysicalParameters>& phys
     an.characteristic = characteristic(model);
     an.roots = solve_characteristic(an.characteristic);
     an.modes = characterize(an.roots);
-    an.approximations = approximate(model, an.characteristic, an.roots, an.modes, physical);
+    approximate(model, an.characteristic, an.roots, an.modes, physical, an.approximations);
 }
 
 }  // namespace

@@ -20,12 +20,12 @@ void set(Estimate& e, bool has_approx, double approx, const std::optional<double
 
 }  // namespace
 
-Approximations approximate(const LinearModel& model, const Characteristic& c, const Roots& roots,
-                           const ModeCharacteristics& modes, const std::optional<PhysicalParameters>& phys) {
+void approximate(const LinearModel& model, const Characteristic& c, const Roots& roots, const ModeCharacteristics& modes,
+                 const std::optional<PhysicalParameters>& phys, Approximations& ap) {
     const bool oscillatory = roots.kind == RootsKind::oscillatory;
     constexpr double pi = std::numbers::pi;
 
-    Approximations ap;
+    ap = {};
     if (c.A2 != 0.0) {
         const double ratio = c.A3 / c.A2;
         const double a = 0.5 * (ratio - c.A1);
@@ -48,7 +48,6 @@ Approximations approximate(const LinearModel& model, const Characteristic& c, co
             modes.period_s);
         set(ap.damping_ratio, true, 1.0 / (std::sqrt(2.0) * phys->E_prime), modes.damping_ratio);
     }
-    return ap;
 }
 
 }  // namespace phugoid

@@ -37,7 +37,9 @@ struct Approximations {
     Estimate damping_ratio;        // 1 / (sqrt(2) E')
 };
 
-Approximations approximate(const LinearModel& model, const Characteristic& c, const Roots& roots,
-                           const ModeCharacteristics& modes, const std::optional<PhysicalParameters>& physical);
+// Fills `out` in place (a sweep does this once per point, where building and copying the 400-byte
+// result cost more than the arithmetic).
+void approximate(const LinearModel& model, const Characteristic& c, const Roots& roots, const ModeCharacteristics& modes,
+                 const std::optional<PhysicalParameters>& physical, Approximations& out);
 
 }  // namespace phugoid
