@@ -221,7 +221,7 @@ TEST(Roots, DraggyAircraftHasThreeRealRoots) {
     EXPECT_FALSE(an.shapes.phugoid.has_value());
     EXPECT_FALSE(an.modes.period_s.has_value());
     EXPECT_FALSE(an.approximations.a.exact.has_value());
-    EXPECT_FALSE(an.approximations.a.rel_error.has_value());
+    EXPECT_FALSE(an.approximations.a.rel_error().has_value());
 }
 
 TEST(Roots, ZeroA3GivesAnExactZeroRoot) {
@@ -258,7 +258,7 @@ TEST(Roots, RamjetIsNeutrallyStable) {
     EXPECT_EQ(an.modes.damping_ratio, 0.0);
     EXPECT_REL(an.modes.period_s, 2.0 * pi / an.roots.b, 1e-14);
     // The rel_error of a does not exist when the exact a is 0.
-    EXPECT_FALSE(an.approximations.a.rel_error.has_value());
+    EXPECT_FALSE(an.approximations.a.rel_error().has_value());
 }
 
 TEST(Roots, UnstablePairHasADoublingTime) {

@@ -119,9 +119,9 @@ TEST(ReferenceMirageSeaLevel, ModeCharacteristics) {
 TEST(ReferenceMirageSeaLevel, Approximations) {
     const phugoid::Approximations& ap = mirage_sea_level().approximations;
     EXPECT_PRINTED(ap.s1.approx, -3.47046e-3);
-    EXPECT_PRINTED(ap.s1.rel_error, -1.08e-2);  // -1.08 %
+    EXPECT_PRINTED(ap.s1.rel_error(), -1.08e-2);  // -1.08 %
     EXPECT_PRINTED(ap.a.approx, -8.79213e-3);
-    EXPECT_PRINTED(ap.a.rel_error, 2.15e-3);  // +0.215 %
+    EXPECT_PRINTED(ap.a.rel_error(), 2.15e-3);  // +0.215 %
     EXPECT_PRINTED(ap.b.approx, 0.0746552);
     EXPECT_PRINTED(ap.b_sqrtA2.approx, 0.075576);
     EXPECT_PRINTED(ap.period_s.approx, 82.8603);
@@ -135,11 +135,11 @@ TEST(ReferenceMirageSeaLevel, RelativeErrorsAreSignedApproxMinusExactOverExact) 
     const phugoid::Approximations& ap = mirage_sea_level().approximations;
     for (const phugoid::Estimate* e : {&ap.s1, &ap.a, &ap.b, &ap.b_sqrtA2, &ap.period_s, &ap.period_lanchester_s,
                                        &ap.s1_physical, &ap.a_physical, &ap.damping_ratio}) {
-        ASSERT_TRUE(e->approx && e->exact && e->rel_error);
-        EXPECT_REL(*e->rel_error, (*e->approx - *e->exact) / *e->exact, 1e-12);
+        ASSERT_TRUE(e->approx && e->exact && e->rel_error());
+        EXPECT_REL(*e->rel_error(), (*e->approx - *e->exact) / *e->exact, 1e-12);
     }
-    EXPECT_LT(*ap.s1.rel_error, 0.0);
-    EXPECT_GT(*ap.a.rel_error, 0.0);
+    EXPECT_LT(*ap.s1.rel_error(), 0.0);
+    EXPECT_GT(*ap.a.rel_error(), 0.0);
     EXPECT_EQ(*ap.s1.exact, mirage_sea_level().roots.s1);
     EXPECT_EQ(*ap.a.exact, mirage_sea_level().roots.a);
     EXPECT_EQ(*ap.b.exact, mirage_sea_level().roots.b);
@@ -175,7 +175,7 @@ TEST(ReferenceMirageSeaLevel, GuardsMisprint7ApproximateA) {
     const double a = *mirage_sea_level().approximations.a.approx;
     EXPECT_PRINTED(a, -8.792e-3);
     EXPECT_GT(std::abs(a - -9.795e-3), 9e-4);
-    EXPECT_LT(std::abs(*mirage_sea_level().approximations.a.rel_error), 0.003);  // "0.2 % from exact"
+    EXPECT_LT(std::abs(*mirage_sea_level().approximations.a.rel_error()), 0.003);  // "0.2 % from exact"
 }
 
 TEST(ReferenceMirageSeaLevel, GuardsMisprint2BUsesRhoSVOver2m) {

@@ -11,7 +11,6 @@ namespace {
 void set(Estimate& e, bool has_approx, double approx, bool has_exact, double exact) {
     if (has_approx) e.approx = approx;
     if (has_exact) e.exact = exact;
-    if (has_approx && has_exact && exact != 0.0) e.rel_error = (approx - exact) / exact;
 }
 
 void set(Estimate& e, bool has_approx, double approx, const std::optional<double>& exact) {

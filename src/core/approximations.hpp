@@ -13,7 +13,11 @@ namespace phugoid {
 struct Estimate {
     std::optional<double> approx;
     std::optional<double> exact;
-    std::optional<double> rel_error;
+    // Computed when asked: a sweep that prints no error column does not pay its division.
+    std::optional<double> rel_error() const {
+        if (!approx || !exact || *exact == 0.0) return std::nullopt;
+        return (*approx - *exact) / *exact;
+    }
 };
 
 // What the physical-parameter forms need: a model that came from a trim.

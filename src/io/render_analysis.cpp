@@ -198,15 +198,15 @@ json analysis_json(const Analysis& an) {
                            {"s1_physical", estimate_json(ap.s1_physical)},
                            {"a_physical", estimate_json(ap.a_physical)},
                            {"damping_ratio", estimate_json(ap.damping_ratio)},
-                           {"rel_error_s1", value(ap.s1.rel_error)},
-                           {"rel_error_a", value(ap.a.rel_error)},
-                           {"rel_error_b", value(ap.b.rel_error)},
-                           {"rel_error_b_sqrtA2", value(ap.b_sqrtA2.rel_error)},
-                           {"rel_error_period", value(ap.period_s.rel_error)},
-                           {"rel_error_period_lanchester", value(ap.period_lanchester_s.rel_error)},
-                           {"rel_error_s1_physical", value(ap.s1_physical.rel_error)},
-                           {"rel_error_a_physical", value(ap.a_physical.rel_error)},
-                           {"rel_error_damping_ratio", value(ap.damping_ratio.rel_error)}};
+                           {"rel_error_s1", value(ap.s1.rel_error())},
+                           {"rel_error_a", value(ap.a.rel_error())},
+                           {"rel_error_b", value(ap.b.rel_error())},
+                           {"rel_error_b_sqrtA2", value(ap.b_sqrtA2.rel_error())},
+                           {"rel_error_period", value(ap.period_s.rel_error())},
+                           {"rel_error_period_lanchester", value(ap.period_lanchester_s.rel_error())},
+                           {"rel_error_s1_physical", value(ap.s1_physical.rel_error())},
+                           {"rel_error_a_physical", value(ap.a_physical.rel_error())},
+                           {"rel_error_damping_ratio", value(ap.damping_ratio.rel_error())}};
 
     const AperiodicShape& as = an.shapes.aperiodic;
     json shapes;

@@ -178,8 +178,8 @@ std::string approximations_text(const Analysis& an) {
             {}};
     auto row = [&](std::string label, const Estimate& e) {
         Cell err;
-        if (e.rel_error) {
-            const double percent = *e.rel_error * 100.0;
+        if (const auto rel_error = e.rel_error()) {
+            const double percent = *rel_error * 100.0;
             err = fmt::format("{:+.3f} %", std::abs(percent) < 0.0005 ? 0.0 : percent);  // +0.000 %, never -0.000 %
         }
         if (e.approx || e.exact) t.rows.push_back({std::move(label), cell(e.approx), cell(e.exact), err});
