@@ -179,17 +179,27 @@ Roots solve_characteristic(const Characteristic& c) {
     return roots;
 }
 
-double neutral_tolerance(const Roots& roots) {
+namespace {
+
+// neutral_tolerance() given the pair's modulus, which characterize() needs anyway.
+double neutral_tolerance(const Roots& roots, double pair_modulus) {
     double scale = std::abs(roots.s1);
-    if (roots.kind == RootsKind::oscillatory) scale = std::max(scale, modulus(roots.a, roots.b));
+    if (roots.kind == RootsKind::oscillatory) scale = std::max(scale, pair_modulus);
     else scale = std::max({scale, std::abs(roots.s2), std::abs(roots.s3)});
     return 64.0 * std::numeric_limits<double>::epsilon() * scale;
+}
+
+}  // namespace
+
+double neutral_tolerance(const Roots& roots) {
+    return neutral_tolerance(roots, roots.kind == RootsKind::oscillatory ? modulus(roots.a, roots.b) : 0.0);
 }
 
 ModeCharacteristics characterize(const Roots& roots) {
     ModeCharacteristics m;
     const double ln2 = std::numbers::ln2;
-    const double tolerance = neutral_tolerance(roots);
+    const double pair_modulus = roots.kind == RootsKind::oscillatory ? modulus(roots.a, roots.b) : 0.0;
+    const double tolerance = neutral_tolerance(roots, pair_modulus);
     const auto decays = [&](double rate) { return rate < -tolerance; };
     const auto grows = [&](double rate) { return rate > tolerance; };
     bool any_grows = grows(roots.s1), all_decay = decays(roots.s1);
@@ -197,7 +207,7 @@ ModeCharacteristics characterize(const Roots& roots) {
         any_grows = any_grows || grows(roots.a);
         all_decay = all_decay && decays(roots.a);
         m.period_s = 2.0 * pi / roots.b;
-        m.natural_frequency_rad_s = modulus(roots.a, roots.b);
+        m.natural_frequency_rad_s = pair_modulus;
         m.damping_ratio = -roots.a / *m.natural_frequency_rad_s;
         if (decays(roots.a)) {
             m.time_to_half_s = ln2 / -roots.a;
