@@ -8,6 +8,7 @@ add_executable(phugoid_tests
   test_reference.cpp
   test_linear_model.cpp
   test_modes.cpp
+  test_accuracy.cpp
   test_response.cpp
   test_units.cpp
   test_engine.cpp

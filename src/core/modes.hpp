@@ -27,8 +27,9 @@ struct Roots {
 };
 
 // Roots of s^3 + A1 s^2 + A2 s + A3, identified by their nature and never by a solver's order.
-// Cardano's solution, each root then polished by Newton's method on the cubic; A3 = 0 gives
-// s1 = 0 exactly. With three real roots, s1 is the one nearest -A3/A2 (the aperiodic estimate,
+// The real root by Newton's method from -A3/A2 (Cardano's solution as the start where that does
+// not settle), then the pair from the deflated quadratic, deflated forward or backward as is
+// stable (by the smaller root first); A3 = 0 gives s1 = 0 exactly. With three real roots, s1 is the one nearest -A3/A2 (the aperiodic estimate,
 // notes §10.4 A), and s2 >= s3 are the other two.
 Roots solve_characteristic(const Characteristic& c);
 
