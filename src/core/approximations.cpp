@@ -11,7 +11,6 @@ namespace {
 void set(Estimate& e, bool has_approx, double approx, bool has_exact, double exact) {
     if (has_approx) e.approx = approx;
     if (has_exact) e.exact = exact;
-    if (has_approx && has_exact && exact != 0.0) e.rel_error = (approx - exact) / exact;
 }
 
 void set(Estimate& e, bool has_approx, double approx, const std::optional<double>& exact) {
@@ -20,12 +19,12 @@ void set(Estimate& e, bool has_approx, double approx, const std::optional<double
 
 }  // namespace
 
-Approximations approximate(const LinearModel& model, const Characteristic& c, const Roots& roots,
-                           const ModeCharacteristics& modes, const std::optional<PhysicalParameters>& phys) {
+void approximate(const LinearModel& model, const Characteristic& c, const Roots& roots, const ModeCharacteristics& modes,
+                 const std::optional<PhysicalParameters>& phys, Approximations& ap) {
     const bool oscillatory = roots.kind == RootsKind::oscillatory;
     constexpr double pi = std::numbers::pi;
 
-    Approximations ap;
+    ap = {};
     if (c.A2 != 0.0) {
         const double ratio = c.A3 / c.A2;
         const double a = 0.5 * (ratio - c.A1);
@@ -48,7 +47,6 @@ Approximations approximate(const LinearModel& model, const Characteristic& c, co
             modes.period_s);
         set(ap.damping_ratio, true, 1.0 / (std::sqrt(2.0) * phys->E_prime), modes.damping_ratio);
     }
-    return ap;
 }
 
 }  // namespace phugoid

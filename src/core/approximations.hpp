@@ -13,7 +13,11 @@ namespace phugoid {
 struct Estimate {
     std::optional<double> approx;
     std::optional<double> exact;
-    std::optional<double> rel_error;
+    // Computed when asked: a sweep that prints no error column does not pay its division.
+    std::optional<double> rel_error() const {
+        if (!approx || !exact || *exact == 0.0) return std::nullopt;
+        return (*approx - *exact) / *exact;
+    }
 };
 
 // What the physical-parameter forms need: a model that came from a trim.
@@ -37,7 +41,9 @@ struct Approximations {
     Estimate damping_ratio;        // 1 / (sqrt(2) E')
 };
 
-Approximations approximate(const LinearModel& model, const Characteristic& c, const Roots& roots,
-                           const ModeCharacteristics& modes, const std::optional<PhysicalParameters>& physical);
+// Fills `out` in place (a sweep does this once per point, where building and copying the 400-byte
+// result cost more than the arithmetic).
+void approximate(const LinearModel& model, const Characteristic& c, const Roots& roots, const ModeCharacteristics& modes,
+                 const std::optional<PhysicalParameters>& physical, Approximations& out);
 
 }  // namespace phugoid
