@@ -71,6 +71,14 @@ struct LevelFlightResidual {
     }
 };
 
+// True when f < 0 at every scan point up to `last` (the scan's last point) without evaluating it:
+// C_L is increasing (C_Lalpha > 0), C_D >= 0 and tan <= 0 up there, so the rounded f at any of them is
+// at most the rounded C_L(last) - W, which surely_negative_at_or_below_0_deg checks. The scan's
+// 64 tangents are then skipped, with the same bracket as a scan that finds no sign change.
+bool scan_is_all_negative(const LevelFlightResidual& f, double last) {
+    return f.ac.CL_alpha_per_rad > 0.0 && f.ac.CD0 >= 0.0 && f.ac.k >= 0.0 && f.surely_negative_at_or_below_0_deg(last);
+}
+
 struct Bracket {
     double lo, hi;  // f(lo) < 0 <= f(hi)
 };
@@ -172,11 +180,14 @@ TrimResult trim(const Aircraft& ac, const AtmosphereState& atm, double speed_mps
         bracket = Bracket{lo, lo};
     } else if (monotone_from > lo) {
         constexpr int scan_points = 64;
+        const auto scan_point = [&](int i) { return lo + (monotone_from - lo) * i / scan_points; };
         double prev = lo;
-        for (int i = 1; i <= scan_points && !bracket; ++i) {
-            const double x = lo + (monotone_from - lo) * i / scan_points;
-            if (f(x) >= 0.0) bracket = Bracket{prev, x};
-            prev = x;
+        if (!scan_is_all_negative(f, scan_point(scan_points))) {
+            for (int i = 1; i <= scan_points && !bracket; ++i) {
+                const double x = scan_point(i);
+                if (f(x) >= 0.0) bracket = Bracket{prev, x};
+                prev = x;
+            }
         }
     }
     if (!bracket) bracket = Bracket{monotone_from, hi};
