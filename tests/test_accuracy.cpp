@@ -114,4 +114,31 @@ TEST(Accuracy, TrimResidualIsAtRoundingLevelInLongDouble) {
     EXPECT_LE(worst_tan, 4.0 * eps);
 }
 
+// The trim is the smallest positive-lift root: f < 0 everywhere between zero lift and it (checked
+// in long double at 200 points), also where the thrust line points below the flight path.
+TEST(Accuracy, TrimIsTheSmallestPositiveLiftRoot) {
+    std::mt19937_64 rng(1512);
+    int checked = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const Case cs = random_case(rng);
+        Analysis an;
+        analyze_summary(cs, an);
+        if (!an.ok() || an.trim->alpha_rad > 30.0 * deg) continue;
+        ++checked;
+        const Aircraft& ac = *cs.aircraft;
+        const TrimResult& t = *an.trim;
+        const Long W = Long(ac.mass_kg) * Long(g0) / (Long(t.dynamic_pressure_Pa) * Long(ac.wing_area_m2));
+        const Long zero_lift = -Long(ac.CL0) / Long(ac.CL_alpha_per_rad);
+        const Long below = Long(t.alpha_rad) - 1e-9L * std::max(std::abs(Long(t.alpha_rad)), 1e-3L);
+        for (int k = 0; k <= 200; ++k) {
+            const Long alpha = zero_lift + (below - zero_lift) * k / 200;
+            const Long CL = Long(ac.CL0) + Long(ac.CL_alpha_per_rad) * alpha;
+            const Long CD = Long(ac.CD0) + Long(ac.k) * CL * CL;
+            ASSERT_LT(CL + CD * std::tan(alpha + Long(ac.thrust_angle_rad)) - W, 0.0L)
+                << "a root below the trim at alpha = " << static_cast<double>(alpha) << " (trim " << t.alpha_rad << ")";
+        }
+    }
+    EXPECT_GT(checked, 1000);
+}
+
 }  // namespace
