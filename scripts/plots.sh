@@ -84,7 +84,7 @@ gq() { printf "'%s'" "${1//\'/\'\'}"; }
 # A value of the JSON object "steady_state": { ... } (keys one per line), or nothing when null.
 steady() { sed -n '/"steady_state": {/,/}/p' "$1" | sed -n "s/.*\"$2\": \([-0-9.eE+]*\).*/\1/p"; }
 # The tool's own heading of a run (the case and its initial condition or step), without the command.
-heading() { "$phugoid" "$@" --format table --t-end 10 --dt 1 | head -n 1 | sed 's/^phugoid [a-z]*: //'; }
+heading() { "$phugoid" "$@" --format table --t-end 10 --dt 1 --lang "$lang" | head -n 1 | sed 's/^phugoid,\{0,1\} [^:]*: //'; }
 
 # ---- phugoid sweep figures from any sweep CSV ----
 # The CSV's fields, quoted or not (RFC 4180), into f[1..n]; returns n.

@@ -204,6 +204,109 @@ TEST(Portuguese, FullModelAndStabilityAxisReports) {
     EXPECT_EQ(numbers(full.out), numbers(table({"analyze", config("navion.yaml")}).out));
 }
 
+// Each of `words` in `text`, and none of `english`.
+void expect_words(const std::string& text, const std::vector<const char*>& words, const std::vector<const char*>& english) {
+    for (const char* w : words) EXPECT_NE(text.find(w), std::string::npos) << w << "\n" << text;
+    for (const char* w : english) EXPECT_EQ(text.find(w), std::string::npos) << w << "\n" << text;
+}
+
+TEST(Portuguese, ResponseTablesUseTheNotesWordsAndTheSameNumbers) {
+    const Environment clean(nullptr, nullptr, nullptr, "C");
+    const std::vector<std::string> args{"response", config("mirage-iii.yaml"), "--nonlinear"};
+    const Result en = table(args);
+    std::vector<std::string> pt_args = args;
+    pt_args.insert(pt_args.end(), {"--lang", "pt"});
+    const Result pt = table(pt_args);
+    ASSERT_EQ(pt.code, 0) << pt.err;
+    EXPECT_TRUE(pt.out.starts_with("phugoid, resposta: Mirage III"));
+    expect_words(pt.out,
+                 {"perturbação 1: ΔV = ", "Grade de tempo: 0 a ", "amostras (horizonte padrão: ", "Excursões máximas",
+                  "máx |não linear − linear|", "do pico", "ΔH [m] não linear", "não linear: as equações (1) das notas",
+                  "Modo aperiódico e^(s1 t)", "a tabela da Aplicação 1 das notas", "Envoltória da fugoide",
+                  "Histórico (", "com a parcela de cada modo"},
+                 {"response", "perturbation", "Time grid", "samples", "default", "Peak", "nonlinear", "Aperiodic",
+                  "Phugoid", "History", "share"});
+    // The notes' Mirage III: s1 = −3.508e-3, a = −8.773e-3 1/s, T = 2π/0.07465 = 84.16 s, in both languages.
+    for (const std::string* out : {&pt.out, &en.out}) {
+        EXPECT_NE(out->find("s1 = -0.00350827 1/s"), std::string::npos) << *out;
+        EXPECT_NE(out->find("a = -0.00877322 1/s, T = 84.1642 s"), std::string::npos) << *out;
+    }
+    const std::vector<double> en_numbers = numbers(en.out);
+    EXPECT_GT(en_numbers.size(), 200u);
+    EXPECT_EQ(numbers(pt.out), en_numbers);
+}
+
+TEST(Portuguese, StepTablesUseTheNotesWordsAndTheSameNumbers) {
+    const Environment clean(nullptr, nullptr, nullptr, "C");
+    for (const char* step : {"--dthrust", "--dalpha"}) {
+        const std::vector<std::string> args{"step", config("mirage-iii.yaml"), step, step[3] == 't' ? "0.1" : "0.5 deg",
+                                            "--nonlinear"};
+        const Result en = table(args);
+        std::vector<std::string> pt_args = args;
+        pt_args.insert(pt_args.end(), {"--lang", "pt"});
+        const Result pt = table(pt_args);
+        ASSERT_EQ(pt.code, 0) << pt.err;
+        EXPECT_TRUE(pt.out.starts_with("phugoid, degrau: Mirage III: Δα = ")) << pt.out;
+        expect_words(pt.out,
+                     {"a partir do equilíbrio\n", "Novo equilíbrio X_ss = −A⁻¹ B U", "início", "regime permanente",
+                      "variação", "pico", "sobressinal", "dentro de 5 % após [s]", "Tempo até ficar dentro de 5 %",
+                      "Não linear: as equações (1) das notas em α_e + Δα e tração × (1 + ΔF/F_e)", "X_ss linear",
+                      "reequilíbrio não linear", "linear − reequilíbrio", "iterações", "Histórico ("},
+                     {"step:", "from trim", "equilibrium", "start", "steady", "overshoot", "within", "peak",
+                      "re-trim", "thrust", "History", "samples"});
+        const std::vector<double> en_numbers = numbers(en.out);
+        EXPECT_GT(en_numbers.size(), 150u);
+        EXPECT_EQ(numbers(pt.out), en_numbers) << step;
+    }
+}
+
+TEST(Portuguese, FullModelResponseAndStepAndASingularStep) {
+    const Environment clean(nullptr, nullptr, nullptr, "C");
+    const std::vector<std::vector<std::string>> runs{
+        {"response", config("navion.yaml"), "--model", "full", "--nonlinear"},
+        {"step", config("navion.yaml"), "--model", "full", "--delevator", "1 deg", "--nonlinear"},
+        {"step", config("mirage-iii-constant-density.yaml"), "--dthrust", "0.1", "--nonlinear"}};
+    const std::vector<std::vector<const char*>> words{
+        {"phugoid, resposta: ", "modelo completo (5 estados), perturbação 1", "Fugoide ", "raiz da altitude",
+         "as equações não lineares do modelo completo", "Histórico ("},
+        {"phugoid, degrau: ", "modelo completo (5 estados): Δδ_e = 1 deg", "Novo equilíbrio",
+         "como no degrau do modelo do CG", "as equações do modelo completo em δ_e + Δδ_e e tração",
+         "resolvidas para V, H e α"},
+        {"Sem novo equilíbrio: A é singular (A3 = 0)", "taxa permanente [/s]", "Taxas permanentes: dH/dt = ",
+         "fica em branco", "reequilíbrio: subida permanente com densidade constante",
+         "dV/dt = 0 e dγ/dt = 0 resolvidas para V e γ", "iterações de Newton"}};
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        const Result en = table(runs[i]);
+        std::vector<std::string> pt_args = runs[i];
+        pt_args.insert(pt_args.end(), {"--lang", "pt"});
+        const Result pt = table(pt_args);
+        ASSERT_EQ(pt.code, 0) << pt.err;
+        expect_words(pt.out, words[i], {"History", "full model", "nonlinear", "re-trim", "equilibrium", "Steady rate", "start"});
+        EXPECT_EQ(numbers(pt.out), numbers(en.out)) << runs[i][0];
+    }
+}
+
+TEST(Portuguese, ResponseAndStepCsvAndJsonAreTheSameBytesInEveryLanguage) {
+    const std::vector<std::vector<std::string>> runs{
+        {"response", config("mirage-iii.yaml"), "--nonlinear"},
+        {"response", config("navion.yaml"), "--model", "full", "--nonlinear"},
+        {"step", config("mirage-iii.yaml"), "--dthrust", "0.1", "--nonlinear"},
+        {"step", config("mirage-iii-constant-density.yaml"), "--dthrust", "0.1", "--nonlinear"},
+        {"step", config("navion.yaml"), "--model", "full", "--delevator", "1 deg", "--nonlinear"}};
+    for (const auto& args : runs) {
+        for (const char* format : {"csv", "json"}) {
+            const Environment clean(nullptr, nullptr, nullptr, "C");
+            std::vector<std::string> en_args = args, pt_args = args;
+            en_args.insert(en_args.end(), {"--format", format, "--lang", "en"});
+            pt_args.insert(pt_args.end(), {"--format", format, "--lang", "pt"});
+            const Result en = run(en_args);
+            ASSERT_EQ(en.code, 0) << en.err;
+            EXPECT_GT(en.out.size(), 1000u);
+            EXPECT_EQ(run(pt_args).out, en.out) << args[0] << " " << args[1] << " " << format;
+        }
+    }
+}
+
 TEST(Portuguese, PhugoidLocaledirNamesTheCatalogsDirectory) {
     namespace fs = std::filesystem;
     const std::optional<std::string> build = phugoid::io::catalog_directory();  // the build tree's, in a test

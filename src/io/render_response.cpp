@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string_view>
 
 #include <fmt/format.h>
 
 #include "core/constants.hpp"
+#include "io/i18n.hpp"
 #include "io/render_history.hpp"
 
 namespace phugoid::io {
@@ -84,10 +86,26 @@ json grid_json(const HistoryGrid& h) {
             {"default_rule", describe(h.default_grid)}};
 }
 
+// describe(d) (core/time_grid.hpp) in the report's language; the JSON's default_rule keeps the English.
+std::string horizon_text(const DefaultTimeGrid& d) {
+    const char* format = "";
+    switch (d.rule) {
+        case HorizonRule::decay_to_1_percent: format = tr("both modes decay to 1 %%: ln(100)/|slowest root| = %.4g s"); break;
+        case HorizonRule::floor_5_periods: format = tr("5 periods (the modes decay to 1 %% sooner, by %.4g s)"); break;
+        case HorizonRule::cap_2_hours: format = tr("capped at 2 h (decay to 1 %% or 10 periods would take %.4g s)"); break;
+        case HorizonRule::neutral_10_periods:
+            return tr("10 periods: a mode is neutral (a root with zero real part) and never decays");
+        case HorizonRule::unstable_10_periods: return tr("10 periods: a mode grows (unstable)");
+    }
+    char text[200];
+    std::snprintf(text, sizeof text, format, d.unrounded_horizon_s);
+    return text;
+}
+
 std::string grid_text(const HistoryGrid& h) {
     std::string text =
-        fmt::format("Time grid: 0 to {} s by {} s, {} samples", number(h.grid.t_end_s), number(h.grid.dt_s), h.times.size());
-    if (h.default_used) text += fmt::format(" (default horizon: {})", describe(h.default_grid));
+        trf("Time grid: 0 to {} s by {} s, {} samples", number(h.grid.t_end_s), number(h.grid.dt_s), h.times.size());
+    if (h.default_used) text += trf(" (default horizon: {})", horizon_text(h.default_grid));
     return text + '\n';
 }
 
@@ -128,11 +146,11 @@ json integrator_json(const Simulation& sim) {
 }
 
 std::string integrator_text(const Simulation& sim) {
-    std::string text = fmt::format(
+    std::string text = trf(
         "  nonlinear: the notes' equations (1) integrated by Boost.Odeint's Dormand–Prince 5(4), tolerance {} "
         "({} steps); error below {} of the motion's size",
         format_significant(sim.relative_tolerance, 3), sim.steps, format_significant(integrator_accuracy, 1));
-    if (sim.status != SimulationStatus::ok) text += "\n  NONLINEAR HISTORY STOPPED: " + sim.message;
+    if (sim.status != SimulationStatus::ok) text += "\n  " + trf("NONLINEAR HISTORY STOPPED: {}", sim.message);
     return text;
 }
 
@@ -145,11 +163,11 @@ json integrator_json(const FullSimulation& sim, double tolerance) {
 }
 
 std::string integrator_text(const FullSimulation& sim, double tolerance) {
-    std::string text = fmt::format(
+    std::string text = trf(
         "  nonlinear: the full model's nonlinear equations integrated by Boost.Odeint's Dormand–Prince 5(4), "
         "tolerance {}",
         format_significant(tolerance, 3));
-    if (!sim.ok) text += "\n  NONLINEAR HISTORY STOPPED: a non-finite state or too many steps";
+    if (!sim.ok) text += "\n  " + trf("NONLINEAR HISTORY STOPPED: {}", tr("a non-finite state or too many steps"));
     return text;
 }
 
@@ -177,7 +195,7 @@ std::string sampled_history_text(const Table& all, const std::vector<Form>& fs, 
         for (const Form& f : fs)
             if (f.read) {
                 names.push_back(std::string(f.name) + "_nonlinear");
-                t.header.push_back(std::string(f.label) + " nonlinear");
+                t.header.push_back(trf("{} nonlinear", f.label));
             }
     std::vector<std::size_t> columns;
     for (const std::string& name : names)
@@ -186,7 +204,7 @@ std::string sampled_history_text(const Table& all, const std::vector<Form>& fs, 
         auto& row = t.rows.emplace_back();
         for (std::size_t j : columns) row.push_back(all.rows[k][j]);
     }
-    t.title = fmt::format("History ({} of the {} samples; --format csv for all of them{})", t.rows.size(), all.rows.size(), more);
+    t.title = trf("History ({} of the {} samples; --format csv for all of them{})", t.rows.size(), all.rows.size(), more);
     return to_text(t, digits);
 }
 
@@ -223,9 +241,10 @@ json peaks_summary(const std::vector<Form>& fs, const Run& run) {
 // The peak excursion of each form a person reads, linear and (with the nonlinear run) nonlinear.
 template <typename Run>
 Table peaks_table(const std::vector<Form>& fs, const Run& run) {
-    Table p{"Peak excursions (the largest |x| over the history, and when)", {"", "linear", "at [s]"}, {}, {}};
+    Table p{tr("Peak excursions (the largest |x| over the history, and when)"), {"", tr("linear"), tr("at [s]")}, {}, {}};
     if (run.nonlinear)
-        p.header.insert(p.header.end(), {"nonlinear", "at [s]", "max |nonlinear − linear|", "at [s]", "of the peak"});
+        p.header.insert(p.header.end(),
+                        {tr("nonlinear"), tr("at [s]"), tr("max |nonlinear − linear|"), tr("at [s]"), tr("of the peak")});
     for (const Form& form : fs) {
         if (!form.read) continue;
         const auto v = static_cast<std::size_t>(form.var);
@@ -300,7 +319,7 @@ json response_json(const Analysis& an, const ResponseRun& run, std::size_t pertu
 std::string response_text(const Analysis& an, const ResponseRun& run, std::size_t perturbation) {
     const double V = an.model->speed_mps;
     const std::vector<Form> fs = forms(V);
-    std::string out = fmt::format("phugoid response: {}, perturbation {}: {}\n", an.name, perturbation, initial_text(run.x0, V));
+    std::string out = trf("phugoid response: {}, perturbation {}: {}", an.name, perturbation, initial_text(run.x0, V)) + '\n';
     out += grid_text(run) + '\n';
 
     Table p = peaks_table(fs, run);
@@ -308,18 +327,18 @@ std::string response_text(const Analysis& an, const ResponseRun& run, std::size_
     out += to_text(p, digits) + '\n';
 
     const Roots& r = an.roots;
-    Table a{fmt::format("Aperiodic mode e^(s1 t), s1 = {} 1/s (the notes' App. 1 table)", number(r.s1)), {"t"}, {}, {}};
+    Table a{trf("Aperiodic mode e^(s1 t), s1 = {} 1/s (the notes' App. 1 table)", number(r.s1)), {"t"}, {}, {}};
     std::vector<Cell> values{std::string("e^(s1 t)")};
     for (const DecayPoint& d : run.decay.aperiodic) {
         a.header.push_back(fmt::format("{} min", number(d.t_s / 60.0)));
         values.emplace_back(four(d.value));
     }
     a.rows.push_back(std::move(values));
-    if (r.s1 == 0.0) a.note = "  s1 = 0: the aperiodic mode neither decays nor grows (neutral)";
+    if (r.s1 == 0.0) a.note = tr("  s1 = 0: the aperiodic mode neither decays nor grows (neutral)");
     out += to_text(a, digits) + '\n';
     if (!run.decay.phugoid.empty()) {
-        Table o{fmt::format("Phugoid envelope e^(at) at whole periods (= e^(at) cos bt there), a = {} 1/s, T = {} s",
-                            number(r.a), number(*an.modes.period_s)),
+        Table o{trf("Phugoid envelope e^(at) at whole periods (= e^(at) cos bt there), a = {} 1/s, T = {} s", number(r.a),
+                    number(*an.modes.period_s)),
                 {"t"}, {}, {}};
         std::vector<Cell> times{std::string("t [s]")}, envelope{std::string("e^(at)")};
         for (const DecayPoint& d : run.decay.phugoid) {
@@ -331,9 +350,9 @@ std::string response_text(const Analysis& an, const ResponseRun& run, std::size_
         o.rows.push_back(std::move(envelope));
         out += to_text(o, digits) + '\n';
     } else {
-        out += "Three real roots: no phugoid oscillation, no period table.\n\n";
+        out += std::string(tr("Three real roots: no phugoid oscillation, no period table.")) + "\n\n";
     }
-    return out + sampled_history_text(response_table(an, run), fs, run.nonlinear.has_value(), ", with each mode's share");
+    return out + sampled_history_text(response_table(an, run), fs, run.nonlinear.has_value(), tr(", with each mode's share"));
 }
 
 Table full_response_table(const Analysis& an, const FullResponseRun& run) {
@@ -358,14 +377,16 @@ std::string full_response_text(const Analysis& an, const FullAnalysis& full, con
                                std::size_t perturbation) {
     const double V = an.model->speed_mps;
     const std::vector<Form> fs = full_forms(V);
-    std::string out = fmt::format("phugoid response: {}, full model (5 states), perturbation {}: {}\n", an.name, perturbation,
-                                  initial_text(run.x0, V));
+    std::string out =
+        trf("phugoid response: {}, full model (5 states), perturbation {}: {}", an.name, perturbation, initial_text(run.x0, V)) +
+        '\n';
     out += grid_text(run);
     const Mode& ph = full.modes.phugoid;
     if (ph.period_s)
-        out += fmt::format("Phugoid {} ± {}i 1/s (T = {} s), height root {} 1/s\n", number(ph.eigenvalues[0].real()),
-                           number(std::abs(ph.eigenvalues[0].imag())), number(*ph.period_s),
-                           number(full.modes.height ? full.modes.height->eigenvalue : 0.0));
+        out += trf("Phugoid {} ± {}i 1/s (T = {} s), height root {} 1/s", number(ph.eigenvalues[0].real()),
+                   number(std::abs(ph.eigenvalues[0].imag())), number(*ph.period_s),
+                   number(full.modes.height ? full.modes.height->eigenvalue : 0.0)) +
+               '\n';
     out += '\n';
 
     Table p = peaks_table(fs, run);

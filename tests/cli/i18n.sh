@@ -2,7 +2,8 @@
 # The Portuguese catalog and the binary's choice of language, as a user meets them:
 #   the msgids of src/i18n/pt_BR.po and phugoid.pot are exactly the strings the sources and the plotting
 #   scripts mark for translation (src/i18n/extract.sh), every one translated; LANG=pt_BR.UTF-8 (no pt_BR locale need be generated), LANG=C and
-#   no LANG at all choose the language as documented; the CSV and JSON are the same bytes in each.
+#   no LANG at all choose the language as documented; analyze, response and step print Portuguese labels;
+#   the CSV and JSON are the same bytes in each.
 # usage: tests/cli/i18n.sh PHUGOID (from the source tree)
 set -euo pipefail
 phugoid=$1
@@ -34,9 +35,23 @@ for format in csv json; do
   "$phugoid" analyze configs/navion.yaml --format $format --lang pt > "$dir/lang-pt.$format"
   cmp "$dir/en.$format" "$dir/pt.$format" && cmp "$dir/en.$format" "$dir/lang-pt.$format" || fail "$format differs by language"
 done
+# response and step: Portuguese headings and labels, the CSV and JSON the same bytes.
+pt=$(LANG=C "$phugoid" response configs/mirage-iii.yaml --lang pt)
+[[ $pt == "phugoid, resposta: Mirage III"* ]] && grep -q "^Excursões máximas" <<<"$pt" || fail "response --lang pt: not Portuguese"
+pt=$(LANG=pt_BR.UTF-8 "$phugoid" step configs/mirage-iii.yaml --dthrust 0.1)
+[[ $pt == "phugoid, degrau: Mirage III"* ]] && grep -q "^Novo equilíbrio X_ss" <<<"$pt" || fail "step, LANG=pt_BR.UTF-8: not Portuguese"
+for run in "response configs/mirage-iii.yaml --nonlinear" "step configs/mirage-iii.yaml --dthrust 0.1 --nonlinear"; do
+  for format in csv json; do
+    # shellcheck disable=SC2086 # the words of $run are the arguments
+    LANG=C "$phugoid" $run --format $format > "$dir/en.$format"
+    # shellcheck disable=SC2086
+    LANG=pt_BR.UTF-8 "$phugoid" $run --format $format > "$dir/pt.$format"
+    cmp "$dir/en.$format" "$dir/pt.$format" || fail "${run%% *} $format differs by language"
+  done
+done
 set +e
 "$phugoid" analyze configs/mirage-iii.yaml --lang xx > "$dir/out" 2> "$dir/err"
 code=$?
 set -e
 [ $code -eq 2 ] && grep -q 'unknown language "xx"' "$dir/err" || fail "--lang xx: exit $code, $(cat "$dir/err")"
-echo "catalog complete, language chosen as documented, CSV and JSON identical"
+echo "catalog complete, language chosen as documented, CSV and JSON identical (analyze, response, step)"
