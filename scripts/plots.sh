@@ -83,8 +83,17 @@ gq() { printf "'%s'" "${1//\'/\'\'}"; }
 
 # A value of the JSON object "steady_state": { ... } (keys one per line), or nothing when null.
 steady() { sed -n '/"steady_state": {/,/}/p' "$1" | sed -n "s/.*\"$2\": \([-0-9.eE+]*\).*/\1/p"; }
-# The tool's own heading of a run (the case and its initial condition or step), without the command.
-heading() { "$phugoid" "$@" --format table --t-end 10 --dt 1 --lang "$lang" | head -n 1 | sed 's/^phugoid,\{0,1\} [^:]*: //'; }
+# The shipped cases' names (their YAML name) that hold English words, in the labels' language.
+names_en=("Airbus (linear model)" "Mirage III, constant density")
+names_lang=("$(t 'Airbus (linear model)')" "$(t 'Mirage III, constant density')")
+# The tool's own heading of a run (the case and its initial condition or step), without the command,
+# in the labels' language (phugoid --lang), the case's name too.
+heading() {
+  local h i
+  h=$("$phugoid" "$@" --format table --t-end 10 --dt 1 --lang "$lang" | head -n 1 | sed 's/^phugoid,\{0,1\} [^:]*: //')
+  for i in "${!names_en[@]}"; do [[ $h == "${names_en[i]}"* ]] && h=${names_lang[i]}${h#"${names_en[i]}"}; done
+  printf '%s\n' "$h"
+}
 
 # ---- phugoid sweep figures from any sweep CSV ----
 # The CSV's fields, quoted or not (RFC 4180), into f[1..n]; returns n.
@@ -416,7 +425,7 @@ sweep_figure period "$data/periods.csv" "$out/sweep-period"
 "$phugoid" sweep configs/boeing-747-approach.yaml --vary condition.speed=85:140:0.5 \
   --columns speed_mps,period_error_cg,damping_ratio_error_cg --format csv --output "$data/full-errors-747.csv"
 gp plot-full-errors.gp "data=$(gq "$data/full-errors-747.csv"); out=$(gq "$out/full-errors-747"); \
-  name=$(gq "Boeing 747 (CR-2144 FC2 data), $(t "sea level, ISA, jet law")")"
+  name=$(gq "$(t 'Boeing 747 (CR-2144 FC2 data)'), $(t "sea level, ISA, jet law")")"
 
 # ---- the figures the README shows ----
 if [ "$readme" = 1 ]; then

@@ -2,7 +2,8 @@
 # scripts.Plots: scripts/plots.sh draws every figure of the shipped configs in SVG, PNG and PDF, and
 # the figures of sweeps over other keys (three altitudes, the speed alone, engines against Mach with
 # --columns), each without a gnuplot error or warning, one curve per value of the other varied key;
-# with --lang pt (or LANG=pt_BR.UTF-8) the titles, axes and legends are in Portuguese.
+# with --lang pt (or LANG=pt_BR.UTF-8) the titles (the tool's headings and the cases' names included), axes
+# and legends are in Portuguese, without an English word left.
 # usage: tests/cli/plots-test.sh PHUGOID (from the source tree); exit 77 (skipped) without gnuplot.
 set -euo pipefail
 phugoid=$1
@@ -63,7 +64,20 @@ grep -q "resposta livre: altitude (Figura 1 das notas)" "$dir/pt/mirage-iii-resp
 grep -q ">não linear<" "$dir/pt/mirage-iii-response-height.svg" || fail "no Portuguese legend"
 grep -q ">velocidade Vₑ \[m/s\]<" "$dir/pt/sweep-engines.svg" || fail "no Portuguese axis label"
 grep -q ">jato puro subsônico<" "$dir/pt/sweep-engines.svg" || fail "no Portuguese engine name"
-grep -q "Figure 1\|>nonlinear<\|against" "$dir"/pt/*.svg && fail "English words left in a Portuguese figure"
+# The titles too: the tool's own headings (phugoid --lang pt) and the shipped cases' names.
+grep -q ">Mirage III, perturbação 1: ΔV = 2 m/s" "$dir/pt/mirage-iii-response-height.svg" || fail "response title not Portuguese"
+grep -q ">Airbus (modelo linear), perturbação 1: " "$dir/pt/airbus-linear-1-response-modes.svg" || fail "Airbus title not Portuguese"
+grep -q ">Mirage III, densidade constante, perturbação 1: " "$dir/pt/mirage-iii-constant-density-response-speed-gamma.svg" ||
+  fail "constant-density title not Portuguese"
+grep -q ">Mirage III: Δα = 0 deg, ΔF/F_e = +0.1, a partir do equilíbrio<" "$dir/pt/mirage-iii-step-thrust.svg" ||
+  fail "step title not Portuguese"
+grep -q ">Boeing 747 (dados do CR-2144 FC2), nível do mar, ISA, lei de jato<" "$dir/pt/full-errors-747.svg" ||
+  fail "full-errors title not Portuguese"
+# Every text of every Portuguese figure (titles, axes, legends, notes): no English word left.
+english='perturbation|from|trim|response|step|model|density|data|sea|level|jet|law|equilibrium|free|height|speed|nonlinear|against|figure|modes|period|root|damping|error|dotted|new|the|of|and|points'
+texts() { grep -oh '<text[^>]*>[^<]*</text>\|<tspan[^>]*>[^<]*</tspan>' "$@" | sed 's/<[^>]*>//g'; }
+if texts "$dir"/pt/*.svg | grep -Ewi "$english"; then fail "English words left in a Portuguese figure (above)"; fi
+[ "$(texts "$dir"/all/*.svg | grep -Ewic "$english")" -gt 50 ] || fail "the English check finds no English in the English figures"
 LANG=pt_BR.UTF-8 plots --phugoid "$phugoid" --out "$dir/pt-env" --formats svg --sweep "$dir/only-altitude.csv"
 grep -q "a raiz aperiódica s1 em função da altitude" "$dir/pt-env/only-altitude-s1.svg" || fail "LANG=pt_BR.UTF-8: not Portuguese"
 echo "all figures complete, no gnuplot messages, in English and in Portuguese"
