@@ -36,9 +36,9 @@ for format in csv json; do
   cmp "$dir/en.$format" "$dir/pt.$format" && cmp "$dir/en.$format" "$dir/lang-pt.$format" || fail "$format differs by language"
 done
 # response and step: Portuguese headings and labels, the CSV and JSON the same bytes.
-pt=$(LANG=C "$phugoid" response configs/mirage-iii.yaml --lang pt)
+pt=$(LANG=C "$phugoid" response configs/mirage-iii.yaml --format table --lang pt)
 [[ $pt == "phugoid, resposta: Mirage III"* ]] && grep -q "^Excursões máximas" <<<"$pt" || fail "response --lang pt: not Portuguese"
-pt=$(LANG=pt_BR.UTF-8 "$phugoid" step configs/mirage-iii.yaml --dthrust 0.1)
+pt=$(LANG=pt_BR.UTF-8 "$phugoid" step configs/mirage-iii.yaml --dthrust 0.1 --format table)
 [[ $pt == "phugoid, degrau: Mirage III"* ]] && grep -q "^Novo equilíbrio X_ss" <<<"$pt" || fail "step, LANG=pt_BR.UTF-8: not Portuguese"
 for run in "response configs/mirage-iii.yaml --nonlinear" "step configs/mirage-iii.yaml --dthrust 0.1 --nonlinear"; do
   for format in csv json; do
