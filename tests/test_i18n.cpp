@@ -205,7 +205,8 @@ TEST(Portuguese, FullModelAndStabilityAxisReports) {
 }
 
 // Each of `words` in `text`, and none of `english`.
-void expect_words(const std::string& text, const std::vector<const char*>& words, const std::vector<const char*>& english) {
+void expect_words(const std::string& text, const std::vector<const char*>& words,
+                  const std::vector<const char*>& english) {
     for (const char* w : words) EXPECT_NE(text.find(w), std::string::npos) << w << "\n" << text;
     for (const char* w : english) EXPECT_EQ(text.find(w), std::string::npos) << w << "\n" << text;
 }
@@ -252,8 +253,8 @@ TEST(Portuguese, StepTablesUseTheNotesWordsAndTheSameNumbers) {
                       "variação", "pico", "sobressinal", "dentro de 5 % após [s]", "Tempo até ficar dentro de 5 %",
                       "Não linear: as equações (1) das notas em α_e + Δα e tração × (1 + ΔF/F_e)", "X_ss linear",
                       "reequilíbrio não linear", "linear − reequilíbrio", "iterações", "Histórico ("},
-                     {"step:", "from trim", "equilibrium", "start", "steady", "overshoot", "within", "peak",
-                      "re-trim", "thrust", "History", "samples"});
+                     {"step:", "from trim", "equilibrium", "start", "steady", "overshoot", "within", "peak", "re-trim",
+                      "thrust", "History", "samples"});
         const std::vector<double> en_numbers = numbers(en.out);
         EXPECT_GT(en_numbers.size(), 150u);
         EXPECT_EQ(numbers(pt.out), en_numbers) << step;
@@ -272,8 +273,8 @@ TEST(Portuguese, FullModelResponseAndStepAndASingularStep) {
         {"phugoid, degrau: ", "modelo completo (5 estados): Δδ_e = 1 deg", "Novo equilíbrio",
          "como no degrau do modelo do CG", "as equações do modelo completo em δ_e + Δδ_e e tração",
          "resolvidas para V, H e α"},
-        {"Sem novo equilíbrio: A é singular (A3 = 0)", "taxa permanente [/s]", "Taxas permanentes: dH/dt = ",
-         "fica em branco", "reequilíbrio: subida permanente com densidade constante",
+        {"Sem novo equilíbrio: A é singular (A3 = 0)", "taxa permanente [/s]",
+         "Taxas permanentes: dH/dt = ", "fica em branco", "reequilíbrio: subida permanente com densidade constante",
          "dV/dt = 0 e dγ/dt = 0 resolvidas para V e γ", "iterações de Newton"}};
     for (std::size_t i = 0; i < runs.size(); ++i) {
         const Result en = table(runs[i]);
@@ -281,7 +282,8 @@ TEST(Portuguese, FullModelResponseAndStepAndASingularStep) {
         pt_args.insert(pt_args.end(), {"--lang", "pt"});
         const Result pt = table(pt_args);
         ASSERT_EQ(pt.code, 0) << pt.err;
-        expect_words(pt.out, words[i], {"History", "full model", "nonlinear", "re-trim", "equilibrium", "Steady rate", "start"});
+        expect_words(pt.out, words[i],
+                     {"History", "full model", "nonlinear", "re-trim", "equilibrium", "Steady rate", "start"});
         EXPECT_EQ(numbers(pt.out), numbers(en.out)) << runs[i][0];
     }
 }

@@ -90,12 +90,19 @@ json grid_json(const HistoryGrid& h) {
 std::string horizon_text(const DefaultTimeGrid& d) {
     const char* format = "";
     switch (d.rule) {
-        case HorizonRule::decay_to_1_percent: format = tr("both modes decay to 1 %%: ln(100)/|slowest root| = %.4g s"); break;
-        case HorizonRule::floor_5_periods: format = tr("5 periods (the modes decay to 1 %% sooner, by %.4g s)"); break;
-        case HorizonRule::cap_2_hours: format = tr("capped at 2 h (decay to 1 %% or 10 periods would take %.4g s)"); break;
+        case HorizonRule::decay_to_1_percent:
+            format = tr("both modes decay to 1 %%: ln(100)/|slowest root| = %.4g s");
+            break;
+        case HorizonRule::floor_5_periods:
+            format = tr("5 periods (the modes decay to 1 %% sooner, by %.4g s)");
+            break;
+        case HorizonRule::cap_2_hours:
+            format = tr("capped at 2 h (decay to 1 %% or 10 periods would take %.4g s)");
+            break;
         case HorizonRule::neutral_10_periods:
             return tr("10 periods: a mode is neutral (a root with zero real part) and never decays");
-        case HorizonRule::unstable_10_periods: return tr("10 periods: a mode grows (unstable)");
+        case HorizonRule::unstable_10_periods:
+            return tr("10 periods: a mode grows (unstable)");
     }
     char text[200];
     std::snprintf(text, sizeof text, format, d.unrounded_horizon_s);
@@ -146,10 +153,10 @@ json integrator_json(const Simulation& sim) {
 }
 
 std::string integrator_text(const Simulation& sim) {
-    std::string text = trf(
-        "  nonlinear: the notes' equations (1) integrated by Boost.Odeint's Dormand–Prince 5(4), tolerance {} "
-        "({} steps); error below {} of the motion's size",
-        format_significant(sim.relative_tolerance, 3), sim.steps, format_significant(integrator_accuracy, 1));
+    std::string text =
+        trf("  nonlinear: the notes' equations (1) integrated by Boost.Odeint's Dormand–Prince 5(4), tolerance {} "
+            "({} steps); error below {} of the motion's size",
+            format_significant(sim.relative_tolerance, 3), sim.steps, format_significant(integrator_accuracy, 1));
     if (sim.status != SimulationStatus::ok) text += "\n  " + trf("NONLINEAR HISTORY STOPPED: {}", sim.message);
     return text;
 }
@@ -163,10 +170,10 @@ json integrator_json(const FullSimulation& sim, double tolerance) {
 }
 
 std::string integrator_text(const FullSimulation& sim, double tolerance) {
-    std::string text = trf(
-        "  nonlinear: the full model's nonlinear equations integrated by Boost.Odeint's Dormand–Prince 5(4), "
-        "tolerance {}",
-        format_significant(tolerance, 3));
+    std::string text =
+        trf("  nonlinear: the full model's nonlinear equations integrated by Boost.Odeint's Dormand–Prince 5(4), "
+            "tolerance {}",
+            format_significant(tolerance, 3));
     if (!sim.ok) text += "\n  " + trf("NONLINEAR HISTORY STOPPED: {}", tr("a non-finite state or too many steps"));
     return text;
 }
@@ -204,7 +211,8 @@ std::string sampled_history_text(const Table& all, const std::vector<Form>& fs, 
         auto& row = t.rows.emplace_back();
         for (std::size_t j : columns) row.push_back(all.rows[k][j]);
     }
-    t.title = trf("History ({} of the {} samples; --format csv for all of them{})", t.rows.size(), all.rows.size(), more);
+    t.title =
+        trf("History ({} of the {} samples; --format csv for all of them{})", t.rows.size(), all.rows.size(), more);
     return to_text(t, digits);
 }
 
@@ -241,10 +249,11 @@ json peaks_summary(const std::vector<Form>& fs, const Run& run) {
 // The peak excursion of each form a person reads, linear and (with the nonlinear run) nonlinear.
 template <typename Run>
 Table peaks_table(const std::vector<Form>& fs, const Run& run) {
-    Table p{tr("Peak excursions (the largest |x| over the history, and when)"), {"", tr("linear"), tr("at [s]")}, {}, {}};
+    Table p{
+        tr("Peak excursions (the largest |x| over the history, and when)"), {"", tr("linear"), tr("at [s]")}, {}, {}};
     if (run.nonlinear)
-        p.header.insert(p.header.end(),
-                        {tr("nonlinear"), tr("at [s]"), tr("max |nonlinear − linear|"), tr("at [s]"), tr("of the peak")});
+        p.header.insert(p.header.end(), {tr("nonlinear"), tr("at [s]"), tr("max |nonlinear − linear|"), tr("at [s]"),
+                                         tr("of the peak")});
     for (const Form& form : fs) {
         if (!form.read) continue;
         const auto v = static_cast<std::size_t>(form.var);
@@ -319,7 +328,8 @@ json response_json(const Analysis& an, const ResponseRun& run, std::size_t pertu
 std::string response_text(const Analysis& an, const ResponseRun& run, std::size_t perturbation) {
     const double V = an.model->speed_mps;
     const std::vector<Form> fs = forms(V);
-    std::string out = trf("phugoid response: {}, perturbation {}: {}", an.name, perturbation, initial_text(run.x0, V)) + '\n';
+    std::string out =
+        trf("phugoid response: {}, perturbation {}: {}", an.name, perturbation, initial_text(run.x0, V)) + '\n';
     out += grid_text(run) + '\n';
 
     Table p = peaks_table(fs, run);
@@ -337,9 +347,11 @@ std::string response_text(const Analysis& an, const ResponseRun& run, std::size_
     if (r.s1 == 0.0) a.note = tr("  s1 = 0: the aperiodic mode neither decays nor grows (neutral)");
     out += to_text(a, digits) + '\n';
     if (!run.decay.phugoid.empty()) {
-        Table o{trf("Phugoid envelope e^(at) at whole periods (= e^(at) cos bt there), a = {} 1/s, T = {} s", number(r.a),
-                    number(*an.modes.period_s)),
-                {"t"}, {}, {}};
+        Table o{trf("Phugoid envelope e^(at) at whole periods (= e^(at) cos bt there), a = {} 1/s, T = {} s",
+                    number(r.a), number(*an.modes.period_s)),
+                {"t"},
+                {},
+                {}};
         std::vector<Cell> times{std::string("t [s]")}, envelope{std::string("e^(at)")};
         for (const DecayPoint& d : run.decay.phugoid) {
             o.header.push_back(d.periods == 1.0 ? std::string("T") : fmt::format("{}T", number(d.periods)));
@@ -352,7 +364,8 @@ std::string response_text(const Analysis& an, const ResponseRun& run, std::size_
     } else {
         out += std::string(tr("Three real roots: no phugoid oscillation, no period table.")) + "\n\n";
     }
-    return out + sampled_history_text(response_table(an, run), fs, run.nonlinear.has_value(), tr(", with each mode's share"));
+    return out +
+           sampled_history_text(response_table(an, run), fs, run.nonlinear.has_value(), tr(", with each mode's share"));
 }
 
 Table full_response_table(const Analysis& an, const FullResponseRun& run) {
@@ -377,9 +390,9 @@ std::string full_response_text(const Analysis& an, const FullAnalysis& full, con
                                std::size_t perturbation) {
     const double V = an.model->speed_mps;
     const std::vector<Form> fs = full_forms(V);
-    std::string out =
-        trf("phugoid response: {}, full model (5 states), perturbation {}: {}", an.name, perturbation, initial_text(run.x0, V)) +
-        '\n';
+    std::string out = trf("phugoid response: {}, full model (5 states), perturbation {}: {}", an.name, perturbation,
+                          initial_text(run.x0, V)) +
+                      '\n';
     out += grid_text(run);
     const Mode& ph = full.modes.phugoid;
     if (ph.period_s)

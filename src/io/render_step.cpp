@@ -140,8 +140,12 @@ Table equilibrium_table(std::string singular_title, const std::vector<Form>& fs,
 std::string settling_note(const std::optional<double>& settling_time_s) {
     if (settling_time_s)
         // xgettext:no-c-format
-        return trf("  Time to within 5 % of the new state, every variable that settles: {} s", number(*settling_time_s)) + '\n';
-    return std::string(tr("  Some variable never settles (a neutral or growing mode, or a ramp): no time to within 5 %.")) + '\n';
+        return trf("  Time to within 5 % of the new state, every variable that settles: {} s",
+                   number(*settling_time_s)) +
+               '\n';
+    return std::string(
+               tr("  Some variable never settles (a neutral or growing mode, or a ramp): no time to within 5 %.")) +
+           '\n';
 }
 
 // The table of the linear equilibrium against the nonlinear re-trim and the nonlinear run's end.
@@ -151,7 +155,8 @@ Table retrim_table(std::string title, const std::vector<Form>& fs, const Run& ru
     const auto& sim = *run.nonlinear;
     const auto& rt = *run.retrim;
     Table n{std::move(title),
-            {"", tr("linear X_ss"), tr("nonlinear re-trim"), tr("linear − re-trim"), trf("nonlinear at {} s", number(run.times.back()))},
+            {"", tr("linear X_ss"), tr("nonlinear re-trim"), tr("linear − re-trim"),
+             trf("nonlinear at {} s", number(run.times.back()))},
             {}, {}};
     const bool ended = sim.states.size() == run.times.size();
     for (const Form& form : fs) {
@@ -176,11 +181,13 @@ std::string retrim_note(const Retrim& rt, double V, double altitude_m, std::stri
     if (rt.status != RetrimStatus::ok) return trf("  re-trim: {}", rt.message);
     const std::string residual = format_significant(rt.residual, 2);
     if (rt.climb)
-        return trf("  re-trim: steady climb at constant density, {}; climb rate {} m/s; {} Newton iterations, "
-                   "residual {}{}",
-                   climb_solved, number(rt.climb_rate_mps), rt.iterations, residual, residual_unit);
-    return trf("  re-trim: {} (Newton, {} iterations, residual {}{}): V = {} m/s, H = {} m", level_solved, rt.iterations,
-               residual, residual_unit, number(V * (1.0 + rt.state(0))), number(altitude_m + rt.state(1)));
+        return trf(
+            "  re-trim: steady climb at constant density, {}; climb rate {} m/s; {} Newton iterations, "
+            "residual {}{}",
+            climb_solved, number(rt.climb_rate_mps), rt.iterations, residual, residual_unit);
+    return trf("  re-trim: {} (Newton, {} iterations, residual {}{}): V = {} m/s, H = {} m", level_solved,
+               rt.iterations, residual, residual_unit, number(V * (1.0 + rt.state(0))),
+               number(altitude_m + rt.state(1)));
 }
 
 }  // namespace
@@ -205,13 +212,16 @@ std::string step_text(const Case& c, const Analysis& an, const StepRun& run) {
     const StepResponse& s = run.response;
     const double V = an.model->speed_mps;
     const std::vector<Form> fs = forms(V);
-    std::string out = trf("phugoid step: {}: Δα = {} deg, ΔF/F_e = {:+}, ", an.name, number(s.control(0) * rad_deg), s.control(1));
-    out += (s.x0 == Eigen::Vector3d::Zero() ? std::string(tr("from trim")) : trf("from {}", initial_text(s.x0, V))) + '\n';
+    std::string out =
+        trf("phugoid step: {}: Δα = {} deg, ΔF/F_e = {:+}, ", an.name, number(s.control(0) * rad_deg), s.control(1));
+    out +=
+        (s.x0 == Eigen::Vector3d::Zero() ? std::string(tr("from trim")) : trf("from {}", initial_text(s.x0, V))) + '\n';
     if (c.aircraft && c.aircraft->alpha_max_rad && an.trim &&
         an.trim->alpha_rad + s.control(0) > *c.aircraft->alpha_max_rad)
-        out += trf("WARNING: α_e + Δα = {} deg is above alpha_max = {} deg", number((an.trim->alpha_rad + s.control(0)) * rad_deg),
-                   number(*c.aircraft->alpha_max_rad * rad_deg)) +
-               '\n';
+        out +=
+            trf("WARNING: α_e + Δα = {} deg is above alpha_max = {} deg",
+                number((an.trim->alpha_rad + s.control(0)) * rad_deg), number(*c.aircraft->alpha_max_rad * rad_deg)) +
+            '\n';
     out += grid_text(run) + '\n';
 
     Table t = equilibrium_table(tr("No new equilibrium: A is singular (A3 = 0)"), fs, run);
@@ -227,12 +237,14 @@ std::string step_text(const Case& c, const Analysis& an, const StepRun& run) {
     // xgettext:no-c-format
     note += tr("  within 5 % after: the last time |x − x_ss| exceeds 5 % of |x_ss − x0| (of the largest |x − x_ss| when\n"
                "  x_ss = x0, as for γ from level flight); overshoot: how far x passes x_ss, as a share of the change;\n"
-               "  peak: the extreme value in the direction of the change (blank when x approaches x_ss without passing it).");
+               "  peak: the extreme value in the direction of the change (blank when x approaches x_ss without passing "
+               "it).");
     t.note = note;
     out += to_text(t, digits) + '\n';
 
     if (run.nonlinear) {
-        Table n = retrim_table(tr("Nonlinear: the notes' equations (1) at α_e + Δα and thrust × (1 + ΔF/F_e)"), fs, run);
+        Table n =
+            retrim_table(tr("Nonlinear: the notes' equations (1) at α_e + Δα and thrust × (1 + ΔF/F_e)"), fs, run);
         n.note = retrim_note(*run.retrim, V, c.condition->altitude_m, tr("dV/dt = 0 and dγ/dt = 0 solved for V and γ"),
                              tr("dV/dt = 0 and dγ/dt = 0 at γ = 0 solved for V and H"), " g") +
                  '\n' + integrator_text(*run.nonlinear);
@@ -272,8 +284,10 @@ std::string full_step_text(const Case& c, const Analysis& an, const FullStepRun&
     Table t = equilibrium_table(tr("No new equilibrium: A is singular (height root 0)"), fs, run);
     std::string note;
     if (s.singular)
-        note += "  " + s.explanation + ".\n" +
-                trf("  Steady rate: dH/dt = {} m/s; 'steady state' of a ramping variable is blank.", number(s.rates(1))) + '\n';
+        note +=
+            "  " + s.explanation + ".\n" +
+            trf("  Steady rate: dH/dt = {} m/s; 'steady state' of a ramping variable is blank.", number(s.rates(1))) +
+            '\n';
     note += settling_note(run.settling_time_s);
     // xgettext:no-c-format
     note += tr("  within 5 % after, overshoot and peak as for the CG model's step (phugoid step --help).");
@@ -281,10 +295,12 @@ std::string full_step_text(const Case& c, const Analysis& an, const FullStepRun&
     out += to_text(t, digits) + '\n';
 
     if (run.nonlinear) {
-        Table n = retrim_table(tr("Nonlinear: the full model's equations at δ_e + Δδ_e and thrust × (1 + ΔF/F_e)"), fs, run);
-        n.note = retrim_note(*run.retrim, V, c.condition->altitude_m, tr("dV/dt = dγ/dt = dq/dt = 0 solved for V, γ and α"),
-                             tr("dV/dt = dγ/dt = dq/dt = 0 at γ = 0, q = 0 solved for V, H and α"), "") +
-                 '\n' + integrator_text(*run.nonlinear, run.tolerance);
+        Table n =
+            retrim_table(tr("Nonlinear: the full model's equations at δ_e + Δδ_e and thrust × (1 + ΔF/F_e)"), fs, run);
+        n.note =
+            retrim_note(*run.retrim, V, c.condition->altitude_m, tr("dV/dt = dγ/dt = dq/dt = 0 solved for V, γ and α"),
+                        tr("dV/dt = dγ/dt = dq/dt = 0 at γ = 0, q = 0 solved for V, H and α"), "") +
+            '\n' + integrator_text(*run.nonlinear, run.tolerance);
         out += to_text(n, digits) + '\n';
     }
     return out + sampled_history_text(full_step_table(an, run), fs, run.nonlinear.has_value());
