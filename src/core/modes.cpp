@@ -1,9 +1,7 @@
 #include "core/modes.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -53,33 +51,6 @@ double modulus(double x, double y) {
     return std::hypot(x, y);
 }
 
-// cbrt(x) as glibc's cbrt computes it (a degree-6 polynomial start, one Halley step, the exponent
-// by thirds), with its exact frexp and ldexp done on the bits: the same value for normal x, which
-// is all that Cardano's formula passes here in practice; others go to std::cbrt.
-double cube_root(double x) {
-    const auto bits = std::bit_cast<std::uint64_t>(x);
-    const int biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
-    if (biased_exponent == 0 || biased_exponent == 0x7ff) return std::cbrt(x);
-    const int xe = biased_exponent - 1022;  // |x| = xm 2^xe, xm in [0.5, 1): frexp
-    const double xm = std::bit_cast<double>((bits & 0x000fffffffffffffU) | 0x3fe0000000000000U);
-    constexpr double cbrt2 = 1.2599210498948731648, sqr_cbrt2 = 1.5874010519681994748;
-    constexpr double factor[5] = {1.0 / sqr_cbrt2, 1.0 / cbrt2, 1.0, cbrt2, sqr_cbrt2};
-    const double u =
-        (0.354895765043919860 +
-         ((1.50819193781584896 +
-           ((-2.11499494167371287 +
-             ((2.44693122563534430 +
-               ((-1.83469277483613086 + (0.784932344976639262 - 0.145263899385486377 * xm) * xm) * xm)) *
-              xm)) *
-            xm)) *
-          xm));
-    const double t2 = u * u * u;
-    const double ym = u * (t2 + 2.0 * xm) / (2.0 * t2 + xm) * factor[2 + xe % 3];
-    // ldexp(+-ym, xe/3): ym is near 1 and |xe/3| <= 341, so the product by 2^(xe/3) is normal and exact.
-    const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(xe / 3 + 1023) << 52);
-    return (x > 0.0 ? ym : -ym) * scale;
-}
-
 // One real root of the cubic by Cardano's formula (any one, when there are three).
 double cardano_real_root(const Characteristic& c) {
     if (c.A3 == 0.0) return 0.0;
@@ -90,7 +61,7 @@ double cardano_real_root(const Characteristic& c) {
     double y = 0.0;
     if (discriminant > 0.0) {
         // u^3 = -q/2 - sign(q) sqrt(disc) adds magnitudes, avoiding cancellation.
-        const double u = cube_root(-0.5 * q - std::copysign(std::sqrt(discriminant), q));
+        const double u = std::cbrt(-0.5 * q - std::copysign(std::sqrt(discriminant), q));
         y = (u != 0.0) ? u - p / (3.0 * u) : 0.0;
     } else if (p < 0.0) {
         const double m = 2.0 * std::sqrt(-p / 3.0);
