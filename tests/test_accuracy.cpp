@@ -79,6 +79,22 @@ TEST(Accuracy, RootsAreWithinAFewUlpsOfTheSpectralScaleTimesTheirCondition) {
     EXPECT_LE(worst_pair, 8.0 * eps);
 }
 
+// The level-flight residual f(alpha) = C_L + C_D tan(alpha + alpha_F) - m g/(q S) of a trimmed
+// case, in long double from the inputs (q from the density and speed, not the trim's rounded q).
+struct LongResidual {
+    const Aircraft& ac;
+    Long W;
+    LongResidual(const Case& cs, const Analysis& an)
+        : ac(*cs.aircraft),
+          W(Long(ac.mass_kg) * Long(g0) /
+            (0.5L * Long(an.atmosphere->density_kg_m3) * Long(an.trim->speed_mps) * Long(an.trim->speed_mps) *
+             Long(ac.wing_area_m2))) {}
+    Long CL(Long alpha) const { return Long(ac.CL0) + Long(ac.CL_alpha_per_rad) * alpha; }
+    Long CD(Long alpha) const { return Long(ac.CD0) + Long(ac.k) * CL(alpha) * CL(alpha); }
+    Long drag_term(Long alpha) const { return CD(alpha) * std::tan(alpha + Long(ac.thrust_angle_rad)); }
+    Long operator()(Long alpha) const { return CL(alpha) + drag_term(alpha) - W; }
+};
+
 TEST(Accuracy, TrimResidualIsAtRoundingLevelInLongDouble) {
     std::mt19937_64 rng(15122026);
     int checked = 0;
@@ -93,15 +109,12 @@ TEST(Accuracy, TrimResidualIsAtRoundingLevelInLongDouble) {
         ++checked;
         const Aircraft& ac = *cs.aircraft;
         const TrimResult& t = *an.trim;
-        const Long W = Long(ac.mass_kg) * Long(g0) /
-                       (0.5L * Long(an.atmosphere->density_kg_m3) * Long(t.speed_mps) * Long(t.speed_mps) * Long(ac.wing_area_m2));
-        const Long alpha = t.alpha_rad, theta = alpha + Long(ac.thrust_angle_rad);
-        const Long CL = Long(ac.CL0) + Long(ac.CL_alpha_per_rad) * alpha;
-        const Long CD = Long(ac.CD0) + Long(ac.k) * CL * CL;
+        const LongResidual f(cs, an);
+        const Long alpha = t.alpha_rad;
         // f's rounding level at the trim: the size of its terms, alpha's own included, times an ulp.
         const Long terms = std::abs(Long(ac.CL0)) + std::abs(Long(ac.CL_alpha_per_rad) * alpha) +
-                           std::abs(CD * std::tan(theta)) + W;
-        worst_residual = std::max(worst_residual, static_cast<double>(std::abs(CL + CD * std::tan(theta) - W) / terms));
+                           std::abs(f.drag_term(alpha)) + f.W;
+        worst_residual = std::max(worst_residual, static_cast<double>(std::abs(f(alpha)) / terms));
         // The tangent the linear model uses, at the angle it stands for (the rounded alpha + alpha_F),
         // to a few ulps, or absolutely near theta = 0 where C_D tan is negligible anyway.
         const Long tan_reference = std::tan(Long(t.theta_rad));
@@ -127,14 +140,12 @@ TEST(Accuracy, TrimIsTheSmallestPositiveLiftRoot) {
         ++checked;
         const Aircraft& ac = *cs.aircraft;
         const TrimResult& t = *an.trim;
-        const Long W = Long(ac.mass_kg) * Long(g0) / (Long(t.dynamic_pressure_Pa) * Long(ac.wing_area_m2));
+        const LongResidual f(cs, an);
         const Long zero_lift = -Long(ac.CL0) / Long(ac.CL_alpha_per_rad);
         const Long below = Long(t.alpha_rad) - 1e-9L * std::max(std::abs(Long(t.alpha_rad)), 1e-3L);
         for (int k = 0; k <= 200; ++k) {
             const Long alpha = zero_lift + (below - zero_lift) * k / 200;
-            const Long CL = Long(ac.CL0) + Long(ac.CL_alpha_per_rad) * alpha;
-            const Long CD = Long(ac.CD0) + Long(ac.k) * CL * CL;
-            ASSERT_LT(CL + CD * std::tan(alpha + Long(ac.thrust_angle_rad)) - W, 0.0L)
+            ASSERT_LT(f(alpha), 0.0L)
                 << "a root below the trim at alpha = " << static_cast<double>(alpha) << " (trim " << t.alpha_rad << ")";
         }
     }
