@@ -110,4 +110,17 @@ TEST(Retrim, ImpossibleRetrimIsReportedNotSilent) {
     EXPECT_TRUE(r.state.allFinite());
 }
 
+TEST(Retrim, OutcomeIsOkUpTo1e11AndOtherwiseSaysTheResidualInItsUnit) {
+    phugoid::RetrimStatus status = phugoid::RetrimStatus::no_equilibrium;
+    std::string message;
+    phugoid::set_retrim_outcome(1e-11, 5, " g", status, message);
+    EXPECT_EQ(status, phugoid::RetrimStatus::ok);
+    EXPECT_EQ(message, "");
+    phugoid::set_retrim_outcome(2.5e-10, 7, " g", status, message);
+    EXPECT_EQ(status, phugoid::RetrimStatus::not_converged);
+    EXPECT_NE(message.find("(residual 2.5e-10 g after 7 iterations)"), std::string::npos) << message;
+    phugoid::set_retrim_outcome(3e-9, 60, "", status, message);
+    EXPECT_NE(message.find("(residual 3e-09 after 60 iterations)"), std::string::npos) << message;
+}
+
 }  // namespace

@@ -1,7 +1,6 @@
 #include "core/full_retrim.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include <Eigen/Dense>
 
@@ -58,18 +57,7 @@ FullRetrim full_nonlinear_retrim(const Aircraft& ac, const PitchData& pitch, con
     out.residual = F.cwiseAbs().maxCoeff();
     out.state = p.state(y);
     if (climb) out.climb_rate_mps = V * (1.0 + y(0)) * std::sin(y(1));
-    // Rounding can stall the last digits: 1e-11 is still an equilibrium to any use.
-    if (out.residual <= 1e-11) {
-        out.status = RetrimStatus::ok;
-    } else {
-        out.status = RetrimStatus::not_converged;
-        char text[200];
-        std::snprintf(text, sizeof text,
-                      "the nonlinear re-trim did not converge (residual %.3g after %d iterations): the step may "
-                      "be too large for a nearby equilibrium to exist",
-                      out.residual, out.iterations);
-        out.message = text;
-    }
+    set_retrim_outcome(out.residual, out.iterations, "", out.status, out.message);
     return out;
 }
 

@@ -33,4 +33,10 @@ enum class RetrimKind { level, climb };
 Retrim nonlinear_retrim(const Aircraft& aircraft, const Condition& condition, const TrimResult& trim,
                         const Eigen::Vector2d& control, const Eigen::Vector3d& guess, RetrimKind kind);
 
+// A re-trim's status and message from its Newton solve's final residual: ok at 1e-11 or below
+// (rounding can stall the last digits; that is still an equilibrium to any use). `residual_unit`
+// follows the residual in the message (" g" when it is a share of g).
+void set_retrim_outcome(double residual, int iterations, const char* residual_unit, RetrimStatus& status,
+                        std::string& message);
+
 }  // namespace phugoid
