@@ -203,6 +203,20 @@ TEST(FastNumber, EqualsToCharsNextToPowersOfTenAndRoundingEdges) {
     expect_same_as_to_chars(xs.size() * 17, [&] { return xs[(i++) / 17]; });
 }
 
+TEST(FastNumber, EqualsToCharsAtTheEdgesOfEveryBinade) {
+    // The decimal exponent comes from a table indexed by the binary exponent (one threshold per
+    // binade): the first and last doubles of each binade, and their neighbours.
+    std::vector<double> xs;
+    for (int e2 = -110; e2 <= 70; ++e2) {
+        const double first = std::ldexp(1.0, e2), last = std::nextafter(std::ldexp(1.0, e2 + 1), 0.0);
+        for (double x : {first, std::nextafter(first, 1e300), std::nextafter(first, 0.0), last,
+                         std::nextafter(last, 0.0), std::ldexp(1.5, e2)})
+            xs.push_back(x);
+    }
+    std::size_t i = 0;
+    expect_same_as_to_chars(xs.size() * 17, [&] { return xs[(i++) / 17]; });
+}
+
 TEST(FastNumber, ZeroNonFiniteAndDecimalMark) {
     EXPECT_EQ(fast_text(0.0, 9), "0");
     EXPECT_EQ(fast_text(-0.0, 9), "0");  // as format_significant: -0 reads as a sign error

@@ -52,48 +52,66 @@ char* fallback(char* out, double x, int digits, char decimal_mark) {
 // negative int is an arithmetic shift in C++20.
 constexpr int floor_log10_pow2(int e2) { return (e2 * 78913) >> 18; }
 
-enum class Tail { exact, below_half, half, above_half };  // the fraction: 0, < 1/2, 1/2, > 1/2
+// 5^q shifted left until its top bit is set, and the shift: y = m 2^e2 10^q is then the 128-bit
+// product of (m << 11) and this, times a power of two, exactly.
+constexpr std::array<std::uint64_t, max_pow5 + 1> normalized_powers_of_5 = [] {
+    std::array<std::uint64_t, max_pow5 + 1> p{};
+    for (std::size_t q = 0; q < p.size(); ++q) p[q] = powers_of_5[q] << std::countl_zero(powers_of_5[q]);
+    return p;
+}();
+constexpr std::array<int, max_pow5 + 1> power_of_5_shifts = [] {
+    std::array<int, max_pow5 + 1> s{};
+    for (std::size_t q = 0; q < s.size(); ++q) s[q] = std::countl_zero(powers_of_5[q]);
+    return s;
+}();
 
-// y = m 2^e 10^q split into its integer part and how its fraction compares with 1/2, exactly.
-// False when out of reach (then the caller falls back).
-bool scale(std::uint64_t m, int e, int q, std::uint64_t& integer, Tail& tail) {
+// The binades 2^e2 <= |x| < 2^(e2+1) in which the exact path below runs: those whose decimal
+// exponent k gives 0 <= digits - 1 - k <= max_pow5 for some digit count 1..17.
+constexpr int lowest_e2 = -91, highest_e2 = 57;
+
+// The decimal exponent of |x| in binade e2 is floor_log10_pow2(e2), or one more from the first
+// significand (2^52 <= m < 2^53) at which m 2^(e2-52) >= 10^(that + 1): this table holds that
+// significand, ceil(10^k 2^(52-e2)) with k = floor_log10_pow2(e2) + 1, or 2^53 when 10^k is past
+// the binade. Computed exactly with 128-bit integers: 10^k 2^(52-e2) = 5^k 2^(k+52-e2).
+constexpr auto decade_thresholds = [] {
+    std::array<std::uint64_t, highest_e2 - lowest_e2 + 1> t{};
+    for (int e2 = lowest_e2; e2 <= highest_e2; ++e2) {
+        const int k = floor_log10_pow2(e2) + 1;
+        const int twos = k + 52 - e2;  // >= 0 over the table's binades
+        uint128 numerator = uint128{1} << twos, denominator = 1;
+        if (k >= 0)
+            numerator *= powers_of_5[static_cast<std::size_t>(k)];
+        else
+            denominator = powers_of_5[static_cast<std::size_t>(-k)];
+        const uint128 threshold = (numerator + denominator - 1) / denominator;
+        t[static_cast<std::size_t>(e2 - lowest_e2)] = static_cast<std::uint64_t>(std::min(threshold, uint128{1} << 53));
+    }
+    return t;
+}();
+
+// |x| = m 2^e2 / 2^52 (2^52 <= m < 2^53) as n 10^(exponent - digits + 1), n correctly rounded
+// (ties to even) with 10^(digits-1) <= n <= 10^digits, exactly: the decimal exponent from the
+// table, then y = |x| 10^q (q = digits - 1 - exponent) as the 128-bit product p = (m << 11) *
+// (5^q << s), whose integer part is p's top bits and whose fraction is the rest. False outside
+// the table's binades and 0 <= q <= max_pow5.
+template <int digits>
+bool scaled_and_rounded(std::uint64_t m, int e2, int& exponent, std::uint64_t& n) {
+    if (e2 < lowest_e2 || e2 > highest_e2) return false;
+    exponent = floor_log10_pow2(e2) + (m >= decade_thresholds[static_cast<std::size_t>(e2 - lowest_e2)] ? 1 : 0);
+    const int q = digits - 1 - exponent;
     if (q < 0 || q > max_pow5) return false;
-    const uint128 p = static_cast<uint128>(m) * powers_of_5[static_cast<std::size_t>(q)];
+    const auto index = static_cast<std::size_t>(q);
+    const uint128 p = static_cast<uint128>(m << 11) * normalized_powers_of_5[index];
+    // y = p / 2^(64 + shift): with p in [2^126, 2^128) and 1 <= y < 10^17, shift is in 1..63.
+    const int shift = power_of_5_shifts[index] - e2 - q - 1;
     const auto high = static_cast<std::uint64_t>(p >> 64), low = static_cast<std::uint64_t>(p);
-    const int s = e + q;  // y = p 2^s
-    if (s >= 0) {
-        if (s > 63 || high != 0 || (low >> (63 - s)) > 1) return false;  // y >= 2^64 cannot be
-        integer = low << s;
-        tail = Tail::exact;
-        return true;
-    }
-    // The fraction is the low `shift` bits of p: compare them with 1/2 = bit shift - 1. Split at
-    // 64 so that every shift is of a 64-bit word (by 1..63).
-    const int shift = -s;
-    std::uint64_t fraction_high = 0, fraction_low = 0, half_high = 0, half_low = 0;
-    if (shift < 64) {
-        if ((high >> shift) != 0) return false;
-        integer = high << (64 - shift) | low >> shift;
-        fraction_low = low & ((std::uint64_t{1} << shift) - 1);
-        half_low = std::uint64_t{1} << (shift - 1);
-    } else if (shift == 64) {
-        integer = high;
-        fraction_low = low;
-        half_low = std::uint64_t{1} << 63;
-    } else if (shift < 128) {
-        integer = high >> (shift - 64);
-        fraction_high = high & ((std::uint64_t{1} << (shift - 64)) - 1);
-        fraction_low = low;
-        half_high = std::uint64_t{1} << (shift - 65);
-    } else {
-        return false;
-    }
-    if ((fraction_high | fraction_low) == 0)
-        tail = Tail::exact;
-    else if (fraction_high != half_high)
-        tail = fraction_high < half_high ? Tail::below_half : Tail::above_half;
-    else
-        tail = fraction_low < half_low ? Tail::below_half : fraction_low > half_low ? Tail::above_half : Tail::half;
+    n = high >> shift;
+    // The fraction: high's last `shift` bits, left-aligned, then low. Compared with 1/2 as 0 or 1
+    // in arithmetic, not branches (which would go either way at random).
+    const std::uint64_t fraction = high << (64 - shift);
+    constexpr std::uint64_t half = std::uint64_t{1} << 63;
+    const bool above = fraction > half, tie = fraction == half && low == 0;
+    n += (above || (fraction == half && !tie) || (tie && (n & 1U) != 0)) ? 1U : 0U;
     return true;
 }
 
@@ -277,25 +295,11 @@ char* significant(char* out, double x, char decimal_mark) {
     const int biased = static_cast<int>((bits >> 52) & 0x7FF);
     if (biased == 0 || biased == 0x7FF) return fallback(out, x, digits, decimal_mark);
     const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1} << 52);
-    const int e = biased - 1075;  // |x| = m 2^e
 
-    // |x| = y 10^(exponent - digits + 1) with 10^(digits-1) <= y < 10^digits; exponent is the
-    // estimate or one more, since |x| lies in [2^(biased-1023), 2^(biased-1022)).
-    int exponent = floor_log10_pow2(biased - 1023);
+    int exponent = 0;
     std::uint64_t n = 0;
-    Tail tail = Tail::below_half;
+    if (!scaled_and_rounded<digits>(m, biased - 1023, exponent, n)) return fallback(out, x, digits, decimal_mark);
     constexpr auto P = static_cast<std::size_t>(digits);
-    if (!scale(m, e, digits - 1 - exponent, n, tail)) return fallback(out, x, digits, decimal_mark);
-    if (n >= powers_of_10[P]) {  // the estimate was one short: y/10, its tail from the last digit
-        ++exponent;
-        const auto last = static_cast<unsigned>(n % 10);
-        n /= 10;
-        tail = last < 5 ? Tail::below_half
-               : last > 5 || tail != Tail::exact ? Tail::above_half
-                                                 : Tail::half;
-    }
-    if (n < powers_of_10[P - 1] || n >= powers_of_10[P]) return fallback(out, x, digits, decimal_mark);
-    if (tail == Tail::above_half || (tail == Tail::half && (n & 1U) != 0)) ++n;  // ties to even
     if (n == powers_of_10[P]) {  // 9.995 -> 10.0
         n = powers_of_10[P - 1];
         ++exponent;
