@@ -107,6 +107,10 @@ void Progress::clear() {
     if (err_ != nullptr && shown_) *err_ << "\r\033[K" << std::flush;
 }
 
+// Points are computed a batch at a time, then written: the computation and the number formatting
+// each run in a loop of their own, which keeps each one's branches predictable.
+constexpr std::size_t batch = 16;
+
 std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, const Grid& grid,
                          std::pair<std::size_t, std::size_t> points, const SweepFormatter& formatter,
                          std::size_t threads, SweepSink& sink, Progress& progress) {
@@ -114,17 +118,25 @@ std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, cons
     const FullParts full_parts = formatter.full_parts();
     // Each thread has its own copy of the case, the formatter and an atmosphere cache.
     auto make_worker = [&] {
-        return [&, point = base, rows = formatter, analysis = Analysis{}, atmospheres = AtmosphereCache{},
-                indices = std::vector<std::size_t>{}](const SweepChunk& chunk, TextBuffer& text) mutable {
+        return [&, point = base, rows = formatter, analyses = std::vector<Analysis>(batch),
+                atmospheres = AtmosphereCache{}, indices = std::vector<std::size_t>{},
+                batch_indices = std::vector<std::size_t>(batch * axes.size())](const SweepChunk& chunk,
+                                                                                TextBuffer& text) mutable {
             std::size_t failed = 0;
             text.clear();
             grid.indices(chunk.begin, indices);
-            for (std::size_t p = chunk.begin; p < chunk.end; ++p) {
-                for (std::size_t a = 0; a < axes.size(); ++a) axes[a].set(point, indices[a]);
-                analyze_summary(point, analysis, atmospheres.at(point), full_parts);
-                if (analysis.status != AnalysisStatus::ok) ++failed;
-                rows.row(text, analysis, indices);
-                grid.next(indices);
+            const std::size_t n_axes = axes.size();
+            for (std::size_t first = chunk.begin; first < chunk.end; first += batch) {
+                const std::size_t count = std::min(batch, chunk.end - first);
+                for (std::size_t k = 0; k < count; ++k) {
+                    for (std::size_t a = 0; a < n_axes; ++a) axes[a].set(point, indices[a]);
+                    analyze_summary(point, analyses[k], atmospheres.at(point), full_parts);
+                    if (analyses[k].status != AnalysisStatus::ok) ++failed;
+                    std::copy(indices.begin(), indices.end(), batch_indices.begin() + static_cast<std::ptrdiff_t>(k * n_axes));
+                    grid.next(indices);
+                }
+                for (std::size_t k = 0; k < count; ++k)
+                    rows.row(text, analyses[k], std::span<const std::size_t>(batch_indices).subspan(k * n_axes, n_axes));
             }
             rows.end_block(text, chunk.index == 0);
             failures += failed;
