@@ -106,12 +106,13 @@ bool scaled_and_rounded(std::uint64_t m, int e2, int& exponent, std::uint64_t& n
     const int shift = power_of_5_shifts[index] - e2 - q - 1;
     const auto high = static_cast<std::uint64_t>(p >> 64), low = static_cast<std::uint64_t>(p);
     n = high >> shift;
-    // The fraction: high's last `shift` bits, left-aligned, then low. Compared with 1/2 as 0 or 1
-    // in arithmetic, not branches (which would go either way at random).
+    // The fraction: high's last `shift` bits, left-aligned, then low. Rounded up when above 1/2,
+    // or at 1/2 with low bits set or n odd (ties to even): fraction > 1/2 - sticky, one compare
+    // (conditions joined with || would compile to branches that go either way at random).
     const std::uint64_t fraction = high << (64 - shift);
+    const std::uint64_t sticky = static_cast<std::uint64_t>(low != 0) | (n & 1U);
     constexpr std::uint64_t half = std::uint64_t{1} << 63;
-    const bool above = fraction > half, tie = fraction == half && low == 0;
-    n += (above || (fraction == half && !tie) || (tie && (n & 1U) != 0)) ? 1U : 0U;
+    n += static_cast<std::uint64_t>(fraction > half - sticky);
     return true;
 }
 

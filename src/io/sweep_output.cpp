@@ -80,9 +80,15 @@ FullParts SweepFormatter::full_parts() const {
     return parts;
 }
 
-char* SweepFormatter::number(char* p, double x) const {
-    return significant_ != nullptr ? significant_(p, x, decimal_mark_) : write_shortest(p, x, decimal_mark_);
+namespace {
+
+char* write_number(char* p, double x, SignificantWriter significant, char decimal_mark) {
+    return significant != nullptr ? significant(p, x, decimal_mark) : write_shortest(p, x, decimal_mark);
 }
+
+}  // namespace
+
+char* SweepFormatter::number(char* p, double x) const { return write_number(p, x, significant_, decimal_mark_); }
 
 void SweepFormatter::header(TextBuffer& out) const {
     if (options_.format != SweepFormat::csv || !options_.header) return;
@@ -128,10 +134,28 @@ void SweepFormatter::row(TextBuffer& out, const Analysis& analysis, std::span<co
 }
 
 void SweepFormatter::csv_row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices) {
-    for (std::size_t j = 0; j < columns_.size(); ++j) {
-        const SweepColumn& c = columns_[j];
-        if (j > 0) out.push_back(separator_);
-        if (c.column == nullptr) {
+    // Room for every field as a number and its separator, reserved once: the number columns (all
+    // but text fields and axes of text) are then written straight through `p`.
+    // The members read in the loop are copied first: stores through `p` (a char*) could alias
+    // them, so the compiler would otherwise load them again after every character.
+    const std::span<const SweepColumn> columns = columns_;
+    const char separator = separator_;
+    const SignificantWriter significant = significant_;
+    const char decimal_mark = decimal_mark_;
+    const std::size_t room = columns.size() * (max_number_chars + 1) + 1;
+    char* p = out.reserve(room);
+    for (std::size_t j = 0; j < columns.size(); ++j) {
+        const SweepColumn& c = columns[j];
+        if (j > 0) *p++ = separator;
+        if (c.column != nullptr && c.column->number != nullptr) {
+            if (double x = 0.0; c.column->number(analysis, x))
+                p = write_number(p, x, significant, decimal_mark);
+            continue;
+        }
+        out.commit(p);
+        if (c.column != nullptr) {
+            out.append(text_field(j, analysis));
+        } else {
             const SweepAxis& axis = axes_[c.axis];
             const std::size_t i = indices[c.axis];
             if (c.in_unit) {
@@ -145,13 +169,11 @@ void SweepFormatter::csv_row(TextBuffer& out, const Analysis& analysis, std::spa
                 append_csv_field(field, *s, separator_);
                 out.append(field);
             }
-        } else if (c.column->number != nullptr) {
-            if (double x = 0.0; c.column->number(analysis, x)) out.commit(number(out.reserve(max_number_chars), x));
-        } else {
-            out.append(text_field(j, analysis));
         }
+        p = out.reserve(room);
     }
-    out.push_back('\n');
+    *p++ = '\n';
+    out.commit(p);
 }
 
 void SweepFormatter::json_row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices) {
