@@ -69,6 +69,19 @@ struct LevelFlightResidual {
         const double theta = alpha + ac.thrust_angle_rad;
         return theta >= -1.5707963262 && theta <= 0.0 && CD(alpha) >= 0.0 && CL(alpha) - weight_coefficient < 0.0;
     }
+    // The same below the thrust line's zero, with a bound that is tight near it: for alpha + alpha_F
+    // in [-1.5707963262, 0], tan(theta) <= theta, and libm's tan (within an ulp) is at most
+    // theta (1 - 8 eps), which lies 3 ulps or more above theta; with C_D >= 0 every rounded step of
+    // C_L + C_D t - W is monotone in t, so the value at that t bounds the rounded f above. Near
+    // the flight path (|theta| small) tan and theta differ by theta^3/3: f's sign is then decided
+    // without the tangent for all but the points next to the root.
+    bool surely_negative_below_thrust_line(double alpha) const {
+        const double theta = alpha + ac.thrust_angle_rad;
+        constexpr double above_tan = 1.0 - 8.0 * std::numeric_limits<double>::epsilon();
+        const double cd = CD(alpha);
+        return theta >= -1.5707963262 && theta <= 0.0 && cd >= 0.0 &&
+               CL(alpha) + cd * (theta * above_tan) - weight_coefficient < 0.0;
+    }
 };
 
 // True when f < 0 at every scan point up to `last` (the scan's last point) without evaluating it:
@@ -185,7 +198,7 @@ TrimResult trim(const Aircraft& ac, const AtmosphereState& atm, double speed_mps
         if (!scan_is_all_negative(f, scan_point(scan_points))) {
             for (int i = 1; i <= scan_points && !bracket; ++i) {
                 const double x = scan_point(i);
-                if (f(x) >= 0.0) bracket = Bracket{prev, x};
+                if (!f.surely_negative_below_thrust_line(x) && f(x) >= 0.0) bracket = Bracket{prev, x};
                 prev = x;
             }
         }
