@@ -129,15 +129,25 @@ void write_8_digits(char* out, std::uint32_t v) {
     write_pair(out + 6, low % 100);
 }
 
-// The 8 digits of v < 10^8 as characters in a register, the first one in the lowest byte.
-std::uint64_t eight_digits(std::uint32_t v) {
-    auto pair = [](std::uint32_t two_digits) {
+// The 9 decimal digits of n < 10^9, with leading zeros: the first one returned, the other 8 as
+// characters in `rest`, the first of them in the lowest byte. By fixed-point multiplication
+// (J. Anhalt's method): y = n ceil(2^57 / 10^8) holds n / 10^8 in its top 7 bits over a 57-bit
+// fraction, and each product of the fraction by 100 brings the next two digits above bit 57
+// (checked for every n < 10^9). The products form one short chain, where divisions by 10^8, 10^4
+// and 100 would each wait for the one before.
+char nine_digits(std::uint32_t n, std::uint64_t& rest) {
+    constexpr std::uint64_t mask = (std::uint64_t{1} << 57) - 1;
+    std::uint64_t y = std::uint64_t{n} * 1441151881U;
+    const auto head = static_cast<char>('0' + (y >> 57));
+    auto pair = [&] {
+        y = (y & mask) * 100;
         std::uint16_t p = 0;
-        std::memcpy(&p, &digit_pairs[2 * static_cast<std::size_t>(two_digits)], 2);
+        std::memcpy(&p, &digit_pairs[2 * static_cast<std::size_t>(y >> 57)], 2);
         return static_cast<std::uint64_t>(p);
     };
-    const std::uint32_t high = v / 10000, low = v % 10000;
-    return pair(high / 100) | pair(high % 100) << 16 | pair(low / 100) << 32 | pair(low % 100) << 48;
+    const std::uint64_t p1 = pair(), p2 = pair(), p3 = pair(), p4 = pair();
+    rest = p1 | p2 << 16 | p3 << 32 | p4 << 48;
+    return head;
 }
 
 // The `count` (1..17) decimal digits of n < 10^count, with leading zeros; returns where they
@@ -243,9 +253,9 @@ char* layout_small(char* out, std::uint64_t n, int exponent, bool negative, char
     // head: the first digit when there are 9 (else none); word: the other digits as characters,
     // the first of them in the lowest byte.
     constexpr int in_word = digits == 9 ? 8 : digits;
-    const char head = digits == 9 ? static_cast<char>('0' + n / 100000000) : '\0';
-    const std::uint64_t word = eight_digits(static_cast<std::uint32_t>(digits == 9 ? n % 100000000 : n)) >>
-                               (8 * (8 - in_word));
+    std::uint64_t last_eight = 0;
+    const char head = nine_digits(static_cast<std::uint32_t>(n), last_eight);  // '0' below 9 digits
+    const std::uint64_t word = last_eight >> (8 * (8 - in_word));
     // %g drops trailing zeros: they are the zero bytes at the top of word ^ "000...".
     constexpr std::uint64_t zeros = 0x3030303030303030U >> (8 * (8 - in_word));
     const std::uint64_t marks = word ^ zeros;
