@@ -2,60 +2,31 @@
 # Times the whole sweep of issue 4: the Mirage III over altitude 0:14985:15 x speed 150:299.85:0.15
 # (10^6 points), 19 columns, 9 significant digits, to a file, with --threads 1 and 2, and beside it
 # the same sweep as a vectorized NumPy script (when a python3 with numpy is found; Debian package
-# python3-numpy). Prints the best and median wall time of RUNS runs, the maximum resident set size
-# and points per second, the NumPy/phugoid ratio of best times, with the machine's core count and
-# load (measure on a quiet machine: load average well below 1).
+# python3-numpy). The three run side by side, one after the other in each of RUNS rounds, so that
+# all see the same state of the machine. Prints the best and median wall time of each, the maximum
+# resident set size and points per second, and the NumPy/phugoid ratio: its median over the rounds
+# and the ratio of best times, with the machine's core count and load (measure on a quiet machine:
+# load average well below 1).
 # usage: scripts/bench-sweep.sh [PHUGOID (default build/phugoid)] [RUNS (default 5)]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=${1:-build/phugoid}
 runs=${2:-5}
 [ -x "$exe" ] || { echo "bench-sweep: no executable $exe (run scripts/build.sh)" >&2; exit 1; }
-[ -x /usr/bin/time ] || { echo "bench-sweep: needs /usr/bin/time (Debian package time)" >&2; exit 1; }
-
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+source scripts/bench-common.sh
+bench_setup
 columns=altitude_m,speed_mps,alpha_deg,CL,CD,thrust_N,E_prime,rho_H_per_m,A1,A2,A3,s1,a,b,period_s,s1_approx,a_approx,b_approx,period_lanchester_s
 points=1000000
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'); load average $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "sweep: configs/mirage-iii.yaml, altitude 0:14985:15 x speed 150:299.85:0.15 = $points points, 19 columns, --precision 9, to a file"
-# Times "$@" RUNS times (output to $dir/sweep.csv, written back before each run); sets best,
-# median (wall seconds) and rss_max (kB), and checks the row count.
-measure() {
-  local walls=() wall rss run
-  rss_max=0
-  for ((run = 1; run <= runs; run++)); do
-    rm -f "$dir/sweep.csv"
-    sync  # the previous run's 234 MB is written back now, not during this run
-    /usr/bin/time -v -o "$dir/time" "$@"
-    wall=$(sed -n 's/.*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$dir/time" | awk -F: '{ s = 0; for (i = 1; i <= NF; i++) s = s * 60 + $i; print s }')
-    rss=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$dir/time")
-    walls+=("$wall")
-    [ "$rss" -gt "$rss_max" ] && rss_max=$rss
-  done
-  rows=$(wc -l < "$dir/sweep.csv")
-  [ "$rows" -eq $((points + 1)) ] || { echo "bench-sweep: $rows lines written, expected $((points + 1))" >&2; exit 1; }
-  size=$(stat -c %s "$dir/sweep.csv")
-  local sorted
-  sorted=$(printf '%s\n' "${walls[@]}" | sort -g)
-  best=$(head -n 1 <<<"$sorted")
-  median=$(sed -n "$(((runs + 1) / 2))p" <<<"$sorted")
-}
-
-report() {
-  awk -v what="$1" -v best="$best" -v median="$median" -v rss="$rss_max" -v n="$points" -v size="$size" -v runs="$runs" 'BEGIN {
-    printf "%s: wall %.3f s best, %.3f s median of %d; max RSS %.1f MB; %.2f M points/s (best); %.0f MB written\n",
-           what, best, median, runs, rss / 1024, n / best / 1e6, size / 1e6 }'
-}
 
 numpy_python=
 for py in python3 /usr/bin/python3; do
   if command -v "$py" > /dev/null && "$py" -c 'import numpy' 2> /dev/null; then numpy_python=$py; break; fi
 done
-numpy_best=
 if [ -n "$numpy_python" ]; then
-  cat > "$dir/sweep_numpy.py" <<'PYTHON'
+  cat > "$bench_dir/sweep_numpy.py" <<'PYTHON'
 # The same sweep as a user would vectorize it with NumPy: ISA, Newton trim, A, A1..A3, the roots by
 # Newton on the cubic and deflation, the approximations, 19 columns to 9 digits; the Mirage III
 # data of configs/mirage-iii.yaml are written in.
@@ -102,17 +73,39 @@ table = np.column_stack([H, V, np.degrees(alpha), CL, CD, thrust, E, rho_H, A1, 
 header = "altitude_m,speed_mps,alpha_deg,CL,CD,thrust_N,E_prime,rho_H_per_m,A1,A2,A3,s1,a,b,period_s,s1_approx,a_approx,b_approx,period_lanchester_s"
 np.savetxt(out, table, fmt="%.9g", delimiter=",", header=header, comments="")
 PYTHON
-  measure "$numpy_python" "$dir/sweep_numpy.py" "$dir/sweep.csv"
-  report "NumPy ($("$numpy_python" -c 'import numpy; print(numpy.__version__)'))"
-  numpy_best=$best
 else
   echo "NumPy: no python3 with numpy (Debian package python3-numpy): not compared"
 fi
+
+check_rows() {
+  local rows
+  rows=$(wc -l < "$bench_out")
+  [ "$rows" -eq $((points + 1)) ] || { echo "bench-sweep: $1: $rows lines written, expected $((points + 1))" >&2; exit 1; }
+  size=$(stat -c %s "$bench_out")
+}
+for ((run = 1; run <= runs; run++)); do
+  if [ -n "$numpy_python" ]; then
+    bench_time numpy "$numpy_python" "$bench_dir/sweep_numpy.py" "$bench_out"
+    check_rows NumPy
+  fi
+  for threads in 1 2; do
+    bench_time "threads$threads" "$exe" sweep configs/mirage-iii.yaml \
+      --vary condition.altitude=0:14985:15 --vary condition.speed=150:299.85:0.15 \
+      --columns "$columns" --precision 9 --threads "$threads" --output "$bench_out"
+    check_rows "--threads $threads"
+  done
+done
+
+report() {
+  awk -v what="$1" -v best="$(bench_best "$2")" -v median="$(bench_median "$2")" -v rss="$(bench_rss_mb "$2")" \
+      -v n="$points" -v size="$size" -v runs="$runs" 'BEGIN {
+    printf "%s: wall %.3f s best, %.3f s median of %d; max RSS %.1f MB; %.2f M points/s (best); %.0f MB written\n",
+           what, best, median, runs, rss, n / best / 1e6, size / 1e6 }'
+}
+[ -n "$numpy_python" ] && report "NumPy ($("$numpy_python" -c 'import numpy; print(numpy.__version__)'))" numpy
 for threads in 1 2; do
-  measure "$exe" sweep configs/mirage-iii.yaml \
-    --vary condition.altitude=0:14985:15 --vary condition.speed=150:299.85:0.15 \
-    --columns "$columns" --precision 9 --threads "$threads" --output "$dir/sweep.csv"
-  report "--threads $threads"
-  [ -n "$numpy_best" ] && awk -v np="$numpy_best" -v best="$best" 'BEGIN { printf "  NumPy / phugoid: %.1fx (best times)\n", np / best }'
+  report "--threads $threads" "threads$threads"
+  [ -n "$numpy_python" ] &&
+    echo "  NumPy / phugoid: $(bench_ratio numpy "threads$threads")x (median of the $runs rounds), $(bench_best_ratio numpy "threads$threads")x (best times)"
 done
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"

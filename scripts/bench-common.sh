@@ -1,0 +1,43 @@
+# Sourced by bench-sweep.sh and bench-full-model.sh: times several commands side by side, round by
+# round (each round runs every contender once, one after the other), so that all of them see the
+# same state of a noisy machine; a ratio is then taken within each round and its median reported
+# beside the ratio of best times. Needs /usr/bin/time (Debian package time) for the peak RSS.
+#
+#   bench_setup             a scratch directory $bench_dir, removed on exit; $bench_out is the
+#                           file each command writes (removed, and the previous one synced to
+#                           disk, before each run)
+#   bench_time NAME CMD...  runs CMD once, appending its wall time to NAME's list
+#   bench_best/bench_median NAME, bench_rss_mb NAME, bench_ratio NAME_A NAME_B (median over rounds
+#   of A's time / B's), bench_best_ratio NAME_A NAME_B
+
+bench_setup() {
+  [ -x /usr/bin/time ] || { echo "bench: needs /usr/bin/time (Debian package time)" >&2; exit 1; }
+  bench_dir=$(mktemp -d)
+  trap 'rm -rf "$bench_dir"' EXIT
+  bench_out=$bench_dir/out
+  declare -gA bench_walls=() bench_rss=()
+}
+
+bench_time() {
+  local name=$1 start end kb
+  shift
+  rm -f "$bench_out"
+  sync  # the previous run's output is written back now, not during this run
+  start=$(date +%s.%N)
+  /usr/bin/time -f '%M' -o "$bench_dir/rss" "$@" > /dev/null
+  end=$(date +%s.%N)
+  kb=$(tail -n 1 "$bench_dir/rss")
+  bench_walls[$name]+="$(awk -v s="$start" -v e="$end" 'BEGIN { printf "%.3f", e - s }') "
+  [ "$kb" -gt "${bench_rss[$name]:-0}" ] && bench_rss[$name]=$kb
+  return 0
+}
+
+bench_list() { tr ' ' '\n' <<< "${bench_walls[$1]}" | grep .; }
+bench_best() { bench_list "$1" | sort -g | head -n 1; }
+bench_median() { bench_list "$1" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+bench_rss_mb() { awk -v kb="${bench_rss[$1]:-0}" 'BEGIN { printf "%.1f", kb / 1024 }'; }
+bench_ratio() {
+  paste <(bench_list "$1") <(bench_list "$2") | awk '{ print $1 / $2 }' | sort -g |
+    awk '{ v[NR] = $1 } END { printf "%.1f", (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
+}
+bench_best_ratio() { awk -v a="$(bench_best "$1")" -v b="$(bench_best "$2")" 'BEGIN { printf "%.1f", a / b }'; }
