@@ -8,6 +8,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "core/modes.hpp"
+
 namespace phugoid {
 namespace {
 
@@ -49,7 +51,7 @@ T polish(const std::array<double, N>& c, T s) {
 template <std::size_t N, std::size_t M>
 bool finalize(const std::array<double, N>& c, std::array<Complex, M>& roots) {
     double largest = 0.0;
-    for (const Complex& r : roots) largest = std::max(largest, std::abs(r));
+    for (const Complex& r : roots) largest = std::max(largest, modulus(r.real(), r.imag()));
     const double tol = 1e-12 * largest;
     std::array<Complex, M> out{};
     std::size_t n = 0, upper = 0, lower = 0;
@@ -171,7 +173,7 @@ bool split_quartic(const std::array<double, 4>& b, std::array<Complex, 4>& roots
 template <std::size_t M>
 void snap_pairs(std::array<Complex, M>& roots) {
     double largest = 0.0;
-    for (const Complex& r : roots) largest = std::max(largest, std::abs(r));
+    for (const Complex& r : roots) largest = std::max(largest, modulus(r.real(), r.imag()));
     for (Complex& r : roots)
         if (std::abs(r.imag()) <= 1e-12 * largest) r = r.real();
 }
@@ -243,7 +245,7 @@ Mode make_mode(Complex r1, Complex r2) {
         const double a = r1.real(), b = std::abs(r1.imag());
         m.kind = ModeKind::oscillatory;
         m.eigenvalues = {Complex(a, b), Complex(a, -b)};
-        m.natural_frequency_rad_s = std::hypot(a, b);
+        m.natural_frequency_rad_s = modulus(a, b);
         m.characteristic_frequency_rad_s = *m.natural_frequency_rad_s;
         m.damping_ratio = -a / *m.natural_frequency_rad_s;
         m.period_s = 2.0 * pi / b;

@@ -41,16 +41,6 @@ T polish(const Characteristic& c, T s) {
     return best;
 }
 
-// sqrt(x^2 + y^2): the plain formula (within an ulp) where the squares can neither overflow nor
-// underflow, std::hypot's scaling elsewhere; std::hypot itself costs several times more per point.
-double modulus(double x, double y) {
-    const double ax = std::abs(x), ay = std::abs(y);
-    const double big = std::max(ax, ay);
-    // The smaller square loses at most 2^-74 of big^2 to gradual underflow.
-    if (big <= 0x1p500 && big >= 0x1p-500) return std::sqrt(ax * ax + ay * ay);
-    return std::hypot(x, y);
-}
-
 // One real root of the cubic by Cardano's formula (any one, when there are three).
 double cardano_real_root(const Characteristic& c) {
     if (c.A3 == 0.0) return 0.0;
@@ -105,6 +95,14 @@ std::optional<double> newton_from_estimate(const Characteristic& c) {
 }
 
 }  // namespace
+
+double modulus(double x, double y) {
+    const double ax = std::abs(x), ay = std::abs(y);
+    const double big = std::max(ax, ay);
+    // The smaller square loses at most 2^-74 of big^2 to gradual underflow.
+    if (big <= 0x1p500 && big >= 0x1p-500) return std::sqrt(ax * ax + ay * ay);
+    return std::hypot(x, y);
+}
 
 std::array<std::complex<double>, 3> Roots::eigenvalues() const {
     if (kind == RootsKind::oscillatory) return {{{s1, 0.0}, {a, b}, {a, -b}}};

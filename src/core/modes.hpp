@@ -33,6 +33,11 @@ struct Roots {
 // notes §10.4 A), and s2 >= s3 are the other two.
 Roots solve_characteristic(const Characteristic& c);
 
+// sqrt(x^2 + y^2): the plain formula (within an ulp) where the squares can neither overflow nor
+// underflow, std::hypot's scaling elsewhere; std::hypot itself (and std::abs of a complex, which
+// calls it) costs several times more, which a sweep pays at every point.
+double modulus(double x, double y);
+
 enum class Stability { stable, neutral, unstable };
 
 // A real part within this of zero is rounding noise, neither decay nor growth: 64 ulp of the
