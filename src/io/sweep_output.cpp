@@ -134,10 +134,10 @@ void SweepFormatter::row(TextBuffer& out, const Analysis& analysis, std::span<co
 }
 
 void SweepFormatter::csv_row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices) {
-    // Room for every field as a number and its separator, reserved once: the number columns (all
-    // but text fields and axes of text) are then written straight through `p`.
-    // The members read in the loop are copied first: stores through `p` (a char*) could alias
-    // them, so the compiler would otherwise load them again after every character.
+    // Room for every field as a number and its separator, reserved once: the number columns are
+    // then written straight through `p` (the others through `out`, with the room reserved again).
+    // The members the loop reads are copied first: stores through a char* could alias them, and
+    // the compiler would load them again after every field.
     const std::span<const SweepColumn> columns = columns_;
     const char separator = separator_;
     const SignificantWriter significant = significant_;

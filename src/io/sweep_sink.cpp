@@ -108,7 +108,8 @@ void Progress::clear() {
 }
 
 // Points are computed a batch at a time, then written: the computation and the number formatting
-// each run in a loop of their own, which keeps each one's branches predictable.
+// each run in a loop of their own, which keeps each one's branches predictable (8 and 16 points
+// measured alike, 32 slower: 16 analyses of about 7 kB stay in the core's cache).
 constexpr std::size_t batch = 16;
 
 std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, const Grid& grid,
@@ -132,11 +133,11 @@ std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, cons
                     for (std::size_t a = 0; a < n_axes; ++a) axes[a].set(point, indices[a]);
                     analyze_summary(point, analyses[k], atmospheres.at(point), full_parts);
                     if (analyses[k].status != AnalysisStatus::ok) ++failed;
-                    std::copy(indices.begin(), indices.end(), batch_indices.begin() + static_cast<std::ptrdiff_t>(k * n_axes));
+                    std::ranges::copy(indices, batch_indices.begin() + static_cast<std::ptrdiff_t>(k * n_axes));
                     grid.next(indices);
                 }
-                for (std::size_t k = 0; k < count; ++k)
-                    rows.row(text, analyses[k], std::span<const std::size_t>(batch_indices).subspan(k * n_axes, n_axes));
+                const std::span<const std::size_t> all_indices = batch_indices;
+                for (std::size_t k = 0; k < count; ++k) rows.row(text, analyses[k], all_indices.subspan(k * n_axes, n_axes));
             }
             rows.end_block(text, chunk.index == 0);
             failures += failed;
