@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -95,18 +96,28 @@ struct LongResidual {
     Long operator()(Long alpha) const { return CL(alpha) + drag_term(alpha) - W; }
 };
 
-TEST(Accuracy, TrimResidualIsAtRoundingLevelInLongDouble) {
-    std::mt19937_64 rng(15122026);
+// Calls check(case, analysis) for each of `count` random cases that trims at 30 deg or below, and
+// returns how many did; stops at a fatal failure. Above 30 deg (where analyze warns) the trims near
+// a vertical thrust line are so ill conditioned that the rounding of alpha alone moves tan by many
+// ulps.
+template <class Check>
+int for_each_trim(std::uint64_t seed, int count, Check check) {
+    std::mt19937_64 rng(seed);
     int checked = 0;
-    double worst_residual = 0.0, worst_tan = 0.0;
-    for (int i = 0; i < 20000; ++i) {
+    for (int i = 0; i < count && !::testing::Test::HasFatalFailure(); ++i) {
         const Case cs = random_case(rng);
         Analysis an;
         analyze_summary(cs, an);
-        // Above 30 deg (where analyze warns) the trims near a vertical thrust line are so ill
-        // conditioned that the rounding of alpha alone moves tan by many ulps.
         if (!an.ok() || an.trim->alpha_rad > 30.0 * deg) continue;
         ++checked;
+        check(cs, an);
+    }
+    return checked;
+}
+
+TEST(Accuracy, TrimResidualIsAtRoundingLevelInLongDouble) {
+    double worst_residual = 0.0, worst_tan = 0.0;
+    const int checked = for_each_trim(15122026, 20000, [&](const Case& cs, const Analysis& an) {
         const Aircraft& ac = *cs.aircraft;
         const TrimResult& t = *an.trim;
         const LongResidual f(cs, an);
@@ -120,7 +131,7 @@ TEST(Accuracy, TrimResidualIsAtRoundingLevelInLongDouble) {
         const Long tan_reference = std::tan(Long(t.theta_rad));
         worst_tan = std::max(worst_tan, static_cast<double>(std::abs(Long(t.tan_theta) - tan_reference) /
                                                             std::max(std::abs(tan_reference), 1e-3L)));
-    }
+    });
     EXPECT_GT(checked, 10000);
     // A few ulps: W itself carries the rounding of m g/(q S) (q = rho V^2/2), about 4 of them.
     EXPECT_LE(worst_residual, 16.0 * eps);
@@ -130,14 +141,7 @@ TEST(Accuracy, TrimResidualIsAtRoundingLevelInLongDouble) {
 // The trim is the smallest positive-lift root: f < 0 everywhere between zero lift and it (checked
 // in long double at 200 points), also where the thrust line points below the flight path.
 TEST(Accuracy, TrimIsTheSmallestPositiveLiftRoot) {
-    std::mt19937_64 rng(1512);
-    int checked = 0;
-    for (int i = 0; i < 2000; ++i) {
-        const Case cs = random_case(rng);
-        Analysis an;
-        analyze_summary(cs, an);
-        if (!an.ok() || an.trim->alpha_rad > 30.0 * deg) continue;
-        ++checked;
+    const int checked = for_each_trim(1512, 2000, [](const Case& cs, const Analysis& an) {
         const Aircraft& ac = *cs.aircraft;
         const TrimResult& t = *an.trim;
         const LongResidual f(cs, an);
@@ -148,7 +152,7 @@ TEST(Accuracy, TrimIsTheSmallestPositiveLiftRoot) {
             ASSERT_LT(f(alpha), 0.0L)
                 << "a root below the trim at alpha = " << static_cast<double>(alpha) << " (trim " << t.alpha_rad << ")";
         }
-    }
+    });
     EXPECT_GT(checked, 1000);
 }
 
