@@ -9,6 +9,8 @@
 #   bench_time NAME CMD...  runs CMD once, appending its wall time to NAME's list
 #   bench_best/bench_median NAME, bench_rss_mb NAME, bench_ratio NAME_A NAME_B (median over rounds
 #   of A's time / B's), bench_best_ratio NAME_A NAME_B
+#   bench_numpy_python      sets $numpy_python to a python3 that imports numpy, or empty
+#   bench_check_lines N WHAT  exits unless $bench_out has N lines (WHAT names the run)
 
 bench_setup() {
   [ -x /usr/bin/time ] || { echo "bench: needs /usr/bin/time (Debian package time)" >&2; exit 1; }
@@ -41,3 +43,17 @@ bench_ratio() {
     awk '{ v[NR] = $1 } END { printf "%.1f", (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
 }
 bench_best_ratio() { awk -v a="$(bench_best "$1")" -v b="$(bench_best "$2")" 'BEGIN { printf "%.1f", a / b }'; }
+
+bench_numpy_python() {
+  numpy_python=
+  local py
+  for py in python3 /usr/bin/python3; do
+    if command -v "$py" > /dev/null && "$py" -c 'import numpy' 2> /dev/null; then numpy_python=$py; return; fi
+  done
+}
+
+bench_check_lines() {
+  local lines
+  lines=$(wc -l < "$bench_out")
+  [ "$lines" -eq "$1" ] || { echo "bench: $2: $lines lines written, expected $1" >&2; exit 1; }
+}

@@ -19,26 +19,18 @@ bench_setup
 columns=altitude_m,speed_mps,s1_full,natural_frequency_full_rad_s,damping_ratio_full,period_full_s,sp_natural_frequency_rad_s,sp_damping_ratio
 echo "machine: $(nproc) cores; load average $(cut -d' ' -f1-3 /proc/loadavg)"
 
-python=
-for py in python3 /usr/bin/python3; do
-  if command -v "$py" > /dev/null && "$py" -c 'import numpy' 2> /dev/null; then python=$py; break; fi
-done
-[ -z "$python" ] && echo "NumPy: not found (apt-get install python3-numpy); comparison skipped"
+bench_numpy_python
+[ -z "$numpy_python" ] && echo "NumPy: not found (apt-get install python3-numpy); comparison skipped"
 
-check_lines() {
-  local lines
-  lines=$(wc -l < "$bench_out")
-  [ "$lines" -eq 1000001 ] || { echo "bench-full-model: $1: $lines lines written, expected 1000001" >&2; exit 1; }
-}
 for ((run = 1; run <= runs; run++)); do
-  if [ -n "$python" ]; then
-    bench_time numpy "$python" scripts/full_model_numpy.py "$bench_out"
-    check_lines NumPy
+  if [ -n "$numpy_python" ]; then
+    bench_time numpy "$numpy_python" scripts/full_model_numpy.py "$bench_out"
+    bench_check_lines 1000001 NumPy
   fi
   for threads in 1 2; do
     bench_time "threads$threads" "$exe" sweep configs/boeing-747-approach.yaml --vary condition.altitude=0:9990:10 \
       --vary condition.speed=100:299.8:0.2 --columns "$columns" --precision 9 --threads "$threads" --output "$bench_out"
-    check_lines "--threads $threads"
+    bench_check_lines 1000001 "--threads $threads"
   done
 done
 
@@ -46,7 +38,7 @@ for threads in 1 2; do
   printf 'phugoid sweep --threads %d: best %.2f s, median %.2f s of %d, max RSS %s MB\n' "$threads" \
     "$(bench_best "threads$threads")" "$(bench_median "threads$threads")" "$runs" "$(bench_rss_mb "threads$threads")"
 done
-[ -z "$python" ] && exit 0
+[ -z "$numpy_python" ] && exit 0
 printf 'NumPy (eigvals on the batch): best %.2f s, median %.2f s of %d, max RSS %s MB\n' \
   "$(bench_best numpy)" "$(bench_median numpy)" "$runs" "$(bench_rss_mb numpy)"
 echo "NumPy / phugoid (--threads 2): $(bench_ratio numpy threads2)x (median of the $runs rounds), $(bench_best_ratio numpy threads2)x (best times)"

@@ -21,10 +21,7 @@ points=1000000
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'); load average $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "sweep: configs/mirage-iii.yaml, altitude 0:14985:15 x speed 150:299.85:0.15 = $points points, 19 columns, --precision 9, to a file"
 
-numpy_python=
-for py in python3 /usr/bin/python3; do
-  if command -v "$py" > /dev/null && "$py" -c 'import numpy' 2> /dev/null; then numpy_python=$py; break; fi
-done
+bench_numpy_python
 if [ -n "$numpy_python" ]; then
   cat > "$bench_dir/sweep_numpy.py" <<'PYTHON'
 # The same sweep as a user would vectorize it with NumPy: ISA, Newton trim, A, A1..A3, the roots by
@@ -77,22 +74,17 @@ else
   echo "NumPy: no python3 with numpy (Debian package python3-numpy): not compared"
 fi
 
-check_rows() {
-  local rows
-  rows=$(wc -l < "$bench_out")
-  [ "$rows" -eq $((points + 1)) ] || { echo "bench-sweep: $1: $rows lines written, expected $((points + 1))" >&2; exit 1; }
-  size=$(stat -c %s "$bench_out")
-}
 for ((run = 1; run <= runs; run++)); do
   if [ -n "$numpy_python" ]; then
     bench_time numpy "$numpy_python" "$bench_dir/sweep_numpy.py" "$bench_out"
-    check_rows NumPy
+    bench_check_lines $((points + 1)) NumPy
   fi
   for threads in 1 2; do
     bench_time "threads$threads" "$exe" sweep configs/mirage-iii.yaml \
       --vary condition.altitude=0:14985:15 --vary condition.speed=150:299.85:0.15 \
       --columns "$columns" --precision 9 --threads "$threads" --output "$bench_out"
-    check_rows "--threads $threads"
+    bench_check_lines $((points + 1)) "--threads $threads"
+    size=$(stat -c %s "$bench_out")
   done
 done
 
