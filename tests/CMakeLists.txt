@@ -56,7 +56,21 @@ target_compile_definitions(phugoid_tests PRIVATE
   PHUGOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Every test runs in English whatever the caller's locale (a test that wants Portuguese asks for it).
 set(PHUGOID_TEST_LOCALE "LANGUAGE=unset:;LC_ALL=unset:;LC_MESSAGES=unset:;LANG=set:C.UTF-8")
-gtest_discover_tests(phugoid_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "${PHUGOID_TEST_LOCALE}")
+if(PHUGOID_SANITIZE)
+  # Under the sanitizers a process of phugoid_tests costs about 0.8 s to start and stop whatever
+  # it runs (CI: 924 tests, one process each, took 1048 s of CPU, the shortest 0.81 s), so there
+  # the tests run in a few processes of GoogleTest's own shards rather than one process each.
+  set(PHUGOID_TEST_SHARDS 8)
+  math(EXPR last_shard "${PHUGOID_TEST_SHARDS} - 1")
+  foreach(shard RANGE ${last_shard})
+    add_test(NAME unit.shard${shard} COMMAND phugoid_tests)
+    set_tests_properties(unit.shard${shard} PROPERTIES
+      ENVIRONMENT "GTEST_TOTAL_SHARDS=${PHUGOID_TEST_SHARDS};GTEST_SHARD_INDEX=${shard}"
+      ENVIRONMENT_MODIFICATION "${PHUGOID_TEST_LOCALE}")
+  endforeach()
+else()
+  gtest_discover_tests(phugoid_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "${PHUGOID_TEST_LOCALE}")
+endif()
 
 # The binary itself, as a user runs it: exit code and message for each shipped config and each
 # file of the bad-input corpus.
