@@ -542,6 +542,25 @@ TEST(SweepCommand, RowsEqualAnalyzeWhateverTheLoopOrderOfTheAtmosphereInputs) {
                               sets);
 }
 
+TEST(SweepCommand, RowsEqualAnalyzeWhereFieldsRepeatFromRowToRow) {
+    // Over the inner speed loop the altitude and rho_H_per_m fields repeat row after row, are
+    // then kept and copied; the outer loop goes back to a value seen before (0 m after 11000 m),
+    // which must be formatted again, not copied from a stale text. Every digit count and form.
+    std::vector<std::vector<std::string>> sets;
+    for (const char* altitude : {"0", "11000", "0", "-200"})
+        for (const char* speed : {"150", "150.15", "299.85"})
+            sets.push_back({std::string("condition.altitude=") + altitude, std::string("condition.speed=") + speed});
+    const std::vector<std::string> vary{"condition.altitude=0,11000,0,-200", "condition.speed=150,150.15,299.85"};
+    for (int digits : {1, 3, 9, 17}) {
+        io::CsvOptions csv;
+        csv.precision = digits;
+        expect_rows_equal_analyze(vary, sets, {"--precision", std::to_string(digits)}, csv);
+        csv.decimal_comma = true;
+        expect_rows_equal_analyze(vary, sets, {"--precision", std::to_string(digits), "--decimal-comma"}, csv);
+    }
+    expect_rows_equal_analyze(vary, sets);
+}
+
 TEST(SweepCommand, RowsEqualAnalyzeForALinearModel) {
     std::vector<std::vector<std::string>> sets;
     for (int i = 0; i <= 2; ++i) sets.push_back({"linear_model.Gamma_H=" + io::format_roundtrip(-6e-6 + i * 5e-7)});

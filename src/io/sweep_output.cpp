@@ -1,6 +1,7 @@
 #include "io/sweep_output.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -68,6 +69,7 @@ SweepFormatter::SweepFormatter(std::vector<SweepColumn> columns, SweepFormatOpti
     if (options_.precision) significant_ = significant_writer(*options_.precision);
     for (const SweepColumn& c : columns_) json_keys_.push_back(json_string(c.name) + ':');
     text_.resize(columns_.size());
+    last_.resize(columns_.size());
     if (options_.header) {
         for (const SweepColumn& c : columns_) block_.header.push_back(c.name);
     }
@@ -87,6 +89,22 @@ char* write_number(char* p, double x, SignificantWriter significant, char decima
 }
 
 }  // namespace
+
+// The text is made only once a value repeats (a first value of +0, whose bits are the initial
+// ones, takes that path at once), and copied whole (a fixed max_number_chars, of which `length`
+// count): copying a number just written to `p` would read it back before its stores have left
+// the core, a store-forwarding stall that cost more than the formatting saved.
+char* SweepFormatter::LastNumber::write(char* p, double x, SignificantWriter significant, char decimal_mark) {
+    const auto b = std::bit_cast<std::uint64_t>(x);
+    if (b != bits) {
+        bits = b;
+        length = 0;
+        return write_number(p, x, significant, decimal_mark);
+    }
+    if (length == 0) length = static_cast<std::size_t>(write_number(text, x, significant, decimal_mark) - text);
+    std::memcpy(p, text, sizeof text);
+    return p + length;
+}
 
 char* SweepFormatter::number(char* p, double x) const { return write_number(p, x, significant_, decimal_mark_); }
 
@@ -142,6 +160,7 @@ void SweepFormatter::csv_row(TextBuffer& out, const Analysis& analysis, std::spa
     const char separator = separator_;
     const SignificantWriter significant = significant_;
     const char decimal_mark = decimal_mark_;
+    LastNumber* const last = last_.data();
     const std::size_t room = columns.size() * (max_number_chars + 1) + 1;
     char* p = out.reserve(room);
     for (std::size_t j = 0; j < columns.size(); ++j) {
@@ -149,7 +168,7 @@ void SweepFormatter::csv_row(TextBuffer& out, const Analysis& analysis, std::spa
         if (j > 0) *p++ = separator;
         if (c.column != nullptr && c.column->number != nullptr) {
             if (double x = 0.0; c.column->number(analysis, x))
-                p = write_number(p, x, significant, decimal_mark);
+                p = last[j].write(p, x, significant, decimal_mark);
             continue;
         }
         out.commit(p);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
@@ -97,6 +98,15 @@ private:
         std::string raw, field, scratch;
         bool valid = false;
     };
+    // A CSV number column's last value: a field equal to the one above it (an outer axis of the
+    // grid, and what depends on it alone, such as rho_H_per_m over altitude) is copied from a
+    // text kept at its second occurrence, rather than formatted again; the text is the same.
+    struct LastNumber {
+        std::uint64_t bits = 0;  // the column's last value (+0 before the first)
+        std::size_t length = 0;  // text holds its text (0: not yet)
+        char text[max_number_chars];
+        char* write(char* p, double x, SignificantWriter significant, char decimal_mark);
+    };
 
     char* number(char* p, double x) const;
     std::string_view text_field(std::size_t j, const Analysis& analysis);
@@ -111,6 +121,7 @@ private:
     char decimal_mark_ = '.';
     std::vector<std::string> json_keys_;  // "\"name\":" for each column
     std::vector<TextCache> text_;         // one per column (used by text columns)
+    std::vector<LastNumber> last_;        // one per column (used by number columns in CSV)
     Table block_;                         // table: the rows of the current block
 };
 
