@@ -1,16 +1,39 @@
 #include "core/analysis.hpp"
 
 #include <cmath>
+#include <memory>
+#include <new>
+#include <optional>
+#include <type_traits>
 
 namespace phugoid {
 namespace {
 
+// `target = f()` builds f's result in a temporary and then copies it, reading back 16 bytes at a
+// time what f has just stored 8 at a time: a store-forwarding stall at each copy, which cost a
+// sweep's point 3-4 % (measured). rebuild() builds the result in the target itself instead
+// (copy elision: a trivially destructible T is simply replaced; an optional through emplace(),
+// whose conversion from Result GCC and Clang elide).
+template <class T, class F>
+void rebuild(T& target, F&& f) {
+    static_assert(std::is_trivially_destructible_v<T>);
+    ::new (static_cast<void*>(std::addressof(target))) T(f());
+}
+template <class T, class F>
+void rebuild(std::optional<T>& target, F&& f) {
+    struct Result {
+        F& make;
+        operator T() const { return make(); }
+    };
+    target.emplace(Result{f});
+}
+
 // The characteristic, roots, mode characteristics and approximations of an.model.
 void summarize_model(Analysis& an, const std::optional<PhysicalParameters>& physical) {
     const LinearModel& model = *an.model;
-    an.characteristic = characteristic(model);
-    an.roots = solve_characteristic(an.characteristic);
-    an.modes = characterize(an.roots);
+    rebuild(an.characteristic, [&] { return characteristic(model); });
+    rebuild(an.roots, [&] { return solve_characteristic(an.characteristic); });
+    rebuild(an.modes, [&] { return characterize(an.roots); });
     approximate(model, an.characteristic, an.roots, an.modes, physical, an.approximations);
 }
 
@@ -58,7 +81,7 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
     const Condition& cond = *c.condition;
     an.engine = ac.engine;
     an.atmosphere = atmosphere != nullptr ? *atmosphere : atmosphere_at(cond);
-    an.trim = trim(ac, *an.atmosphere, condition_speed(cond, *an.atmosphere), cond.gravity_mps2);
+    rebuild(an.trim, [&] { return trim(ac, *an.atmosphere, condition_speed(cond, *an.atmosphere), cond.gravity_mps2); });
     if (an.trim->status != TrimStatus::ok) {
         an.status = AnalysisStatus::no_trim;
         an.model.reset();
@@ -69,7 +92,7 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
         an.full.reset();
         return;
     }
-    an.model = linearize(ac, *an.atmosphere, *an.trim, cond.gravity_mps2);
+    rebuild(an.model, [&] { return linearize(ac, *an.atmosphere, *an.trim, cond.gravity_mps2); });
     const PhysicalParameters physical{an.trim->speed_mps, cond.gravity_mps2, an.atmosphere->rho_H_per_m,
                                       an.trim->E_prime, ac.engine.n_V, ac.engine.n_rho};
     summarize_model(an, physical);
