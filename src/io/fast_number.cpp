@@ -68,6 +68,7 @@ constexpr std::array<int, max_pow5 + 1> power_of_5_shifts = [] {
 // The binades 2^e2 <= |x| < 2^(e2+1) in which the exact path below runs: those whose decimal
 // exponent k gives 0 <= digits - 1 - k <= max_pow5 for some digit count 1..17.
 constexpr int lowest_e2 = -91, highest_e2 = 57;
+static_assert(lowest_e2 > 0 - 1023 && highest_e2 < 0x7FF - 1023, "zero, subnormals, inf and NaN take the fallback");
 
 // The decimal exponent of |x| in binade e2 is floor_log10_pow2(e2), or one more from the first
 // significand (2^52 <= m < 2^53) at which m 2^(e2-52) >= 10^(that + 1): this table holds that
@@ -299,18 +300,20 @@ char* layout_small(char* out, std::uint64_t n, int exponent, bool negative, char
 // the choice of digit blocks are then constants).
 template <int digits>
 char* significant(char* out, double x, char decimal_mark) {
-    if (x == 0.0) {
-        *out = '0';
-        return out + 1;
-    }
+    // Zero, subnormals, infinities and NaN have the biased exponents 0 and 0x7FF, outside the
+    // exact path's binades: they are told apart only on the way to the fallback.
     const auto bits = std::bit_cast<std::uint64_t>(x);
     const int biased = static_cast<int>((bits >> 52) & 0x7FF);
-    if (biased == 0 || biased == 0x7FF) return fallback(out, x, digits, decimal_mark);
     const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1} << 52);
-
     int exponent = 0;
     std::uint64_t n = 0;
-    if (!scaled_and_rounded<digits>(m, biased - 1023, exponent, n)) return fallback(out, x, digits, decimal_mark);
+    if (!scaled_and_rounded<digits>(m, biased - 1023, exponent, n)) {
+        if (x == 0.0) {
+            *out = '0';
+            return out + 1;
+        }
+        return fallback(out, x, digits, decimal_mark);
+    }
     constexpr auto P = static_cast<std::size_t>(digits);
     if (n == powers_of_10[P]) {  // 9.995 -> 10.0
         n = powers_of_10[P - 1];
