@@ -11,7 +11,7 @@ namespace {
 
 // `target = f()` builds f's result in a temporary and then copies it, reading back 16 bytes at a
 // time what f has just stored 8 at a time: a store-forwarding stall at each copy, which cost a
-// sweep's point 3-4 % (measured). rebuild() builds the result in the target itself instead
+// sweep's point about 8 % (measured). rebuild() builds the result in the target itself instead
 // (copy elision: a trivially destructible T is simply replaced; an optional through emplace(),
 // whose conversion from Result GCC and Clang elide).
 template <class T, class F>

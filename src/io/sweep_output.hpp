@@ -104,7 +104,7 @@ private:
     struct LastNumber {
         std::uint64_t bits = 0;  // the column's last value (+0 before the first)
         std::size_t length = 0;  // text holds its text (0: not yet)
-        char text[max_number_chars];
+        char text[max_number_chars]{};
         char* write(char* p, double x, SignificantWriter significant, char decimal_mark);
     };
 
