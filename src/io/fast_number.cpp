@@ -90,21 +90,63 @@ constexpr auto decade_thresholds = [] {
     return t;
 }();
 
+// For a digit count and binade e2, at index 2 (e2 - lowest_e2) + up for the binade's two decimal
+// exponents floor_log10_pow2(e2) + up (up = 0, 1): the power of 5 and the shift with which
+// scaled_and_rounded() finds y = |x| 10^q, q = digits - 1 - exponent. A shift of 0 marks a q
+// outside 0..max_pow5 (a valid shift is 1..63). Indexed by the binade itself, so that both loads
+// and both products start as soon as e2 is known, beside the decade threshold's load (indexing
+// by q waited for floor_log10_pow2's multiplication first: 9 % slower per number, measured).
+template <int digits>
+struct Scales {
+    static constexpr std::size_t size = 2 * static_cast<std::size_t>(highest_e2 - lowest_e2 + 1);
+    std::array<std::uint64_t, size> pow5{};
+    std::array<std::uint8_t, size> shift{};
+};
+
+template <int digits>
+constexpr Scales<digits> scales = [] {
+    Scales<digits> t;
+    for (int e2 = lowest_e2; e2 <= highest_e2; ++e2) {
+        for (int up = 0; up < 2; ++up) {
+            const int q = digits - 1 - (floor_log10_pow2(e2) + up);
+            if (q < 0 || q > max_pow5) continue;
+            const auto i = static_cast<std::size_t>(2 * (e2 - lowest_e2) + up);
+            const auto index = static_cast<std::size_t>(q);
+            // y = p / 2^(64 + shift): with p in [2^126, 2^128) and 1 <= y < 10^17, shift is in 1..63
+            // wherever the binade holds numbers of that exponent. Where it holds none (up, when
+            // the next power of ten lies past the binade: its threshold is 2^53), it is left 0.
+            const int shift = power_of_5_shifts[index] - e2 - q - 1;
+            if (shift < 1 || shift > 63) {
+                const bool unreachable = up == 1 && decade_thresholds[static_cast<std::size_t>(e2 - lowest_e2)] ==
+                                                        std::uint64_t{1} << 53;
+                if (!unreachable) throw "a shift outside 1..63";  // not a constant expression: fails the build
+                continue;
+            }
+            t.pow5[i] = normalized_powers_of_5[index];
+            t.shift[i] = static_cast<std::uint8_t>(shift);
+        }
+    }
+    return t;
+}();
+
 // |x| = m 2^e2 / 2^52 (2^52 <= m < 2^53) as n 10^(exponent - digits + 1), n correctly rounded
 // (ties to even) with 10^(digits-1) <= n <= 10^digits, exactly: the decimal exponent from the
-// table, then y = |x| 10^q (q = digits - 1 - exponent) as the 128-bit product p = (m << 11) *
-// (5^q << s), whose integer part is p's top bits and whose fraction is the rest. False outside
-// the table's binades and 0 <= q <= max_pow5.
+// threshold table, then y = |x| 10^q (q = digits - 1 - exponent) as the 128-bit product p =
+// (m << 11) * (5^q << s), whose integer part is p's top bits and whose fraction is the rest. Both
+// candidate products are made, and the one for the exponent kept (a choice made after the
+// multiplications is off their path). False outside the table's binades and 0 <= q <= max_pow5.
 template <int digits>
 bool scaled_and_rounded(std::uint64_t m, int e2, int& exponent, std::uint64_t& n) {
     if (e2 < lowest_e2 || e2 > highest_e2) return false;
-    exponent = floor_log10_pow2(e2) + (m >= decade_thresholds[static_cast<std::size_t>(e2 - lowest_e2)] ? 1 : 0);
-    const int q = digits - 1 - exponent;
-    if (q < 0 || q > max_pow5) return false;
-    const auto index = static_cast<std::size_t>(q);
-    const uint128 p = static_cast<uint128>(m << 11) * normalized_powers_of_5[index];
-    // y = p / 2^(64 + shift): with p in [2^126, 2^128) and 1 <= y < 10^17, shift is in 1..63.
-    const int shift = power_of_5_shifts[index] - e2 - q - 1;
+    const auto binade = static_cast<std::size_t>(e2 - lowest_e2);
+    const Scales<digits>& table = scales<digits>;
+    const uint128 p_low = static_cast<uint128>(m << 11) * table.pow5[2 * binade];
+    const uint128 p_high = static_cast<uint128>(m << 11) * table.pow5[2 * binade + 1];
+    const bool up = m >= decade_thresholds[binade];
+    const int shift = table.shift[2 * binade + (up ? 1 : 0)];
+    if (shift == 0) return false;
+    exponent = floor_log10_pow2(e2) + (up ? 1 : 0);
+    const uint128 p = up ? p_high : p_low;
     const auto high = static_cast<std::uint64_t>(p >> 64), low = static_cast<std::uint64_t>(p);
     n = high >> shift;
     // The fraction: high's last `shift` bits, left-aligned, then low. Rounded up when above 1/2,
