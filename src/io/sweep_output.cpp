@@ -135,64 +135,92 @@ std::string_view SweepFormatter::text_field(std::size_t j, const Analysis& analy
 }
 
 void SweepFormatter::row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices) {
-    switch (options_.format) {
-        case SweepFormat::csv: csv_row(out, analysis, indices); return;
-        case SweepFormat::json_lines: json_row(out, analysis, indices); return;
-        case SweepFormat::table: break;
+    rows(out, std::span(&analysis, 1), indices);
+}
+
+void SweepFormatter::rows(TextBuffer& out, std::span<const Analysis> analyses, std::span<const std::size_t> indices) {
+    const std::size_t n_axes = analyses.empty() ? 0 : indices.size() / analyses.size();
+    if (options_.format == SweepFormat::csv) {
+        csv_rows(out, analyses, indices, n_axes);
+        return;
     }
-    std::vector<Cell>& cells = block_.rows.emplace_back();
-    for (const SweepColumn& c : columns_) {
-        if (c.column == nullptr && c.in_unit)
-            cells.emplace_back(std::in_place_type<double>, axes_[c.axis].in_unit(indices[c.axis]));
-        else if (c.column == nullptr)
-            cells.push_back(axes_[c.axis].column(indices[c.axis]));
-        else
-            cells.push_back(column_cell(*c.column, analysis));
+    for (std::size_t k = 0; k < analyses.size(); ++k) {
+        const std::span<const std::size_t> at = indices.subspan(k * n_axes, n_axes);
+        if (options_.format == SweepFormat::json_lines) {
+            json_row(out, analyses[k], at);
+            continue;
+        }
+        std::vector<Cell>& cells = block_.rows.emplace_back();
+        for (const SweepColumn& c : columns_) {
+            if (c.column == nullptr && c.in_unit)
+                cells.emplace_back(std::in_place_type<double>, axes_[c.axis].in_unit(at[c.axis]));
+            else if (c.column == nullptr)
+                cells.push_back(axes_[c.axis].column(at[c.axis]));
+            else
+                cells.push_back(column_cell(*c.column, analyses[k]));
+        }
     }
 }
 
-void SweepFormatter::csv_row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices) {
-    // Room for every field as a number and its separator, reserved once: the number columns are
-    // then written straight through `p` (the others through `out`, with the room reserved again).
-    // The members the loop reads are copied first: stores through a char* could alias them, and
-    // the compiler would load them again after every field.
+void SweepFormatter::csv_rows(TextBuffer& out, std::span<const Analysis> analyses, std::span<const std::size_t> indices,
+                              std::size_t n_axes) {
+    // The number columns are read first, a column at a time over the rows (one reader called
+    // again and again, where row by row the call went to a different reader each time: 2.5 %
+    // of a sweep, measured), into values_[j * count + k].
     const std::span<const SweepColumn> columns = columns_;
+    const std::size_t count = analyses.size();
+    values_.resize(columns.size() * count);
+    present_.resize(columns.size() * count);
+    for (std::size_t j = 0; j < columns.size(); ++j) {
+        if (columns[j].column == nullptr || columns[j].column->number == nullptr) continue;
+        const auto read = columns[j].column->number;
+        for (std::size_t k = 0; k < count; ++k)
+            present_[j * count + k] = read(analyses[k], values_[j * count + k]) ? 1 : 0;
+    }
+    // Room for every field as a number and its separator, reserved once per row: the number
+    // columns are then written straight through `p` (the others through `out`, with the room
+    // reserved again). The members the loop reads are copied first: stores through a char*
+    // could alias them, and the compiler would load them again after every field.
     const char separator = separator_;
     const SignificantWriter significant = significant_;
     const char decimal_mark = decimal_mark_;
     LastNumber* const last = last_.data();
+    const double* const values = values_.data();
+    const unsigned char* const present = present_.data();
     const std::size_t room = columns.size() * (max_number_chars + 1) + 1;
-    char* p = out.reserve(room);
-    for (std::size_t j = 0; j < columns.size(); ++j) {
-        const SweepColumn& c = columns[j];
-        if (j > 0) *p++ = separator;
-        if (c.column != nullptr && c.column->number != nullptr) {
-            if (double x = 0.0; c.column->number(analysis, x))
-                p = last[j].write(p, x, significant, decimal_mark);
-            continue;
-        }
-        out.commit(p);
-        if (c.column != nullptr) {
-            out.append(text_field(j, analysis));
-        } else {
-            const SweepAxis& axis = axes_[c.axis];
-            const std::size_t i = indices[c.axis];
-            if (c.in_unit) {
-                out.commit(number(out.reserve(max_number_chars), axis.in_unit(i)));
-            } else if (axis.range) {
-                out.commit(number(out.reserve(max_number_chars), axis.range->at(i) * axis.to_si));
-            } else if (const double* x = std::get_if<double>(&axis.shown[i])) {
-                out.commit(number(out.reserve(max_number_chars), *x));
-            } else if (const std::string* s = std::get_if<std::string>(&axis.shown[i])) {
-                std::string field;
-                append_csv_field(field, *s, separator_);
-                out.append(field);
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::span<const std::size_t> at = indices.subspan(k * n_axes, n_axes);
+        char* p = out.reserve(room);
+        for (std::size_t j = 0; j < columns.size(); ++j) {
+            const SweepColumn& c = columns[j];
+            if (j > 0) *p++ = separator;
+            if (c.column != nullptr && c.column->number != nullptr) {
+                if (present[j * count + k] != 0) p = last[j].write(p, values[j * count + k], significant, decimal_mark);
+                continue;
             }
+            out.commit(p);
+            if (c.column != nullptr) {
+                out.append(text_field(j, analyses[k]));
+            } else {
+                const SweepAxis& axis = axes_[c.axis];
+                const std::size_t i = at[c.axis];
+                if (c.in_unit) {
+                    out.commit(number(out.reserve(max_number_chars), axis.in_unit(i)));
+                } else if (axis.range) {
+                    out.commit(number(out.reserve(max_number_chars), axis.range->at(i) * axis.to_si));
+                } else if (const double* x = std::get_if<double>(&axis.shown[i])) {
+                    out.commit(number(out.reserve(max_number_chars), *x));
+                } else if (const std::string* s = std::get_if<std::string>(&axis.shown[i])) {
+                    std::string field;
+                    append_csv_field(field, *s, separator_);
+                    out.append(field);
+                }
+            }
+            p = out.reserve(room);
         }
-        p = out.reserve(room);
+        *p++ = '\n';
+        out.commit(p);
     }
-    *p++ = '\n';
-    out.commit(p);
 }
 
 void SweepFormatter::json_row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices) {

@@ -86,6 +86,8 @@ public:
     void header(TextBuffer& out) const;
     // One point: the Analysis at the values `indices` of the axes.
     void row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices);
+    // Consecutive points: analyses[k] at the values indices[k * n .. (k + 1) * n) of the n axes.
+    void rows(TextBuffer& out, std::span<const Analysis> analyses, std::span<const std::size_t> indices);
     // Ends a block of rows: a table aligns and writes it (with its header and a blank line
     // between blocks: `first` tells whether it is the first); CSV and JSON rows are already out.
     void end_block(TextBuffer& out, bool first);
@@ -110,7 +112,8 @@ private:
 
     char* number(char* p, double x) const;
     std::string_view text_field(std::size_t j, const Analysis& analysis);
-    void csv_row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices);
+    void csv_rows(TextBuffer& out, std::span<const Analysis> analyses, std::span<const std::size_t> indices,
+                  std::size_t n_axes);
     void json_row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices);
 
     std::vector<SweepColumn> columns_;
@@ -122,6 +125,8 @@ private:
     std::vector<std::string> json_keys_;  // "\"name\":" for each column
     std::vector<TextCache> text_;         // one per column (used by text columns)
     std::vector<LastNumber> last_;        // one per column (used by number columns in CSV)
+    std::vector<double> values_;          // CSV: the number columns' values over a batch of rows
+    std::vector<unsigned char> present_;  // and whether each exists
     Table block_;                         // table: the rows of the current block
 };
 

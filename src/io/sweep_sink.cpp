@@ -136,8 +136,8 @@ std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, cons
                     std::ranges::copy(indices, batch_indices.begin() + static_cast<std::ptrdiff_t>(k * n_axes));
                     grid.next(indices);
                 }
-                const std::span<const std::size_t> all_indices = batch_indices;
-                for (std::size_t k = 0; k < count; ++k) rows.row(text, analyses[k], all_indices.subspan(k * n_axes, n_axes));
+                rows.rows(text, std::span<const Analysis>(analyses).first(count),
+                          std::span<const std::size_t>(batch_indices).first(count * n_axes));
             }
             rows.end_block(text, chunk.index == 0);
             failures += failed;
