@@ -54,6 +54,10 @@ target_include_directories(phugoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phugoid_tests PRIVATE phugoid_cli GTest::gtest GTest::gtest_main phugoid_warnings)
 target_compile_definitions(phugoid_tests PRIVATE
   PHUGOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The tests' own code at -O1 in an optimized build: what they test is the libraries, which keep
+# the build type's -O3, while -O3 on the test files' many assertions made their compilation take
+# about 40 % longer (test_sweep.cpp: 18.2 s at -O3, 10.5 s at -O1) for no gain in the run.
+target_compile_options(phugoid_tests PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
 # Every test runs in English whatever the caller's locale (a test that wants Portuguese asks for it).
 set(PHUGOID_TEST_LOCALE "LANGUAGE=unset:;LC_ALL=unset:;LC_MESSAGES=unset:;LANG=set:C.UTF-8")
 if(PHUGOID_SANITIZE)
