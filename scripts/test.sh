@@ -21,8 +21,11 @@ run_suite() {
 
 run_suite build -DCMAKE_BUILD_TYPE=Release
 if [ "${PHUGOID_SKIP_SANITIZERS:-0}" != 1 ]; then
+  # -g1: line tables only, which is all a sanitizer's stack trace reads (function, file:line); the
+  # full debug information made each file of this, the longest build of the run, 8-20 % slower to
+  # compile (measured on three).
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    run_suite build-sanitize -DCMAKE_BUILD_TYPE=Debug -DPHUGOID_SANITIZE=ON
+    run_suite build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DPHUGOID_SANITIZE=ON
 fi
 export PHUGOID_FUZZ_RUNS=${PHUGOID_FUZZ_RUNS:-40000}
 if [ "$PHUGOID_FUZZ_RUNS" != 0 ]; then
