@@ -96,7 +96,6 @@ constexpr auto decade_thresholds = [] {
 // outside 0..max_pow5 (a valid shift is 1..63). Indexed by the binade itself, so that both loads
 // and both products start as soon as e2 is known, beside the decade threshold's load (indexing
 // by q waited for floor_log10_pow2's multiplication first: 9 % slower per number, measured).
-template <int digits>
 struct Scales {
     static constexpr std::size_t size = 2 * static_cast<std::size_t>(highest_e2 - lowest_e2 + 1);
     std::array<std::uint64_t, size> pow5{};
@@ -104,8 +103,8 @@ struct Scales {
 };
 
 template <int digits>
-constexpr Scales<digits> scales = [] {
-    Scales<digits> t;
+constexpr Scales scales = [] {
+    Scales t;
     for (int e2 = lowest_e2; e2 <= highest_e2; ++e2) {
         for (int up = 0; up < 2; ++up) {
             const int q = digits - 1 - (floor_log10_pow2(e2) + up);
@@ -139,7 +138,7 @@ template <int digits>
 bool scaled_and_rounded(std::uint64_t m, int e2, int& exponent, std::uint64_t& n) {
     if (e2 < lowest_e2 || e2 > highest_e2) return false;
     const auto binade = static_cast<std::size_t>(e2 - lowest_e2);
-    const Scales<digits>& table = scales<digits>;
+    const Scales& table = scales<digits>;
     const uint128 p_low = static_cast<uint128>(m << 11) * table.pow5[2 * binade];
     const uint128 p_high = static_cast<uint128>(m << 11) * table.pow5[2 * binade + 1];
     const bool up = m >= decade_thresholds[binade];
