@@ -95,7 +95,7 @@ constexpr auto decade_thresholds = [] {
 // scaled_and_rounded() finds y = |x| 10^q, q = digits - 1 - exponent. A shift of 0 marks a q
 // outside 0..max_pow5 (a valid shift is 1..63). Indexed by the binade itself, so that both loads
 // and both products start as soon as e2 is known, beside the decade threshold's load (indexing
-// by q waited for floor_log10_pow2's multiplication first: 9 % slower per number, measured).
+// by q waited for floor_log10_pow2's multiplication first: about 10 % slower per number, measured).
 struct Scales {
     static constexpr std::size_t size = 2 * static_cast<std::size_t>(highest_e2 - lowest_e2 + 1);
     std::array<std::uint64_t, size> pow5{};
