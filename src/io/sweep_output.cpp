@@ -172,7 +172,7 @@ void SweepFormatter::csv_rows(TextBuffer& out, std::span<const Analysis> analyse
     values_.resize(columns.size() * count);
     present_.resize(columns.size() * count);
     for (std::size_t j = 0; j < columns.size(); ++j) {
-        if (columns[j].column == nullptr || columns[j].column->number == nullptr) continue;
+        if (!columns[j].reads_number()) continue;
         const auto read = columns[j].column->number;
         for (std::size_t k = 0; k < count; ++k)
             present_[j * count + k] = read(analyses[k], values_[j * count + k]) ? 1 : 0;
@@ -194,7 +194,7 @@ void SweepFormatter::csv_rows(TextBuffer& out, std::span<const Analysis> analyse
         for (std::size_t j = 0; j < columns.size(); ++j) {
             const SweepColumn& c = columns[j];
             if (j > 0) *p++ = separator;
-            if (c.column != nullptr && c.column->number != nullptr) {
+            if (c.reads_number()) {
                 if (present[j * count + k] != 0) p = last[j].write(p, values[j * count + k], significant, decimal_mark);
                 continue;
             }

@@ -55,6 +55,8 @@ struct SweepColumn {
     const Column* column = nullptr;  // null for a varied key
     std::size_t axis = 0;            // a varied key: the index of its --vary
     bool in_unit = false;            // a varied key: the value in the unit of its --vary, not SI
+    // A column of the registry read as a number (Column::number).
+    bool reads_number() const { return column != nullptr && column->number != nullptr; }
 };
 
 // The columns of a sweep: one per varied key (named by the key; a key varied with a unit has a
