@@ -137,9 +137,30 @@ Root polish_root(const LevelFlightResidual& f, Bracket b, double x, int& iterati
     return {x, {std::sin(theta), std::cos(theta)}};
 }
 
+// One more Newton step from an estimate within about 1e-6 rad of the trim, on f with tan(theta)
+// replaced by its Taylor polynomial to theta^9 (within 0.009 |theta|^11 < 2e-8 of tan for
+// |theta| < 0.3): the step's error is then about 1e-12 rad from the quadratic term and
+// C_D 2e-8 / f' from the polynomial, far below the 1e-9 rad or so at which polish_root()'s first
+// step already meets its convergence test. That step's sine and cosine are then the only ones
+// the trim needs, where from the estimate alone it took two (measured: 2.05 sincos calls a point
+// over the Mirage III sweep, and the trim about a fifth of a point's time).
+double refined_estimate(const LevelFlightResidual& f, double alpha) {
+    const Aircraft& ac = f.ac;
+    const double theta = alpha + ac.thrust_angle_rad;
+    if (!(std::abs(theta) < 0.3)) return alpha;
+    const double theta2 = theta * theta;
+    // tan = theta + theta^3/3 + 2 theta^5/15 + 17 theta^7/315 + 62 theta^9/2835 + ...
+    const double t =
+        theta * (1.0 + theta2 * (1.0 / 3.0 + theta2 * (2.0 / 15.0 + theta2 * (17.0 / 315.0 + theta2 * (62.0 / 2835.0)))));
+    const double cl = f.CL(alpha), cd = ac.CD0 + ac.k * cl * cl;
+    const double slope = ac.CL_alpha_per_rad + 2.0 * ac.k * cl * ac.CL_alpha_per_rad * t + cd * (1.0 + t * t);
+    return alpha - (cl + cd * t - f.weight_coefficient) / slope;
+}
+
 // Where the lift alone carries the weight, corrected by one step of f linearized there with
 // tan(theta) ~ theta + theta^3/3: within about 1e-6 of the trim for a thrust line near the
-// flight path, which saves the Newton iterations that the drag-thrust term would cost.
+// flight path, which saves the Newton iterations that the drag-thrust term would cost; then
+// refined_estimate().
 double start_estimate(const LevelFlightResidual& f) {
     const Aircraft& ac = f.ac;
     const double alpha = (f.weight_coefficient - ac.CL0) / ac.CL_alpha_per_rad;
@@ -148,7 +169,7 @@ double start_estimate(const LevelFlightResidual& f) {
     const double t = theta * (1.0 + theta * theta / 3.0);
     const double cd = f.CD(alpha);
     const double slope = ac.CL_alpha_per_rad + 2.0 * ac.k * f.CL(alpha) * ac.CL_alpha_per_rad * t + cd * (1.0 + t * t);
-    return alpha - cd * t / slope;
+    return refined_estimate(f, alpha - cd * t / slope);
 }
 
 }  // namespace

@@ -93,7 +93,7 @@ std::string trim_text(const Analysis& an) {
     t.rows.push_back(quantity(tr("thrust F_e"), r.thrust_N, "N"));
     t.rows.push_back(quantity("E' = C_L/C_D + tan(α_e+α_F)", r.E_prime, ""));
     t.note = "  " +
-             trf("solver: {} iterations, relative residual {}", r.iterations, format_significant(r.residual, 2)) +
+             trf("solver iterations: {}, relative residual {}", r.iterations, format_significant(r.residual, 2)) +
              trim_limits_line(an);
     return section(t);
 }
