@@ -6,7 +6,8 @@
 #   bench_setup             a scratch directory $bench_dir, removed on exit; $bench_out is the
 #                           file each command writes (removed, and the previous one synced to
 #                           disk, before each run)
-#   bench_time NAME CMD...  runs CMD once, appending its wall time to NAME's list
+#   bench_time NAME CMD...  runs CMD once, appending its wall time to NAME's list; the first time
+#                           for NAME, runs it once more, untimed, under /usr/bin/time for its peak RSS
 #   bench_best/bench_median NAME, bench_rss_mb NAME, bench_ratio NAME_A NAME_B (median over rounds
 #   of A's time / B's), bench_best_ratio NAME_A NAME_B
 #   bench_numpy_python      sets $numpy_python to a python3 that imports numpy, or empty
@@ -20,17 +21,28 @@ bench_setup() {
   declare -gA bench_walls=() bench_rss=()
 }
 
+# The clock is bash's $EPOCHREALTIME (bash 5), read without starting a process: two `date`
+# processes and /usr/bin/time around the command added about 20 ms to every time (measured with
+# `true`), 7 % of a 0.27 s sweep against 0.4 % of NumPy's 5 s, which biased the ratio. The peak RSS
+# comes from a run of its own. The time still includes the command's own start: bash's fork and
+# exec (about 3 ms for /bin/true), the dynamic loading, and the exit.
 bench_time() {
   local name=$1 start end kb
   shift
+  [ -n "${EPOCHREALTIME:-}" ] || { echo "bench: needs bash 5 (\$EPOCHREALTIME)" >&2; exit 1; }
   rm -f "$bench_out"
   sync  # the previous run's output is written back now, not during this run
-  start=$(date +%s.%N)
-  /usr/bin/time -f '%M' -o "$bench_dir/rss" "$@" > /dev/null
-  end=$(date +%s.%N)
-  kb=$(tail -n 1 "$bench_dir/rss")
+  start=${EPOCHREALTIME/,/.}  # the locale's decimal mark
+  "$@" > /dev/null
+  end=${EPOCHREALTIME/,/.}
   bench_walls[$name]+="$(awk -v s="$start" -v e="$end" 'BEGIN { printf "%.3f", e - s }') "
-  [ "$kb" -gt "${bench_rss[$name]:-0}" ] && bench_rss[$name]=$kb
+  if [ -z "${bench_rss[$name]:-}" ]; then
+    rm -f "$bench_out"
+    sync
+    /usr/bin/time -f '%M' -o "$bench_dir/rss" "$@" > /dev/null
+    kb=$(tail -n 1 "$bench_dir/rss")
+    bench_rss[$name]=$kb
+  fi
   return 0
 }
 
