@@ -482,6 +482,23 @@ TEST(SweepCommand, EachRowEqualsAnalyzeOfTheSamePoint) {
                               sets);
 }
 
+TEST(SweepCommand, RowsEqualAnalyzeWhereTwoVariedKeysExcludeEachOther) {
+    // Speed and Mach each drop the other: the later --vary wins at every point (a sweep sets again
+    // only the axes from the first whose value changed on). Both orders.
+    std::vector<std::vector<std::string>> mach_wins, speed_wins;
+    for (const char* speed : {"150", "200"})
+        for (const char* mach : {"0.5", "0.6", "0.7"})
+            mach_wins.push_back({std::string("condition.speed=") + speed, std::string("condition.mach=") + mach});
+    expect_rows_equal_analyze({"condition.speed=150,200", "condition.mach=0.5,0.6,0.7"}, mach_wins);
+    for (const char* mach : {"0.5", "0.6"})
+        for (const char* speed : {"150", "180", "210"})
+            speed_wins.push_back({std::string("condition.mach=") + mach, std::string("condition.speed=") + speed});
+    expect_rows_equal_analyze({"condition.mach=0.5,0.6", "condition.speed=150,180,210"}, speed_wins);
+    // An inner axis of one value does not change when the outer one does: it is still set again.
+    expect_rows_equal_analyze({"condition.speed=150,200", "condition.mach=0.6"},
+                              {{"condition.speed=150", "condition.mach=0.6"}, {"condition.speed=200", "condition.mach=0.6"}});
+}
+
 TEST(SweepCommand, RowsEqualAnalyzeWithUnitsInTheSpec) {
     std::vector<std::vector<std::string>> sets;
     for (int i = 0; i <= 4; ++i)

@@ -120,7 +120,7 @@ std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, cons
     // Each thread has its own copy of the case, the formatter and an atmosphere cache.
     auto make_worker = [&] {
         return [&, point = base, rows = formatter, analyses = std::vector<Analysis>(batch),
-                atmospheres = AtmosphereCache{}, indices = std::vector<std::size_t>{},
+                atmospheres = AtmosphereCache{}, indices = std::vector<std::size_t>{}, applied = std::vector<std::size_t>{},
                 batch_indices = std::vector<std::size_t>(batch * axes.size())](const SweepChunk& chunk,
                                                                                 TextBuffer& text) mutable {
             std::size_t failed = 0;
@@ -130,7 +130,14 @@ std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, cons
             for (std::size_t first = chunk.begin; first < chunk.end; first += batch) {
                 const std::size_t count = std::min(batch, chunk.end - first);
                 for (std::size_t k = 0; k < count; ++k) {
-                    for (std::size_t a = 0; a < n_axes; ++a) axes[a].set(point, indices[a]);
+                    // The axes from the first whose index changed on (the last axis moves fastest):
+                    // the later ones are set again too, so that where two keys overlap (speed and
+                    // Mach) the later --vary still wins, as when every axis is set.
+                    std::size_t from = 0;
+                    if (applied.size() == n_axes)
+                        while (from < n_axes && applied[from] == indices[from]) ++from;
+                    for (std::size_t a = from; a < n_axes; ++a) axes[a].set(point, indices[a]);
+                    applied = indices;
                     analyze_summary(point, analyses[k], atmospheres.at(point), full_parts);
                     if (analyses[k].status != AnalysisStatus::ok) ++failed;
                     std::ranges::copy(indices, batch_indices.begin() + static_cast<std::ptrdiff_t>(k * n_axes));
