@@ -74,6 +74,10 @@ add_library(phugoid_core STATIC
   src/core/full_retrim.cpp)
 target_include_directories(phugoid_core PUBLIC src)
 target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE Boost::headers phugoid_warnings)
+# The core never reads errno after a math function, so std::sqrt compiles to the instruction alone
+# (without the call kept for a negative argument, to set errno). No result changes: not one of
+# -ffast-math's value-changing flags. About 1 % of a sweep's time (measured).
+target_compile_options(phugoid_core PRIVATE -fno-math-errno)
 
 # Input (YAML, units) and rendering (table, CSV, JSON).
 add_library(phugoid_io STATIC
