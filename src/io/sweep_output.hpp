@@ -41,6 +41,7 @@ public:
     }
     const char* data() const { return data_.get(); }
     std::size_t size() const { return size_; }
+    std::size_t capacity() const { return capacity_; }
     void clear() { size_ = 0; }
 
 private:

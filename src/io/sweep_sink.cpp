@@ -121,10 +121,14 @@ std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, cons
     auto make_worker = [&] {
         return [&, point = base, rows = formatter, analyses = std::vector<Analysis>(batch),
                 atmospheres = AtmosphereCache{}, indices = std::vector<std::size_t>{}, applied = std::vector<std::size_t>{},
-                batch_indices = std::vector<std::size_t>(batch * axes.size())](const SweepChunk& chunk,
-                                                                                TextBuffer& text) mutable {
+                batch_indices = std::vector<std::size_t>(batch * axes.size()),
+                largest = std::size_t{0}](const SweepChunk& chunk, TextBuffer& text) mutable {
             std::size_t failed = 0;
             text.clear();
+            // A buffer never used (a slot's first) gets the room of the largest chunk so far and an
+            // eighth more at once, rather than doubling up to it: each doubling copied into fresh
+            // pages, and a first touch of a page costs about 11 us here (measured).
+            if (text.capacity() == 0) text.reserve(largest + largest / 8);
             grid.indices(chunk.begin, indices);
             const std::size_t n_axes = axes.size();
             for (std::size_t first = chunk.begin; first < chunk.end; first += batch) {
@@ -147,6 +151,7 @@ std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, cons
                           std::span<const std::size_t>(batch_indices).first(count * n_axes));
             }
             rows.end_block(text, chunk.index == 0);
+            largest = std::max(largest, text.size());
             failures += failed;
         };
     };
