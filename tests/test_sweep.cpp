@@ -495,8 +495,9 @@ TEST(SweepCommand, RowsEqualAnalyzeWhereTwoVariedKeysExcludeEachOther) {
             speed_wins.push_back({std::string("condition.mach=") + mach, std::string("condition.speed=") + speed});
     expect_rows_equal_analyze({"condition.mach=0.5,0.6", "condition.speed=150,180,210"}, speed_wins);
     // An inner axis of one value does not change when the outer one does: it is still set again.
-    expect_rows_equal_analyze({"condition.speed=150,200", "condition.mach=0.6"},
-                              {{"condition.speed=150", "condition.mach=0.6"}, {"condition.speed=200", "condition.mach=0.6"}});
+    expect_rows_equal_analyze(
+        {"condition.speed=150,200", "condition.mach=0.6"},
+        {{"condition.speed=150", "condition.mach=0.6"}, {"condition.speed=200", "condition.mach=0.6"}});
 }
 
 TEST(SweepCommand, RowsEqualAnalyzeWithUnitsInTheSpec) {

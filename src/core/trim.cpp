@@ -150,8 +150,8 @@ double refined_estimate(const LevelFlightResidual& f, double alpha) {
     if (!(std::abs(theta) < 0.3)) return alpha;
     const double theta2 = theta * theta;
     // tan = theta + theta^3/3 + 2 theta^5/15 + 17 theta^7/315 + 62 theta^9/2835 + ...
-    const double t =
-        theta * (1.0 + theta2 * (1.0 / 3.0 + theta2 * (2.0 / 15.0 + theta2 * (17.0 / 315.0 + theta2 * (62.0 / 2835.0)))));
+    const double t = theta * (1.0 + theta2 * (1.0 / 3.0 + theta2 * (2.0 / 15.0 + theta2 * (17.0 / 315.0 +
+                                                                                         theta2 * (62.0 / 2835.0)))));
     const double cl = f.CL(alpha), cd = ac.CD0 + ac.k * cl * cl;
     const double slope = ac.CL_alpha_per_rad + 2.0 * ac.k * cl * ac.CL_alpha_per_rad * t + cd * (1.0 + t * t);
     return alpha - (cl + cd * t - f.weight_coefficient) / slope;

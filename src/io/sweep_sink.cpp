@@ -120,8 +120,8 @@ std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, cons
     // Each thread has its own copy of the case, the formatter and an atmosphere cache.
     auto make_worker = [&] {
         return [&, point = base, rows = formatter, analyses = std::vector<Analysis>(batch),
-                atmospheres = AtmosphereCache{}, indices = std::vector<std::size_t>{}, applied = std::vector<std::size_t>{},
-                batch_indices = std::vector<std::size_t>(batch * axes.size()),
+                atmospheres = AtmosphereCache{}, indices = std::vector<std::size_t>{},
+                applied = std::vector<std::size_t>{}, batch_indices = std::vector<std::size_t>(batch * axes.size()),
                 largest = std::size_t{0}](const SweepChunk& chunk, TextBuffer& text) mutable {
             std::size_t failed = 0;
             text.clear();
