@@ -35,7 +35,11 @@ TEST(InputErrorFormat, OmitsWhatIsUnknown) {
 
 class CaseLoaderFiles : public testing::Test {
 protected:
-    std::filesystem::path dir_ = std::filesystem::path(testing::TempDir()) / "phugoid_case_loader_test";
+    // A directory of the test's own: CTest runs the tests of this fixture in parallel processes,
+    // and with one shared directory a test's TearDown removed it under another (a CI run failed so).
+    std::filesystem::path dir_ = std::filesystem::path(testing::TempDir()) /
+                                 (std::string("phugoid_case_loader_test-") +
+                                  testing::UnitTest::GetInstance()->current_test_info()->name());
     void SetUp() override { std::filesystem::create_directories(dir_); }
     void TearDown() override { std::filesystem::remove_all(dir_); }
     std::string Write(const std::string& name, const std::string& text) {
