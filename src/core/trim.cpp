@@ -38,10 +38,14 @@ struct LevelFlightResidual {
         const double cl = CL(alpha);
         return ac.CD0 + ac.k * cl * cl;
     }
-    double operator()(double alpha) const {
-        return CL(alpha) + CD(alpha) * std::tan(alpha + ac.thrust_angle_rad) - weight_coefficient;
+    // f and f' with tan(alpha + alpha_F) given as t (the start estimates' approximations of it),
+    // f' = C_Lalpha + C_Dalpha t + C_D (1 + t^2).
+    double value_with_tan(double alpha, double t) const { return CL(alpha) + CD(alpha) * t - weight_coefficient; }
+    double slope_with_tan(double alpha, double t) const {
+        return ac.CL_alpha_per_rad + 2.0 * ac.k * CL(alpha) * ac.CL_alpha_per_rad * t + CD(alpha) * (1.0 + t * t);
     }
-        ValueAndSlope value_and_slope(double alpha) const {
+    double operator()(double alpha) const { return value_with_tan(alpha, std::tan(alpha + ac.thrust_angle_rad)); }
+    ValueAndSlope value_and_slope(double alpha) const {
         const double theta = alpha + ac.thrust_angle_rad;
         const Direction d{std::sin(theta), std::cos(theta)};
         const double sec = 1.0 / d.cos;  // one division for tan and sec^2
@@ -152,9 +156,7 @@ double refined_estimate(const LevelFlightResidual& f, double alpha) {
     // tan = theta + theta^3/3 + 2 theta^5/15 + 17 theta^7/315 + 62 theta^9/2835 + ...
     const double t = theta * (1.0 + theta2 * (1.0 / 3.0 + theta2 * (2.0 / 15.0 + theta2 * (17.0 / 315.0 +
                                                                                          theta2 * (62.0 / 2835.0)))));
-    const double cl = f.CL(alpha), cd = ac.CD0 + ac.k * cl * cl;
-    const double slope = ac.CL_alpha_per_rad + 2.0 * ac.k * cl * ac.CL_alpha_per_rad * t + cd * (1.0 + t * t);
-    return alpha - (cl + cd * t - f.weight_coefficient) / slope;
+    return alpha - f.value_with_tan(alpha, t) / f.slope_with_tan(alpha, t);
 }
 
 // Where the lift alone carries the weight, corrected by one step of f linearized there with
@@ -167,9 +169,8 @@ double start_estimate(const LevelFlightResidual& f) {
     const double theta = alpha + ac.thrust_angle_rad;
     if (!(std::abs(theta) < 0.3)) return alpha;
     const double t = theta * (1.0 + theta * theta / 3.0);
-    const double cd = f.CD(alpha);
-    const double slope = ac.CL_alpha_per_rad + 2.0 * ac.k * f.CL(alpha) * ac.CL_alpha_per_rad * t + cd * (1.0 + t * t);
-    return refined_estimate(f, alpha - cd * t / slope);
+    // f(alpha) = C_D t here, C_L carrying the weight exactly (the rounded C_L - W is not written).
+    return refined_estimate(f, alpha - f.CD(alpha) * t / f.slope_with_tan(alpha, t));
 }
 
 }  // namespace
