@@ -7,6 +7,7 @@
 #include <string>
 
 #include "case_text.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -35,12 +36,9 @@ TEST(InputErrorFormat, OmitsWhatIsUnknown) {
 
 class CaseLoaderFiles : public testing::Test {
 protected:
-    // A directory of the test's own: CTest runs the tests of this fixture in parallel processes,
-    // and with one shared directory a test's TearDown removed it under another (a CI run failed so).
-    std::filesystem::path dir_ = std::filesystem::path(testing::TempDir()) /
-                                 (std::string("phugoid_case_loader_test-") +
-                                  testing::UnitTest::GetInstance()->current_test_info()->name());
-    void SetUp() override { std::filesystem::create_directories(dir_); }
+    // The test's own (one directory for the fixture was removed by a test's TearDown under
+    // another running in parallel: a CI run failed so).
+    std::filesystem::path dir_ = phugoid::test::test_scratch_dir();
     void TearDown() override { std::filesystem::remove_all(dir_); }
     std::string Write(const std::string& name, const std::string& text) {
         const auto path = dir_ / name;

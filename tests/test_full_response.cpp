@@ -230,13 +230,9 @@ TEST(FullRetrim, ConstantDensityThrustStepIsASteadyClimb) {
 
 // A case file with pitch data (SI bare numbers): the Navion of Nelson with ISA and a piston engine.
 std::string write_case(const std::string& name, bool cm_delta) {
-    // A directory per test: CTest runs tests in parallel processes, and two of them writing the
-    // same file would let one read it while the other truncates it.
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                      (std::string("phugoid-full-response-") +
-                                       testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir);
-    const std::filesystem::path path = dir / name;
+    // The test's own directory: two tests writing the same file, one could read it while the
+    // other truncates it.
+    const std::filesystem::path path = test_scratch_dir() / name;
     std::ofstream f(path);
     f << "name: Navion\n"
          "aircraft:\n"

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <complex>
 #include <cstddef>
+#include <filesystem>
 #include <iomanip>
 #include <optional>
 #include <ostream>
@@ -193,6 +194,17 @@ inline Result run(std::vector<std::string> args, bool terminal = false) {
     std::ostringstream out, err;
     const int code = phugoid::cli::run(args, {out, err, terminal});
     return {code, out.str(), err.str()};
+}
+
+// A scratch directory of the running test's own, created if need be: phugoid-test-<suite>.<test>
+// in the temporary directory. CTest runs each test in a process of its own, in parallel, so a
+// directory that several tests share can be removed or rewritten under one of them.
+inline std::filesystem::path test_scratch_dir() {
+    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                      (std::string("phugoid-test-") + test->test_suite_name() + "." + test->name());
+    std::filesystem::create_directories(dir);
+    return dir;
 }
 
 // The path of a shipped config.
