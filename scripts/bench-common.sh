@@ -26,19 +26,22 @@ bench_setup() {
 # `true`), 7 % of a 0.27 s sweep against 0.4 % of NumPy's 5 s, which biased the ratio. The peak RSS
 # comes from a run of its own. The time still includes the command's own start: bash's fork and
 # exec (about 3 ms for /bin/true), the dynamic loading, and the exit.
+bench_fresh_out() {
+  rm -f "$bench_out"
+  sync  # the previous run's output is written back now, not during this run
+}
+
 bench_time() {
   local name=$1 start end kb
   shift
   [ -n "${EPOCHREALTIME:-}" ] || { echo "bench: needs bash 5 (\$EPOCHREALTIME)" >&2; exit 1; }
-  rm -f "$bench_out"
-  sync  # the previous run's output is written back now, not during this run
+  bench_fresh_out
   start=${EPOCHREALTIME/,/.}  # the locale's decimal mark
   "$@" > /dev/null
   end=${EPOCHREALTIME/,/.}
   bench_walls[$name]+="$(awk -v s="$start" -v e="$end" 'BEGIN { printf "%.3f", e - s }') "
   if [ -z "${bench_rss[$name]:-}" ]; then
-    rm -f "$bench_out"
-    sync
+    bench_fresh_out
     /usr/bin/time -f '%M' -o "$bench_dir/rss" "$@" > /dev/null
     kb=$(tail -n 1 "$bench_dir/rss")
     bench_rss[$name]=$kb
