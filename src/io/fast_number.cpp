@@ -8,6 +8,11 @@
 #include <cstring>
 #include <utility>
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define PHUGOID_AVX2_BATCH 1
+#include <immintrin.h>
+#endif
+
 namespace phugoid::io {
 namespace {
 
@@ -290,14 +295,14 @@ char* layout_in_memory(char* out, std::uint64_t n, int digits, int exponent, boo
 // The same for up to 9 digits without a buffer: the digits are made in 64-bit registers and
 // stored straight to `out`, the fraction stored again one place further where the point goes in
 // (reading digits back from a buffer at other offsets would stall store-to-load forwarding).
+// From the digits of n < 10^9 as nine_digits() gives them: `head` the first, `last_eight` the
+// other eight as characters, the first of them in the lowest byte.
 template <int digits>
-char* layout_small(char* out, std::uint64_t n, int exponent, bool negative, char decimal_mark) {
+char* layout_digits(char* out, char head, std::uint64_t last_eight, int exponent, bool negative, char decimal_mark) {
     static_assert(digits >= 1 && digits <= 9 && std::endian::native == std::endian::little);
     // head: the first digit when there are 9 (else none); word: the other digits as characters,
     // the first of them in the lowest byte.
     constexpr int in_word = digits == 9 ? 8 : digits;
-    std::uint64_t last_eight = 0;
-    const char head = nine_digits(static_cast<std::uint32_t>(n), last_eight);  // '0' below 9 digits
     const std::uint64_t word = last_eight >> (8 * (8 - in_word));
     // %g drops trailing zeros: they are the zero bytes at the top of word ^ "000...".
     constexpr std::uint64_t zeros = 0x3030303030303030U >> (8 * (8 - in_word));
@@ -335,6 +340,13 @@ char* layout_small(char* out, std::uint64_t n, int exponent, bool negative, char
     if (magnitude >= 100) *out++ = static_cast<char>('0' + magnitude / 100);
     write_pair(out, static_cast<std::uint32_t>(magnitude % 100));
     return out + 2;
+}
+
+template <int digits>
+char* layout_small(char* out, std::uint64_t n, int exponent, bool negative, char decimal_mark) {
+    std::uint64_t last_eight = 0;
+    const char head = nine_digits(static_cast<std::uint32_t>(n), last_eight);  // '0' below 9 digits
+    return layout_digits<digits>(out, head, last_eight, exponent, negative, decimal_mark);
 }
 
 // write_significant for a digit count known at compile time (the divisions by powers of ten and
@@ -383,6 +395,167 @@ SignificantWriter significant_writer(int digits) {
 char* write_significant(char* out, double x, int digits, char decimal_mark) {
     if (digits < 1 || digits > 17) return fallback(out, x, digits, decimal_mark);
     return writers[static_cast<std::size_t>(digits - 1)](out, x, decimal_mark);
+}
+
+// ---- SignificantBatch ----
+//
+// The vectorized path finds the same correctly rounded n and exponent as scaled_and_rounded(), in
+// double arithmetic: for q = digits - 1 - exponent in 0..22, 10^q is a double, and y = |x| 10^q
+// is exactly hi + lo with hi = fl(|x| 10^q) and |lo| <= u/2, u being hi's ulp (lo itself is never
+// needed).
+//   - The exponent is k = floor_log10_pow2(e2), or k + 1 when y at q = digits - 1 - k exceeds
+//     10^digits: hi > 10^digits proves it (fl is monotone), hi < 10^digits disproves it, and at
+//     hi = 10^digits, below, the number is left to the scalar path.
+//   - n is hi rounded to an integer (ties to even), r, when f = hi - r (exact) is not +-1/2: since
+//     y < 10^9 < 2^52, u is at most 1/2, and f and 1/2 are multiples of u, so |f| < 1/2 means
+//     |f| <= 1/2 - u and |f + lo| < 1/2. A halfway hi (where lo decides), and an r of 10^digits
+//     (9.9999999996 to 9 digits, which carries into the exponent), are left to the scalar path.
+// So are numbers whose q falls outside 0..22, zero, subnormals, infinities and NaN: all of them are
+// marked unprepared, and write() formats them as write_significant does. Tests compare both paths
+// with std::to_chars on millions of numbers and on every edge above.
+namespace {
+
+// meta: the first digit (a character) in bits 0..7, the sign in bit 8, ready in bit 9, the
+// exponent (signed) from bit 16 on.
+constexpr int meta_negative_bit = 8, meta_exponent_shift = 16;
+constexpr std::uint64_t meta_ready = std::uint64_t{1} << 9;
+
+constexpr std::array<double, 23> exact_powers_of_10 = [] {
+    std::array<double, 23> p{};
+    p[0] = 1.0;
+    for (std::size_t i = 1; i < p.size(); ++i) p[i] = p[i - 1] * 10.0;  // exact up to 10^22
+    return p;
+}();
+
+#ifdef PHUGOID_AVX2_BATCH
+// Four numbers at `in` into words[0..4) and meta[0..4) (a layout of the bits above: the exponent
+// as 16 bits, the first digit, the sign, ready).
+[[gnu::always_inline]] __attribute__((target("avx2"))) inline void prepare_four(const double* in, int digits,
+                                                                                    std::uint64_t* words,
+                                                                                    std::uint64_t* meta) {
+    const __m256d x = _mm256_loadu_pd(in);
+    const __m256i bits = _mm256_castpd_si256(x);
+    const __m256d ax = _mm256_and_pd(x, _mm256_castsi256_pd(_mm256_set1_epi64x(0x7FFFFFFFFFFFFFFF)));
+    // The binary exponents e2 (as four 32-bit integers, from the high halves), k and q.
+    const __m128i high = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(bits, _mm256_setr_epi32(1, 3, 5, 7, 1, 3, 5, 7)));
+    const __m128i e2 = _mm_sub_epi32(_mm_and_si128(_mm_srli_epi32(high, 20), _mm_set1_epi32(0x7FF)), _mm_set1_epi32(1023));
+    const __m128i k = _mm_srai_epi32(_mm_mullo_epi32(e2, _mm_set1_epi32(78913)), 18);  // floor_log10_pow2
+    const __m128i q0 = _mm_sub_epi32(_mm_set1_epi32(digits - 1), k);
+    // q0 and q0 - 1 both in 0..22 (the biased exponents 0 and 0x7FF give q0 far outside).
+    const __m128i ready = _mm_and_si128(_mm_cmpgt_epi32(q0, _mm_setzero_si128()), _mm_cmplt_epi32(q0, _mm_set1_epi32(23)));
+    const __m128i q = _mm_blendv_epi8(_mm_set1_epi32(1), q0, ready);
+    // 10^q and 10^(q-1): the four numbers are mostly of one column, and of one decade, so the
+    // first one's powers are broadcast when all four share its q; else they are gathered (in the
+    // masked form: GCC 12 warns that the plain one's undefined start is used).
+    const __m256d zero = _mm256_setzero_pd();
+    const int q_first = _mm_cvtsi128_si32(q);
+    __m256d p0, p1;
+    if (_mm_movemask_epi8(_mm_cmpeq_epi32(q, _mm_set1_epi32(q_first))) == 0xFFFF) {
+        p0 = _mm256_set1_pd(exact_powers_of_10[static_cast<std::size_t>(q_first)]);
+        p1 = _mm256_set1_pd(exact_powers_of_10[static_cast<std::size_t>(q_first - 1)]);
+    } else {
+        const __m256d all = _mm256_cmp_pd(zero, zero, _CMP_EQ_OQ);
+        p0 = _mm256_mask_i32gather_pd(zero, exact_powers_of_10.data(), q, all, 8);
+        p1 = _mm256_mask_i32gather_pd(zero, exact_powers_of_10.data(), _mm_sub_epi32(q, _mm_set1_epi32(1)), all, 8);
+    }
+
+    const __m256d limit = _mm256_set1_pd(exact_powers_of_10[static_cast<std::size_t>(digits)]);
+    const __m256d up = _mm256_cmp_pd(_mm256_mul_pd(ax, p0), limit, _CMP_GT_OQ);
+    const __m256d p = _mm256_blendv_pd(p0, p1, up);
+    const __m256d hi = _mm256_mul_pd(ax, p);
+    const __m256d r = _mm256_round_pd(hi, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    // Left to the scalar path: a halfway hi (f = +-1/2) and a rounding up to 10^digits.
+    const __m256d magnitude = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7FFFFFFFFFFFFFFF));
+    const __m256d halfway = _mm256_cmp_pd(_mm256_and_pd(_mm256_sub_pd(hi, r), magnitude), _mm256_set1_pd(0.5), _CMP_EQ_OQ);
+    const __m256d unready = _mm256_or_pd(halfway, _mm256_cmp_pd(r, limit, _CMP_EQ_OQ));
+    // n as an integer: r + 2^52 holds it in its low 52 bits (r < 2^52).
+    const __m256d two52 = _mm256_set1_pd(0x1p52);
+    const __m256i n = _mm256_sub_epi64(_mm256_castpd_si256(_mm256_add_pd(r, two52)), _mm256_castpd_si256(two52));
+    // k + up (the comparison's mask is -1 where true).
+    const __m256i exponent = _mm256_sub_epi64(_mm256_cvtepi32_epi64(k), _mm256_castpd_si256(up));
+
+    // The digits, as nine_digits() gives them: the first (n / 10^8, by the same multiplication),
+    // then the other eight split into fours (/ 10^4: ceil(2^40 / 10^4) exact below 10^8), twos
+    // (/ 100: 5243 / 2^19 below 43 699) and ones (/ 10: 103 / 2^10 below 179), each quotient in
+    // the lower lane so that the first digit lands in the lowest byte. Where x splits into q and
+    // x - 100 q, the pair q + 2^16 (x - 100 q) is formed as 2^16 x + q (1 - 100 2^16) (modulo the
+    // lane's 2^32, exactly: the pair is below 2^23), one multiplication in place of two.
+    const __m256i head = _mm256_srli_epi64(_mm256_mul_epu32(n, _mm256_set1_epi64x(1441151881)), 57);
+    const __m256i rest = _mm256_sub_epi64(n, _mm256_mul_epu32(head, _mm256_set1_epi64x(100000000)));
+    const __m256i high4 = _mm256_srli_epi64(_mm256_mul_epu32(rest, _mm256_set1_epi64x(109951163)), 40);
+    const __m256i low4 = _mm256_sub_epi64(rest, _mm256_mul_epu32(high4, _mm256_set1_epi64x(10000)));
+    const __m256i fours = _mm256_or_si256(high4, _mm256_slli_epi64(low4, 32));
+    const __m256i high2 = _mm256_srli_epi32(_mm256_mullo_epi32(fours, _mm256_set1_epi32(5243)), 19);
+    const __m256i twos = _mm256_add_epi32(_mm256_slli_epi32(fours, 16), _mm256_mullo_epi32(high2, _mm256_set1_epi32(1 - 100 * 65536)));
+    const __m256i high1 = _mm256_srli_epi16(_mm256_mullo_epi16(twos, _mm256_set1_epi16(103)), 10);
+    const __m256i ones = _mm256_add_epi16(_mm256_slli_epi16(twos, 8), _mm256_mullo_epi16(high1, _mm256_set1_epi16(1 - 10 * 256)));
+    const __m256i word = _mm256_or_si256(ones, _mm256_set1_epi8('0'));
+
+    const __m256i ready64 = _mm256_andnot_si256(_mm256_castpd_si256(unready), _mm256_cvtepi32_epi64(ready));
+    const __m256i m = _mm256_or_si256(
+        _mm256_or_si256(_mm256_slli_epi64(exponent, meta_exponent_shift), _mm256_or_si256(head, _mm256_set1_epi64x('0'))),
+        _mm256_or_si256(_mm256_slli_epi64(_mm256_srli_epi64(bits, 63), meta_negative_bit),
+                        _mm256_and_si256(ready64, _mm256_set1_epi64x(static_cast<long long>(meta_ready)))));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(words), word);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(meta), m);
+}
+
+// All of xs, four at a time (in one function, so that the constants stay in registers); the last
+// one to three through a block of four padded with zeros.
+__attribute__((target("avx2"))) void prepare_all(std::span<const double> xs, int digits, std::uint64_t* words,
+                                                     std::uint64_t* meta) {
+    std::size_t i = 0;
+    for (; i + 4 <= xs.size(); i += 4) prepare_four(xs.data() + i, digits, words + i, meta + i);
+    if (i == xs.size()) return;
+    double in[4] = {};
+    std::uint64_t last_words[4], last_meta[4];
+    std::copy(xs.begin() + static_cast<std::ptrdiff_t>(i), xs.end(), in);
+    prepare_four(in, digits, last_words, last_meta);
+    std::copy_n(last_words, xs.size() - i, words + i);
+    std::copy_n(last_meta, xs.size() - i, meta + i);
+}
+#endif
+
+}  // namespace
+
+SignificantBatch::SignificantBatch(int digits, bool vectorize)
+    : digits_(std::clamp(digits, 1, 9)), vectorized_(vectorize && vectorizes()) {
+    static constexpr std::array<Write, 9> writes = {&write_one<1>, &write_one<2>, &write_one<3>,
+                                                    &write_one<4>, &write_one<5>, &write_one<6>,
+                                                    &write_one<7>, &write_one<8>, &write_one<9>};
+    write_ = writes[static_cast<std::size_t>(digits_ - 1)];
+}
+
+bool SignificantBatch::vectorizes() {
+#ifdef PHUGOID_AVX2_BATCH
+    static const bool available = __builtin_cpu_supports("avx2");
+    return available;
+#else
+    return false;
+#endif
+}
+
+void SignificantBatch::prepare(std::span<const double> xs) {
+    xs_ = xs;
+    words_.resize(xs.size());
+    meta_.resize(xs.size());
+    if (!vectorized_) {
+        std::fill(meta_.begin(), meta_.end(), 0);  // all unprepared: write_significant's path
+        return;
+    }
+#ifdef PHUGOID_AVX2_BATCH
+    prepare_all(xs, digits_, words_.data(), meta_.data());
+#endif
+}
+
+template <int digits>
+char* SignificantBatch::write_one(const SignificantBatch& batch, char* out, std::size_t i, char decimal_mark) {
+    std::uint64_t meta = batch.meta_[i];
+    if constexpr (std::endian::native != std::endian::little) meta = 0;  // (the vectorized path is x86's)
+    if ((meta & meta_ready) == 0) return significant<digits>(out, batch.xs_[i], decimal_mark);
+    return layout_digits<digits>(out, static_cast<char>(meta), batch.words_[i],
+                                 static_cast<int>(static_cast<std::int64_t>(meta) >> meta_exponent_shift),
+                                 ((meta >> meta_negative_bit) & 1U) != 0, decimal_mark);
 }
 
 }  // namespace phugoid::io

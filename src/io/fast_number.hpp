@@ -4,6 +4,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
 
 namespace phugoid::io {
 
@@ -26,5 +29,36 @@ char* write_significant(char* out, double x, int digits, char decimal_mark = '.'
 // sweep rather than once per number.
 using SignificantWriter = char* (*)(char* out, double x, char decimal_mark);
 SignificantWriter significant_writer(int digits);
+
+// Numbers to a fixed count of significant digits (1..9), the same text as write_significant, made
+// a batch at a time: prepare() works out every number's digits and decimal exponent, four at a
+// time with AVX2 where the processor has it, and write() then lays one out. A sweep's CSV writes
+// its numbers so, a batch of rows at a time.
+class SignificantBatch {
+public:
+    // digits: 1..9. `vectorize` false keeps to the scalar path (which tests compare against).
+    explicit SignificantBatch(int digits, bool vectorize = true);
+    // Whether this processor runs the vectorized path.
+    static bool vectorizes();
+    bool vectorized() const { return vectorized_; }
+    // Prepares the numbers xs, which must stay in place for the write() calls that follow.
+    void prepare(std::span<const double> xs);
+    // xs[i] of the last prepare(), as write_significant(out, xs[i], digits, decimal_mark) writes it.
+    char* write(char* out, std::size_t i, char decimal_mark) const { return write_(*this, out, i, decimal_mark); }
+
+private:
+    using Write = char* (*)(const SignificantBatch&, char*, std::size_t, char);
+    template <int digits>
+    static char* write_one(const SignificantBatch& batch, char* out, std::size_t i, char decimal_mark);
+
+    int digits_;
+    bool vectorized_;
+    Write write_;
+    std::span<const double> xs_;
+    // For xs[i]: its digits as nine_digits() leaves them, and its decimal exponent, first digit,
+    // sign and whether the rest is prepared at all (zero, subnormals, infinities, NaN and
+    // exponents beyond 10^22 scaling are not: they take write_significant's own path).
+    std::vector<std::uint64_t> words_, meta_;
+};
 
 }  // namespace phugoid::io

@@ -67,6 +67,8 @@ SweepFormatter::SweepFormatter(std::vector<SweepColumn> columns, SweepFormatOpti
         decimal_mark_ = ',';
     }
     if (options_.precision) significant_ = significant_writer(*options_.precision);
+    if (options_.format == SweepFormat::csv && options_.precision && *options_.precision >= 1 && *options_.precision <= 9)
+        batch_.emplace(*options_.precision);
     for (const SweepColumn& c : columns_) json_keys_.push_back(json_string(c.name) + ':');
     text_.resize(columns_.size());
     last_.resize(columns_.size());
@@ -94,14 +96,15 @@ char* write_number(char* p, double x, SignificantWriter significant, char decima
 // ones, takes that path at once), and copied whole (a fixed max_number_chars, of which `length`
 // count): copying a number just written to `p` would read it back before its stores have left
 // the core, a store-forwarding stall that cost more than the formatting saved.
-char* SweepFormatter::LastNumber::write(char* p, double x, SignificantWriter significant, char decimal_mark) {
+template <class WriteText>
+char* SweepFormatter::LastNumber::write(char* p, double x, WriteText write_text) {
     const auto b = std::bit_cast<std::uint64_t>(x);
     if (b != bits) {
         bits = b;
         length = 0;
-        return write_number(p, x, significant, decimal_mark);
+        return write_text(p);
     }
-    if (length == 0) length = static_cast<std::size_t>(write_number(text, x, significant, decimal_mark) - text);
+    if (length == 0) length = static_cast<std::size_t>(write_text(text) - text);
     std::memcpy(p, text, sizeof text);
     return p + length;
 }
@@ -184,6 +187,9 @@ void SweepFormatter::csv_rows(TextBuffer& out, std::span<const Analysis> analyse
     const char separator = separator_;
     const SignificantWriter significant = significant_;
     const char decimal_mark = decimal_mark_;
+    // With a precision of 1..9, every number of the batch is prepared at once (vectorized).
+    SignificantBatch* const batch = batch_ ? &*batch_ : nullptr;
+    if (batch != nullptr) batch->prepare(values_);
     LastNumber* const last = last_.data();
     const double* const values = values_.data();
     const unsigned char* const present = present_.data();
@@ -195,7 +201,13 @@ void SweepFormatter::csv_rows(TextBuffer& out, std::span<const Analysis> analyse
             const SweepColumn& c = columns[j];
             if (j > 0) *p++ = separator;
             if (c.reads_number()) {
-                if (present[j * count + k] != 0) p = last[j].write(p, values[j * count + k], significant, decimal_mark);
+                const std::size_t i = j * count + k;
+                if (present[i] != 0) {
+                    p = last[j].write(p, values[i], [&](char* to) {
+                        return batch != nullptr ? batch->write(to, i, decimal_mark)
+                                                : write_number(to, values[i], significant, decimal_mark);
+                    });
+                }
                 continue;
             }
             out.commit(p);

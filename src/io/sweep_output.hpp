@@ -110,7 +110,9 @@ private:
         std::uint64_t bits = 0;  // the column's last value (+0 before the first)
         std::size_t length = 0;  // text holds its text (0: not yet)
         char text[max_number_chars]{};
-        char* write(char* p, double x, SignificantWriter significant, char decimal_mark);
+        // write_text(at) writes x at `at` and returns its end.
+        template <class WriteText>
+        char* write(char* p, double x, WriteText write_text);
     };
 
     char* number(char* p, double x) const;
@@ -123,6 +125,7 @@ private:
     SweepFormatOptions options_;
     std::span<const SweepAxis> axes_;
     SignificantWriter significant_ = nullptr;  // for options.precision
+    std::optional<SignificantBatch> batch_;     // CSV with a precision of 1..9: the numbers of a batch of rows
     char separator_ = ',';
     char decimal_mark_ = '.';
     std::vector<std::string> json_keys_;  // "\"name\":" for each column

@@ -129,6 +129,34 @@ void FormatSignificant9(benchmark::State& state) {
 }
 BENCHMARK(FormatSignificant9);
 
+// The same numbers as a sweep's CSV formats them: 16 rows of the 19 columns at a time, column by
+// column (SignificantBatch::prepare), then row by row; per number.
+void FormatSignificant9Batch(benchmark::State& state) {
+    const std::vector<double>& values = sweep_values();
+    constexpr std::size_t rows = 16, columns = 19;
+    std::vector<double> batch(rows * columns);
+    io::SignificantBatch numbers(9);
+    char buffer[io::max_number_chars];
+    std::size_t first = 0, bytes = 0;
+    for (auto _ : state) {
+        if (first + rows * columns > values.size()) first = 0;
+        for (std::size_t j = 0; j < columns; ++j)
+            for (std::size_t k = 0; k < rows; ++k) batch[j * rows + k] = values[first + k * columns + j];
+        first += rows * columns;
+        numbers.prepare(batch);
+        for (std::size_t k = 0; k < rows; ++k) {
+            for (std::size_t j = 0; j < columns; ++j) {
+                bytes += static_cast<std::size_t>(numbers.write(buffer, j * rows + k, '.') - buffer);
+                benchmark::DoNotOptimize(buffer);
+            }
+        }
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(rows * columns));
+    state.SetBytesProcessed(static_cast<std::int64_t>(bytes));
+    state.SetLabel(numbers.vectorized() ? "AVX2" : "scalar");
+}
+BENCHMARK(FormatSignificant9Batch);
+
 void ToCharsGeneral9(benchmark::State& state) {
     format_values(state, [](char* p, double x) {
         return std::to_chars(p, p + io::max_number_chars, x, std::chars_format::general, 9).ptr;
