@@ -2,6 +2,8 @@
 // columns` are derived from, the README's reference to it, and status text from the outcome's
 // enums rather than from its message.
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -141,6 +143,39 @@ TEST(ColumnRegistry, AnalyzeAndSweepCsvHaveEveryColumnWithTheSameValues) {
         const std::string& column = expected_columns[j].first;
         EXPECT_EQ(fields[j].empty(), column == "time_to_double_s" || column == "time_to_double_s1_s") << column;
     }
+}
+
+// A sweep reads a batch of rows with each column's batch reader (Column::numbers): the same
+// values, and the same gaps, as the reader of one value, over ok and failed points and over
+// full-model cases (pitch data, stability derivatives, a linear model).
+TEST(ColumnRegistry, BatchReaderAgreesWithTheReaderOfEachValue) {
+    std::vector<Analysis> analyses;
+    for (const auto& overrides : std::vector<std::vector<std::string>>{
+             {}, {"aircraft.alpha_max=2 deg"}, {"aircraft.thrust_angle=89 deg", "condition.speed=250"},
+             {"aircraft.CD0=1e-310", "aircraft.k=0"}, {"aircraft.mass=1e-300 kg"}})
+        analyses.push_back(mirage_with(overrides));
+    for (const char* file : {"boeing-747-approach.yaml", "boeing-747-etkin.yaml", "airbus-linear.yaml", "navion.yaml"})
+        analyses.push_back(analyze(io::load_case({{config(file)}}, {})));
+    std::size_t numbers = 0;
+    for (const io::Column& c : io::columns(true)) {
+        SCOPED_TRACE(std::string(c.name));
+        ASSERT_EQ(c.numbers != nullptr, c.number != nullptr);
+        if (c.number == nullptr) continue;
+        ++numbers;
+        std::vector<double> values(analyses.size(), -1.0);
+        std::vector<unsigned char> present(analyses.size(), 7);
+        c.numbers(analyses, values.data(), present.data());
+        for (std::size_t k = 0; k < analyses.size(); ++k) {
+            double x = 0.0;
+            const bool exists = c.number(analyses[k], x);
+            EXPECT_EQ(present[k], exists ? 1 : 0) << "analysis " << k;
+            if (exists) {
+                EXPECT_EQ(std::bit_cast<std::uint64_t>(values[k]), std::bit_cast<std::uint64_t>(x)) << "analysis " << k;
+            }
+        }
+    }
+    // All but the 5 text columns (name, status, stability, phugoid_level, phugoid_level_cg).
+    EXPECT_EQ(numbers, expected_columns.size() + expected_full_columns.size() - 5);
 }
 
 TEST(ColumnRegistry, SweepColumnsSelectionIsValidatedWithASuggestion) {

@@ -2,14 +2,25 @@
 // column's name, unit, meaning and reader. Adding a column is one entry in columns.cpp.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "core/analysis.hpp"
 
 namespace phugoid::io {
+
+// A number column's reader over consecutive analyses, into values[k] and present[k] (1 where the
+// quantity exists): made from the reader's type, so that a sweep's batch of rows costs one call
+// per column rather than one per value.
+using NumbersReader = void (*)(std::span<const Analysis> analyses, double* values, unsigned char* present);
+template <class Read>
+void read_numbers(std::span<const Analysis> analyses, double* values, unsigned char* present) {
+    for (std::size_t k = 0; k < analyses.size(); ++k) present[k] = Read{}(analyses[k], values[k]) ? 1 : 0;
+}
 
 struct Column {
     std::string_view name;
@@ -27,6 +38,22 @@ struct Column {
     // A full-model column: the parts of the full analysis its reader needs beyond the modes (a
     // sweep computes only those of its columns).
     FullParts full_parts = full_part_none;
+    // `number` over consecutive analyses (null for a text column).
+    NumbersReader numbers = nullptr;
+
+    // A number column; `read` is a lambda without captures, as are all of the registry's.
+    template <class Read>
+        requires std::is_invocable_r_v<bool, Read, const Analysis&, double&>
+    constexpr Column(std::string_view name_, std::string_view unit_, std::string_view meaning_, Read,
+                     std::nullptr_t = nullptr, bool full_model_ = false, FullParts full_parts_ = full_part_none)
+        : name(name_), unit(unit_), meaning(meaning_), number(+Read{}), full_model(full_model_),
+          full_parts(full_parts_), numbers(&read_numbers<Read>) {}
+    // A text column.
+    template <class Text>
+        requires std::is_invocable_r_v<std::string_view, Text, const Analysis&, std::string&>
+    constexpr Column(std::string_view name_, std::string_view unit_, std::string_view meaning_, std::nullptr_t, Text,
+                     bool full_model_ = false, FullParts full_parts_ = full_part_none)
+        : name(name_), unit(unit_), meaning(meaning_), text(+Text{}), full_model(full_model_), full_parts(full_parts_) {}
 
     std::optional<double> value(const Analysis& analysis) const {
         double x = 0.0;

@@ -167,19 +167,15 @@ void SweepFormatter::rows(TextBuffer& out, std::span<const Analysis> analyses, s
 
 void SweepFormatter::csv_rows(TextBuffer& out, std::span<const Analysis> analyses, std::span<const std::size_t> indices,
                               std::size_t n_axes) {
-    // The number columns are read first, a column at a time over the rows (one reader called
-    // again and again, where row by row the call went to a different reader each time: 2.5 %
-    // of a sweep, measured), into values_[j * count + k].
+    // The number columns are read first, a column at a time over the rows (one call of a
+    // column's batch reader, where row by row each value took a call of a different reader), into
+    // values_[j * count + k].
     const std::span<const SweepColumn> columns = columns_;
     const std::size_t count = analyses.size();
     values_.resize(columns.size() * count);
     present_.resize(columns.size() * count);
-    for (std::size_t j = 0; j < columns.size(); ++j) {
-        if (!columns[j].reads_number()) continue;
-        const auto read = columns[j].column->number;
-        for (std::size_t k = 0; k < count; ++k)
-            present_[j * count + k] = read(analyses[k], values_[j * count + k]) ? 1 : 0;
-    }
+    for (std::size_t j = 0; j < columns.size(); ++j)
+        if (columns[j].reads_number()) columns[j].column->numbers(analyses, &values_[j * count], &present_[j * count]);
     // Room for every field as a number and its separator, reserved once per row: the number
     // columns are then written straight through `p` (the others through `out`, with the room
     // reserved again). The members the loop reads are copied first: stores through a char*
