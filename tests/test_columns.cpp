@@ -121,6 +121,9 @@ TEST(ColumnRegistry, NamesAndUnitsInInterfaceOrder) {
         EXPECT_EQ(io::find_column(registry[j].name), &registry[j]);
     }
     EXPECT_EQ(io::find_column("period"), nullptr);
+    // The contract's columns keep their positions: name first, status last of them.
+    EXPECT_EQ(registry[0].name, "name");
+    EXPECT_EQ(registry[contract_column_count - 1].name, "status");
 }
 
 TEST(ColumnRegistry, AnalyzeAndSweepCsvHaveEveryColumnWithTheSameValues) {
