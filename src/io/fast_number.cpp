@@ -404,8 +404,8 @@ char* write_significant(char* out, double x, int digits, char decimal_mark) {
 // is exactly hi + lo with hi = fl(|x| 10^q) and |lo| <= u/2, u being hi's ulp (lo itself is never
 // needed).
 //   - The exponent is k = floor_log10_pow2(e2), or k + 1 when y at q = digits - 1 - k exceeds
-//     10^digits: hi > 10^digits proves it (fl is monotone), hi < 10^digits disproves it, and at
-//     hi = 10^digits, below, the number is left to the scalar path.
+//     10^digits: hi > 10^digits proves it (fl is monotone), hi < 10^digits disproves it, and
+//     hi = 10^digits rounds to r = 10^digits, which the next point leaves to the scalar path.
 //   - n is hi rounded to an integer (ties to even), r, when f = hi - r (exact) is not +-1/2: since
 //     y < 10^9 < 2^52, u is at most 1/2, and f and 1/2 are multiples of u, so |f| < 1/2 means
 //     |f| <= 1/2 - u and |f + lo| < 1/2. A halfway hi (where lo decides), and an r of 10^digits
@@ -428,8 +428,8 @@ constexpr std::array<double, 23> exact_powers_of_10 = [] {
 }();
 
 #ifdef PHUGOID_AVX2_BATCH
-// Four numbers at `in` into words[0..4) and meta[0..4) (a layout of the bits above: the exponent
-// as 16 bits, the first digit, the sign, ready).
+// Four numbers at `in` into words[0..4) (the last eight digits, as characters) and meta[0..4)
+// (laid out as above).
 [[gnu::always_inline]] __attribute__((target("avx2"))) inline void prepare_four(const double* in, int digits,
                                                                                     std::uint64_t* words,
                                                                                     std::uint64_t* meta) {
@@ -550,12 +550,14 @@ void SignificantBatch::prepare(std::span<const double> xs) {
 
 template <int digits>
 char* SignificantBatch::write_one(const SignificantBatch& batch, char* out, std::size_t i, char decimal_mark) {
-    std::uint64_t meta = batch.meta_[i];
-    if constexpr (std::endian::native != std::endian::little) meta = 0;  // (the vectorized path is x86's)
-    if ((meta & meta_ready) == 0) return significant<digits>(out, batch.xs_[i], decimal_mark);
-    return layout_digits<digits>(out, static_cast<char>(meta), batch.words_[i],
-                                 static_cast<int>(static_cast<std::int64_t>(meta) >> meta_exponent_shift),
-                                 ((meta >> meta_negative_bit) & 1U) != 0, decimal_mark);
+    if constexpr (std::endian::native == std::endian::little) {  // (the vectorized path is x86's)
+        const std::uint64_t meta = batch.meta_[i];
+        if ((meta & meta_ready) != 0)
+            return layout_digits<digits>(out, static_cast<char>(meta), batch.words_[i],
+                                         static_cast<int>(static_cast<std::int64_t>(meta) >> meta_exponent_shift),
+                                         ((meta >> meta_negative_bit) & 1U) != 0, decimal_mark);
+    }
+    return significant<digits>(out, batch.xs_[i], decimal_mark);
 }
 
 }  // namespace phugoid::io

@@ -36,7 +36,8 @@ SignificantWriter significant_writer(int digits);
 // its numbers so, a batch of rows at a time.
 class SignificantBatch {
 public:
-    // digits: 1..9. `vectorize` false keeps to the scalar path (which tests compare against).
+    // digits: 1..9 (clamped to it). `vectorize` false keeps to the scalar path (which tests compare
+    // against).
     explicit SignificantBatch(int digits, bool vectorize = true);
     // Whether this processor runs the vectorized path.
     static bool vectorizes();
