@@ -149,8 +149,8 @@ TEST(ColumnRegistry, AnalyzeAndSweepCsvHaveEveryColumnWithTheSameValues) {
 }
 
 // A sweep reads a batch of rows with each column's batch reader (Column::numbers): the same
-// values, and the same gaps, as the reader of one value, over ok and failed points and over
-// full-model cases (pitch data, stability derivatives, a linear model).
+// values, and the same gaps, as the reader of one value, over ok and failed points and over the
+// other kinds of case (pitch data, stability derivatives, a linear model).
 TEST(ColumnRegistry, BatchReaderAgreesWithTheReaderOfEachValue) {
     std::vector<Analysis> analyses;
     for (const auto& overrides : std::vector<std::vector<std::string>>{

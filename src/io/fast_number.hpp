@@ -56,9 +56,10 @@ private:
     bool vectorized_;
     Write write_;
     std::span<const double> xs_;
-    // For xs[i]: its digits as nine_digits() leaves them, and its decimal exponent, first digit,
-    // sign and whether the rest is prepared at all (zero, subnormals, infinities, NaN and
-    // exponents beyond 10^22 scaling are not: they take write_significant's own path).
+    // For xs[i]: its last eight digits as characters, and its decimal exponent, first digit, sign
+    // and whether it is prepared at all (zero, subnormals, infinities, NaN, numbers whose scaling
+    // needs a power of ten beyond 10^22 and halfway cases are not: they take write_significant's
+    // own path).
     std::vector<std::uint64_t> words_, meta_;
 };
 

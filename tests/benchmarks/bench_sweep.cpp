@@ -130,7 +130,8 @@ void FormatSignificant9(benchmark::State& state) {
 BENCHMARK(FormatSignificant9);
 
 // The same numbers as a sweep's CSV formats them: 16 rows of the 19 columns at a time, column by
-// column (SignificantBatch::prepare), then row by row; per number.
+// column (SignificantBatch::prepare), then row by row. The time is per batch of 304 numbers; the
+// items are numbers.
 void FormatSignificant9Batch(benchmark::State& state) {
     const std::vector<double>& values = sweep_values();
     constexpr std::size_t rows = 16, columns = 19;
