@@ -435,7 +435,8 @@ constexpr std::array<double, 23> exact_powers_of_10 = [] {
                                                                                     std::uint64_t* meta) {
     const __m256d x = _mm256_loadu_pd(in);
     const __m256i bits = _mm256_castpd_si256(x);
-    const __m256d ax = _mm256_and_pd(x, _mm256_castsi256_pd(_mm256_set1_epi64x(0x7FFFFFFFFFFFFFFF)));
+    const __m256d magnitude = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7FFFFFFFFFFFFFFF));  // all but the sign
+    const __m256d ax = _mm256_and_pd(x, magnitude);
     // The binary exponents e2 (as four 32-bit integers, from the high halves), k and q.
     const __m128i high = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(bits, _mm256_setr_epi32(1, 3, 5, 7, 1, 3, 5, 7)));
     const __m128i e2 = _mm_sub_epi32(_mm_and_si128(_mm_srli_epi32(high, 20), _mm_set1_epi32(0x7FF)), _mm_set1_epi32(1023));
@@ -465,7 +466,6 @@ constexpr std::array<double, 23> exact_powers_of_10 = [] {
     const __m256d hi = _mm256_mul_pd(ax, p);
     const __m256d r = _mm256_round_pd(hi, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
     // Left to the scalar path: a halfway hi (f = +-1/2) and a rounding up to 10^digits.
-    const __m256d magnitude = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7FFFFFFFFFFFFFFF));
     const __m256d halfway = _mm256_cmp_pd(_mm256_and_pd(_mm256_sub_pd(hi, r), magnitude), _mm256_set1_pd(0.5), _CMP_EQ_OQ);
     const __m256d unready = _mm256_or_pd(halfway, _mm256_cmp_pd(r, limit, _CMP_EQ_OQ));
     // n as an integer: r + 2^52 holds it in its low 52 bits (r < 2^52).
