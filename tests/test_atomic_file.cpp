@@ -14,10 +14,12 @@
 
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include "test_support.hpp"
 
 namespace {
 
 using namespace phugoid;
+using phugoid::test::empty_test_scratch_dir;
 namespace fs = std::filesystem;
 
 std::string contents(const fs::path& file) {
@@ -33,13 +35,6 @@ std::size_t entries(const fs::path& dir) {
     return n;
 }
 
-fs::path fresh_dir(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("phugoid-test-atomic-" + name);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
 mode_t mode_of(const fs::path& file) {
     struct stat st {};
     EXPECT_EQ(::stat(file.c_str(), &st), 0);
@@ -47,7 +42,7 @@ mode_t mode_of(const fs::path& file) {
 }
 
 TEST(AtomicFile, ReplacesTheFileAndKeepsItsMode) {
-    const fs::path dir = fresh_dir("mode");
+    const fs::path dir = empty_test_scratch_dir();
     const fs::path file = dir / "out.csv";
     std::ofstream(file) << "previous\n";
     ASSERT_EQ(::chmod(file.c_str(), 0640), 0);
@@ -58,7 +53,7 @@ TEST(AtomicFile, ReplacesTheFileAndKeepsItsMode) {
 }
 
 TEST(AtomicFile, NewFileGetsTheUmasksMode) {
-    const fs::path dir = fresh_dir("umask");
+    const fs::path dir = empty_test_scratch_dir();
     const mode_t old = ::umask(027);
     io::write_file_atomically((dir / "new.csv").string(), "x\n");
     ::umask(old);
@@ -66,7 +61,7 @@ TEST(AtomicFile, NewFileGetsTheUmasksMode) {
 }
 
 TEST(AtomicFile, TemporaryFileBesideTheTargetUntilCommitted) {
-    const fs::path dir = fresh_dir("temp");
+    const fs::path dir = empty_test_scratch_dir();
     const fs::path file = dir / "out.csv";
     std::ofstream(file) << "previous\n";
     {
@@ -90,7 +85,7 @@ TEST(AtomicFile, TemporaryFileBesideTheTargetUntilCommitted) {
 }
 
 TEST(AtomicFile, FifoIsWrittenInPlace) {
-    const fs::path dir = fresh_dir("fifo");
+    const fs::path dir = empty_test_scratch_dir();
     const fs::path fifo = dir / "pipe";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
     std::string received;

@@ -26,13 +26,6 @@ std::string read_file(const fs::path& p) {
     return s.str();
 }
 
-fs::path scratch_dir(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("phugoid-test-" + name);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
 TEST(Cli, AnalyzeDefaultsToTableOnATerminalAndCsvOtherwise) {
     const Result terminal = run({"analyze", config("mirage-iii.yaml")}, true);
     EXPECT_EQ(terminal.code, 0);
@@ -80,7 +73,7 @@ TEST(Cli, HelpAndVersionExitZero) {
 }
 
 TEST(Cli, OutputFileIsWrittenWhole) {
-    const fs::path dir = scratch_dir("output");
+    const fs::path dir = empty_test_scratch_dir();
     const fs::path file = dir / "mirage.json";
     const Result r = run({"analyze", config("mirage-iii.yaml"), "--output", file.string()});
     EXPECT_EQ(r.code, 0) << r.err;
@@ -94,7 +87,7 @@ TEST(Cli, OutputFileIsWrittenWhole) {
 }
 
 TEST(Cli, FailedOutputLeavesThePreviousFileUntouched) {
-    const fs::path dir = scratch_dir("failed-output");
+    const fs::path dir = empty_test_scratch_dir();
     const fs::path file = dir / "result.csv";
     std::ofstream(file) << "previous\n";
     const Result r = run({"analyze", config("mirage-iii.yaml"), "--set", "aircraft.mass=oops", "--output", file.string()});
@@ -104,7 +97,7 @@ TEST(Cli, FailedOutputLeavesThePreviousFileUntouched) {
 
 TEST(Cli, EveryCommandKeepsTheOutputFilesModeAndWritesDevicesInPlace) {
     // One writer for all: response, step and atmosphere as analyze and sweep.
-    const fs::path dir = scratch_dir("output-mode");
+    const fs::path dir = empty_test_scratch_dir();
     const fs::path file = dir / "out.csv";
     const std::vector<std::vector<std::string>> commands = {
         {"analyze", config("mirage-iii.yaml")},
@@ -200,7 +193,7 @@ TEST(CliMessages, EveryCommandLineErrorHasThePrefixAndExitsTwo) {
 }
 
 TEST(CliMessages, OutputExtensionDecidesInAnyCaseAndOtherFilesGetCsv) {
-    const fs::path dir = scratch_dir("extensions");
+    const fs::path dir = empty_test_scratch_dir();
     const std::vector<std::pair<std::string, std::string>> files{
         {"o.dat", "name,altitude_m,"}, {"o.tsv", "name,altitude_m,"}, {"o", "name,altitude_m,"},
         {"o.CSV", "name,altitude_m,"}, {"o.Json", "{"},  {"o.TXT", "Level-flight trim"}};

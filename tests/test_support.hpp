@@ -206,6 +206,13 @@ inline std::filesystem::path test_scratch_dir() {
     std::filesystem::create_directories(dir);
     return dir;
 }
+// test_scratch_dir(), emptied of what an earlier run of the test left there.
+inline std::filesystem::path empty_test_scratch_dir() {
+    const std::filesystem::path dir = test_scratch_dir();
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
 
 // The path of a shipped config.
 inline std::string config(const std::string& name) { return std::string(PHUGOID_SOURCE_DIR) + "/configs/" + name; }
