@@ -1,5 +1,6 @@
 // The full model in `analyze` and `sweep`: the text report, the JSON keys and the CSV columns,
 // against docs/model.md §4 (its 747 FC2 comparison table) and the core.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -7,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/analysis.hpp"
+#include "core/full_modes.hpp"
 #include "io/columns.hpp"
 #include "io/render.hpp"
 #include "io/render_full_report.hpp"
@@ -334,6 +336,62 @@ TEST(FullOutput, SweepRowEqualsAnalyzeCsvRow) {
     EXPECT_EQ(row, lines_of(csv_of(analyze(stall)))[1] + "\n");
     EXPECT_NE(row.find("no_trim"), std::string::npos);
     EXPECT_EQ(row.substr(row.size() - full_columns.size() - 1), std::string(full_columns.size(), ',') + "\n");
+}
+
+
+TEST(FullOutput, SweepJsonGivesTheLevelAsANumberAsAnalyzeDoes) {
+    // The 747 in power approach as it flies: Level 2 (zeta 0.0124 < 0.04), the CG model's Level 1
+    // (docs/model.md §4.9). analyze's JSON writes the level as the number 2; the sweep's JSON row
+    // wrote the string "2".
+    const std::string file = config("boeing-747-approach.yaml");
+    const Result analyzed = run({"analyze", file, "--format", "json"});
+    ASSERT_EQ(analyzed.code, 0) << analyzed.err;
+    const nlohmann::json a = nlohmann::json::parse(analyzed.out);
+    EXPECT_EQ(a["flying_qualities"]["phugoid"]["level"], 2);
+    const Result swept = run({"sweep", file, "--vary", "name=747", "--format", "json", "--columns",
+                              "phugoid_level,phugoid_level_cg"});
+    ASSERT_EQ(swept.code, 0) << swept.err;
+    const nlohmann::json row = nlohmann::json::parse(swept.out);
+    ASSERT_TRUE(row["phugoid_level"].is_number()) << swept.out;
+    EXPECT_EQ(row["phugoid_level"], a["flying_qualities"]["phugoid"]["level"]);
+    ASSERT_TRUE(row["phugoid_level_cg"].is_number()) << swept.out;
+    EXPECT_EQ(row["phugoid_level_cg"], 1);
+    // CSV keeps the text.
+    const Result csv = run({"sweep", file, "--vary", "name=747", "--format", "csv", "--columns", "phugoid_level"});
+    EXPECT_EQ(csv.out, "phugoid_level\n2\n");
+}
+
+TEST(FullOutput, JsonGivesBothTimesOfAModeOfTwoRealRoots) {
+    // The Navion with ten times its pitch damping: an overdamped short period, two real roots. The
+    // table printed the slower root's time to half, the JSON null.
+    const Result r = run({"analyze", config("navion.yaml"), "--set", "aircraft.Cm_q=-100", "--format", "json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json sp = nlohmann::json::parse(r.out)["full_model"]["modes"]["short_period"];
+    ASSERT_EQ(sp["kind"], "real");
+    const double s1 = sp["eigenvalues"][0][0].get<double>(), s2 = sp["eigenvalues"][1][0].get<double>();
+    ASSERT_LT(s1, s2);
+    ASSERT_LT(s2, 0.0);
+    const double ln2 = std::log(2.0);
+    EXPECT_REL(sp["time_to_half_s"].get<double>(), ln2 / -s2, 1e-15);  // the mode's: its slower root
+    EXPECT_TRUE(sp["time_to_double_s"].is_null());
+    EXPECT_REL(sp["root_time_to_half_s"][0].get<double>(), ln2 / -s1, 1e-15);
+    EXPECT_REL(sp["root_time_to_half_s"][1].get<double>(), ln2 / -s2, 1e-15);
+    EXPECT_TRUE(sp["root_time_to_double_s"][0].is_null());
+    // A pair: both entries are the pair's.
+    const nlohmann::json ph = nlohmann::json::parse(r.out)["full_model"]["modes"]["phugoid"];
+    ASSERT_EQ(ph["kind"], "oscillatory");
+    EXPECT_EQ(ph["root_time_to_half_s"][0], ph["time_to_half_s"]);
+    EXPECT_EQ(ph["root_time_to_half_s"][1], ph["time_to_half_s"]);
+    EXPECT_REL(ph["time_to_half_s"].get<double>(), ln2 / -ph["eigenvalues"][0][0].get<double>(), 1e-15);
+}
+
+TEST(FullModes, ARealModeHasTheTimesOfItsSlowerRoot) {
+    const Mode decaying = make_mode(-0.5, -2.0);
+    EXPECT_REL(decaying.time_to_half_s, std::log(2.0) / 0.5, 1e-15);
+    EXPECT_FALSE(decaying.time_to_double_s);
+    const Mode split = make_mode(0.3, -2.0);  // a statically unstable airplane's: one root grows
+    EXPECT_REL(split.time_to_double_s, std::log(2.0) / 0.3, 1e-15);
+    EXPECT_FALSE(split.time_to_half_s);
 }
 
 }  // namespace

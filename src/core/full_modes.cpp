@@ -270,6 +270,9 @@ Mode make_mode(Complex r1, Complex r2) {
         if (s[i] < 0.0) m.root_time_to_half_s[i] = ln2 / -s[i];
         else if (s[i] > 0.0) m.root_time_to_double_s[i] = ln2 / s[i];
     }
+    // The mode's own times are those of s2, the larger root: it grows the fastest or decays the slowest.
+    m.time_to_half_s = m.root_time_to_half_s[1];
+    m.time_to_double_s = m.root_time_to_double_s[1];
     return m;
 }
 

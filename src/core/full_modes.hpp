@@ -44,10 +44,10 @@ struct Mode {
     std::optional<double> natural_frequency_rad_s;    // oscillatory; real: sqrt(s1 s2) when s1 s2 > 0
     std::optional<double> damping_ratio;              // -a/omega_n; real: -(s1 + s2)/(2 omega_n)
     std::optional<double> period_s;                   // 2 pi/b, oscillatory only
-    std::optional<double> time_to_half_s;             // ln 2/(-a) when a < 0 (oscillatory)
-    std::optional<double> time_to_double_s;           // ln 2/a when a > 0 (oscillatory)
-    std::optional<double> cycles_to_half;             // time_to_half/period
-    std::array<std::optional<double>, 2> root_time_to_half_s;    // real: each root's
+    std::optional<double> time_to_half_s;             // ln 2/(-a) when a < 0; real: of s2 (the slower to decay)
+    std::optional<double> time_to_double_s;           // ln 2/a when a > 0; real: of s2 (the faster to grow)
+    std::optional<double> cycles_to_half;             // time_to_half/period, oscillatory only
+    std::array<std::optional<double>, 2> root_time_to_half_s;    // real: each root's; oscillatory: empty
     std::array<std::optional<double>, 2> root_time_to_double_s;
 };
 // The mode of a pair of roots (conjugates, or two reals).

@@ -230,12 +230,12 @@ constexpr auto registry = std::to_array<Column>({
          if (a.etkin && a.etkin->ok()) return level_name(a.etkin->flying_qualities.level);
          return {};
      },
-     true, full_part_flying_qualities},
+     true, full_part_flying_qualities, true},
     {"phugoid_level_cg", "", "full model: MIL-F-8785C 3.2.1.2 level of the CG model's phugoid", nullptr,
      [](const Analysis& a, std::string&) -> std::string_view {
          return a.full && a.full->ok() ? level_name(a.full->cg_flying_qualities.level) : std::string_view();
      },
-     true, full_part_cg_flying_qualities},
+     true, full_part_cg_flying_qualities, true},
 });
 
 // The columns before the first full-model column.

@@ -40,6 +40,9 @@ struct Column {
     FullParts full_parts = full_part_none;
     // `number` over consecutive analyses (null for a text column).
     NumbersReader numbers = nullptr;
+    // A text column whose value is a number or a word (a flying-qualities level: 1, 2, 3 or "below
+    // level 3"): JSON writes the number as a number, as analyze's JSON does, and the word as a string.
+    bool json_number_when_numeric = false;
 
     // A number column; `read` is a lambda without captures, as are all of the registry's.
     template <class Read>
@@ -52,8 +55,10 @@ struct Column {
     template <class Text>
         requires std::is_invocable_r_v<std::string_view, Text, const Analysis&, std::string&>
     constexpr Column(std::string_view name_, std::string_view unit_, std::string_view meaning_, std::nullptr_t, Text,
-                     bool full_model_ = false, FullParts full_parts_ = full_part_none)
-        : name(name_), unit(unit_), meaning(meaning_), text(+Text{}), full_model(full_model_), full_parts(full_parts_) {}
+                     bool full_model_ = false, FullParts full_parts_ = full_part_none,
+                     bool json_number_when_numeric_ = false)
+        : name(name_), unit(unit_), meaning(meaning_), text(+Text{}), full_model(full_model_), full_parts(full_parts_),
+          json_number_when_numeric(json_number_when_numeric_) {}
 
     std::optional<double> value(const Analysis& analysis) const {
         double x = 0.0;

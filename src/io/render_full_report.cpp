@@ -37,13 +37,8 @@ std::string mode_roots(const Mode& m) {
 
 // Time to half (or double) of a real mode: of its slower root (the one that governs the motion).
 Row mode_row(std::string label, const Mode& m) {
-    std::optional<double> half = m.time_to_half_s, twice = m.time_to_double_s;
-    if (m.kind == ModeKind::real) {
-        if (m.root_time_to_double_s[1]) twice = m.root_time_to_double_s[1];
-        else half = m.root_time_to_half_s[1];
-    }
     return {std::move(label), mode_roots(m), cell(m.natural_frequency_rad_s), cell(m.damping_ratio), cell(m.period_s),
-            cell(half), cell(twice), cell(m.cycles_to_half)};
+            cell(m.time_to_half_s), cell(m.time_to_double_s), cell(m.cycles_to_half)};
 }
 
 Table modes_table(const FullModes& modes) {
@@ -274,6 +269,12 @@ json eigenvalues_json(std::span<const Complex> roots) {
     return out;
 }
 
+// Each eigenvalue's time, in the order of "eigenvalues": a real mode's two roots', a pair's twice.
+json root_times(const Mode& m, const std::array<std::optional<double>, 2>& real_roots, const std::optional<double>& pair) {
+    if (m.kind == ModeKind::oscillatory) return json::array({value(pair), value(pair)});
+    return json::array({value(real_roots[0]), value(real_roots[1])});
+}
+
 json mode_json(const Mode& m) {
     return {{"kind", m.kind == ModeKind::oscillatory ? "oscillatory" : "real"},
             {"eigenvalues", eigenvalues_json(m.eigenvalues)},
@@ -282,7 +283,9 @@ json mode_json(const Mode& m) {
             {"period_s", value(m.period_s)},
             {"time_to_half_s", value(m.time_to_half_s)},
             {"time_to_double_s", value(m.time_to_double_s)},
-            {"cycles_to_half", value(m.cycles_to_half)}};
+            {"cycles_to_half", value(m.cycles_to_half)},
+            {"root_time_to_half_s", root_times(m, m.root_time_to_half_s, m.time_to_half_s)},
+            {"root_time_to_double_s", root_times(m, m.root_time_to_double_s, m.time_to_double_s)}};
 }
 
 json height_json(const HeightMode& h) {

@@ -128,7 +128,12 @@ std::string_view SweepFormatter::text_field(std::size_t j, const Analysis& analy
     if (!cache.valid || raw != cache.raw) {
         cache.raw.assign(raw);
         cache.field.clear();
-        if (options_.format == SweepFormat::json_lines)
+        const bool numeric = !cache.raw.empty() && std::all_of(cache.raw.begin(), cache.raw.end(), [](char ch) {
+            return ch >= '0' && ch <= '9';
+        });
+        if (options_.format == SweepFormat::json_lines && numeric && columns_[j].column->json_number_when_numeric)
+            cache.field = cache.raw;
+        else if (options_.format == SweepFormat::json_lines)
             cache.field = cache.raw.empty() ? std::string("null") : json_string(cache.raw);  // as CSV's empty field
         else
             append_csv_field(cache.field, cache.raw, separator_);
