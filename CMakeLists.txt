@@ -49,6 +49,7 @@ add_library(phugoid_core STATIC
   src/core/trim.cpp
   src/core/trim_limits.cpp
   src/core/linear_model.cpp
+  src/core/linear_system.cpp
   src/core/modes.cpp
   src/core/approximations.cpp
   src/core/response.cpp

@@ -6,8 +6,9 @@
 #             short period -0.371885 +- 0.887178i; quasi-static omega_n 0.0672043, zeta 0.0628769;
 #             first-order quasi-static 0.0673373, 0.0490539; Phillips 0.0575059, 0.0434732;
 #             Lanchester period 106.795 s
-# Etkin's printed A differs from Table 6.1's derivatives in three entries by up to 3e-4 relative
-# (A(1,1) -0.0068703 from the table, -0.006868 printed): it came from less-rounded derivatives.
+# Etkin's printed A differs from Table 6.1's derivatives in three entries by up to 8.1e-4 relative
+# (A(3,2) -1.02517e-3 from the table, -1.026e-3 printed; A(1,1) -0.0068703, -0.006868 printed): it
+# came from less-rounded derivatives.
 name: Boeing 747, 40 000 ft (Etkin & Reid)
 stability_derivatives:
   mass: 19771.304347826084 slug

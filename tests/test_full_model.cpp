@@ -236,6 +236,31 @@ TEST(FullModelEtkin747, MatrixAndModes) {
     EXPECT_FALSE(a.modes.height);
 }
 
+TEST(FullModelEtkin747, PrintedMatrixDiffersFromTable61By8e4InA32) {
+    // Etkin & Reid print A(1,1), A(3,2), A(3,3) = -0.006868, -0.001026, -0.4285 (English units); their
+    // Table 6.1 derivatives give -0.0068703, -0.0010252, -0.42842. The largest relative difference
+    // is A(3,2)'s, 8.1e-4 (the docs and the config said "up to 3e-4", A(1,1)'s).
+    const EtkinAnalysis a = etkin_analysis(etkin_747());
+    ASSERT_TRUE(a.ok());
+    struct Entry {
+        int i, j;
+        double printed, to_english;
+    };
+    const Entry entries[] = {{0, 0, -0.006868, 1.0}, {2, 1, -0.001026, ft}, {2, 2, -0.4285, 1.0}};
+    double largest = 0.0;
+    int largest_at = -1;
+    for (const Entry& e : entries) {
+        const double computed = a.A(e.i, e.j) * e.to_english;
+        const double difference = std::abs(computed - e.printed) / std::abs(e.printed);
+        if (difference > largest) {
+            largest = difference;
+            largest_at = e.i * 4 + e.j;
+        }
+    }
+    EXPECT_EQ(largest_at, 2 * 4 + 1);  // A(3,2), 1-based
+    EXPECT_NEAR(largest, 8.1e-4, 0.05e-4);
+}
+
 TEST(FullModelEtkin747, ReducedPhugoidsAndApproximations) {
     const EtkinAnalysis a = etkin_analysis(etkin_747());
     ASSERT_TRUE(a.quasi_static && a.quasi_static_1);

@@ -394,5 +394,24 @@ TEST(FullModes, ARealModeHasTheTimesOfItsSlowerRoot) {
     EXPECT_FALSE(split.time_to_half_s);
 }
 
+TEST(FullOutput, ZeroHeightRootNamesItsCause) {
+    // C_malpha = 0 with the ISA (rho_H = -9.6e-5 /m): the height root is 0 because the moment fixes
+    // no alpha; the report said "rho_H = 0".
+    const Result stiffless =
+        run({"analyze", config("navion.yaml"), "--set", "aircraft.Cm_alpha=0", "--format", "table"});
+    ASSERT_EQ(stiffless.code, 0) << stiffless.err;
+    EXPECT_NE(stiffless.out.find("density gradient ρ_H  -9.60028e-05"), std::string::npos) << stiffless.out;
+    EXPECT_EQ(stiffless.out.find("(ρ_H = 0"), std::string::npos) << stiffless.out;
+    EXPECT_NE(stiffless.out.find("altitude is neutrally stable (C_mα = 0"), std::string::npos) << stiffless.out;
+    // Constant density: that is the cause.
+    const Result constant = run({"analyze", config("navion.yaml"), "--set", "condition.atmosphere=constant_density",
+                                 "--format", "table"});
+    ASSERT_EQ(constant.code, 0) << constant.err;
+    EXPECT_NE(constant.out.find("altitude is neutrally stable (ρ_H = 0"), std::string::npos) << constant.out;
+    // The ISA Navion as it flies: no zero height root, no such note.
+    const Result isa = run({"analyze", config("navion.yaml"), "--format", "table"});
+    EXPECT_EQ(isa.out.find("neutrally stable"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace phugoid::test

@@ -288,6 +288,30 @@ TEST(FullStepCommand, ElevatorStepWithRetrim) {
     EXPECT_EQ(j["nonlinear"]["retrim"]["status"], "ok");
 }
 
+TEST(FullStepCommand, AStateWhoseChangeIsRoundingNoiseHasNoOvershootAndSettlesWithinTheHorizon) {
+    // The Navion's elevator step leaves q at 0 (a level trim's), its thrust step leaves alpha at
+    // alpha_e (thrust along the path, L = W); the solve of -A^-1 B U gave them 1e-16 and 2e-17, an
+    // overshoot of 2e18 % and settling times of 35 000 s beyond the 4932 s horizon.
+    for (const std::vector<std::string>& step : {std::vector<std::string>{"--delevator", "-1 deg"},
+                                                std::vector<std::string>{"--dthrust", "0.1"}}) {
+        std::vector<std::string> args{"step", config("navion.yaml"), "--model", "full", "--format", "json"};
+        args.insert(args.end(), step.begin(), step.end());
+        const Result r = run(args);
+        ASSERT_EQ(r.code, 0) << r.err;
+        const nlohmann::json j = nlohmann::json::parse(r.out);
+        const std::string noise = step[0] == "--delevator" ? "q_rad_s" : "dalpha_rad";
+        const nlohmann::json& v = j["variables"][noise];
+        EXPECT_EQ(v["change"].get<double>(), 0.0) << step[0];
+        EXPECT_EQ(j["steady_state"][noise].get<double>(), 0.0) << step[0];
+        EXPECT_TRUE(v["overshoot"].is_null()) << step[0];
+        const double horizon = j["time_grid"]["t_end_s"].get<double>();
+        EXPECT_LT(v["settling_time_s"].get<double>(), horizon) << step[0];
+        EXPECT_LT(j["settling_time_s"].get<double>(), horizon) << step[0];
+        // The speed's real change is kept: -A^-1 B U to the solve's accuracy.
+        EXPECT_NE(j["variables"]["V_hat"]["change"].get<double>(), 0.0);
+    }
+}
+
 TEST(FullStepCommand, ElevatorStepWithoutCmDeltaIsAnError) {
     const Result r = run({"step", write_case("navion-no-cm-delta.yaml", false), "--model", "full", "--delevator", "1 deg"});
     SKIP_WITHOUT_PITCH_LOADER(r);

@@ -14,39 +14,7 @@ Vector5d full_scaling(const FullModel& model) {
     return s;
 }
 
-FullModal full_modal(const Matrix5d& A, const Vector5d& x0, const Vector5d& scale) {
-    FullModal m;
-    m.A = A;
-    m.x0 = x0;
-    const Matrix5d As = scale.asDiagonal() * A * scale.cwiseInverse().asDiagonal();
-    const Eigen::EigenSolver<Matrix5d> solver(As);
-    if (solver.info() != Eigen::Success) {
-        m.ill_conditioned = true;
-        return m;
-    }
-    m.eigenvalues = solver.eigenvalues();
-    const Eigen::Matrix<std::complex<double>, 5, 5> V = solver.eigenvectors();
-    const Eigen::PartialPivLU<Eigen::Matrix<std::complex<double>, 5, 5>> lu(V);
-    const Eigen::Matrix<std::complex<double>, 5, 5> Vinv = lu.inverse();
-    // Condition number of the eigenvectors (1-norm): beyond 1e8 the modal sum loses too many digits.
-    auto norm1 = [](const Eigen::Matrix<std::complex<double>, 5, 5>& M) { return M.cwiseAbs().colwise().sum().maxCoeff(); };
-    const double condition = norm1(V) * norm1(Vinv);
-    if (!(condition < 1e8)) {
-        m.ill_conditioned = true;
-        return m;
-    }
-    const Vector5d xs = x0.cwiseProduct(scale);
-    const Eigen::Matrix<std::complex<double>, 5, 1> c = Vinv * xs.cast<std::complex<double>>();
-    m.shares = scale.cwiseInverse().cast<std::complex<double>>().asDiagonal() * V * c.asDiagonal();
-    return m;
-}
-
-Vector5d evaluate(const FullModal& m, double t) {
-    if (m.ill_conditioned) return Matrix5d((m.A * t).exp()) * m.x0;
-    Eigen::Matrix<std::complex<double>, 5, 1> e;
-    for (int j = 0; j < 5; ++j) e(j) = std::exp(m.eigenvalues(j) * t);
-    return (m.shares * e).real();
-}
+FullModal full_modal(const Matrix5d& A, const Vector5d& x0, const Vector5d& scale) { return modal<5>(A, x0, scale); }
 
 Roots full_grid_roots(const FullModes& modes) {
     Roots r;

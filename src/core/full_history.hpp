@@ -16,25 +16,17 @@
 #include "core/full_analysis.hpp"
 #include "core/full_simulate.hpp"
 #include "core/history.hpp"
+#include "core/linear_system.hpp"
 #include "core/time_grid.hpp"
 
 namespace phugoid {
 
-// e^{At} x0 = sum_j v_j c_j e^{s_j t} with A v_j = s_j v_j and c = V^-1 x0. When the eigenvectors
-// are ill-conditioned (nearly repeated roots), e^{At} x0 is taken from the matrix exponential.
-struct FullModal {
-    Matrix5d A = Matrix5d::Zero();
-    Vector5d x0 = Vector5d::Zero();
-    Eigen::Matrix<std::complex<double>, 5, 1> eigenvalues;
-    Eigen::Matrix<std::complex<double>, 5, 5> shares;  // column j: v_j c_j
-    bool ill_conditioned = false;
-};
-// The decomposition is of S A S^-1 with S = diag(scale): pass full_scaling() so that the
-// eigenvectors' components are of one size (the height in metres would dominate them otherwise).
+// The full model's free response in modal form (linear_system.hpp).
+using FullModal = Modal<5>;
+// modal() with full_scaling().
 FullModal full_modal(const Matrix5d& A, const Vector5d& x0, const Vector5d& scale = Vector5d::Ones());
 // (1, g/V^2, 1, 1, c/(2V)): scales (dV/V_e, dH, gamma, dalpha, q) to components of one size.
 Vector5d full_scaling(const FullModel& model);
-Vector5d evaluate(const FullModal& modal, double t_s);
 
 // The full model's roots in the CG model's form, for the default time grid and the decay tables:
 // s1 the height root, the pair (or two real roots) the phugoid.

@@ -211,4 +211,11 @@ Quintic characteristic(const FullModel& f) {
     return q;
 }
 
+NeutralHeight neutral_height(const FullModel& f, const Quintic& q) {
+    if (q.c[4] != 0.0) return NeutralHeight::none;
+    if (f.U_H == 0.0 && f.Gamma_H == 0.0 && f.Alpha_H == 0.0 && f.M_H == 0.0) return NeutralHeight::constant_density;
+    if (f.M_p_V == 0.0 && f.M_p_H == 0.0 && f.M_p_alpha == 0.0) return NeutralHeight::no_pitch_stiffness;
+    return NeutralHeight::force_balance;
+}
+
 }  // namespace phugoid

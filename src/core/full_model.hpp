@@ -96,4 +96,15 @@ struct Quintic {
 // is exactly 0 when the H column of A vanishes (constant density): the height root is then s = 0.
 Quintic characteristic(const FullModel& model);
 
+// Why the height root is s = 0 (c5 = 0), as a value for the report to word.
+enum class NeutralHeight {
+    none,                // c5 != 0: the height root is not 0
+    constant_density,    // the H column of A vanishes (rho_H = 0): no force or moment changes with height
+    no_pitch_stiffness,  // M'_V = M'_H = M'_alpha = 0 (C_malpha = 0 and no speed or height moment):
+                         // the moment fixes no alpha, so no new height is picked out
+    force_balance,       // otherwise det[U; Gamma'; M'] of (V, H, alpha) = 0: thrust and drag change alike
+                         // along the equilibria (n_V = 2 n_rho, a rocket or a ramjet)
+};
+NeutralHeight neutral_height(const FullModel& model, const Quintic& characteristic);
+
 }  // namespace phugoid

@@ -5,51 +5,26 @@
 
 #include <Eigen/Dense>
 
+#include "core/linear_system.hpp"
+
 namespace phugoid {
-namespace {
-
-// A unit null vector of M (M n = 0), from the smallest singular value.
-Vector5d null_vector(const Matrix5d& M) {
-    const Eigen::JacobiSVD<Matrix5d> svd(M, Eigen::ComputeFullV);
-    return svd.matrixV().col(4);
-}
-
-}  // namespace
-
 FullStepResponse full_step_response(const FullModel& model, const Quintic& q, const Vector5d& x0,
                                     const Eigen::Vector2d& u) {
     FullStepResponse s;
     s.x0 = x0;
     s.control = u;
-    const Matrix5d A = model.A();
-    const Vector5d BU = model.B() * u;
-    s.singular = std::abs(q.c[4]) <= 1e-10 * std::pow(std::abs(q.c[3]), 1.25);
-    if (!s.singular) {
-        s.steady_state = A.fullPivLu().solve(-BU);
-    } else {
-        const Vector5d n = null_vector(A);
-        const Vector5d w = null_vector(A.transpose());
-        const double wn = w.dot(n);
-        const double V = model.speed_mps;
-        Vector5d unit;  // (dV/V_e, g dH/V^2, gamma, dalpha, q tau): components of one size
-        unit << 1.0, model.gravity_mps2 / (V * V), 1.0, 1.0, model.tau;
-        const Vector5d n_scaled = n.cwiseProduct(unit);
-        for (int i = 0; i < 5; ++i)
-            s.settles[static_cast<std::size_t>(i)] = std::abs(n_scaled(i)) <= 1e-9 * n_scaled.cwiseAbs().maxCoeff();
-        s.rates = wn != 0.0 ? Vector5d(w.dot(BU) / wn * n) : Vector5d::Zero();
-        for (int i = 0; i < 5; ++i)
-            if (s.settles[static_cast<std::size_t>(i)]) s.rates(i) = 0.0;
-        const Vector5d Xp = A.completeOrthogonalDecomposition().solve(s.rates - BU);
-        s.steady_state = wn != 0.0 ? Vector5d(Xp + w.dot(x0 - Xp) / wn * n) : Xp;
+    const LinearSystem<5, 2> system{model.A(), model.B(), full_scaling(model)};
+    const Equilibrium<5> e =
+        step_equilibrium(system, u, x0, std::abs(q.c[4]) <= 1e-10 * std::pow(std::abs(q.c[3]), 1.25));
+    s.singular = e.singular;
+    s.steady_state = e.steady_state;
+    s.rates = e.rates;
+    s.settles = e.settles;
+    if (s.singular)
         s.explanation = "the density does not change with height (rho_H = 0), so no new height restores the balance of "
                         "forces: the airplane settles at a new speed and angle of attack on a steady climb or descent, "
                         "dH/dt = V_e gamma";
-        if (!s.steady_state.allFinite() || !s.rates.allFinite()) {
-            s.steady_state.setZero();
-            s.rates.setZero();
-        }
-    }
-    s.transient = full_modal(A, x0 - s.steady_state, full_scaling(model));
+    s.transient = full_modal(system.A, x0 - s.steady_state, system.scale);
     return s;
 }
 

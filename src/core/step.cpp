@@ -5,6 +5,8 @@
 
 #include <Eigen/Dense>
 
+#include "core/linear_system.hpp"
+
 namespace phugoid {
 
 bool is_singular(const Characteristic& c) {
@@ -17,26 +19,15 @@ StepResponse step_response(const LinearModel& model, const Roots& roots, const E
     s.x0 = x0;
     s.control = u;
     const Eigen::Matrix3d A = model.A();
-    const Eigen::Vector3d BU = *model.B() * u;
-    s.singular = is_singular(characteristic(model));
-    if (!s.singular) {
-        s.steady_state = A.fullPivLu().solve(-BU);
-    } else {
-        // Right and left null vectors of A (A n = 0, w^T A = 0): the mode of the root s1 = 0.
-        const Eigen::Vector3d n = eigenvector(A, 0.0).real();
-        const Eigen::Vector3d w = eigenvector(A.transpose(), 0.0).real();
-        const double wn = w.dot(n);
-        // Scale (dV/V_e, g dH/V^2, gamma) to compare components of different units.
-        const Eigen::Vector3d unit(1.0, model.gravity_mps2 / (model.speed_mps * model.speed_mps), 1.0);
-        const Eigen::Vector3d n_scaled = n.cwiseProduct(unit);
-        for (int i = 0; i < 3; ++i)
-            s.settles[static_cast<std::size_t>(i)] = std::abs(n_scaled(i)) <= 1e-9 * n_scaled.cwiseAbs().maxCoeff();
-        s.rates = (wn != 0.0) ? Eigen::Vector3d(w.dot(BU) / wn * n) : Eigen::Vector3d::Zero();
-        for (int i = 0; i < 3; ++i)
-            if (s.settles[static_cast<std::size_t>(i)]) s.rates(i) = 0.0;
-        // A X_p = v - B U is consistent (w^T (v - B U) = 0); then remove the zero mode of X0 - X_p.
-        const Eigen::Vector3d Xp = A.completeOrthogonalDecomposition().solve(s.rates - BU);
-        s.steady_state = (wn != 0.0) ? Eigen::Vector3d(Xp + w.dot(x0 - Xp) / wn * n) : Xp;
+    // Scale (dV/V_e, g dH/V^2, gamma) to compare components of different units.
+    const Eigen::Vector3d unit(1.0, model.gravity_mps2 / (model.speed_mps * model.speed_mps), 1.0);
+    const LinearSystem<3, 2> system{A, *model.B(), unit};
+    const Equilibrium<3> e = step_equilibrium(system, u, x0, is_singular(characteristic(model)));
+    s.singular = e.singular;
+    s.steady_state = e.steady_state;
+    s.rates = e.rates;
+    s.settles = e.settles;
+    if (s.singular) {
         const bool constant_density = model.Gamma_H == 0.0 && model.U_H == 0.0;
         s.explanation =
             constant_density
@@ -45,11 +36,6 @@ StepResponse step_response(const LinearModel& model, const Roots& roots, const E
                 : "A3 = 0 (n_V = 2 n_rho, as for a rocket or a ramjet): thrust and drag change alike along the "
                   "level-flight equilibria, so none of them is picked out and the state drifts along them at "
                   "constant rates";
-        for (int i = 0; i < 3; ++i)
-            if (!std::isfinite(s.steady_state(i)) || !std::isfinite(s.rates(i))) {
-                s.steady_state.setZero();
-                s.rates.setZero();
-            }
     }
     s.transient = free_response(A, roots, x0 - s.steady_state);
     return s;

@@ -41,7 +41,23 @@ Row mode_row(std::string label, const Mode& m) {
             cell(m.time_to_half_s), cell(m.time_to_double_s), cell(m.cycles_to_half)};
 }
 
-Table modes_table(const FullModes& modes) {
+// Why the height root is 0, in words (empty when it is not).
+std::string_view neutral_height_text(NeutralHeight why) {
+    switch (why) {
+        case NeutralHeight::none: break;
+        case NeutralHeight::constant_density:
+            return tr("height root s = 0: altitude is neutrally stable (ρ_H = 0: nothing changes with height)");
+        case NeutralHeight::no_pitch_stiffness:
+            return tr("height root s = 0: altitude is neutrally stable (C_mα = 0 and no moment of speed or height: the "
+                      "moment fixes no α, so no new height is picked out)");
+        case NeutralHeight::force_balance:
+            return tr("height root s = 0: altitude is neutrally stable (the forces and the moment balance at every "
+                      "height: the determinant of their V, H, α derivatives is 0, as for n_V = 2 n_ρ)");
+    }
+    return {};
+}
+
+Table modes_table(const FullModes& modes, NeutralHeight neutral = NeutralHeight::none) {
     Table t{tr("Modes"),
             {"", tr("roots [1/s]"), "ω_n [rad/s]", "ζ", "T [s]", "t_half [s]", "t_double [s]", tr("cycles to half")},
             {},
@@ -57,8 +73,8 @@ Table modes_table(const FullModes& modes) {
     if (modes.phugoid.kind == ModeKind::real || modes.short_period.kind == ModeKind::real)
         t.note += std::string("\n  ") +
                   tr("a real pair: ω_n and ζ (|ζ| ≥ 1) from s1 s2 when it is > 0; t_half, t_double of its slower root");
-    if (modes.height && modes.height->neutral)
-        t.note += std::string("\n  ") + tr("height root s = 0: altitude is neutrally stable (ρ_H = 0)");
+    if (modes.height && neutral != NeutralHeight::none)
+        t.note += std::string("\n  ") + std::string(neutral_height_text(neutral));
     if (!modes.conventional)
         t.note += std::string("\n  ") +
                   tr("the modes are not well separated: \"short period\" and \"phugoid\" are names by convention only");
@@ -182,7 +198,7 @@ std::string full_text(const FullAnalysis& f) {
         return out + section(t);
     }
     const FullModel& m = *f.linearization.model;
-    out += full_matrices_text(m) + quintic_text(f.characteristic) + section(modes_table(f.modes));
+    out += full_matrices_text(m) + quintic_text(f.characteristic) + section(modes_table(f.modes, neutral_height(m, f.characteristic)));
 
     Table c = comparison_header(tr("How good is the phugoid approximation? (relative errors against the full model)"));
     const FullComparison& r = f.comparison;

@@ -1,0 +1,165 @@
+// One linear system dX/dt = A X + B U of N states and M controls, and what is computed on it once
+// for every model (the CG model's 3 states, the full model's 5): the stability rule, the modal
+// solution of a free response, and the new equilibrium of a step with its singular-A path. A model
+// is an adapter that fills A, B and the states' scales; it never copies these.
+#pragma once
+
+#include <array>
+#include <complex>
+#include <cstddef>
+#include <span>
+#include <utility>
+
+#include <Eigen/Core>
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+#include <unsupported/Eigen/MatrixFunctions>
+
+namespace phugoid {
+
+using Complex = std::complex<double>;
+
+template <int N, int M>
+struct LinearSystem {
+    using State = Eigen::Matrix<double, N, 1>;
+    using Control = Eigen::Matrix<double, M, 1>;
+    Eigen::Matrix<double, N, N> A = Eigen::Matrix<double, N, N>::Zero();
+    Eigen::Matrix<double, N, M> B = Eigen::Matrix<double, N, M>::Zero();
+    // S = diag(scale) makes the components of S X of one size (dV/V_e, g dH/V_e^2, angles in rad,
+    // q c/(2V)): the modal decomposition, the integrator and every "is this zero" compare S X.
+    State scale = State::Ones();
+};
+
+// A component of a scaled vector within this share of its largest component is rounding noise:
+// a change of 1e-9 of the motion is far below any printed digit and far above the rounding of a
+// solve of these small systems.
+inline constexpr double relative_noise = 1e-9;
+
+// The one stability rule: a real part within this of zero is neither decay nor growth. 64 ulp of
+// the spectral radius (independent of the states' units).
+double neutral_tolerance(std::span<const Complex> eigenvalues);
+
+// The free response X(t) = e^{At} X0 as a sum of modes, X(t) = Re sum_j shares_j e^{s_j t}; e^{At}
+// itself when the eigenvectors are ill-conditioned (nearly repeated roots, where the modal sum
+// would lose its digits).
+template <int N>
+struct Modal {
+    using State = Eigen::Matrix<double, N, 1>;
+    Eigen::Matrix<double, N, N> A = Eigen::Matrix<double, N, N>::Zero();
+    State x0 = State::Zero();
+    Eigen::Matrix<Complex, N, 1> eigenvalues;
+    Eigen::Matrix<Complex, N, N> shares;  // column j: v_j c_j
+    bool ill_conditioned = false;
+};
+
+// The decomposition is of S A S^-1 with S = diag(scale), so that the eigenvectors' components are
+// of one size (the height in metres would dominate them otherwise).
+template <int N>
+Modal<N> modal(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, 1>& x0,
+               const Eigen::Matrix<double, N, 1>& scale) {
+    using CMatrix = Eigen::Matrix<Complex, N, N>;
+    Modal<N> m;
+    m.A = A;
+    m.x0 = x0;
+    const Eigen::Matrix<double, N, N> As = scale.asDiagonal() * A * scale.cwiseInverse().asDiagonal();
+    const Eigen::EigenSolver<Eigen::Matrix<double, N, N>> solver(As);
+    if (solver.info() != Eigen::Success) {
+        m.ill_conditioned = true;
+        return m;
+    }
+    m.eigenvalues = solver.eigenvalues();
+    const CMatrix V = solver.eigenvectors();
+    const Eigen::PartialPivLU<CMatrix> lu(V);
+    const CMatrix Vinv = lu.inverse();
+    // Condition number of the eigenvectors (1-norm): beyond 1e8 the modal sum loses too many digits.
+    auto norm1 = [](const CMatrix& matrix) { return matrix.cwiseAbs().colwise().sum().maxCoeff(); };
+    const double condition = norm1(V) * norm1(Vinv);
+    if (!(condition < 1e8)) {
+        m.ill_conditioned = true;
+        return m;
+    }
+    const Eigen::Matrix<double, N, 1> xs = x0.cwiseProduct(scale);
+    const Eigen::Matrix<Complex, N, 1> c = Vinv * xs.template cast<Complex>();
+    m.shares = scale.cwiseInverse().template cast<Complex>().asDiagonal() * V * c.asDiagonal();
+    return m;
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> evaluate(const Modal<N>& m, double t) {
+    if (m.ill_conditioned) return Eigen::Matrix<double, N, N>((m.A * t).exp()) * m.x0;
+    Eigen::Matrix<Complex, N, 1> e;
+    for (int j = 0; j < N; ++j) e(j) = std::exp(m.eigenvalues(j) * t);
+    return (m.shares * e).real();
+}
+
+// Where a step U held from t = 0 takes the system: X(t) -> steady_state + rates t.
+//   Regular A: the new equilibrium X_ss = -A^-1 B U, rates 0.
+//   Singular A (a zero root): no new equilibrium along the zero mode; with right and left null
+//   vectors n, w (A n = 0, w^T A = 0) the components of n ramp at the rates v = (w^T B U / w^T n) n,
+//   and the steady state is the asymptote's offset X_a, A X_a = v - B U, chosen so that X(t) -
+//   (X_a + v t) -> 0.
+// A component of the steady state whose change from X0 is rounding noise (relative_noise of the
+// largest scaled change) is X0's: it has no change, whatever the sign or size of the noise.
+template <int N>
+struct Equilibrium {
+    using State = Eigen::Matrix<double, N, 1>;
+    bool singular = false;
+    State steady_state = State::Zero();
+    State rates = State::Zero();
+    std::array<bool, static_cast<std::size_t>(N)> settles{};  // not ramping
+};
+
+template <int N, int M>
+Equilibrium<N> step_equilibrium(const LinearSystem<N, M>& system, const Eigen::Matrix<double, M, 1>& u,
+                                const Eigen::Matrix<double, N, 1>& x0, bool singular) {
+    using State = Eigen::Matrix<double, N, 1>;
+    using Matrix = Eigen::Matrix<double, N, N>;
+    Equilibrium<N> e;
+    e.singular = singular;
+    e.settles.fill(true);
+    const Matrix& A = system.A;
+    const State BU = system.B * u;
+    if (!singular) {
+        e.steady_state = A.fullPivLu().solve(-BU);
+    } else {
+        const auto null_vector = [](const Matrix& matrix) -> State {
+            if constexpr (N == 3) {
+                // A 3x3 of rank 2: its null vector is orthogonal to every row, the cross product of
+                // two of them (the largest of the three is the best conditioned); cheaper than an SVD.
+                State best = State::Zero();
+                for (const auto& [i, j] : {std::pair{0, 1}, std::pair{0, 2}, std::pair{1, 2}}) {
+                    const State v = matrix.row(i).transpose().cross(matrix.row(j).transpose());
+                    if (v.norm() > best.norm()) best = v;
+                }
+                return best;
+            } else {
+                const Eigen::JacobiSVD<Matrix> svd(matrix, Eigen::ComputeFullV);
+                return svd.matrixV().col(N - 1);
+            }
+        };
+        const State n = null_vector(A);
+        const State w = null_vector(A.transpose());
+        const double wn = w.dot(n);
+        const State n_scaled = n.cwiseProduct(system.scale);
+        for (int i = 0; i < N; ++i)
+            e.settles[static_cast<std::size_t>(i)] =
+                std::abs(n_scaled(i)) <= relative_noise * n_scaled.cwiseAbs().maxCoeff();
+        e.rates = wn != 0.0 ? State(w.dot(BU) / wn * n) : State::Zero();
+        for (int i = 0; i < N; ++i)
+            if (e.settles[static_cast<std::size_t>(i)]) e.rates(i) = 0.0;
+        // A X_p = v - B U is consistent (w^T (v - B U) = 0); then remove the zero mode of X0 - X_p.
+        const State Xp = A.completeOrthogonalDecomposition().solve(e.rates - BU);
+        e.steady_state = wn != 0.0 ? State(Xp + w.dot(x0 - Xp) / wn * n) : Xp;
+        if (!e.steady_state.allFinite() || !e.rates.allFinite()) {
+            e.steady_state.setZero();
+            e.rates.setZero();
+        }
+    }
+    const State change = (e.steady_state - x0).cwiseProduct(system.scale).cwiseAbs();
+    const double largest = change.maxCoeff();
+    for (int i = 0; i < N; ++i)
+        if (change(i) <= relative_noise * largest) e.steady_state(i) = x0(i);
+    return e;
+}
+
+}  // namespace phugoid
