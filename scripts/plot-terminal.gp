@@ -12,9 +12,17 @@ if (fmt eq "svg") {
   print sprintf("unknown fmt '%s' (svg, png or pdf)", fmt); exit status 2
 } } }
 # tr(s): the label s in the language `lang` (plots.sh --lang: en, or pt with the phugoid catalog
-# under `localedir`), by GNU gettext; C.UTF-8 because a pt_BR locale need not be generated.
+# under `localedir`), by GNU gettext; C.UTF-8 because a pt_BR locale need not be generated. Run by
+# hand with lang='pt' and no localedir, the catalog is looked for in $PHUGOID_LOCALEDIR and beside
+# the scripts: PREFIX/share/locale when they are installed in PREFIX/share/phugoid/scripts, the
+# source tree's build/locale when they are its scripts/.
 if (!exists("lang")) lang = "en"
 if (!exists("localedir")) localedir = ""
+if (lang eq "pt" && localedir eq "") {
+  localedir = system(sprintf("for d in \"$PHUGOID_LOCALEDIR\" '%s../../locale' '%s../build/locale'; do \
+    [ -n \"$d\" ] && [ -s \"$d/pt_BR/LC_MESSAGES/phugoid.mo\" ] && { cd \"$d\" && pwd; break; }; done; true", dir, dir))
+  if (localedir eq "") { print "warning: no Portuguese catalog phugoid.mo beside the scripts (set PHUGOID_LOCALEDIR, or localedir='DIR'): labels in English" }
+}
 tr(s) = lang eq "pt" ? system(sprintf("LC_ALL=C.UTF-8 LANGUAGE=pt_BR TEXTDOMAINDIR='%s' gettext -d phugoid -- \"%s\"", localedir, s)) : s
 # Fixed left and right margins, so that the panels of a multiplot share their time or speed axis.
 if (!exists("lm")) lm = 0.09

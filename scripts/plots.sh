@@ -1,38 +1,128 @@
 #!/usr/bin/env bash
-# Produces every figure for the shipped configs (gnuplot from Debian's gnuplot-nox; SVG, PNG and PDF):
-#   the free response of each case (speed and γ, height, the two modes; linear and nonlinear),
-#   the responses to a thrust step and an angle-of-attack step (linear and nonlinear),
-#   the parameter studies of the notes' §10.4 from phugoid sweep, and the CG model's errors against
-#   the full model over speed (the 747 in approach, from phugoid sweep).
-# usage: scripts/plots.sh [--phugoid PATH] [--out DIR] [--formats svg,png,pdf] [--lang en|pt] [--readme]
-#        scripts/plots.sh [--out DIR] [--formats ...] [--lang en|pt] --sweep CSV [--sweep CSV ...]
-#   defaults: build/phugoid, build/plots, all three formats; --readme also copies the README's
-#   figures (SVG) to scripts/figures/. --sweep plots only the given `phugoid sweep --format csv`
-#   files, whatever keys they vary: <out>/<file>-s1, -a-T and -period, one curve per value of the
-#   varied keys other than the x axis (the numeric key with the most values). --lang pt labels the
-#   figures in Brazilian Portuguese (default: as phugoid --lang, from LANGUAGE, LC_ALL, LC_MESSAGES, LANG).
+# Draws phugoid's figures with gnuplot (Debian's gnuplot-nox) as SVG, PNG and PDF, from any directory,
+# in the source tree (scripts/plots.sh) or installed (PREFIX/share/phugoid/scripts/plots.sh).
+# usage: plots.sh [OPTIONS]                     every figure of the shipped configs (below)
+#        plots.sh [OPTIONS] --response CASE.yaml [FILE ...] [RUN OPTIONS]
+#        plots.sh [OPTIONS] --step CASE.yaml [FILE ...] --dalpha ANGLE|--dthrust X [RUN OPTIONS]
+#        plots.sh [OPTIONS] --sweep FILE.csv
+#   --response, --step and --sweep repeat and mix in one call; then only their figures are drawn.
+# --response CASE.yaml [FILE ...]: the free response of one case (its files merged in order, as phugoid
+#   merges them), linear and, when the case has an aircraft, nonlinear: OUT/CASE-response-speed-gamma,
+#   -height and -modes (CASE: the first file's name without .yaml, then -N with --perturbation N).
+# --step CASE.yaml [FILE ...]: the response to a step in angle of attack and/or thrust, linear and
+#   nonlinear, with the linear new equilibrium X_ss dotted: OUT/CASE-step. A name that comes again in
+#   one call gets -run2, -run3, ... (CASE-run2-step).
+# RUN OPTIONS, after a --response or --step, go to phugoid for that case: --set KEY=VALUE (repeatable),
+#   --perturbation N, --t-end TIME, --dt TIME, --tolerance X, and for --step --dalpha ANGLE ("0.5 deg")
+#   and --dthrust X (0.1 is +10 %), e.g. --step my.yaml --dthrust 0.1 --set condition.altitude=3000.
+# --sweep FILE.csv: the figures of a `phugoid sweep --format csv` file, whatever keys it varies:
+#   OUT/FILE-s1, -a-T and -period, against the numeric varied key with the most values, one curve per
+#   value of the other varied keys.
+# With no --response, --step or --sweep: the free response of each shipped case (speed and γ, height,
+#   the two modes), a thrust step and an angle-of-attack step, the parameter studies of the notes'
+#   §10.4 (phugoid sweep) and the CG model's errors against the full model over speed (747 in approach).
+# OPTIONS:
+#   --phugoid PATH   the binary (default: PREFIX/bin/phugoid beside an installed plots.sh, else the
+#                    source tree's build/phugoid, else phugoid on PATH)
+#   --out DIR        the figures' folder (default: build/plots in the source tree, else ./phugoid-plots)
+#   --formats LIST   some of svg,png,pdf (default: all three)
+#   --lang en|pt     the labels' language (default: as phugoid --lang, from LANGUAGE, LC_ALL,
+#                    LC_MESSAGES, LANG); Portuguese reads the catalog phugoid.mo in $PHUGOID_LOCALEDIR,
+#                    beside the binary or beside this script (share/locale, build/locale)
+#   --readme         (source tree, shipped configs) also copies the README's figures (SVG) to scripts/figures/
+# Relative paths are taken from the current directory; the gnuplot scripts plot-*.gp are the ones
+# beside this script. Exit status: 0 ok, 1 a file, the binary or gnuplot missing, 2 bad usage; a
+# failing phugoid run's own status (3: no trim) with its message.
 set -euo pipefail
-cd "$(dirname "$0")/.."
-phugoid=build/phugoid
-out=build/plots
+here=$PWD
+self=$(cd "$(dirname "$0")" && pwd)
+# The source tree (scripts/ under a CMakeLists.txt) or an install tree (PREFIX/share/phugoid/scripts).
+root=""
+[ -f "$self/../CMakeLists.txt" ] && [ -f "$self/../src/i18n/pt_BR.po" ] && root=$(cd "$self/.." && pwd)
+prefix=""
+[ -z "$root" ] && [ "$(basename "$(dirname "$self")")" = phugoid ] && [ -x "$self/../../../bin/phugoid" ] &&
+  prefix=$(cd "$self/../../.." && pwd)
+usage() { echo "plots.sh: $*" >&2; exit 2; }
+# abs PATH: PATH from the directory plots.sh was run from.
+abs() { case $1 in /*) printf '%s' "$1" ;; *) printf '%s/%s' "$here" "$1" ;; esac; }
+phugoid=""
+out=""
 readme=0
 formats="svg,png,pdf"
 sweeps=()
 lang=""
+# The cases of --response and --step, in order: run_kind[i] (response or step), the files, --set
+# options, other case options (--perturbation, --dalpha, --dthrust) and time-grid options of run i as
+# the words run_words[run_first[i] .. run_first[i] + run_count[i] - 1], each prefixed by f, s, c or g.
+run_kind=()
+run_first=()
+run_count=()
+run_words=()
 while [ $# -gt 0 ]; do
-  case $1 in
+  opt=$1
+  case $opt in
+    --phugoid|--out|--formats|--sweep|--lang|--set|--perturbation|--t-end|--dt|--tolerance|--dalpha|--dthrust)
+      [ $# -ge 2 ] || usage "$opt needs a value (try --help)" ;;
+  esac
+  case $opt in
     --phugoid) phugoid=$2; shift 2 ;;
-    --out) out=$2; shift 2 ;;
+    --out) out=$(abs "$2"); shift 2 ;;
     --formats) formats=$2; shift 2 ;;
     --readme) readme=1; shift ;;
-    --sweep) sweeps+=("$2"); shift 2 ;;
+    --sweep) sweeps+=("$(abs "$2")"); shift 2 ;;
     --lang) lang=$2; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
-    *) echo "plots.sh: unknown argument $1 (try --help)" >&2; exit 2 ;;
+    --response|--step)
+      shift
+      [ $# -gt 0 ] && [[ $1 != --* ]] || usage "$opt needs a case file (YAML)"
+      run_kind+=("${opt#--}"); run_first+=(${#run_words[@]}); run_count+=(0)
+      while [ $# -gt 0 ] && [[ $1 != --* ]]; do
+        [ "$1" != - ] || usage "$opt: plots.sh runs phugoid several times per case: give a file, not - (standard input)"
+        run_words+=("f$(abs "$1")"); run_count[-1]=$((run_count[-1] + 1)); shift
+      done ;;
+    --set|--perturbation|--t-end|--dt|--tolerance|--dalpha|--dthrust)
+      [ ${#run_kind[@]} -gt 0 ] || usage "$opt belongs to a case: put it after --response CASE.yaml or --step CASE.yaml"
+      case $opt in
+        --set) tag=s ;;
+        --perturbation|--dalpha|--dthrust) tag=c ;;
+        *) tag=g ;;
+      esac
+      [[ $opt != --dalpha && $opt != --dthrust ]] || [ "${run_kind[-1]}" = step ] ||
+        usage "$opt is a step option: use it after --step CASE.yaml"
+      run_words+=("$tag$opt" "$tag$2"); run_count[-1]=$((run_count[-1] + 2)); shift 2 ;;
+    -h|--help) sed -n '2,/^set -euo pipefail$/{/^set -euo/d;s/^# \{0,1\}//;p}' "$0"; exit 0 ;;
+    *) usage "unknown argument $opt (try --help)" ;;
   esac
 done
+for i in "${!run_kind[@]}"; do
+  [ "${run_kind[i]}" = step ] || continue
+  words=" ${run_words[*]:${run_first[i]}:${run_count[i]}} "
+  [[ $words == *" c--dalpha "* || $words == *" c--dthrust "* ]] ||
+    usage "--step ${run_words[run_first[i]]#f}: give the step, --dalpha ANGLE and/or --dthrust X"
+done
+user=$(( ${#run_kind[@]} + ${#sweeps[@]} ))
+if [ "$readme" = 1 ]; then
+  [ -n "$root" ] || usage "--readme writes the source tree's scripts/figures/: run the source tree's scripts/plots.sh"
+  [ "$user" = 0 ] || usage "--readme draws the shipped configs' figures: not with --response, --step or --sweep"
+fi
+# The binary: --phugoid (a path, or a command on PATH), else the one beside an installed plots.sh,
+# else the source tree's build, else phugoid on PATH; it must run unless only --sweep is given.
+if [ -n "$phugoid" ]; then
+  if [[ $phugoid == */* ]]; then phugoid=$(abs "$phugoid"); else phugoid=$(command -v "$phugoid" || printf '%s' "$phugoid"); fi
+elif [ -n "$prefix" ]; then phugoid=$prefix/bin/phugoid
+elif [ -n "$root" ] && [ -x "$root/build/phugoid" ]; then phugoid=$root/build/phugoid
+else phugoid=$(command -v phugoid || true)
+fi
+if [ ${#run_kind[@]} -gt 0 ] || [ "$user" = 0 ]; then
+  [ -n "$phugoid" ] ||
+    { echo "plots.sh: no phugoid binary: none installed beside this script, none built (scripts/build.sh), none on PATH; pass --phugoid PATH" >&2; exit 1; }
+  [ -f "$phugoid" ] && [ -x "$phugoid" ] || { echo "plots.sh: no phugoid binary at $phugoid (build it with scripts/build.sh, or pass --phugoid)" >&2; exit 1; }
+fi
+if [ -z "$out" ]; then
+  if [ -n "$root" ]; then out=$root/build/plots; else out=$here/phugoid-plots; fi
+fi
 # The labels' language, chosen as phugoid chooses it; Portuguese from the phugoid catalog by the gettext
-# command (gettext-base), found beside the binary, installed (share/locale) or in $PHUGOID_LOCALEDIR.
+# command (gettext-base): $PHUGOID_LOCALEDIR, beside the binary (build/locale, PREFIX/share/locale) or
+# beside this script (installed: PREFIX/share/locale; source tree: build/locale).
 if [ -z "$lang" ]; then
   lang=en
   for v in "${LANGUAGE:-}" "${LC_ALL:-}" "${LC_MESSAGES:-}" "${LANG:-}"; do
@@ -42,11 +132,14 @@ fi
 case $lang in
   en) ;;
   pt|pt_BR) lang=pt ;;
-  *) echo "plots.sh: unknown language $lang (en or pt)" >&2; exit 2 ;;
+  *) usage "unknown language $lang (en or pt)" ;;
 esac
 localedir=""
 if [ "$lang" = pt ]; then
-  for d in "${PHUGOID_LOCALEDIR:-}" "$(dirname "$phugoid")/locale" "$(dirname "$phugoid")/../share/locale" ../locale; do
+  bindir=""
+  [ -n "$phugoid" ] && bindir=$(dirname "$phugoid")
+  for d in "${PHUGOID_LOCALEDIR:-}" "${bindir:+$bindir/locale}" "${bindir:+$bindir/../share/locale}" "$self/../../locale" \
+           "${root:+$root/build/locale}"; do
     [ -n "$d" ] && [ -s "$d/pt_BR/LC_MESSAGES/phugoid.mo" ] && { localedir=$(cd "$d" && pwd); break; }
   done
   command -v gettext >/dev/null || localedir=""
@@ -63,20 +156,27 @@ for f in ${formats//,/ }; do
     svg) ;;
     png|pdf) gnuplot -e "set terminal" 2>&1 | grep -q "${f}cairo" ||
       { echo "plots.sh: this gnuplot has no ${f}cairo terminal (gnuplot-nox has it on Debian 12)" >&2; exit 1; } ;;
-    *) echo "plots.sh: unknown format $f (svg, png, pdf)" >&2; exit 2 ;;
+    *) usage "unknown format $f (svg, png, pdf)" ;;
   esac
 done
-[ "$readme" = 0 ] || [[ ",$formats," == *,svg,* ]] || { echo "plots.sh: --readme needs svg in --formats" >&2; exit 2; }
-[ ${#sweeps[@]} -gt 0 ] || [ -x "$phugoid" ] ||
-  { echo "plots.sh: no phugoid binary at $phugoid (build it with scripts/build.sh, or pass --phugoid)" >&2; exit 1; }
-mkdir -p "$out"
+[ "$readme" = 0 ] || [[ ",$formats," == *,svg,* ]] || usage "--readme needs svg in --formats"
+for csv in "${sweeps[@]}"; do
+  [ -f "$csv" ] && [ -r "$csv" ] || { echo "plots.sh: cannot read $csv" >&2; exit 1; }
+done
+for w in "${run_words[@]}"; do
+  [[ $w != f* ]] || { [ -f "${w#f}" ] && [ -r "${w#f}" ]; } || { echo "plots.sh: cannot read ${w#f}" >&2; exit 1; }
+done
+for s in "$self"/plot-response.gp "$self"/plot-step.gp "$self"/plot-sweep-s1.gp; do
+  [ -r "$s" ] || { echo "plots.sh: the gnuplot scripts are not beside plots.sh (no $s)" >&2; exit 1; }
+done
+mkdir -p "$out" 2>/dev/null && [ -w "$out" ] || { echo "plots.sh: cannot write the figures into $out (--out DIR)" >&2; exit 1; }
 data=$(mktemp -d)
 trap 'rm -rf "$data"' EXIT
 
-# gp SCRIPT VARIABLES: runs a plotting script once per format. VARIABLES is gnuplot code (-e).
+# gp SCRIPT VARIABLES: runs a plotting script (beside plots.sh) once per format. VARIABLES is gnuplot code (-e).
 gp() {
   local f
-  for f in ${formats//,/ }; do gnuplot -e "fmt='$f'; lang='$lang'; localedir=$(gq "$localedir"); $2" "scripts/$1"; done
+  for f in ${formats//,/ }; do gnuplot -e "fmt='$f'; lang='$lang'; localedir=$(gq "$localedir"); $2" "$self/$1"; done
 }
 # A text as a gnuplot single-quoted string ('' is a quote inside one).
 gq() { printf "'%s'" "${1//\'/\'\'}"; }
@@ -357,53 +457,108 @@ sweep_figure() {
 xwhat=$(gq "$xwhat"); ng=$ng; titles=$(gq "$titles"); keychars=$keychars; name=$(gq "$name"); note=$(gq "$note"); lanchester_each=$lanchester_each"
 }
 
-if [ ${#sweeps[@]} -gt 0 ]; then
+
+# ---- phugoid response and phugoid step of a case ----
+# load_run I: the case of run I into files, sets (--set options), copts (--perturbation, --dalpha,
+# --dthrust) and gopts (--t-end, --dt, --tolerance).
+load_run() {
+  local w
+  files=(); sets=(); copts=(); gopts=()
+  for w in "${run_words[@]:${run_first[$1]}:${run_count[$1]}}"; do
+    case ${w:0:1} in
+      f) files+=("${w:1}") ;;
+      s) sets+=("${w:1}") ;;
+      c) copts+=("${w:1}") ;;
+      g) gopts+=("${w:1}") ;;
+    esac
+  done
+}
+# nonlinear_run COMMAND ARGS...: phugoid COMMAND ARGS --nonlinear, or without --nonlinear for a case
+# given as a linear_model (an A matrix has no nonlinear equations). A failure ends plots.sh with
+# phugoid's message and status.
+nonlinear_run() {
+  local rc=0
+  "$phugoid" "$@" --nonlinear 2>"$data/stderr" || rc=$?
+  if [ $rc -ne 0 ] && grep -q -- '--nonlinear: .*linear_model' "$data/stderr"; then
+    rc=0
+    "$phugoid" "$@" 2>"$data/stderr" || rc=$?
+  fi
+  cat "$data/stderr" >&2
+  [ $rc -eq 0 ] || { echo "plots.sh: phugoid $1 failed (exit status $rc) for ${files[*]}" >&2; exit $rc; }
+}
+runs=0
+# response_figures OUT [NOTE]: OUT-speed-gamma, -height and -modes, the free response of the loaded
+# case; NOTE follows the height figure's title.
+response_figures() {
+  local csv name
+  runs=$((runs + 1)); csv=$data/response-$runs.csv
+  nonlinear_run response "${files[@]}" "${sets[@]}" "${copts[@]}" "${gopts[@]}" --format csv --output "$csv"
+  name=$(heading response "${files[@]}" "${sets[@]}" "${copts[@]}")
+  gp plot-response.gp "csv=$(gq "$csv"); out=$(gq "$1"); name=$(gq "$name"); note=$(gq "${2:-}")"
+}
+# step_figures OUT: OUT, the step response of the loaded case, with the linear new equilibrium.
+step_figures() {
+  local csv json v h g ss="" title ve
+  runs=$((runs + 1)); csv=$data/step-$runs.csv; json=$data/step-$runs.json
+  nonlinear_run step "${files[@]}" "${sets[@]}" "${copts[@]}" "${gopts[@]}" --format csv --output "$csv"
+  "$phugoid" step "${files[@]}" "${sets[@]}" "${copts[@]}" --format json --t-end 10 --dt 1 --output "$json"
+  ve=$("$phugoid" analyze "${files[@]}" "${sets[@]}" --format csv |
+       awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "speed_mps") c = i } NR == 2 { print $c }')
+  v=$(steady "$json" V_hat)
+  h=$(steady "$json" H_m)
+  g=$(steady "$json" gamma_rad)
+  [ -n "$v" ] && [ -n "$ve" ] && ss="$ss Vss=($v)*($ve);"
+  [ -n "$h" ] && ss="$ss Hss=$h;"
+  [ -n "$g" ] && ss="$ss Gss=($g)*180/pi;"
+  title="$(heading step "${files[@]}" "${sets[@]}" "${copts[@]}")"$'\n'"$(t 'step response (dotted: the linear new equilibrium X_ss = −A⁻¹BU)')"
+  gp plot-step.gp "csv=$(gq "$csv"); out=$(gq "$1"); name=$(gq "$title");$ss"
+}
+touch "$data/start"
+# made: the figures this run wrote, one per line.
+made() { find "$out" -maxdepth 1 -type f -newer "$data/start" | sort; }
+
+if [ "$user" -gt 0 ]; then
+  declare -A seen=()
+  for i in "${!run_kind[@]}"; do
+    load_run "$i"
+    base=$(basename "${files[0]}"); base=${base%.yaml}; base=${base%.yml}
+    for j in "${!copts[@]}"; do [ "${copts[j]}" = --perturbation ] && base=$base-${copts[j + 1]}; done
+    kind=${run_kind[i]}
+    n=$(( ${seen[$kind/$base]:-0} + 1 )); seen[$kind/$base]=$n
+    [ "$n" -eq 1 ] || base=$base-run$n
+    if [ "$kind" = response ]; then response_figures "$out/$base-response"; else step_figures "$out/$base-step"; fi
+  done
   for csv in "${sweeps[@]}"; do
-    [ -r "$csv" ] || { echo "plots.sh: cannot read $csv" >&2; exit 1; }
     base=$(basename "$csv" .csv)
     sweep_figure s1 "$csv" "$out/$base-s1"
     sweep_figure engines "$csv" "$out/$base-a-T"
     sweep_figure period "$csv" "$out/$base-period"
   done
-  ls "$out"/*.* 2>/dev/null || true
+  made
   exit 0
 fi
 
-# ---- phugoid response: one set of figures per case with an aircraft (nonlinear too) ----
+# ---- the shipped configs (beside the scripts: the source tree's configs/, PREFIX/share/phugoid/configs) ----
+configs=$self/../configs
+[ -r "$configs/mirage-iii.yaml" ] || { echo "plots.sh: the shipped configs are not beside the scripts (no $configs/mirage-iii.yaml)" >&2; exit 1; }
+# phugoid response: one set of figures per case with an aircraft (nonlinear too); the Airbus is given
+# as a matrix: linear only, its three initial conditions (a), (b), (c).
+sets=(); gopts=()
 for case in mirage-iii mirage-iii-12km mirage-iii-constant-density; do
-  "$phugoid" response "configs/$case.yaml" --nonlinear --format csv --output "$data/$case.csv"
-  name=$(heading response "configs/$case.yaml")
+  files=("$configs/$case.yaml"); copts=()
   note=""
   [ "$case" = mirage-iii ] && note=" $(t "(the notes' Figure 1)")"
-  gp plot-response.gp "csv=$(gq "$data/$case.csv"); out=$(gq "$out/$case-response"); name=$(gq "$name"); note=$(gq "$note")"
+  response_figures "$out/$case-response" "$note"
 done
-# The Airbus is given as a matrix: linear only, its three initial conditions (a), (b), (c).
 for n in 1 2 3; do
-  "$phugoid" response configs/airbus-linear.yaml --perturbation $n --format csv --output "$data/airbus-$n.csv"
-  name=$(heading response configs/airbus-linear.yaml --perturbation $n)
-  gp plot-response.gp "csv=$(gq "$data/airbus-$n.csv"); out=$(gq "$out/airbus-linear-$n-response"); name=$(gq "$name")"
+  files=("$configs/airbus-linear.yaml"); copts=(--perturbation "$n")
+  response_figures "$out/airbus-linear-$n-response"
 done
 
 # ---- phugoid step: +10 % thrust and +0.5 deg of angle of attack, Mirage III at sea level ----
-step_plot() {  # step_plot NAME ARGS...
-  local name=$1
-  shift
-  "$phugoid" step configs/mirage-iii.yaml "$@" --nonlinear --format csv --output "$data/$name.csv"
-  "$phugoid" step configs/mirage-iii.yaml "$@" --format json --t-end 10 --dt 1 --output "$data/$name.json"
-  local v h g ss="" title ve
-  ve=$("$phugoid" analyze configs/mirage-iii.yaml --format csv |
-       awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "speed_mps") c = i } NR == 2 { print $c }')
-  v=$(steady "$data/$name.json" V_hat)
-  h=$(steady "$data/$name.json" H_m)
-  g=$(steady "$data/$name.json" gamma_rad)
-  [ -n "$v" ] && ss="$ss Vss=($v)*($ve);"
-  [ -n "$h" ] && ss="$ss Hss=$h;"
-  [ -n "$g" ] && ss="$ss Gss=($g)*180/pi;"
-  title="$(heading step configs/mirage-iii.yaml "$@")"$'\n'"$(t 'step response (dotted: the linear new equilibrium X_ss = −A⁻¹BU)')"
-  gp plot-step.gp "csv=$(gq "$data/$name.csv"); out=$(gq "$out/$name"); name=$(gq "$title");$ss"
-}
-step_plot mirage-iii-step-thrust --dthrust 0.1
-step_plot mirage-iii-step-alpha --dalpha "0.5 deg"
+files=("$configs/mirage-iii.yaml")
+copts=(--dthrust 0.1); step_figures "$out/mirage-iii-step-thrust"
+copts=(--dalpha "0.5 deg"); step_figures "$out/mirage-iii-step-alpha"
 
 # ---- phugoid sweep (notes §10.4): s1 against V at several altitudes, a and T per engine, periods ----
 # Exit code 4 is expected: the lowest speeds cannot be trimmed below alpha_max = 26 deg, and those
@@ -411,7 +566,7 @@ step_plot mirage-iii-step-alpha --dalpha "0.5 deg"
 sweep() {  # sweep OUTPUT ARGS...
   local csv=$1
   shift
-  "$phugoid" sweep configs/mirage-iii.yaml "$@" --format csv --output "$csv" 2>/dev/null || [ $? -eq 4 ]
+  "$phugoid" sweep "$configs/mirage-iii.yaml" "$@" --format csv --output "$csv" 2>/dev/null || [ $? -eq 4 ]
 }
 sweep "$data/altitudes.csv" --vary condition.altitude=0,3000,6000,9000,12000 --vary condition.speed=60:250:1
 sweep "$data/engines.csv" --set condition.altitude=6000 \
@@ -422,18 +577,18 @@ sweep_figure engines "$data/engines.csv" "$out/sweep-engines"
 sweep_figure period "$data/periods.csv" "$out/sweep-period"
 
 # ---- the full model: the CG model's period and damping-ratio errors against speed (747 in approach) ----
-"$phugoid" sweep configs/boeing-747-approach.yaml --vary condition.speed=85:140:0.5 \
+"$phugoid" sweep "$configs/boeing-747-approach.yaml" --vary condition.speed=85:140:0.5 \
   --columns speed_mps,period_error_cg,damping_ratio_error_cg --format csv --output "$data/full-errors-747.csv"
 gp plot-full-errors.gp "data=$(gq "$data/full-errors-747.csv"); out=$(gq "$out/full-errors-747"); \
   name=$(gq "$(t 'Boeing 747 (CR-2144 FC2 data)'), $(t "sea level, ISA, jet law")")"
 
 # ---- the figures the README shows ----
 if [ "$readme" = 1 ]; then
-  mkdir -p scripts/figures
+  mkdir -p "$root/scripts/figures"
   for f in mirage-iii-response-speed-gamma mirage-iii-response-height mirage-iii-response-modes \
            mirage-iii-step-thrust mirage-iii-step-alpha sweep-s1-vs-speed sweep-engines sweep-period full-errors-747; do
-    cp "$out/$f.svg" scripts/figures/
+    cp "$out/$f.svg" "$root/scripts/figures/"
   done
 fi
 
-ls "$out"/*.*
+made

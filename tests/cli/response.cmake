@@ -34,3 +34,11 @@ add_test(NAME scripts.Plots
          COMMAND bash tests/cli/plots-test.sh $<TARGET_FILE:phugoid>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts.Plots PROPERTIES SKIP_RETURN_CODE 77)
+
+# plots.sh as installed (cmake --install into a scratch prefix with a space in its path), run from a
+# user's folder: the user's relative cases, sweep and --out folder, the installed binary and catalog,
+# the gnuplot scripts by hand in Portuguese, and the source tree's default binaries.
+add_test(NAME scripts.PlotsInstalled
+         COMMAND bash tests/cli/plots-installed.sh $<TARGET_FILE:phugoid> ${PROJECT_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.PlotsInstalled PROPERTIES SKIP_RETURN_CODE 77)
