@@ -8,14 +8,21 @@ do for [i = strlen(ARG0):1:-1] { if (dir eq "" && ARG0[i:i] eq "/") { dir = ARG0
 W = 900; H = 760
 load dir . "plot-sweep-common.gp"
 load dir . "plot-terminal.gp"
-set output out . "." . fmt
+L_title = figtitle(tr("the phugoid a ± ib"))
+L_a = tr("damping a [1/s]")
+L_T = tr("period T = 2π/b [s]")
 
-set multiplot layout 2,1 title figtitle(tr("the phugoid a ± ib"))
-set ylabel tr("damping a [1/s]")
-set xlabel ""
-plot for [i = 1:ng] data index (i - 1) using (X(0)):(column("a")) @xt with @style linewidth 2 linecolor i title T(i)
-set xlabel xlabel
-set ylabel tr("period T = 2π/b [s]")
-plot for [i = 1:ng] data index (i - 1) using (X(0)):(column("period_s")) @xt with @style linewidth 2 linecolor i title T(i)
-unset multiplot
+do for [pass = 1:2] {
+  @begin
+  set multiplot layout 2,1 title L_title
+  set ylabel L_a
+  set xlabel ""
+  plot for [i = 1:ng] data index (i - 1) using (X(0)):(column("a")) @xt with @style linewidth 2 linecolor i title T(i)
+  @measure
+  set xlabel xlabel
+  set ylabel L_T
+  plot for [i = 1:ng] data index (i - 1) using (X(0)):(column("period_s")) @xt with @style linewidth 2 linecolor i title T(i)
+  @measure
+  unset multiplot
+}
 unset output

@@ -11,21 +11,29 @@ do for [i = strlen(ARG0):1:-1] { if (dir eq "" && ARG0[i:i] eq "/") { dir = ARG0
 W = 900; H = 520
 load dir . "plot-sweep-common.gp"
 set key inside top left box opaque width 1
+keyout = 0
 rm = 0.97
 load dir . "plot-terminal.gp"
-set output out . "." . fmt
 
 set title figtitle(tr("the phugoid period and its approximations"))
 set xlabel xlabel
 set ylabel tr("period [s]")
 # Legend: the curve's own entry, or the kind of curve alone when there is a single one.
 K(i, what) = T(i) eq "" ? what : what . ", " . T(i)
+L_exact = tr("exact 2π/b")
+L_same = tr(" (the same for every curve)")
 nl = lanchester_each ? ng : 1
-plot for [i = 1:ng] data index (i - 1) using (X(0)):(column("period_s")) @xt \
-       with @style linewidth 2.5 linecolor i title K(i, tr("exact 2π/b")), \
-     for [i = 1:ng] data index (i - 1) using (X(0)):(column("period_approx_s")) @xt \
-       with lines linewidth 1.5 dashtype 2 linecolor i title K(i, "2π/√(g(2g/V²−ρ_H))"), \
-     for [i = 1:nl] data index (i - 1) using (X(0)):(column("period_lanchester_s")) @xt \
-       with lines linewidth 1.5 dashtype 3 linecolor rgb "black" \
-       title (lanchester_each ? K(i, "Lanchester π√2 V/g") : "Lanchester π√2 V/g" . (ng > 1 ? tr(" (the same for every curve)") : ""))
+# The approximations of a curve with few points marked too (open circles).
+approx = (few && !xcat) ? "linespoints pointtype (M(i) ? 6 : -1) pointsize 0.7" : "lines"
+do for [pass = 1:2] {
+  @begin
+  plot for [i = 1:ng] data index (i - 1) using (X(0)):(column("period_s")) @xt \
+         with @style linewidth 2.5 linecolor i title K(i, L_exact), \
+       for [i = 1:ng] data index (i - 1) using (X(0)):(column("period_approx_s")) @xt \
+         with @approx linewidth 1.5 dashtype 2 linecolor i title K(i, "2π/√(g(2g/V²−ρ_H))"), \
+       for [i = 1:nl] data index (i - 1) using (X(0)):(column("period_lanchester_s")) @xt \
+         with lines linewidth 1.5 dashtype 3 linecolor rgb "black" \
+         title (lanchester_each ? K(i, "Lanchester π√2 V/g") : "Lanchester π√2 V/g" . (ng > 1 ? L_same : ""))
+  @measure
+}
 unset output

@@ -17,7 +17,8 @@
 #   and --dthrust X (0.1 is +10 %), e.g. --step my.yaml --dthrust 0.1 --set condition.altitude=3000.
 # --sweep FILE.csv: the figures of a `phugoid sweep --format csv` file, whatever keys it varies:
 #   OUT/FILE-s1, -a-T and -period, against the numeric varied key with the most values, one curve per
-#   value of the other varied keys.
+#   value of the other varied keys; a key varied with a unit ("condition.altitude=0,3000 ft") in that
+#   unit, and the points of a curve of 12 or fewer marked.
 # With no --response, --step or --sweep: the free response of each shipped case (speed and γ, height,
 #   the two modes), a thrust step and an angle-of-attack step, the parameter studies of the notes'
 #   §10.4 (phugoid sweep) and the CG model's errors against the full model over speed (747 in approach).
@@ -214,9 +215,10 @@ function csvsplit(line, f,    n, i, c, q, cur) {
 function numeric(s) { return s ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ }
 '
 # describe CSV: one line per varied key, "V<TAB>key<TAB>number of values<TAB>1 if all numeric", its
-# values "D<TAB>key<TAB>value" in order, "F<TAB>column<TAB>value<TAB>1 if constant" for the columns
-# of a title, and "N<TAB>rows<TAB>rows whose status is not ok". The varied keys are the columns
-# before "name" (or, without a name column, those whose header has a dot).
+# values "D<TAB>key<TAB>value" in order, "U<TAB>key<TAB>column<TAB>unit" for a key varied with a
+# unit (its values are then those of that column, in that unit), "F<TAB>column<TAB>value<TAB>1 if
+# constant" for the columns of a title, and "N<TAB>rows<TAB>rows whose status is not ok". The varied
+# keys are the columns before "name" (or, without a name column, those whose header has a dot).
 describe() {
   awk -v OFS='\t' "$csv_awk"'
     NR == 1 {
@@ -226,16 +228,20 @@ describe() {
         if (first ? i < first : index(h[i], ".") > 0) { vary[i] = 1; isnum[i] = 1; nv[i] = 0 }
         if (h[i] ~ /^(name|n_V|n_rho|altitude_m|speed_mps|mach|status)$/) { fix[i] = 1; const[i] = 1 }
       }
-      # "KEY_UNIT" beside a varied KEY is that key in the unit of its --vary: not a key of its own.
-      for (i in vary) for (j in vary) if (i != j && index(h[i], h[j] "_") == 1) unit_column[i] = 1
-      for (i in unit_column) delete vary[i]
+      # "KEY_UNIT" beside a varied KEY is that key in the unit of its --vary (condition.altitude_ft):
+      # not a key of its own, and the values to show ("_dot" ends a key: aircraft.CL_alpha_dot).
+      for (i in vary) for (j in vary)
+        if (i != j && index(h[i], h[j] "_") == 1 && substr(h[i], length(h[j]) + 2) != "dot") unit_of[j] = i
+      for (j in unit_of) delete vary[unit_of[j]]
+      for (j in unit_of) if (!(j in vary)) delete unit_of[j]
       next
     }
     $0 == "" { next }
     {
       csvsplit($0, f); rows++
       for (i in vary) {
-        if (!((i, f[i]) in seen)) { seen[i, f[i]] = 1; val[i, ++nv[i]] = f[i]; if (!numeric(f[i])) isnum[i] = 0 }
+        v = (i in unit_of) ? f[unit_of[i]] : f[i]
+        if (!((i, v) in seen)) { seen[i, v] = 1; val[i, ++nv[i]] = v; if (!numeric(v)) isnum[i] = 0 }
       }
       for (i in fix) {
         if (rows == 1) fv[i] = f[i]
@@ -247,6 +253,7 @@ describe() {
       for (i = 1; i <= nh; i++) if (i in vary) {
         print "V", h[i], nv[i], isnum[i]
         for (j = 1; j <= nv[i]; j++) print "D", h[i], val[i, j]
+        if (i in unit_of) print "U", h[i], h[unit_of[i]], substr(h[unit_of[i]], length(h[i]) + 2)
       }
       for (i = 1; i <= nh; i++) if (i in fix) print "F", h[i], fv[i], const[i]
       print "N", rows + 0, failed + 0
@@ -255,8 +262,9 @@ describe() {
 # group CSV OUT XKEY GROUPKEYS: writes OUT, the rows of CSV in blocks (two blank lines apart, each
 # with the header, for gnuplot's `index`), one block per combination of the GROUPKEYS (tab-separated
 # column names) in order of first appearance; quoted fields lose their quotes and their commas
-# become semicolons. Prints "G<TAB>values of the group keys" per block and "L<TAB>1" when
-# Lanchester's period differs between blocks at the same x.
+# become semicolons. Prints "G<TAB>points<TAB>values of the group keys" per block (points: its rows
+# with a trim, status ok, or all its rows without a status column) and "L<TAB>1" when Lanchester's
+# period differs between blocks at the same x.
 group() {
   awk -v OFS='\t' -v out="$2" -v xkey="$3" -v gkeys="$4" "$csv_awk"'
     function clean(n, f,    i, s) { s = f[1]; for (i = 2; i <= n; i++) s = s "," f[i]; return s }
@@ -272,8 +280,9 @@ group() {
       for (i = 1; i <= n; i++) gsub(/,/, ";", f[i])
       key = ""
       for (j = 1; j <= ng; j++) key = key (j > 1 ? "\t" : "") f[col[gk[j]]]
-      if (!(key in block)) { block[key] = ++nb; label[nb] = key; nrow[nb] = 0 }
+      if (!(key in block)) { block[key] = ++nb; label[nb] = key; nrow[nb] = 0; npt[nb] = 0 }
       b = block[key]; rowtext[b, ++nrow[b]] = clean(n, f)
+      if (!("status" in col) || f[col["status"]] == "ok") npt[b]++
       x = f[col[xkey]]; l = ("period_lanchester_s" in col) ? f[col["period_lanchester_s"]] : ""
       if (l != "") { if ((x in lan) && lan[x] != l) differs = 1; else lan[x] = l }
     }
@@ -282,39 +291,47 @@ group() {
         if (b > 1) printf "\n\n" > out
         print header > out
         for (r = 1; r <= nrow[b]; r++) print rowtext[b, r] > out
-        print "G", label[b]
+        print "G", npt[b], label[b]
       }
       if (nb == 0) print header > out
       if (differs) print "L", 1
     }' "$1"
 }
-# The legend entry of KEY=VALUE, a varied key's axis label, and what the axis is ("the speed").
+# label_of KEY VALUE [UNIT]: the legend entry of KEY=VALUE, VALUE in UNIT when the sweep gave the
+# key's values in a unit (condition.altitude_ft), else in SI units.
 label_of() {
-  local k=$1 v=${2//|//}
+  local k=$1 v=${2//|//} u=${3:-}
   case $k in
-    condition.altitude) echo "H = $v m" ;;
-    condition.speed) echo "V = $v m/s" ;;
+    condition.altitude) echo "H = $v ${u:-m}" ;;
+    condition.speed) echo "V = $v ${u:-m/s}" ;;
     condition.mach) echo "M = $v" ;;
-    condition.isa_offset) echo "ISA $( [[ $v == -* ]] && echo "$v" || echo "+$v") K" ;;
-    condition.gravity) echo "g = $v m/s²" ;;
+    condition.isa_offset) echo "ISA $( [[ $v == -* ]] && echo "$v" || echo "+$v") ${u:-K}" ;;
+    condition.gravity) echo "g = $v ${u:-m/s²}" ;;
     condition.atmosphere|aircraft.engine) [[ $v =~ ^[a-z_]+$ ]] && preset_name "$v" || echo "$v" ;;
-    aircraft.mass) echo "m = $v kg" ;;
-    aircraft.wing_area) echo "S = $v m²" ;;
+    aircraft.mass) echo "m = $v ${u:-kg}" ;;
+    aircraft.wing_area) echo "S = $v ${u:-m²}" ;;
     aircraft.CD0) echo "C_D0 = $v" ;;
     aircraft.CL0) echo "C_L0 = $v" ;;
-    aircraft.CL_alpha) echo "C_Lα = $v /rad" ;;
+    aircraft.CL_alpha) echo "C_Lα = $v ${u:-/rad}" ;;
     aircraft.k) echo "k = $v" ;;
-    aircraft.thrust_angle) echo "α_F = $v rad" ;;
-    aircraft.alpha_max) echo "α_max = $v rad" ;;
+    aircraft.thrust_angle) echo "α_F = $v ${u:-rad}" ;;
+    aircraft.alpha_max) echo "α_max = $v ${u:-rad}" ;;
     aircraft.engine.n_V) echo "n_V = $v" ;;
     aircraft.engine.n_rho) echo "n_ρ = $v" ;;
     name) echo "$v" ;;
-    *) echo "${k##*.} = $v" ;;
+    *) echo "${k##*.} = $v${u:+ $u}" ;;
   esac
 }
 # against SYMBOL: "against SYMBOL" in the labels' language.
 against() { printf "$(t 'against %s')" "$1"; }
-axis_of() {  # axis_of KEY: "label|against what"
+axis_of() {  # axis_of KEY [UNIT]: "label|against what", the label in UNIT when given
+  if [ -n "${2:-}" ]; then
+    local a l
+    a=$(axis_of "$1"); l=${a%%|*}
+    l=${l% \[*\]}
+    echo "$l [$2]|${a#*|}"
+    return
+  fi
   case $1 in
     condition.altitude|altitude_m) echo "$(t 'altitude H [m]')|$(t 'against the altitude')" ;;
     condition.speed|speed_mps) echo "$(t 'speed Vₑ [m/s]')|$(t 'against the speed')" ;;
@@ -365,18 +382,32 @@ engine_of() {  # engine_of N_V N_RHO: the preset's name, or the exponents
 
 # sweep_figure KIND CSV OUT: KIND s1 (s1), engines (a and T) or period (exact and approximate T).
 sweep_figure() {
-  local kind=$1 csv=$2 dest=$3 line tag k n num v c
-  local -a keys=() numeric=() count=() gkeys=()
-  local -A fixed=() isconst=() values=()
+  local kind=$1 csv=$2 dest=$3 line tag k n num v c i
+  local -a keys=() numeric=() count=() gkeys=() gcols=()
+  local -A fixed=() isconst=() values=() kcol=() kunit=()
   local rows=0 failed=0
   while IFS=$'\t' read -r tag k n num; do
     case $tag in
       V) keys+=("$k"); count+=("$n"); numeric+=("$num") ;;
       D) values[$k]+="${values[$k]:+$'\n'}$n" ;;
+      U) kcol[$k]=$n; kunit[$k]=$num ;;
       F) fixed[$k]=$n; isconst[$k]=$num ;;
       N) rows=$k; failed=$n ;;
     esac
   done < <(describe "$csv")
+  # kcol[KEY]: the column of a varied key's values, kunit[KEY] their unit when the sweep gave one: the
+  # KEY_UNIT column beside KEY, or a KEY_UNIT column alone (--columns kept it and not KEY).
+  local base
+  for i in "${!keys[@]}"; do
+    k=${keys[$i]}
+    if [ -z "${kcol[$k]:-}" ] &&
+       [[ $k =~ ^(condition\.(altitude|speed|isa_offset|gravity)|aircraft\.(mass|wing_area|thrust_angle|CL_alpha|alpha_max))_(.+)$ ]]; then
+      base=${BASH_REMATCH[1]}
+      keys[$i]=$base; kcol[$base]=$k; kunit[$base]=${BASH_REMATCH[4]}; values[$base]=${values[$k]:-}
+      k=$base
+    fi
+    [ -n "${kcol[$k]:-}" ] || kcol[$k]=$k
+  done
   local header
   header=$(head -n 1 "$csv")
   [[ $header == *,* ]] || { echo "plots.sh: $csv has no comma-separated header (--decimal-comma or --no-header?): no $kind figure" >&2; return 0; }
@@ -390,7 +421,7 @@ sweep_figure() {
   done
   # x: the numeric varied key with the most values (the last of equals: it varies fastest);
   # without one, a text key (one tic per value); without varied keys, the speed, altitude or Mach.
-  local x="" xcat=0 best=1 i
+  local x="" xcat=0 best=1
   for i in "${!keys[@]}"; do
     if [ "${numeric[$i]}" = 1 ] && [ "${count[$i]}" -ge "$best" ] && [ "${count[$i]}" -gt 1 ]; then
       x=${keys[$i]}; best=${count[$i]}
@@ -425,36 +456,42 @@ sweep_figure() {
   for i in "${!keys[@]}"; do
     k=${keys[$i]}
     [ "$k" = "$x" ] && continue
-    if [ "${count[$i]}" -gt 1 ]; then gkeys+=("$k"); else title_parts+=("$(label_of "$k" "${values[$k]}")"); fi
+    if [ "${count[$i]}" -gt 1 ]; then gkeys+=("$k"); gcols+=("${kcol[$k]}")
+    else title_parts+=("$(label_of "$k" "${values[$k]}" "${kunit[$k]:-}")"); fi
   done
   local name="" part
   for part in "${title_parts[@]}"; do name+="${name:+, }$part"; done
-  local gk_tab lanchester_each=0 titles="" ng=0 gv keychars=8
-  gk_tab=$(IFS=$'\t'; echo "${gkeys[*]}")
-  local grouped="$data/grouped-$kind-$(basename "$csv")"
+  # The legend entries, their longest in bytes (as gnuplot measures a key) and each curve's points.
+  local gk_tab lanchester_each=0 titles="" counts="" ng=0 gv keychars=8 len xcol=${kcol[$x]:-$x}
+  gk_tab=$(IFS=$'\t'; echo "${gcols[*]}")
+  local grouped
+  grouped="$data/grouped-$kind-$(basename "$csv")"
   while IFS=$'\t' read -r -a line; do
     case ${line[0]} in
       G) ng=$((ng + 1))
+         counts+="${counts:+|}${line[1]}"
          local entry=""
          for i in "${!gkeys[@]}"; do
-           gv=${line[$((i + 1))]:-}
-           entry+="${entry:+, }$(label_of "${gkeys[$i]}" "$gv")"
+           gv=${line[$((i + 2))]:-}
+           entry+="${entry:+, }$(label_of "${gkeys[$i]}" "$gv" "${kunit[${gkeys[$i]}]:-}")"
          done
          titles+="${titles:+|}$entry"
-         [ ${#entry} -gt "$keychars" ] && keychars=${#entry}
+         len=$(printf '%s' "$entry" | LC_ALL=C wc -c)
+         [ "$len" -gt "$keychars" ] && keychars=$len
          [ ${#gkeys[@]} -eq 0 ] && titles="" ;;
       L) lanchester_each=1 ;;
     esac
-  done < <(group "$csv" "$grouped" "$x" "$gk_tab")
+  done < <(group "$csv" "$grouped" "$xcol" "$gk_tab")
   [ "$ng" -ge 1 ] || { echo "plots.sh: $csv has no rows: no $kind figure" >&2; return 0; }
   local axis xlabel xwhat note=""
-  axis=$(axis_of "$x"); xlabel=${axis%%|*}; xwhat=${axis#*|}
+  axis=$(axis_of "$x" "${kunit[$x]:-}"); xlabel=${axis%%|*}; xwhat=${axis#*|}
   [ "$failed" -gt 0 ] && note=$(printf "$(t '%s of %s points have no trim (status in the CSV) and are left out')" "$failed" "$rows")
   local script=plot-sweep-s1.gp
   [ "$kind" = engines ] && script=plot-sweep-engines.gp
   [ "$kind" = period ] && script=plot-sweep-period.gp
-  gp "$script" "data=$(gq "$grouped"); out=$(gq "$dest"); xcol=$(gq "$x"); xcat=$xcat; xlabel=$(gq "$xlabel"); \
-xwhat=$(gq "$xwhat"); ng=$ng; titles=$(gq "$titles"); keychars=$keychars; name=$(gq "$name"); note=$(gq "$note"); lanchester_each=$lanchester_each"
+  gp "$script" "data=$(gq "$grouped"); out=$(gq "$dest"); xcol=$(gq "$xcol"); xcat=$xcat; xlabel=$(gq "$xlabel"); \
+xwhat=$(gq "$xwhat"); ng=$ng; titles=$(gq "$titles"); counts=$(gq "$counts"); keychars=$keychars; name=$(gq "$name"); \
+note=$(gq "$note"); lanchester_each=$lanchester_each"
 }
 
 

@@ -42,3 +42,10 @@ add_test(NAME scripts.PlotsInstalled
          COMMAND bash tests/cli/plots-installed.sh $<TARGET_FILE:phugoid> ${PROJECT_BINARY_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts.PlotsInstalled PROPERTIES SKIP_RETURN_CODE 77)
+
+# The sweep figures as a reader sees them: keys clear of the plot's frame, units as the sweep gave
+# them (ft, kt), few points marked, y labels drawn (read from the SVG's geometry and texts).
+add_test(NAME scripts.PlotsSweepLayout
+         COMMAND bash tests/cli/plots-sweep-layout.sh $<TARGET_FILE:phugoid>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.PlotsSweepLayout PROPERTIES SKIP_RETURN_CODE 77)
