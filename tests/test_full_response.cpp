@@ -2,6 +2,7 @@
 // elevator step and the re-trim of the full nonlinear equations, against independent oracles
 // (Eigen's matrix exponential, the descriptor equations solved directly, the epsilon^2 scaling of
 // the nonlinear terms), and the commands run in-process.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -310,6 +311,32 @@ TEST(FullStepCommand, AStateWhoseChangeIsRoundingNoiseHasNoOvershootAndSettlesWi
         // The speed's real change is kept: -A^-1 B U to the solve's accuracy.
         EXPECT_NE(j["variables"]["V_hat"]["change"].get<double>(), 0.0);
     }
+}
+
+TEST(FullResponseCommand, AStaticallyUnstableAirplanesDefaultHorizonIsItsDivergence) {
+    // C_malpha = +0.2: the short period splits into a divergent real root. The default horizon
+    // said "both modes decay" (4938 s) and the linear history overflowed to inf (nulls in JSON).
+    const std::vector<std::string> unstable{config("navion.yaml"), "--set", "aircraft.Cm_alpha=0.2"};
+    std::vector<std::string> analyze{"analyze"};
+    analyze.insert(analyze.end(), unstable.begin(), unstable.end());
+    analyze.insert(analyze.end(), {"--format", "json"});
+    const Result a = run(analyze);
+    ASSERT_EQ(a.code, 0) << a.err;
+    double growth = 0.0;
+    const nlohmann::json analysis = nlohmann::json::parse(a.out);
+    for (const nlohmann::json& s : analysis["full_model"]["eigenvalues"])
+        growth = std::max(growth, s[0].get<double>());
+    ASSERT_GT(growth, 0.1);
+    std::vector<std::string> response{"response"};
+    response.insert(response.end(), unstable.begin(), unstable.end());
+    response.insert(response.end(), {"--model", "full", "--format", "json"});
+    const Result r = run(response);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_REL(j["time_grid"]["t_end_s"].get<double>(), std::log(100.0) / growth, 0.02);
+    EXPECT_NE(j["time_grid"]["default_rule"].get<std::string>().find("100-fold"), std::string::npos);
+    for (const auto& [name, series] : j["series"].items())
+        for (const nlohmann::json& x : series) ASSERT_TRUE(x.is_number()) << name;
 }
 
 TEST(FullStepCommand, ElevatorStepWithoutCmDeltaIsAnError) {

@@ -1,5 +1,6 @@
 // The time grid of a history (core/time_grid): the default horizon's rules, nice steps, the
 // samples and their count.
+#include <array>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -69,6 +70,31 @@ TEST(TimeGrid, FloorCapAndUnstableRules) {
     d = phugoid::default_time_grid(growing);
     EXPECT_EQ(d.rule, phugoid::HorizonRule::unstable_10_periods);
     EXPECT_REL(d.unrounded_horizon_s, 10.0 * 2.0 * pi / 0.07, 1e-12);
+}
+
+TEST(TimeGrid, AFastDivergenceAmongTheModelsRootsSetsTheHorizon) {
+    // The phugoid and height roots decay (the grid's reference roots), but the model has a root
+    // +0.2 /s (a statically unstable airplane's short period): the horizon is its 100-fold growth,
+    // ln(100)/0.2 = 23.03 s, not "both modes decay" over 4900 s.
+    phugoid::Roots roots;
+    roots.s1 = -9e-4;
+    roots.a = -0.03;
+    roots.b = 0.21;
+    const std::array<phugoid::Complex, 5> all{phugoid::Complex(-9e-4, 0.0), phugoid::Complex(-0.03, 0.21),
+                                              phugoid::Complex(-0.03, -0.21), phugoid::Complex(0.2, 0.0),
+                                              phugoid::Complex(-4.0, 0.0)};
+    const phugoid::DefaultTimeGrid d = phugoid::default_time_grid(roots, all);
+    EXPECT_EQ(d.rule, phugoid::HorizonRule::grows_100_fold);
+    EXPECT_REL(d.unrounded_horizon_s, std::log(100.0) / 0.2, 1e-15);
+    EXPECT_LE(d.grid.dt_s, d.unrounded_horizon_s / 50.0);
+    EXPECT_GE(d.grid.t_end_s, d.unrounded_horizon_s);
+    EXPECT_LT(d.grid.t_end_s, d.unrounded_horizon_s + d.grid.dt_s);
+    // The reference roots alone: every mode decays.
+    EXPECT_EQ(phugoid::default_time_grid(roots).rule, phugoid::HorizonRule::decay_to_1_percent);
+    // A root within the neutral tolerance (64 ulp of the spectral radius 4) of zero is neutral.
+    std::array<phugoid::Complex, 5> neutral = all;
+    neutral[3] = phugoid::Complex(1e-15, 0.0);
+    EXPECT_EQ(phugoid::default_time_grid(roots, neutral).rule, phugoid::HorizonRule::neutral_10_periods);
 }
 
 TEST(TimeGrid, TimesEndExactlyAtTheHorizon) {

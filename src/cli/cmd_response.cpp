@@ -19,7 +19,9 @@ namespace phugoid::cli {
 const char* const time_grid_help =
     "Default time grid: the horizon lets both modes decay to 1 % of their amplitude, t = ln(100)/min(|s1|, |a|), "
     "at least 5 periods and at most 2 h; when a mode does not decay (s1 = 0 at constant density or for a rocket or "
-    "ramjet, a = 0, or a growing mode) it is 10 periods, at most 2 h. The step is T/40 rounded down to 1, 2, 2.5 or "
+    "ramjet, a = 0, or a growing mode) it is 10 periods, at most 2 h, or the time the fastest growing root takes to "
+    "grow 100-fold when that is shorter (every root of the model counts: a statically unstable airplane's "
+    "divergence too). The step is T/40 rounded down to 1, 2, 2.5 or "
     "5 x 10^k s. With three real roots T is 2 pi over the largest |root|.";
 
 std::string files_label(const std::vector<std::string>& files) { return fmt::format("{}", fmt::join(files, " + ")); }

@@ -53,7 +53,7 @@ FullResponseRun full_response_run(const Case& c, const Analysis& an, const FullA
                                   const FullResponseRequest& req) {
     FullResponseRun run;
     run.roots = full_grid_roots(full.modes);
-    static_cast<HistoryGrid&>(run) = history_grid(run.roots, req.grid);
+    static_cast<HistoryGrid&>(run) = history_grid(run.roots, req.grid, full.eigenvalues);
     const FullModel& model = *full.linearization.model;
     run.x0 = full_perturbation_state(c.perturbations[req.perturbation], model.speed_mps);
     run.response = full_modal(model.A(), run.x0, full_scaling(model));

@@ -48,7 +48,7 @@ std::array<StepMetrics, 5> full_step_metrics(const FullStepResponse& s, double t
 FullStepRun full_step_run(const Case& c, const Analysis& an, const FullAnalysis& full, const FullStepRequest& req) {
     FullStepRun run;
     run.roots = full_grid_roots(full.modes);
-    static_cast<HistoryGrid&>(run) = history_grid(run.roots, req.grid);
+    static_cast<HistoryGrid&>(run) = history_grid(run.roots, req.grid, full.eigenvalues);
     const FullModel& model = *full.linearization.model;
     const Vector5d x0 = req.perturbation ? full_perturbation_state(c.perturbations[*req.perturbation], model.speed_mps)
                                          : Vector5d::Zero();

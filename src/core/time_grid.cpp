@@ -1,8 +1,9 @@
 #include "core/time_grid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "core/sweep.hpp"
@@ -28,16 +29,17 @@ double nice_step_below(double x) {
     return best;
 }
 
-DefaultTimeGrid default_time_grid(const Roots& r) {
+DefaultTimeGrid default_time_grid(const Roots& r, std::span<const Complex> eigenvalues) {
     DefaultTimeGrid d;
     d.reference_time_s = reference_time(r);
-    std::vector<double> real_parts{r.s1};
-    if (r.kind == RootsKind::oscillatory) real_parts.push_back(r.a);
-    else real_parts.insert(real_parts.end(), {r.s2, r.s3});
-    const double slowest = *std::max_element(real_parts.begin(), real_parts.end());  // the largest real part
+    const std::array<Complex, 3> own = r.eigenvalues();
+    if (eigenvalues.empty()) eigenvalues = own;
+    double slowest = -std::numeric_limits<double>::infinity();  // the largest real part
+    for (const Complex& s : eigenvalues) slowest = std::max(slowest, s.real());
+    const double tolerance = neutral_tolerance(eigenvalues);
 
     double t_end = 0.0;
-    if (slowest < 0.0) {
+    if (slowest < -tolerance) {
         t_end = ln100 / -slowest;
         d.unrounded_horizon_s = t_end;
         if (t_end < default_horizon_floor_periods * d.reference_time_s) {
@@ -48,14 +50,19 @@ DefaultTimeGrid default_time_grid(const Roots& r) {
         }
     } else {
         t_end = default_horizon_neutral_periods * d.reference_time_s;
+        d.rule = slowest > tolerance ? HorizonRule::unstable_10_periods : HorizonRule::neutral_10_periods;
+        if (slowest > tolerance && ln100 / slowest < t_end) {
+            t_end = ln100 / slowest;
+            d.rule = HorizonRule::grows_100_fold;
+        }
         d.unrounded_horizon_s = t_end;
-        d.rule = slowest > 0.0 ? HorizonRule::unstable_10_periods : HorizonRule::neutral_10_periods;
     }
     if (t_end > default_horizon_cap_s) {
         t_end = default_horizon_cap_s;
         d.rule = HorizonRule::cap_2_hours;
     }
     d.grid.dt_s = nice_step_below(d.reference_time_s / default_steps_per_period);
+    if (d.rule == HorizonRule::grows_100_fold) d.grid.dt_s = std::min(d.grid.dt_s, nice_step_below(t_end / 50.0));
     d.grid.t_end_s = std::ceil(t_end / d.grid.dt_s - 1e-9) * d.grid.dt_s;
     return d;
 }
@@ -74,38 +81,14 @@ std::vector<double> grid_times(const TimeGrid& g) {
     return t;
 }
 
-HistoryGrid history_grid(const Roots& roots, const std::optional<TimeGrid>& requested) {
+HistoryGrid history_grid(const Roots& roots, const std::optional<TimeGrid>& requested,
+                         std::span<const Complex> eigenvalues) {
     HistoryGrid h;
-    h.default_grid = default_time_grid(roots);
+    h.default_grid = default_time_grid(roots, eigenvalues);
     h.default_used = !requested.has_value();
     h.grid = requested.value_or(h.default_grid.grid);
     h.times = grid_times(h.grid);
     return h;
-}
-
-std::string describe(const DefaultTimeGrid& d) {
-    char text[200];
-    switch (d.rule) {
-        case HorizonRule::decay_to_1_percent:
-            std::snprintf(text, sizeof text, "both modes decay to 1 %%: ln(100)/|slowest root| = %.4g s",
-                          d.unrounded_horizon_s);
-            break;
-        case HorizonRule::floor_5_periods:
-            std::snprintf(text, sizeof text, "5 periods (the modes decay to 1 %% sooner, by %.4g s)",
-                          d.unrounded_horizon_s);
-            break;
-        case HorizonRule::cap_2_hours:
-            std::snprintf(text, sizeof text, "capped at 2 h (decay to 1 %% or 10 periods would take %.4g s)",
-                          d.unrounded_horizon_s);
-            break;
-        case HorizonRule::neutral_10_periods:
-            std::snprintf(text, sizeof text, "10 periods: a mode is neutral (a root with zero real part) and never decays");
-            break;
-        case HorizonRule::unstable_10_periods:
-            std::snprintf(text, sizeof text, "10 periods: a mode grows (unstable)");
-            break;
-    }
-    return text;
 }
 
 }  // namespace phugoid

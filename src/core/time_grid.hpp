@@ -4,9 +4,10 @@
 
 #include <cstddef>
 #include <optional>
-#include <string>
+#include <span>
 #include <vector>
 
+#include "core/linear_system.hpp"
 #include "core/modes.hpp"
 
 namespace phugoid {
@@ -22,7 +23,8 @@ enum class HorizonRule {
     floor_5_periods,     // that was shorter than 5 periods
     cap_2_hours,         // that was longer than 2 h
     neutral_10_periods,  // a mode neither decays nor grows (s1 = 0: constant density, rocket, ramjet; a = 0)
-    unstable_10_periods, // a mode grows
+    unstable_10_periods, // a mode grows, slowly enough to take 10 periods to grow 100-fold
+    grows_100_fold,      // a root grows 100-fold sooner than 10 periods: ln(100)/its growth rate
 };
 
 struct DefaultTimeGrid {
@@ -48,12 +50,16 @@ double reference_time(const Roots& roots);
 // The largest 1, 2, 2.5 or 5 x 10^k not above x (x > 0): a step that reads well in a table.
 double nice_step_below(double x);
 
-// Default grid for the roots of a case:
-//  - every mode decays: t_end = ln(100)/min(|s1|, |a|) (|s2|, |s3| for three real roots), at
-//    least 5 periods and at most 2 h;
-//  - a neutral or growing mode: t_end = 10 periods, at most 2 h;
-//  - dt = T/40 rounded down to 1, 2, 2.5 or 5 x 10^k s; t_end rounded up to a whole number of dt.
-DefaultTimeGrid default_time_grid(const Roots& roots);
+// Default grid for the roots of a case. `roots` (the CG model's, or the full model's height root
+// and phugoid) set the reference time; `eigenvalues` are every root of the model (empty: those of
+// `roots`), whose largest real part decides, by the stability rule of linear_system.hpp:
+//  - every root decays: t_end = ln(100)/|largest real part|, at least 5 periods and at most 2 h;
+//  - a neutral root: t_end = 10 periods, at most 2 h;
+//  - a growing root: 10 periods, or the time it takes the fastest growing root to grow 100-fold
+//    when that is shorter (a statically unstable airplane's divergence);
+//  - dt = T/40 rounded down to 1, 2, 2.5 or 5 x 10^k s, and at most t_end/50; t_end rounded up to
+//    a whole number of dt.
+DefaultTimeGrid default_time_grid(const Roots& roots, std::span<const Complex> eigenvalues = {});
 
 // 0, dt, 2 dt, ... and t_end itself as the last sample (t_k = k dt, computed by multiplication so
 // that no rounding accumulates). Precondition: 0 < dt, 0 < t_end, t_end/dt < max_grid_points.
@@ -71,9 +77,7 @@ struct HistoryGrid {
     bool default_used = true;
     std::vector<double> times;
 };
-HistoryGrid history_grid(const Roots& roots, const std::optional<TimeGrid>& requested);
-
-// A short human description of the rule, e.g. "both modes decay to 1 %: ln(100)/|s1| = 1313 s".
-std::string describe(const DefaultTimeGrid& grid);
+HistoryGrid history_grid(const Roots& roots, const std::optional<TimeGrid>& requested,
+                         std::span<const Complex> eigenvalues = {});
 
 }  // namespace phugoid

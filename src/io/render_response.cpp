@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -76,6 +77,8 @@ json state_json(const Vector5d& x) {
     return {{"V_hat", x(0)}, {"H_m", x(1)}, {"gamma_rad", x(2)}, {"dalpha_rad", x(3)}, {"q_rad_s", x(4)}};
 }
 
+std::string horizon_text(const DefaultTimeGrid& d, bool translate);
+
 json grid_json(const HistoryGrid& h) {
     return {{"t_end_s", h.grid.t_end_s},
             {"dt_s", h.grid.dt_s},
@@ -83,11 +86,14 @@ json grid_json(const HistoryGrid& h) {
             {"default", h.default_used},
             {"default_t_end_s", h.default_grid.grid.t_end_s},
             {"default_dt_s", h.default_grid.grid.dt_s},
-            {"default_rule", describe(h.default_grid)}};
+            {"default_rule", horizon_text(h.default_grid, false)}};
 }
 
-// describe(d) (core/time_grid.hpp) in the report's language; the JSON's default_rule keeps the English.
-std::string horizon_text(const DefaultTimeGrid& d) {
+// The default horizon's rule in words: in the report's language, or in English (`translate`
+// false) for the JSON's default_rule, which never changes with the language.
+std::string horizon_text(const DefaultTimeGrid& d, bool translate) {
+    std::optional<LanguageScope> english;
+    if (!translate) english.emplace(Language::en);
     const char* format = "";
     switch (d.rule) {
         case HorizonRule::decay_to_1_percent:
@@ -103,6 +109,9 @@ std::string horizon_text(const DefaultTimeGrid& d) {
             return tr("10 periods: a mode is neutral (a root with zero real part) and never decays");
         case HorizonRule::unstable_10_periods:
             return tr("10 periods: a mode grows (unstable)");
+        case HorizonRule::grows_100_fold:
+            format = tr("a root grows (unstable): ln(100)/its growth rate = %.4g s, a 100-fold growth");
+            break;
     }
     char text[200];
     std::snprintf(text, sizeof text, format, d.unrounded_horizon_s);
@@ -112,7 +121,7 @@ std::string horizon_text(const DefaultTimeGrid& d) {
 std::string grid_text(const HistoryGrid& h) {
     std::string text =
         trf("Time grid: 0 to {} s by {} s, {} samples", number(h.grid.t_end_s), number(h.grid.dt_s), h.times.size());
-    if (h.default_used) text += trf(" (default horizon: {})", horizon_text(h.default_grid));
+    if (h.default_used) text += trf(" (default horizon: {})", horizon_text(h.default_grid, true));
     return text + '\n';
 }
 
