@@ -56,6 +56,7 @@ add_library(phugoid_core STATIC
   src/core/analysis.cpp
   src/core/time_grid.cpp
   src/core/history.cpp
+  src/core/integrator.cpp
   src/core/simulate.cpp
   src/core/step.cpp
   src/core/settling.cpp

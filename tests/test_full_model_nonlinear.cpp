@@ -35,7 +35,7 @@ TEST_P(FullNonlinearAt, DifferenceFromLinearShrinksLikeEpsilonSquared) {
         const FullSimulation nl = full_simulate(c.aircraft, c.pitch, c.condition, s.trim, start, Eigen::Vector2d::Zero(),
                                                 times, 1e-12);
         const FullSimulation lin = full_simulate_linear(f, start, Eigen::Vector2d::Zero(), times, 1e-12);
-        ASSERT_TRUE(nl.ok && lin.ok);
+        ASSERT_TRUE(nl.ok() && lin.ok());
         ASSERT_EQ(nl.states.size(), times.size());
         double d = 0.0;
         for (std::size_t k = 0; k < times.size(); ++k)

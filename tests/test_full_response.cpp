@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -151,7 +152,7 @@ double max_scaled_difference(const FullCase& fc, const FullModel& m, const TrimR
                              const Eigen::Vector2d& u, const std::vector<double>& times) {
     const FullStepResponse r = full_step_response(m, characteristic(m), x0, u);
     const FullSimulation nl = full_simulate(fc.aircraft, fc.pitch, fc.condition, trim, x0, u, times, 1e-12);
-    EXPECT_TRUE(nl.ok);
+    EXPECT_TRUE(nl.ok());
     double d = 0.0;
     for (std::size_t k = 0; k < nl.states.size(); ++k)
         d = std::max(d, scaled(nl.states[k] - evaluate(r, times[k]), m).cwiseAbs().maxCoeff());
@@ -337,6 +338,29 @@ TEST(FullResponseCommand, AStaticallyUnstableAirplanesDefaultHorizonIsItsDiverge
     EXPECT_NE(j["time_grid"]["default_rule"].get<std::string>().find("100-fold"), std::string::npos);
     for (const auto& [name, series] : j["series"].items())
         for (const nlohmann::json& x : series) ASSERT_TRUE(x.is_number()) << name;
+}
+
+TEST(FullResponseCommand, TheNonlinearRunOfAStaticallyUnstableAirplaneStopsWhereAlphaPasses90Degrees) {
+    // C_malpha = +0.5: the airplane pitches up or down without bound. The nonlinear run said "ok"
+    // while alpha passed -400 deg; it now stops with its status where |alpha_e + dalpha| = 90 deg.
+    const Result r = run({"response", config("navion.yaml"), "--set", "aircraft.Cm_alpha=0.5", "--model", "full",
+                          "--nonlinear", "--t-end", "600", "--format", "json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["nonlinear"]["status"], "alpha_beyond_90");
+    EXPECT_NE(j["nonlinear"]["message"].get<std::string>().find("angle of attack passed 90 deg"), std::string::npos);
+    const Result trim = run({"analyze", config("navion.yaml"), "--set", "aircraft.Cm_alpha=0.5", "--format", "json"});
+    const double alpha_e = nlohmann::json::parse(trim.out)["trim"]["alpha_deg"].get<double>() * std::numbers::pi / 180.0;
+    const nlohmann::json& alpha = j["series"]["dalpha_rad_nonlinear"];
+    std::size_t kept = 0;
+    for (const nlohmann::json& a : alpha) {
+        if (a.is_null()) break;
+        ++kept;
+        EXPECT_LE(std::abs(alpha_e + a.get<double>()), std::numbers::pi / 2.0);
+    }
+    EXPECT_GT(kept, 10u);
+    EXPECT_LT(kept, alpha.size());
+    for (std::size_t k = kept; k < alpha.size(); ++k) EXPECT_TRUE(alpha[k].is_null());
 }
 
 TEST(FullStepCommand, ElevatorStepWithoutCmDeltaIsAnError) {

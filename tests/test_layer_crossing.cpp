@@ -164,7 +164,7 @@ TEST(LayerCrossing, FullNonlinearHistoryFrom10950mMatchesFineRk4) {
     for (int k = 0; k <= steps / every; ++k) times.push_back(0.5 * k);
     const FullSimulation sim =
         full_simulate(c.aircraft, c.pitch, c.condition, s.trim, x0, Eigen::Vector2d::Zero(), times);
-    ASSERT_TRUE(sim.ok);
+    ASSERT_TRUE(sim.ok());
     ASSERT_EQ(sim.states.size(), times.size());
     const auto f = [&](const Vector5d& x) -> Vector5d {
         return full_nonlinear_rates(c.aircraft, c.pitch, c.condition, s.trim, x, Eigen::Vector2d::Zero());

@@ -132,6 +132,7 @@ const char* simulation_status_name(SimulationStatus s) {
         case SimulationStatus::ok: return "ok";
         case SimulationStatus::left_atmosphere: return "left_atmosphere";
         case SimulationStatus::speed_collapsed: return "speed_collapsed";
+        case SimulationStatus::alpha_beyond_90: return "alpha_beyond_90";
         case SimulationStatus::not_finite: return "not_finite";
         case SimulationStatus::too_many_steps: return "too_many_steps";
     }
@@ -171,8 +172,8 @@ std::string integrator_text(const Simulation& sim) {
 }
 
 json integrator_json(const FullSimulation& sim, double tolerance) {
-    return {{"status", sim.ok ? "ok" : "failed"},
-            {"message", sim.ok ? json(nullptr) : json("the integration stopped (a non-finite state or too many steps)")},
+    return {{"status", simulation_status_name(sim.status)},
+            {"message", sim.ok() ? json(nullptr) : json(sim.message)},
             {"equations", "full nonlinear longitudinal equations (docs/model.md §4.2)"},
             {"method", "Boost.Odeint runge_kutta_dopri5, controlled, dense output"},
             {"relative_tolerance", tolerance}};
@@ -183,7 +184,7 @@ std::string integrator_text(const FullSimulation& sim, double tolerance) {
         trf("  nonlinear: the full model's nonlinear equations integrated by Boost.Odeint's Dormand–Prince 5(4), "
             "tolerance {}",
             format_significant(tolerance, 3));
-    if (!sim.ok) text += "\n  " + trf("NONLINEAR HISTORY STOPPED: {}", tr("a non-finite state or too many steps"));
+    if (!sim.ok()) text += "\n  " + trf("NONLINEAR HISTORY STOPPED: {}", sim.message);
     return text;
 }
 
