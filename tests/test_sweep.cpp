@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <random>
 #include <iostream>
 #include <span>
@@ -102,6 +103,78 @@ TEST(SweepRange, StopIncludedOnlyWhenOnTheGrid) {
     EXPECT_EQ(range_count(5.0, 5.0, 1.0), 1.0);
     EXPECT_EQ(range_count(5.0, 4.0, 1.0), 0.0);
     EXPECT_EQ(range_count(0.0, 0.99999, 0.1), 10.0);  // 9.9999 steps: the stop is not a grid point
+}
+
+// The issue's grids: each point of a decimal range is the double of the decimal literal, not a
+// sum of doubles (0 + 3 x 0.1 is 0.30000000000000004).
+TEST(SweepRange, DecimalRangeGivesTheDoublesOfTheDecimalLiterals) {
+    const std::optional<Range> r = decimal_range({0, 0}, {1, 0}, {1, -1});  // 0:1:0.1
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->count, 11u);
+    const double expected[] = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+    for (std::size_t i = 0; i < 11; ++i) EXPECT_EQ(r->at(i), expected[i]) << i;
+    const std::optional<Range> cm = decimal_range({-4, -1}, {4, -1}, {1, -1});  // -0.4:0.4:0.1
+    ASSERT_TRUE(cm);
+    ASSERT_EQ(cm->count, 9u);
+    const double cm_expected[] = {-0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4};
+    for (std::size_t i = 0; i < 9; ++i) EXPECT_EQ(cm->at(i), cm_expected[i]) << i;
+    EXPECT_FALSE(std::signbit(cm->at(4)));  // 0, not -0
+    const std::optional<Range> km = decimal_range({17, -1}, {122, -1}, {3, -1});  // 1.7:12.2:0.3
+    ASSERT_TRUE(km);
+    ASSERT_EQ(km->count, 36u);
+    EXPECT_EQ(km->at(31), 11.0);
+    EXPECT_EQ(km->at(31) * 1000.0, 11000.0);
+    // Exponent forms: -6e-6:-5e-6:5e-7, and 1.5e2:1.6e2:2.5.
+    const std::optional<Range> e = decimal_range({-6, -6}, {-5, -6}, {5, -7});
+    ASSERT_TRUE(e);
+    ASSERT_EQ(e->count, 3u);
+    EXPECT_EQ(e->at(0), -6e-6);
+    EXPECT_EQ(e->at(1), -5.5e-6);
+    EXPECT_EQ(e->at(2), -5e-6);
+    const std::optional<Range> hundreds = decimal_range({15, 1}, {16, 1}, {25, -1});
+    ASSERT_TRUE(hundreds);
+    ASSERT_EQ(hundreds->count, 5u);
+    EXPECT_EQ(hundreds->at(1), 152.5);
+    EXPECT_EQ(hundreds->at(4), 160.0);
+}
+
+TEST(SweepRange, DecimalCountIncludesTheStopOnlyWhenExactlyOnTheGrid) {
+    auto count = [](Decimal start, Decimal stop, Decimal step) { return decimal_range(start, stop, step)->count; };
+    EXPECT_EQ(count({0, 0}, {3, -1}, {1, -1}), 4u);          // 0:0.3:0.1
+    EXPECT_EQ(count({0, 0}, {29999, -5}, {1, -1}), 3u);      // 0:0.29999:0.1
+    EXPECT_EQ(count({0, 0}, {99999, -5}, {1, -1}), 10u);     // 0:0.99999:0.1
+    EXPECT_EQ(count({15, 1}, {29985, -2}, {15, -2}), 1000u);  // 150:299.85:0.15
+    EXPECT_EQ(decimal_range({15, 1}, {29985, -2}, {15, -2})->at(999), 299.85);
+    EXPECT_EQ(count({0, 0}, {12, 3}, {3, 3}), 5u);        // 0:12000:3000
+    EXPECT_EQ(count({0, 0}, {11999, 0}, {3, 3}), 4u);     // 0:11999:3000
+    EXPECT_EQ(count({-1, 0}, {-25, -2}, {1, -1}), 8u);    // -1:-0.25:0.1: -1 .. -0.3, the stop rounded down
+    EXPECT_EQ(count({5, 0}, {5, 0}, {1, 0}), 1u);
+    EXPECT_EQ(count({5, 0}, {4, 0}, {1, 0}), 0u);
+}
+
+TEST(SweepRange, DecimalRangeRoundsOnceBeyondTheExactDoubles) {
+    // Past 2^53 units: 9007199254740993 is halfway, and rounds to even as the literal does.
+    const std::optional<Range> big = decimal_range({9007199254740993, 0}, {9007199254740999, 0}, {1, 0});
+    ASSERT_TRUE(big);
+    ASSERT_EQ(big->count, 7u);
+    const double big_expected[] = {9007199254740993.0, 9007199254740994.0, 9007199254740995.0, 9007199254740996.0,
+                                   9007199254740997.0, 9007199254740998.0, 9007199254740999.0};
+    for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(big->at(i), big_expected[i]) << i;
+    // Past 10^22: 1e-30:5e-30:1e-30.
+    const std::optional<Range> tiny = decimal_range({1, -30}, {5, -30}, {1, -30});
+    ASSERT_TRUE(tiny);
+    ASSERT_EQ(tiny->count, 5u);
+    const double tiny_expected[] = {1e-30, 2e-30, 3e-30, 4e-30, 5e-30};
+    for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(tiny->at(i), tiny_expected[i]) << i;
+    EXPECT_EQ(Range::decimal_to_double(-123456789012345678, 25), -1.23456789012345678e-8);
+}
+
+TEST(SweepRange, DecimalRangeIsEmptyWhereItsWholeNumbersWouldNotBeExact) {
+    EXPECT_FALSE(decimal_range({1, 19}, {2, 19}, {1, 0}));                 // 10^19 units
+    EXPECT_FALSE(decimal_range({1, -19}, {1, -1}, {5, -1}));               // a step of 5e18 units of 1e-19
+    EXPECT_FALSE(decimal_range({0, 0}, {1, 300}, {1, 0}));                 // the stop
+    EXPECT_TRUE(decimal_range({0, 0}, {4, 18}, {1, 0}));                   // 4e18 < 2^62
+    EXPECT_TRUE(decimal_range({0, 0}, {123456789, -300}, {1, -1}));        // a stop finer than the step
 }
 
 TEST(SweepGrid, FirstAxisIsOutermost) {
@@ -401,6 +474,52 @@ TEST(SweepSpec, SpeedDropsMachAsSetDoes) {
     EXPECT_FALSE(d.condition->speed_mps.has_value());
 }
 
+// The issue's ranges through --vary: the decimal values as written, only then in SI.
+TEST(SweepSpec, RangeValuesAreTheDecimalsAsWrittenThenConverted) {
+    const io::SweepAxis km = io::parse_vary(mirage_case(), "condition.altitude=1.7:12.2:0.3 km");
+    ASSERT_EQ(km.size(), 36u);
+    EXPECT_EQ(km.in_unit(31), 11.0);
+    EXPECT_EQ(std::get<double>(km.column(31)), 11000.0);  // not 10999.999999999998
+    Case c = mirage_case();
+    km.set(c, 31);
+    EXPECT_EQ(c.condition->altitude_m, 11000.0);
+    EXPECT_EQ(std::get<double>(km.column(35)), 12200.0);
+
+    const Case navion = io::load_case({{config("navion.yaml")}}, {});
+    const io::SweepAxis cm = io::parse_vary(navion, "aircraft.Cm_alpha=-0.4:0.4:0.1");
+    ASSERT_EQ(cm.size(), 9u);
+    const double expected[] = {-0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4};
+    for (std::size_t i = 0; i < 9; ++i) EXPECT_EQ(std::get<double>(cm.column(i)), expected[i]) << i;
+    Case n = navion;
+    cm.set(n, 4);
+    EXPECT_EQ(n.aircraft->pitch->Cm_alpha, 0.0);
+    // -0.3 + 3 x 0.1 is 5.551115123125783e-17 in doubles.
+    EXPECT_EQ(std::get<double>(io::parse_vary(navion, "aircraft.Cm_alpha=-0.3:0.3:0.1").column(3)), 0.0);
+
+    const io::SweepAxis tenths = io::parse_vary(mirage_case(), "condition.isa_offset=0:1:0.1");
+    ASSERT_EQ(tenths.size(), 11u);
+    const double tenths_expected[] = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+    for (std::size_t i = 0; i < 11; ++i) EXPECT_EQ(std::get<double>(tenths.column(i)), tenths_expected[i]) << i;
+
+    const Case airbus = io::load_case({{config("airbus-linear.yaml")}}, {});
+    const io::SweepAxis gamma = io::parse_vary(airbus, "linear_model.Gamma_H=-6e-6:-5e-6:5e-7");
+    ASSERT_EQ(gamma.size(), 3u);
+    EXPECT_EQ(std::get<double>(gamma.column(1)), -5.5e-6);
+    const io::SweepAxis exponent = io::parse_vary(mirage_case(), "condition.speed=+1.5E2:1.6e+2:.25 kt");
+    ASSERT_EQ(exponent.size(), 41u);
+    EXPECT_EQ(exponent.in_unit(3), 150.75);
+    const Case set = io::load_case({{config("mirage-iii.yaml")}}, {{"condition.speed=150.75 kt"}});
+    EXPECT_EQ(std::get<double>(exponent.column(3)), *set.condition->speed_mps);  // as --set "150.75 kt"
+}
+
+TEST(SweepSpec, RangeBeyondTheDecimalWholeNumbersSumsDoubles) {
+    // 19 decimals of the start make the step 5e18 units of 1e-19: past 2^62, the old sum.
+    const io::SweepAxis axis = io::parse_vary(mirage_case(), "condition.isa_offset=0.1234567890123456789:1:0.5");
+    ASSERT_EQ(axis.size(), 2u);
+    EXPECT_LT(axis.range->places, 0);
+    EXPECT_EQ(std::get<double>(axis.column(1)), 0.1234567890123456789 + 1.0 * 0.5);
+}
+
 // Each error names the argument and says what is wrong.
 void expect_vary_error(const std::string& argument, const std::string& message, const Case& base = mirage_case()) {
     try {
@@ -551,10 +670,9 @@ TEST(SweepCommand, RowsComeInOrderTheFirstVaryOutermost) {
     EXPECT_EQ(rows[0], "condition.altitude,condition.speed,altitude_m,speed_mps");
     EXPECT_EQ(rows[1], "0,150,0,150");
     EXPECT_EQ(rows[2], "0,150.15,0,150.15");
-    EXPECT_EQ(fields(rows[1000])[1], io::format_roundtrip(150.0 + 999 * 0.15));
+    EXPECT_EQ(rows[1000], "0,299.85,0,299.85");  // 150 + 999 x 0.15 in decimal
     EXPECT_EQ(rows[1001], "3000,150,3000,150");
-    EXPECT_EQ(fields(rows.back())[0], "12000");
-    EXPECT_NEAR(std::stod(fields(rows.back())[1]), 299.85, 1e-12);
+    EXPECT_EQ(rows.back(), "12000,299.85,12000,299.85");
 }
 
 // The heart of the issue: a sweep row is the analyze row of the same point, string for string.
@@ -579,12 +697,11 @@ void expect_rows_equal_analyze(const std::vector<std::string>& vary,
 
 TEST(SweepCommand, EachRowEqualsAnalyzeOfTheSamePoint) {
     std::vector<std::vector<std::string>> sets;
-    for (double h : {0.0, 3000.0, 12000.0})
-        for (int i = 0; i <= 5; ++i)
+    for (const char* h : {"0", "3000", "12000"})
+        for (const char* v : {"40", "82.3", "124.6", "166.9", "209.2", "251.5"})  // 40 + i 42.3; 40 m/s has no trim
             for (const char* engine : {"rocket", "subsonic_jet"}) {
-                const double v = 40.0 + i * 42.3;  // 40 m/s cannot be trimmed below alpha_max
-                sets.push_back({"condition.altitude=" + io::format_roundtrip(h),
-                                "condition.speed=" + io::format_roundtrip(v), std::string("aircraft.engine=") + engine});
+                sets.push_back({std::string("condition.altitude=") + h, std::string("condition.speed=") + v,
+                                std::string("aircraft.engine=") + engine});
             }
     expect_rows_equal_analyze({"condition.altitude=0,3000,12000", "condition.speed=40:251.5:42.3",
                                "aircraft.engine=rocket,subsonic_jet"},
@@ -611,10 +728,10 @@ TEST(SweepCommand, RowsEqualAnalyzeWhereTwoVariedKeysExcludeEachOther) {
 
 TEST(SweepCommand, RowsEqualAnalyzeWithUnitsInTheSpec) {
     std::vector<std::vector<std::string>> sets;
-    for (int i = 0; i <= 4; ++i)
-        for (int j = 0; j <= 3; ++j)
-            sets.push_back({"condition.altitude=" + io::format_roundtrip(i * 10000.0) + " ft",
-                            "condition.speed=" + io::format_roundtrip(300.0 + j * 33.3) + " kt"});
+    for (const char* altitude : {"0", "10000", "20000", "30000", "40000"})
+        for (const char* speed : {"300", "333.3", "366.6", "399.9"})  // 300 + j 33.3
+            sets.push_back({std::string("condition.altitude=") + altitude + " ft",
+                            std::string("condition.speed=") + speed + " kt"});
     expect_rows_equal_analyze({"condition.altitude=0:40000:10000 ft", "condition.speed=300:400:33.3 kt"}, sets);
 }
 
@@ -690,8 +807,41 @@ TEST(SweepCommand, RowsEqualAnalyzeWhereFieldsRepeatFromRowToRow) {
 
 TEST(SweepCommand, RowsEqualAnalyzeForALinearModel) {
     std::vector<std::vector<std::string>> sets;
-    for (int i = 0; i <= 2; ++i) sets.push_back({"linear_model.Gamma_H=" + io::format_roundtrip(-6e-6 + i * 5e-7)});
+    for (const char* gamma : {"-6e-6", "-5.5e-6", "-5e-6"})  // -6e-6 + i 5e-7
+        sets.push_back({std::string("linear_model.Gamma_H=") + gamma});
     expect_rows_equal_analyze({"linear_model.Gamma_H=-6e-6:-5e-6:5e-7"}, sets, {}, {}, "airbus-linear.yaml");
+}
+
+// The issue: the "11 km" row of 1.7:12.2:0.3 km was at 10999.999999999998 m, in the troposphere.
+// At 11000 m the ISA is isothermal (216.65 K), so rho_H = -g0/(R T).
+TEST(SweepCommand, TheElevenKilometreRowIsAtTheTropopause) {
+    const Result r = sweep({"condition.altitude=1.7:12.2:0.3 km"},
+                           {"--format", "csv", "--columns",
+                            "condition.altitude,condition.altitude_km,altitude_m,rho_H_per_m"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::vector<std::string> rows = lines(r.out);
+    ASSERT_EQ(rows.size(), 1u + 36);
+    const std::vector<std::string> row = fields(rows[1 + 31]);
+    EXPECT_EQ(row[0], "11000");
+    EXPECT_EQ(row[1], "11");
+    EXPECT_EQ(row[2], "11000");
+    const double stratosphere = -g0 / (287.05287 * 216.65);  // -1.5769e-4 /m; the troposphere's is -1.277e-4
+    EXPECT_NEAR(std::stod(row[3]), stratosphere, 1e-9 * -stratosphere) << rows[1 + 31];
+    EXPECT_EQ(fields(rows[1 + 30])[0], "10700");
+    EXPECT_EQ(fields(rows.back())[0], "12200");
+}
+
+// And -0.3:0.3:0.1 put Cm_alpha at 5.6e-17 instead of 0: a static margin -Cm_alpha/CL_alpha
+// below zero, an aircraft called statically unstable.
+TEST(SweepCommand, TheZeroOfACmAlphaRangeIsZero) {
+    const Result r = sweep({"aircraft.Cm_alpha=-0.3:0.3:0.1"},
+                           {"--format", "csv", "--columns", "aircraft.Cm_alpha,static_margin"}, "navion.yaml");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::vector<std::string> rows = lines(r.out);
+    ASSERT_EQ(rows.size(), 8u);
+    const char* expected[] = {"-0.3", "-0.2", "-0.1", "0", "0.1", "0.2", "0.3"};
+    for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(fields(rows[i + 1])[0], expected[i]) << rows[i + 1];
+    EXPECT_EQ(rows[4], "0,0");
 }
 
 TEST(SweepCommand, FailedPointsKeepTheirRowAndExitFour) {

@@ -1,7 +1,10 @@
 #include "io/sweep_spec.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -77,6 +80,56 @@ double number(const Piece& p, std::string_view what, const std::string& key) {
     return r.quantity->value_si;
 }
 
+// The decimal a bare number of the SPEC is, read as number() reads it ("+5", "0.25", ".5", "1.5e3",
+// "-6e-6"), trailing zeros dropped ("0.10" is {1, -1}); empty for any other text and for more
+// significant digits than 64 bits hold (such a range then sums doubles).
+std::optional<Decimal> decimal(std::string_view text) {
+    if (text.size() > 1 && text.front() == '+' && text[1] != '-' && text[1] != '+') text.remove_prefix(1);
+    const bool negative = !text.empty() && text.front() == '-';
+    if (negative) text.remove_prefix(1);
+    constexpr std::int64_t max = std::numeric_limits<std::int64_t>::max();
+    std::int64_t digits = 0;
+    long exponent = 0;
+    int zeros = 0;  // zeros read and not yet in `digits`: they count only if a digit follows
+    bool any_digit = false, point = false;
+    std::size_t i = 0;
+    for (; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '.' && !point) {
+            point = true;
+            continue;
+        }
+        if (c < '0' || c > '9') break;
+        any_digit = true;
+        if (point) --exponent;
+        if (c == '0') {
+            ++zeros;
+            continue;
+        }
+        for (; zeros > 0; --zeros) {
+            if (digits > max / 10) return std::nullopt;
+            digits *= 10;
+        }
+        const int d = c - '0';
+        if (digits > (max - d) / 10) return std::nullopt;
+        digits = digits * 10 + d;
+    }
+    if (!any_digit) return std::nullopt;
+    exponent += zeros;
+    if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+        std::string_view power = text.substr(i + 1);
+        if (power.size() > 1 && power.front() == '+' && power[1] != '-') power.remove_prefix(1);
+        int e = 0;
+        const auto [end, ec] = std::from_chars(power.data(), power.data() + power.size(), e);
+        if (ec != std::errc() || end == power.data() || e > 100000 || e < -100000) return std::nullopt;
+        exponent += e;
+        i = text.size() - static_cast<std::size_t>(power.data() + power.size() - end);
+    }
+    if (i != text.size()) return std::nullopt;
+    if (digits == 0) return Decimal{0, 0};
+    return Decimal{negative ? -digits : digits, static_cast<int>(exponent)};
+}
+
 // The digits after the decimal point of a plain decimal ("0.25" -> 2, "1000" -> 0); -1 for an
 // exponent form or more than 9 places (no rounding then).
 int decimal_places(std::string_view text) {
@@ -123,18 +176,26 @@ void parse_range(SweepAxis& axis, Piece spec, const std::string& key) {
         throw InputError(at(step_part.offset), key,
                          fmt::format("the step of the range must be > 0, got {}", in_quotes(step_part.text)));
     }
-    if (stop < start) {
+    // In decimal, as written: 1.7:12.2:0.3 km has its 11 km point at 11 km, not 10.999999999999998
+    // km (which the ISA puts in the troposphere), and -0.3:0.3:0.1 has 0, not 5.6e-17. Sums of
+    // doubles only where the whole numbers would not be exact.
+    const std::optional<Decimal> start_decimal = decimal(parts[0].text), stop_decimal = decimal(parts[1].text),
+                                 step_decimal = decimal(step_part.text);
+    const std::optional<Range> exact = start_decimal && stop_decimal && step_decimal
+                                           ? decimal_range(*start_decimal, *stop_decimal, *step_decimal)
+                                           : std::nullopt;
+    const double count = exact ? static_cast<double>(exact->count) : range_count(start, stop, step);
+    if (stop < start || count < 1.0) {
         throw InputError(at(parts[1].offset), key,
                          fmt::format("empty range: the stop {} is below the start {}", in_quotes(parts[1].text),
                                      in_quotes(parts[0].text)));
     }
-    const double count = range_count(start, stop, step);
     if (!(count <= max_sweep_points)) {
         throw InputError(at(step_part.offset), key,
                          fmt::format("the range has {} points, more than the limit of {:.0f}",
                                      format_significant(count, 6), max_sweep_points));
     }
-    axis.range = Range{start, step, static_cast<std::size_t>(count)};
+    axis.range = exact ? *exact : Range{start, step, static_cast<std::size_t>(count)};
     if (const int a = decimal_places(parts[0].text), b = decimal_places(step_part.text); a >= 0 && b >= 0)
         axis.decimals = std::max(a, b);
     // Every value is checked once by the schema, before the sweep starts.
@@ -198,7 +259,7 @@ void parse_list(SweepAxis& axis, Piece spec, const std::string& key) {
 double SweepAxis::in_unit(std::size_t i) const {
     if (!range) return written[i];
     const double value = range->at(i);
-    if (decimals < 0) return value;
+    if (range->places >= 0 || decimals < 0) return value;  // computed in decimal already, or no decimals known
     const double scale = std::pow(10.0, decimals);
     const double scaled = std::round(value * scale);
     // Beyond 2^53 the scaled value is no longer an exact integer: keep the sum.

@@ -21,12 +21,15 @@ namespace phugoid::io {
 struct SweepAxis {
     std::string argument;  // KEY=SPEC as given
     CaseKey key;
-    // A range: value i is range->at(i) in the SPEC's unit, range->at(i) * to_si in SI (the
-    // product parse_quantity forms for "<value> <unit>", so a point equals --set KEY="<value> <unit>").
+    // A range: value i is range->at(i) in the SPEC's unit (start + i step computed in decimal, as
+    // written), range->at(i) * to_si in SI (the product parse_quantity forms for "<value> <unit>",
+    // so a point equals --set KEY="<value> <unit>").
     std::optional<Range> range;
     double to_si = 1.0;
     std::string unit;  // as written after the range or the list's last item, or empty
-    int decimals = -1;  // a range: the decimal places of its start and step as written; -1: unknown
+    // A range: the decimal places of its start and step as written; -1: unknown. Only a range beyond
+    // decimal_range's whole numbers (range->places < 0, a sum of doubles) is rounded to them.
+    int decimals = -1;
     // A list: the validated values, and what the key's column shows for each (an SI number, or
     // the text of an engine preset, an atmosphere model or a name).
     std::vector<CaseValue> values;
@@ -45,8 +48,8 @@ struct SweepAxis {
     // With a unit given: the column "<key>_<unit>" beside the key's, the value in that unit.
     bool has_unit_column() const { return !unit.empty(); }
     std::string unit_column_name() const { return key.path() + "_" + unit; }
-    // Value i in the unit: start + i step, rounded to the decimals of the SPEC (so 0:1:0.1 shows
-    // 0.3, not 0.30000000000000004), or the list's number as written.
+    // Value i in the unit: start + i step in decimal (so 0:1:0.1 shows 0.3, not
+    // 0.30000000000000004), or the list's number as written.
     double in_unit(std::size_t i) const;
 };
 
