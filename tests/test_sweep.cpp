@@ -561,6 +561,54 @@ TEST(SweepSpec, ErrorsNameTheArgumentAndTheProblem) {
     expect_vary_error("condition.atmosphere=isa,constant_densty", "did you mean \"constant_density\"?");
 }
 
+// aircraft.k=0,4,0,5 swept 0, 4, 0 and 5: a decimal comma. A repeated value is an error, with the
+// hint where the list reads as decimal commas.
+TEST(SweepSpec, ARepeatedValueIsAnErrorWithTheDecimalCommaHint) {
+    expect_vary_error("aircraft.k=0,4,0,5",
+                      "--vary:1:16: aircraft.k: the value \"0\" is repeated in the list \"0,4,0,5\" (items 1 and 3); "
+                      "use '.' for decimals, as in 0.4,0.5");
+    expect_vary_error("condition.altitude=0,4,0,5 km",
+                      "the value \"0 km\" is repeated in the list \"0,4,0,5 km\" (items 1 and 3); use '.' for "
+                      "decimals, as in 0.4,0.5 km");
+    expect_vary_error("aircraft.k=-1,25,-1,5", "use '.' for decimals, as in -1.25,-1.5");
+    // Any other error of such a list gets the hint too: 0 is no Mach number.
+    expect_vary_error("condition.mach=0,8,0,9", "(must be > 0); use '.' for decimals, as in 0.8,0.9");
+    // Spaces after the commas: a list, no hint.
+    expect_vary_error("aircraft.k=0, 4, 0, 5",
+                      "the value \"0\" is repeated in the list \"0, 4, 0, 5\" (items 1 and 3)");
+    for (const char* argument : {"aircraft.k=0, 4, 0, 5", "aircraft.engine=rocket,ramjet,rocket", "aircraft.k=0,4,0"}) {
+        try {
+            io::parse_vary(mirage_case(), argument);
+            ADD_FAILURE() << argument << ": no error";
+        } catch (const io::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("is repeated"), std::string::npos) << e.what();
+            EXPECT_EQ(std::string(e.what()).find("use '.'"), std::string::npos) << e.what();
+        }
+    }
+    expect_vary_error("aircraft.engine=rocket,ramjet,rocket",
+                      "--vary:1:31: aircraft.engine: the value \"rocket\" is repeated in the list");
+    // The same value written two ways.
+    expect_vary_error("condition.altitude=1 km,1000 m",
+                      "the value \"1000 m\" is repeated in the list \"1 km,1000 m\" (items 1 and 2, the same as "
+                      "\"1 km\")");
+    expect_vary_error("condition.atmosphere=isa,constant_density,isa", "the value \"isa\" is repeated");
+    expect_vary_error("name=A,B,A", "the value \"A\" is repeated");
+    // Different values are fine, even of one engine law under two names.
+    EXPECT_EQ(io::parse_vary(mirage_case(), "aircraft.engine=turboprop,piston").size(), 2u);
+    EXPECT_EQ(io::parse_vary(mirage_case(), "aircraft.k=0,4,1,5").size(), 4u);
+}
+
+// condition.speed=100:200:0,5 failed on the unit ":200:0" (read as the list "100:200:0", "5").
+TEST(SweepSpec, ARangeWithACommaSuggestsTheDecimalPoint) {
+    expect_vary_error("condition.speed=100:200:0,5",
+                      "--vary:1:26: condition.speed: a comma in the range \"100:200:0,5\" (a range takes no list); "
+                      "use '.' for decimals, as in 100:200:0.5");
+    expect_vary_error("condition.speed=100,5:200,5:0,5 kt", "--vary:1:20: condition.speed: a comma in the range");
+    expect_vary_error("condition.speed=100,5:200,5:0,5 kt", "as in 100.5:200.5:0.5 kt");
+    expect_vary_error("condition.speed=100:200:10, 300", "--vary:1:17: condition.speed: expected a range");
+    expect_vary_error("condition.speed=100:200:10, 300", ", not both: got \"100:200:10, 300\"");
+}
+
 TEST(SweepSpec, LinearModelCaseTakesItsOwnKeys) {
     const Case airbus = io::load_case({{config("airbus-linear.yaml")}}, {});
     const io::SweepAxis axis = io::parse_vary(airbus, "linear_model.Gamma_H=-6e-6:-5e-6:5e-7");
@@ -788,13 +836,17 @@ TEST(SweepCommand, RowsEqualAnalyzeWhateverTheLoopOrderOfTheAtmosphereInputs) {
 
 TEST(SweepCommand, RowsEqualAnalyzeWhereFieldsRepeatFromRowToRow) {
     // Over the inner speed loop the altitude and rho_H_per_m fields repeat row after row, are
-    // then kept and copied; the outer loop goes back to a value seen before (0 m after 11000 m),
-    // which must be formatted again, not copied from a stale text. Every digit count and form.
+    // then kept and copied; the outermost loop goes back to values seen before (0 m after
+    // 11000 m), which must be formatted again, not copied from a stale text. Every digit count
+    // and form. (A list may not repeat a value, so the outermost key, k, brings the altitudes back.)
     std::vector<std::vector<std::string>> sets;
-    for (const char* altitude : {"0", "11000", "0", "-200"})
-        for (const char* speed : {"150", "150.15", "299.85"})
-            sets.push_back({std::string("condition.altitude=") + altitude, std::string("condition.speed=") + speed});
-    const std::vector<std::string> vary{"condition.altitude=0,11000,0,-200", "condition.speed=150,150.15,299.85"};
+    for (const char* k : {"0.4", "0.45"})
+        for (const char* altitude : {"-200", "0", "11000"})
+            for (const char* speed : {"150", "150.15", "299.85"})
+                sets.push_back({std::string("aircraft.k=") + k, std::string("condition.altitude=") + altitude,
+                                std::string("condition.speed=") + speed});
+    const std::vector<std::string> vary{"aircraft.k=0.4,0.45", "condition.altitude=-200,0,11000",
+                                        "condition.speed=150,150.15,299.85"};
     for (int digits : {1, 3, 9, 17}) {
         io::CsvOptions csv;
         csv.precision = digits;
@@ -842,6 +894,22 @@ TEST(SweepCommand, TheZeroOfACmAlphaRangeIsZero) {
     const char* expected[] = {"-0.3", "-0.2", "-0.1", "0", "0.1", "0.2", "0.3"};
     for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(fields(rows[i + 1])[0], expected[i]) << rows[i + 1];
     EXPECT_EQ(rows[4], "0,0");
+}
+
+TEST(SweepCommand, DecimalCommasAreInputErrors) {
+    const Result list = sweep({"aircraft.k=0,4,0,5"}, {"--format", "csv"});
+    EXPECT_EQ(list.code, 2);
+    EXPECT_TRUE(list.out.empty());
+    EXPECT_NE(list.err.find("phugoid: error: --vary:1:16: aircraft.k: the value \"0\" is repeated in the list "
+                            "\"0,4,0,5\" (items 1 and 3); use '.' for decimals, as in 0.4,0.5"),
+              std::string::npos)
+        << list.err;
+    const Result range = sweep({"condition.speed=100:200:0,5"}, {"--format", "csv"});
+    EXPECT_EQ(range.code, 2);
+    EXPECT_TRUE(range.out.empty());
+    EXPECT_NE(range.err.find("--vary:1:26: condition.speed: a comma in the range \"100:200:0,5\""), std::string::npos)
+        << range.err;
+    EXPECT_EQ(range.err.find("unknown unit"), std::string::npos) << range.err;
 }
 
 TEST(SweepCommand, FailedPointsKeepTheirRowAndExitFour) {

@@ -208,6 +208,63 @@ void parse_range(SweepAxis& axis, Piece spec, const std::string& key) {
     }
 }
 
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// A number's SPEC with both ':' and ',' (outside braces and quotes) is no range and no list:
+// "100:200:0,5" is a range with a decimal comma (which would read as the list of "100:200:0" and
+// 5, and fail on the unit ":200:0"), located at its first comma.
+[[noreturn]] void reject_range_with_commas(Piece spec, const std::string& key) {
+    std::string with_points(spec.text);
+    std::optional<std::size_t> first_comma;
+    for (std::size_t i = 1; i + 1 < with_points.size(); ++i) {
+        if (with_points[i] != ',' || !is_digit(with_points[i - 1]) || !is_digit(with_points[i + 1])) continue;
+        with_points[i] = '.';
+        if (!first_comma) first_comma = i;
+    }
+    if (first_comma) {
+        throw InputError(at(spec.offset + *first_comma), key,
+                         fmt::format("a comma in the range {} (a range takes no list); use '.' for decimals, as "
+                                     "in {}",
+                                     in_quotes(spec.text), with_points));
+    }
+    throw InputError(at(spec.offset), key,
+                     fmt::format("expected {}, not both: got {}", spec_forms, in_quotes(spec.text)));
+}
+
+// "0,4,0,5" read with decimal commas, "0.4,0.5": when every other comma, with no space around it,
+// joins a whole number to digits (the last of which may carry the list's unit). Empty otherwise.
+std::string with_decimal_points(const std::vector<Piece>& items) {
+    if (items.size() % 2 != 0) return {};
+    std::vector<std::string> numbers;
+    for (std::size_t i = 0; i < items.size(); i += 2) {
+        const Piece& whole = items[i];
+        const Piece& fraction = items[i + 1];
+        if (fraction.offset != whole.offset + whole.text.size() + 1) return {};  // "0, 4" is a list
+        std::string_view sign_off = whole.text;
+        if (!sign_off.empty() && (sign_off.front() == '-' || sign_off.front() == '+')) sign_off.remove_prefix(1);
+        if (sign_off.empty() || !std::all_of(sign_off.begin(), sign_off.end(), is_digit)) return {};
+        const std::size_t digits = std::min(fraction.text.find_first_not_of("0123456789"), fraction.text.size());
+        if (digits == 0) return {};
+        if (digits < fraction.text.size() && (i + 2 != items.size() || !is_space(fraction.text[digits]))) return {};
+        numbers.push_back(fmt::format("{}.{}", whole.text, fraction.text));
+    }
+    return fmt::format("{}", fmt::join(numbers, ","));
+}
+
+// Whether two values of a list are the same point: the same number, name or model, or the same
+// engine law under the same name (turboprop and piston share their exponents, not their column).
+bool same_value(CaseKey::Kind kind, const CaseValue& a, const CaseValue& b) {
+    switch (kind) {
+        case CaseKey::Kind::quantity: return a.number == b.number;
+        case CaseKey::Kind::name: return a.text == b.text;
+        case CaseKey::Kind::engine:
+            return a.engine.n_V == b.engine.n_V && a.engine.n_rho == b.engine.n_rho &&
+                   a.engine.preset == b.engine.preset;
+        case CaseKey::Kind::atmosphere: return a.atmosphere == b.atmosphere;
+    }
+    return false;
+}
+
 bool is_bare_number(std::string_view text) {
     const QuantityResult r = parse_quantity(text, Dimension::dimensionless);
     return r.quantity.has_value();
@@ -232,10 +289,33 @@ void parse_list(SweepAxis& axis, Piece spec, const std::string& key) {
     }
     axis.unit = unit;
     if (!unit.empty()) axis.to_si = parse_quantity("1 " + unit, *dimension).quantity->value_si;
+    // A list of numbers that reads as decimal commas ("aircraft.k=0,4,0,5") gets the hint with
+    // whatever error it gives: most often a repeated value.
+    const std::string decimal_points = dimension ? with_decimal_points(items) : std::string();
+    auto hint = [&](const std::string& message) {
+        return decimal_points.empty() ? message
+                                      : fmt::format("{}; use '.' for decimals, as in {}", message, decimal_points);
+    };
+    std::vector<std::string> texts;
     for (std::size_t i = 0; i < items.size(); ++i) {
         const std::string text =
             unit.empty() || i + 1 == items.size() ? std::string(items[i].text) : fmt::format("{} {}", items[i].text, unit);
-        CaseValue value = axis.key.parse(text, at(items[i].offset));
+        texts.push_back(text);
+        CaseValue value;
+        try {
+            value = axis.key.parse(text, at(items[i].offset));
+        } catch (const InputError& e) {
+            throw InputError(e.where(), e.key_path(), hint(e.message()));
+        }
+        // A value twice is a point computed twice, and most often a typo (a decimal comma).
+        for (std::size_t j = 0; j < axis.values.size(); ++j) {
+            if (!same_value(axis.key.kind(), axis.values[j], value)) continue;
+            const std::string repeats =
+                texts[j] == text ? std::string() : fmt::format(", the same as {}", in_quotes(texts[j]));
+            throw InputError(at(items[i].offset), key,
+                             hint(fmt::format("the value {} is repeated in the list {} (items {} and {}{})",
+                                              in_quotes(text), in_quotes(spec.text), j + 1, i + 1, repeats)));
+        }
         if (!unit.empty()) {
             std::string_view bare = items[i].text;
             if (i + 1 == items.size()) bare = trimmed(bare.substr(0, bare.size() - unit.size()), 0).text;
@@ -284,7 +364,9 @@ SweepAxis parse_vary(const Case& base, std::string_view argument) {
         }
         const char first = spec.text.front();
         const bool structured = first == '{' || first == '[' || first == '"' || first == '\'';
-        if (!structured && split_top_level(spec, ',').size() == 1 && split_top_level(spec, ':').size() > 1)
+        const bool colons = split_top_level(spec, ':').size() > 1, commas = split_top_level(spec, ',').size() > 1;
+        if (!structured && colons && commas && axis.key.dimension()) reject_range_with_commas(spec, key);
+        if (!structured && !commas && colons)
             parse_range(axis, spec, key);
         else
             parse_list(axis, spec, key);

@@ -54,8 +54,10 @@ struct SweepAxis {
 };
 
 // Parses and validates one --vary argument for `base` (the loaded case). Throws InputError naming
-// the argument: an unknown key (with the nearest valid one), a malformed SPEC, a zero or negative
-// step, an empty range, more than max_sweep_points values, or a value the key does not accept.
+// the argument: an unknown key (with the nearest valid one), a malformed SPEC (a range with a
+// comma: "use '.' for decimals"), a zero or negative step, an empty range, more than
+// max_sweep_points values, a value the key does not accept, or a value repeated in a list (with
+// the same hint when the list reads as decimal commas, 0,4,0,5).
 SweepAxis parse_vary(const Case& base, std::string_view argument);
 
 // parse_vary() of each --vary argument, in order. Throws InputError for a key varied twice, or
