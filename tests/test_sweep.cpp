@@ -756,22 +756,43 @@ TEST(SweepCommand, EachRowEqualsAnalyzeOfTheSamePoint) {
                               sets);
 }
 
-TEST(SweepCommand, RowsEqualAnalyzeWhereTwoVariedKeysExcludeEachOther) {
-    // Speed and Mach each drop the other: the later --vary wins at every point (a sweep sets again
-    // only the axes from the first whose value changed on). Both orders.
-    std::vector<std::vector<std::string>> mach_wins, speed_wins;
-    for (const char* speed : {"150", "200"})
-        for (const char* mach : {"0.5", "0.6", "0.7"})
-            mach_wins.push_back({std::string("condition.speed=") + speed, std::string("condition.mach=") + mach});
-    expect_rows_equal_analyze({"condition.speed=150,200", "condition.mach=0.5,0.6,0.7"}, mach_wins);
-    for (const char* mach : {"0.5", "0.6"})
-        for (const char* speed : {"150", "180", "210"})
-            speed_wins.push_back({std::string("condition.mach=") + mach, std::string("condition.speed=") + speed});
-    expect_rows_equal_analyze({"condition.mach=0.5,0.6", "condition.speed=150,180,210"}, speed_wins);
-    // An inner axis of one value does not change when the outer one does: it is still set again.
-    expect_rows_equal_analyze(
-        {"condition.speed=150,200", "condition.mach=0.6"},
-        {{"condition.speed=150", "condition.mach=0.6"}, {"condition.speed=200", "condition.mach=0.6"}});
+// Speed and Mach each drop the other: varied together, the rows showed the speed of the first
+// --vary beside trims at the Mach of the second (condition.speed 100 at speed_mps 170.1).
+TEST(SweepCommand, SpeedAndMachVariedTogetherAreAnError) {
+    for (const auto& vary : {std::vector<std::string>{"condition.speed=100,200", "condition.mach=0.5,0.6"},
+                             std::vector<std::string>{"condition.mach=0.5:0.6:0.1", "condition.speed=100"}}) {
+        const Result r = sweep(vary, {"--format", "csv"});
+        EXPECT_EQ(r.code, 2) << r.err;
+        EXPECT_TRUE(r.out.empty()) << r.out;
+        const std::string later = vary[1].substr(0, vary[1].find('=')), earlier = vary[0].substr(0, vary[0].find('='));
+        EXPECT_NE(r.err.find("--vary: " + later + ": varied together with " + earlier + " (in --vary \"" + vary[0] +
+                             "\" and --vary \"" + vary[1] + "\"): the two set the same quantity, the trim speed"),
+                  std::string::npos)
+            << r.err;
+    }
+}
+
+// A Mach number from --set (or the file) and a varied speed: the varied key is used at every point,
+// as --set condition.speed after --set condition.mach would be, and the columns show it.
+TEST(SweepCommand, AVariedSpeedOrMachWinsOverTheOtherGivenBeforeIt) {
+    const Result r = sweep({"condition.speed=150,180"},
+                           {"--set", "condition.mach=0.8", "--format", "csv", "--columns", "speed_mps,mach"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::vector<std::string> rows = lines(r.out);
+    ASSERT_EQ(rows.size(), 3u);
+    const double sea_level_sound = std::sqrt(1.4 * 287.05287 * 288.15);  // ISA sea level: 340.294 m/s
+    EXPECT_EQ(fields(rows[1])[0], "150");
+    EXPECT_NEAR(std::stod(fields(rows[1])[1]), 150.0 / sea_level_sound, 1e-12);
+    EXPECT_EQ(fields(rows[2])[0], "180");
+    expect_rows_equal_analyze({"condition.speed=150,180"},
+                              {{"condition.mach=0.8", "condition.speed=150"},
+                               {"condition.mach=0.8", "condition.speed=180"}},
+                              {"--set", "condition.mach=0.8"});
+    // The file gives the speed (200 m/s), --vary the Mach number.
+    const Result mach = sweep({"condition.mach=0.5,0.6"}, {"--format", "csv", "--columns", "mach,speed_mps"});
+    ASSERT_EQ(mach.code, 0) << mach.err;
+    EXPECT_EQ(fields(lines(mach.out).at(1))[0], "0.5");
+    EXPECT_NEAR(std::stod(fields(lines(mach.out).at(1))[1]), 0.5 * sea_level_sound, 1e-9);
 }
 
 TEST(SweepCommand, RowsEqualAnalyzeWithUnitsInTheSpec) {

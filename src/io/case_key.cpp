@@ -220,6 +220,11 @@ void CaseKey::check(double value_si, std::string_view shown, const Location& whe
     fail(where, path_, fmt::format("expected {}, got {} ({})", describe(*dimension_), in_quotes(shown), reason));
 }
 
+bool CaseKey::is_alternative_to(const CaseKey& other) const {
+    return target_ == Target::condition && other.target_ == Target::condition && has_alternative_ &&
+           alternative_ == other.field_;
+}
+
 void CaseKey::set(Case& c, const CaseValue& value) const {
     switch (target_) {
         case Target::name: c.name = value.text; return;

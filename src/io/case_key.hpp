@@ -50,6 +50,10 @@ public:
     void set(Case& c, const CaseValue& value) const;
     void set(Case& c, double value_si) const;  // a quantity key
 
+    // Whether the two keys give the same quantity in two forms, so that setting one drops the
+    // other: condition.speed and condition.mach (V_e = M a).
+    bool is_alternative_to(const CaseKey& other) const;
+
 private:
     friend CaseKey compile_key(const Case& base, std::string_view key_path, const Location& where);
     enum class Target {

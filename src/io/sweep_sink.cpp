@@ -135,8 +135,9 @@ std::size_t stream_sweep(const Case& base, std::span<const SweepAxis> axes, cons
                 const std::size_t count = std::min(batch, chunk.end - first);
                 for (std::size_t k = 0; k < count; ++k) {
                     // The axes from the first whose index changed on (the last axis moves fastest):
-                    // the later ones are set again too, so that where two keys overlap (speed and
-                    // Mach) the later --vary still wins, as when every axis is set.
+                    // the later ones are set again too, so that were two keys to overlap the later
+                    // --vary would still win, as when every axis is set (speed and Mach, the one
+                    // such pair, may not be varied together: parse_axes).
                     std::size_t from = 0;
                     if (applied.size() == n_axes)
                         while (from < n_axes && applied[from] == indices[from]) ++from;

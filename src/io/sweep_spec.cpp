@@ -387,6 +387,14 @@ std::vector<SweepAxis> parse_axes(const Case& base, const std::vector<std::strin
                                  fmt::format("varied twice (in --vary {} and --vary {})", in_quotes(earlier.argument),
                                              in_quotes(argument)));
             }
+            // Each drops the other at every point: the rows would show values of the earlier one
+            // that were never used.
+            if (axis.key.is_alternative_to(earlier.key)) {
+                throw InputError({"--vary", 0, 0}, axis.key.path(),
+                                 fmt::format("varied together with {} (in --vary {} and --vary {}): the two set the "
+                                             "same quantity, the trim speed V_e = M a; vary one of them",
+                                             earlier.key.path(), in_quotes(earlier.argument), in_quotes(argument)));
+            }
         }
         points *= static_cast<double>(axis.size());
         axes.push_back(std::move(axis));

@@ -60,8 +60,9 @@ struct SweepAxis {
 // the same hint when the list reads as decimal commas, 0,4,0,5).
 SweepAxis parse_vary(const Case& base, std::string_view argument);
 
-// parse_vary() of each --vary argument, in order. Throws InputError for a key varied twice, or
-// for more than max_sweep_points points in all.
+// parse_vary() of each --vary argument, in order. Throws InputError for a key varied twice, for
+// condition.speed varied with condition.mach (each drops the other), or for more than
+// max_sweep_points points in all.
 std::vector<SweepAxis> parse_axes(const Case& base, const std::vector<std::string>& arguments);
 
 }  // namespace phugoid::io

@@ -38,7 +38,8 @@ phugoid_cli_test(sweep.shard_table 2 "--shard: applies to --format csv and json 
 phugoid_cli_test(sweep.unit_column 0 "condition.altitude,condition.altitude_ft,name" sweep ${M} --vary "condition.altitude=0:40000:1000 ft" --format csv)
 # --vary grids in decimal: the "11 km" point of 1.7:12.2:0.3 km is 11000 m, not 10999.999999999998.
 phugoid_cli_test(sweep.decimal_grid 0 "11000,11,11000" sweep ${M} --vary "condition.altitude=1.7:12.2:0.3 km" --columns condition.altitude,condition.altitude_km,altitude_m --format csv)
-# Decimal commas: a repeated value of a list, a comma in a range.
+# Decimal commas: a repeated value of a list, a comma in a range; speed and Mach varied together.
 phugoid_cli_test(sweep.decimal_comma_list 2 "repeated in the list \"0,4,0,5\" (items 1 and 3)" sweep ${M} --vary aircraft.k=0,4,0,5)
 phugoid_cli_test(sweep.decimal_comma_list_hint 2 "use '.' for decimals, as in 0.4,0.5" sweep ${M} --vary aircraft.k=0,4,0,5)
 phugoid_cli_test(sweep.decimal_comma_range 2 "--vary:1:26: condition.speed: a comma in the range" sweep ${M} --vary condition.speed=100:200:0,5)
+phugoid_cli_test(sweep.speed_and_mach 2 "condition.mach: varied together with condition.speed" sweep ${M} --vary condition.speed=100,200 --vary condition.mach=0.5,0.6)
