@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <random>
 #include <iostream>
 #include <span>
@@ -102,6 +103,78 @@ TEST(SweepRange, StopIncludedOnlyWhenOnTheGrid) {
     EXPECT_EQ(range_count(5.0, 5.0, 1.0), 1.0);
     EXPECT_EQ(range_count(5.0, 4.0, 1.0), 0.0);
     EXPECT_EQ(range_count(0.0, 0.99999, 0.1), 10.0);  // 9.9999 steps: the stop is not a grid point
+}
+
+// The issue's grids: each point of a decimal range is the double of the decimal literal, not a
+// sum of doubles (0 + 3 x 0.1 is 0.30000000000000004).
+TEST(SweepRange, DecimalRangeGivesTheDoublesOfTheDecimalLiterals) {
+    const std::optional<Range> r = decimal_range({0, 0}, {1, 0}, {1, -1});  // 0:1:0.1
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->count, 11u);
+    const double expected[] = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+    for (std::size_t i = 0; i < 11; ++i) EXPECT_EQ(r->at(i), expected[i]) << i;
+    const std::optional<Range> cm = decimal_range({-4, -1}, {4, -1}, {1, -1});  // -0.4:0.4:0.1
+    ASSERT_TRUE(cm);
+    ASSERT_EQ(cm->count, 9u);
+    const double cm_expected[] = {-0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4};
+    for (std::size_t i = 0; i < 9; ++i) EXPECT_EQ(cm->at(i), cm_expected[i]) << i;
+    EXPECT_FALSE(std::signbit(cm->at(4)));  // 0, not -0
+    const std::optional<Range> km = decimal_range({17, -1}, {122, -1}, {3, -1});  // 1.7:12.2:0.3
+    ASSERT_TRUE(km);
+    ASSERT_EQ(km->count, 36u);
+    EXPECT_EQ(km->at(31), 11.0);
+    EXPECT_EQ(km->at(31) * 1000.0, 11000.0);
+    // Exponent forms: -6e-6:-5e-6:5e-7, and 1.5e2:1.6e2:2.5.
+    const std::optional<Range> e = decimal_range({-6, -6}, {-5, -6}, {5, -7});
+    ASSERT_TRUE(e);
+    ASSERT_EQ(e->count, 3u);
+    EXPECT_EQ(e->at(0), -6e-6);
+    EXPECT_EQ(e->at(1), -5.5e-6);
+    EXPECT_EQ(e->at(2), -5e-6);
+    const std::optional<Range> hundreds = decimal_range({15, 1}, {16, 1}, {25, -1});
+    ASSERT_TRUE(hundreds);
+    ASSERT_EQ(hundreds->count, 5u);
+    EXPECT_EQ(hundreds->at(1), 152.5);
+    EXPECT_EQ(hundreds->at(4), 160.0);
+}
+
+TEST(SweepRange, DecimalCountIncludesTheStopOnlyWhenExactlyOnTheGrid) {
+    auto count = [](Decimal start, Decimal stop, Decimal step) { return decimal_range(start, stop, step)->count; };
+    EXPECT_EQ(count({0, 0}, {3, -1}, {1, -1}), 4u);          // 0:0.3:0.1
+    EXPECT_EQ(count({0, 0}, {29999, -5}, {1, -1}), 3u);      // 0:0.29999:0.1
+    EXPECT_EQ(count({0, 0}, {99999, -5}, {1, -1}), 10u);     // 0:0.99999:0.1
+    EXPECT_EQ(count({15, 1}, {29985, -2}, {15, -2}), 1000u);  // 150:299.85:0.15
+    EXPECT_EQ(decimal_range({15, 1}, {29985, -2}, {15, -2})->at(999), 299.85);
+    EXPECT_EQ(count({0, 0}, {12, 3}, {3, 3}), 5u);        // 0:12000:3000
+    EXPECT_EQ(count({0, 0}, {11999, 0}, {3, 3}), 4u);     // 0:11999:3000
+    EXPECT_EQ(count({-1, 0}, {-25, -2}, {1, -1}), 8u);    // -1:-0.25:0.1: -1 .. -0.3, the stop rounded down
+    EXPECT_EQ(count({5, 0}, {5, 0}, {1, 0}), 1u);
+    EXPECT_EQ(count({5, 0}, {4, 0}, {1, 0}), 0u);
+}
+
+TEST(SweepRange, DecimalRangeRoundsOnceBeyondTheExactDoubles) {
+    // Past 2^53 units: 9007199254740993 is halfway, and rounds to even as the literal does.
+    const std::optional<Range> big = decimal_range({9007199254740993, 0}, {9007199254740999, 0}, {1, 0});
+    ASSERT_TRUE(big);
+    ASSERT_EQ(big->count, 7u);
+    const double big_expected[] = {9007199254740993.0, 9007199254740994.0, 9007199254740995.0, 9007199254740996.0,
+                                   9007199254740997.0, 9007199254740998.0, 9007199254740999.0};
+    for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(big->at(i), big_expected[i]) << i;
+    // Past 10^22: 1e-30:5e-30:1e-30.
+    const std::optional<Range> tiny = decimal_range({1, -30}, {5, -30}, {1, -30});
+    ASSERT_TRUE(tiny);
+    ASSERT_EQ(tiny->count, 5u);
+    const double tiny_expected[] = {1e-30, 2e-30, 3e-30, 4e-30, 5e-30};
+    for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(tiny->at(i), tiny_expected[i]) << i;
+    EXPECT_EQ(Range::decimal_to_double(-123456789012345678, 25), -1.23456789012345678e-8);
+}
+
+TEST(SweepRange, DecimalRangeIsEmptyWhereItsWholeNumbersWouldNotBeExact) {
+    EXPECT_FALSE(decimal_range({1, 19}, {2, 19}, {1, 0}));                 // 10^19 units
+    EXPECT_FALSE(decimal_range({1, -19}, {1, -1}, {5, -1}));               // a step of 5e18 units of 1e-19
+    EXPECT_FALSE(decimal_range({0, 0}, {1, 300}, {1, 0}));                 // the stop
+    EXPECT_TRUE(decimal_range({0, 0}, {4, 18}, {1, 0}));                   // 4e18 < 2^62
+    EXPECT_TRUE(decimal_range({0, 0}, {123456789, -300}, {1, -1}));        // a stop finer than the step
 }
 
 TEST(SweepGrid, FirstAxisIsOutermost) {
@@ -401,6 +474,52 @@ TEST(SweepSpec, SpeedDropsMachAsSetDoes) {
     EXPECT_FALSE(d.condition->speed_mps.has_value());
 }
 
+// The issue's ranges through --vary: the decimal values as written, only then in SI.
+TEST(SweepSpec, RangeValuesAreTheDecimalsAsWrittenThenConverted) {
+    const io::SweepAxis km = io::parse_vary(mirage_case(), "condition.altitude=1.7:12.2:0.3 km");
+    ASSERT_EQ(km.size(), 36u);
+    EXPECT_EQ(km.in_unit(31), 11.0);
+    EXPECT_EQ(std::get<double>(km.column(31)), 11000.0);  // not 10999.999999999998
+    Case c = mirage_case();
+    km.set(c, 31);
+    EXPECT_EQ(c.condition->altitude_m, 11000.0);
+    EXPECT_EQ(std::get<double>(km.column(35)), 12200.0);
+
+    const Case navion = io::load_case({{config("navion.yaml")}}, {});
+    const io::SweepAxis cm = io::parse_vary(navion, "aircraft.Cm_alpha=-0.4:0.4:0.1");
+    ASSERT_EQ(cm.size(), 9u);
+    const double expected[] = {-0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4};
+    for (std::size_t i = 0; i < 9; ++i) EXPECT_EQ(std::get<double>(cm.column(i)), expected[i]) << i;
+    Case n = navion;
+    cm.set(n, 4);
+    EXPECT_EQ(n.aircraft->pitch->Cm_alpha, 0.0);
+    // -0.3 + 3 x 0.1 is 5.551115123125783e-17 in doubles.
+    EXPECT_EQ(std::get<double>(io::parse_vary(navion, "aircraft.Cm_alpha=-0.3:0.3:0.1").column(3)), 0.0);
+
+    const io::SweepAxis tenths = io::parse_vary(mirage_case(), "condition.isa_offset=0:1:0.1");
+    ASSERT_EQ(tenths.size(), 11u);
+    const double tenths_expected[] = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+    for (std::size_t i = 0; i < 11; ++i) EXPECT_EQ(std::get<double>(tenths.column(i)), tenths_expected[i]) << i;
+
+    const Case airbus = io::load_case({{config("airbus-linear.yaml")}}, {});
+    const io::SweepAxis gamma = io::parse_vary(airbus, "linear_model.Gamma_H=-6e-6:-5e-6:5e-7");
+    ASSERT_EQ(gamma.size(), 3u);
+    EXPECT_EQ(std::get<double>(gamma.column(1)), -5.5e-6);
+    const io::SweepAxis exponent = io::parse_vary(mirage_case(), "condition.speed=+1.5E2:1.6e+2:.25 kt");
+    ASSERT_EQ(exponent.size(), 41u);
+    EXPECT_EQ(exponent.in_unit(3), 150.75);
+    const Case set = io::load_case({{config("mirage-iii.yaml")}}, {{"condition.speed=150.75 kt"}});
+    EXPECT_EQ(std::get<double>(exponent.column(3)), *set.condition->speed_mps);  // as --set "150.75 kt"
+}
+
+TEST(SweepSpec, RangeBeyondTheDecimalWholeNumbersSumsDoubles) {
+    // 19 decimals of the start make the step 5e18 units of 1e-19: past 2^62, the old sum.
+    const io::SweepAxis axis = io::parse_vary(mirage_case(), "condition.isa_offset=0.1234567890123456789:1:0.5");
+    ASSERT_EQ(axis.size(), 2u);
+    EXPECT_LT(axis.range->places, 0);
+    EXPECT_EQ(std::get<double>(axis.column(1)), 0.1234567890123456789 + 1.0 * 0.5);
+}
+
 // Each error names the argument and says what is wrong.
 void expect_vary_error(const std::string& argument, const std::string& message, const Case& base = mirage_case()) {
     try {
@@ -440,6 +559,54 @@ TEST(SweepSpec, ErrorsNameTheArgumentAndTheProblem) {
     expect_vary_error("perturbations=1", "cannot be varied");
     expect_vary_error("linear_model.U_V=1", "the case is given as aircraft and condition");
     expect_vary_error("condition.atmosphere=isa,constant_densty", "did you mean \"constant_density\"?");
+}
+
+// aircraft.k=0,4,0,5 swept 0, 4, 0 and 5: a decimal comma. A repeated value is an error, with the
+// hint where the list reads as decimal commas.
+TEST(SweepSpec, ARepeatedValueIsAnErrorWithTheDecimalCommaHint) {
+    expect_vary_error("aircraft.k=0,4,0,5",
+                      "--vary:1:16: aircraft.k: the value \"0\" is repeated in the list \"0,4,0,5\" (items 1 and 3); "
+                      "use '.' for decimals, as in 0.4,0.5");
+    expect_vary_error("condition.altitude=0,4,0,5 km",
+                      "the value \"0 km\" is repeated in the list \"0,4,0,5 km\" (items 1 and 3); use '.' for "
+                      "decimals, as in 0.4,0.5 km");
+    expect_vary_error("aircraft.k=-1,25,-1,5", "use '.' for decimals, as in -1.25,-1.5");
+    // Any other error of such a list gets the hint too: 0 is no Mach number.
+    expect_vary_error("condition.mach=0,8,0,9", "(must be > 0); use '.' for decimals, as in 0.8,0.9");
+    // Spaces after the commas: a list, no hint.
+    expect_vary_error("aircraft.k=0, 4, 0, 5",
+                      "the value \"0\" is repeated in the list \"0, 4, 0, 5\" (items 1 and 3)");
+    for (const char* argument : {"aircraft.k=0, 4, 0, 5", "aircraft.engine=rocket,ramjet,rocket", "aircraft.k=0,4,0"}) {
+        try {
+            io::parse_vary(mirage_case(), argument);
+            ADD_FAILURE() << argument << ": no error";
+        } catch (const io::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("is repeated"), std::string::npos) << e.what();
+            EXPECT_EQ(std::string(e.what()).find("use '.'"), std::string::npos) << e.what();
+        }
+    }
+    expect_vary_error("aircraft.engine=rocket,ramjet,rocket",
+                      "--vary:1:31: aircraft.engine: the value \"rocket\" is repeated in the list");
+    // The same value written two ways.
+    expect_vary_error("condition.altitude=1 km,1000 m",
+                      "the value \"1000 m\" is repeated in the list \"1 km,1000 m\" (items 1 and 2, the same as "
+                      "\"1 km\")");
+    expect_vary_error("condition.atmosphere=isa,constant_density,isa", "the value \"isa\" is repeated");
+    expect_vary_error("name=A,B,A", "the value \"A\" is repeated");
+    // Different values are fine, even of one engine law under two names.
+    EXPECT_EQ(io::parse_vary(mirage_case(), "aircraft.engine=turboprop,piston").size(), 2u);
+    EXPECT_EQ(io::parse_vary(mirage_case(), "aircraft.k=0,4,1,5").size(), 4u);
+}
+
+// condition.speed=100:200:0,5 failed on the unit ":200:0" (read as the list "100:200:0", "5").
+TEST(SweepSpec, ARangeWithACommaSuggestsTheDecimalPoint) {
+    expect_vary_error("condition.speed=100:200:0,5",
+                      "--vary:1:26: condition.speed: a comma in the range \"100:200:0,5\" (a range takes no list); "
+                      "use '.' for decimals, as in 100:200:0.5");
+    expect_vary_error("condition.speed=100,5:200,5:0,5 kt", "--vary:1:20: condition.speed: a comma in the range");
+    expect_vary_error("condition.speed=100,5:200,5:0,5 kt", "as in 100.5:200.5:0.5 kt");
+    expect_vary_error("condition.speed=100:200:10, 300", "--vary:1:17: condition.speed: expected a range");
+    expect_vary_error("condition.speed=100:200:10, 300", ", not both: got \"100:200:10, 300\"");
 }
 
 TEST(SweepSpec, LinearModelCaseTakesItsOwnKeys) {
@@ -551,10 +718,9 @@ TEST(SweepCommand, RowsComeInOrderTheFirstVaryOutermost) {
     EXPECT_EQ(rows[0], "condition.altitude,condition.speed,altitude_m,speed_mps");
     EXPECT_EQ(rows[1], "0,150,0,150");
     EXPECT_EQ(rows[2], "0,150.15,0,150.15");
-    EXPECT_EQ(fields(rows[1000])[1], io::format_roundtrip(150.0 + 999 * 0.15));
+    EXPECT_EQ(rows[1000], "0,299.85,0,299.85");  // 150 + 999 x 0.15 in decimal
     EXPECT_EQ(rows[1001], "3000,150,3000,150");
-    EXPECT_EQ(fields(rows.back())[0], "12000");
-    EXPECT_NEAR(std::stod(fields(rows.back())[1]), 299.85, 1e-12);
+    EXPECT_EQ(rows.back(), "12000,299.85,12000,299.85");
 }
 
 // The heart of the issue: a sweep row is the analyze row of the same point, string for string.
@@ -579,42 +745,62 @@ void expect_rows_equal_analyze(const std::vector<std::string>& vary,
 
 TEST(SweepCommand, EachRowEqualsAnalyzeOfTheSamePoint) {
     std::vector<std::vector<std::string>> sets;
-    for (double h : {0.0, 3000.0, 12000.0})
-        for (int i = 0; i <= 5; ++i)
+    for (const char* h : {"0", "3000", "12000"})
+        for (const char* v : {"40", "82.3", "124.6", "166.9", "209.2", "251.5"})  // 40 + i 42.3; 40 m/s has no trim
             for (const char* engine : {"rocket", "subsonic_jet"}) {
-                const double v = 40.0 + i * 42.3;  // 40 m/s cannot be trimmed below alpha_max
-                sets.push_back({"condition.altitude=" + io::format_roundtrip(h),
-                                "condition.speed=" + io::format_roundtrip(v), std::string("aircraft.engine=") + engine});
+                sets.push_back({std::string("condition.altitude=") + h, std::string("condition.speed=") + v,
+                                std::string("aircraft.engine=") + engine});
             }
     expect_rows_equal_analyze({"condition.altitude=0,3000,12000", "condition.speed=40:251.5:42.3",
                                "aircraft.engine=rocket,subsonic_jet"},
                               sets);
 }
 
-TEST(SweepCommand, RowsEqualAnalyzeWhereTwoVariedKeysExcludeEachOther) {
-    // Speed and Mach each drop the other: the later --vary wins at every point (a sweep sets again
-    // only the axes from the first whose value changed on). Both orders.
-    std::vector<std::vector<std::string>> mach_wins, speed_wins;
-    for (const char* speed : {"150", "200"})
-        for (const char* mach : {"0.5", "0.6", "0.7"})
-            mach_wins.push_back({std::string("condition.speed=") + speed, std::string("condition.mach=") + mach});
-    expect_rows_equal_analyze({"condition.speed=150,200", "condition.mach=0.5,0.6,0.7"}, mach_wins);
-    for (const char* mach : {"0.5", "0.6"})
-        for (const char* speed : {"150", "180", "210"})
-            speed_wins.push_back({std::string("condition.mach=") + mach, std::string("condition.speed=") + speed});
-    expect_rows_equal_analyze({"condition.mach=0.5,0.6", "condition.speed=150,180,210"}, speed_wins);
-    // An inner axis of one value does not change when the outer one does: it is still set again.
-    expect_rows_equal_analyze(
-        {"condition.speed=150,200", "condition.mach=0.6"},
-        {{"condition.speed=150", "condition.mach=0.6"}, {"condition.speed=200", "condition.mach=0.6"}});
+// Speed and Mach each drop the other: varied together, the rows showed the speed of the first
+// --vary beside trims at the Mach of the second (condition.speed 100 at speed_mps 170.1).
+TEST(SweepCommand, SpeedAndMachVariedTogetherAreAnError) {
+    for (const auto& vary : {std::vector<std::string>{"condition.speed=100,200", "condition.mach=0.5,0.6"},
+                             std::vector<std::string>{"condition.mach=0.5:0.6:0.1", "condition.speed=100"}}) {
+        const Result r = sweep(vary, {"--format", "csv"});
+        EXPECT_EQ(r.code, 2) << r.err;
+        EXPECT_TRUE(r.out.empty()) << r.out;
+        const std::string later = vary[1].substr(0, vary[1].find('=')), earlier = vary[0].substr(0, vary[0].find('='));
+        EXPECT_NE(r.err.find("--vary: " + later + ": varied together with " + earlier + " (in --vary \"" + vary[0] +
+                             "\" and --vary \"" + vary[1] + "\"): the two set the same quantity, the trim speed"),
+                  std::string::npos)
+            << r.err;
+    }
+}
+
+// A Mach number from --set (or the file) and a varied speed: the varied key is used at every point,
+// as --set condition.speed after --set condition.mach would be, and the columns show it.
+TEST(SweepCommand, AVariedSpeedOrMachWinsOverTheOtherGivenBeforeIt) {
+    const Result r = sweep({"condition.speed=150,180"},
+                           {"--set", "condition.mach=0.8", "--format", "csv", "--columns", "speed_mps,mach"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::vector<std::string> rows = lines(r.out);
+    ASSERT_EQ(rows.size(), 3u);
+    const double sea_level_sound = std::sqrt(1.4 * 287.05287 * 288.15);  // ISA sea level: 340.294 m/s
+    EXPECT_EQ(fields(rows[1])[0], "150");
+    EXPECT_NEAR(std::stod(fields(rows[1])[1]), 150.0 / sea_level_sound, 1e-12);
+    EXPECT_EQ(fields(rows[2])[0], "180");
+    expect_rows_equal_analyze({"condition.speed=150,180"},
+                              {{"condition.mach=0.8", "condition.speed=150"},
+                               {"condition.mach=0.8", "condition.speed=180"}},
+                              {"--set", "condition.mach=0.8"});
+    // The file gives the speed (200 m/s), --vary the Mach number.
+    const Result mach = sweep({"condition.mach=0.5,0.6"}, {"--format", "csv", "--columns", "mach,speed_mps"});
+    ASSERT_EQ(mach.code, 0) << mach.err;
+    EXPECT_EQ(fields(lines(mach.out).at(1))[0], "0.5");
+    EXPECT_NEAR(std::stod(fields(lines(mach.out).at(1))[1]), 0.5 * sea_level_sound, 1e-9);
 }
 
 TEST(SweepCommand, RowsEqualAnalyzeWithUnitsInTheSpec) {
     std::vector<std::vector<std::string>> sets;
-    for (int i = 0; i <= 4; ++i)
-        for (int j = 0; j <= 3; ++j)
-            sets.push_back({"condition.altitude=" + io::format_roundtrip(i * 10000.0) + " ft",
-                            "condition.speed=" + io::format_roundtrip(300.0 + j * 33.3) + " kt"});
+    for (const char* altitude : {"0", "10000", "20000", "30000", "40000"})
+        for (const char* speed : {"300", "333.3", "366.6", "399.9"})  // 300 + j 33.3
+            sets.push_back({std::string("condition.altitude=") + altitude + " ft",
+                            std::string("condition.speed=") + speed + " kt"});
     expect_rows_equal_analyze({"condition.altitude=0:40000:10000 ft", "condition.speed=300:400:33.3 kt"}, sets);
 }
 
@@ -671,13 +857,17 @@ TEST(SweepCommand, RowsEqualAnalyzeWhateverTheLoopOrderOfTheAtmosphereInputs) {
 
 TEST(SweepCommand, RowsEqualAnalyzeWhereFieldsRepeatFromRowToRow) {
     // Over the inner speed loop the altitude and rho_H_per_m fields repeat row after row, are
-    // then kept and copied; the outer loop goes back to a value seen before (0 m after 11000 m),
-    // which must be formatted again, not copied from a stale text. Every digit count and form.
+    // then kept and copied; the outermost loop goes back to values seen before (0 m after
+    // 11000 m), which must be formatted again, not copied from a stale text. Every digit count
+    // and form. (A list may not repeat a value, so the outermost key, k, brings the altitudes back.)
     std::vector<std::vector<std::string>> sets;
-    for (const char* altitude : {"0", "11000", "0", "-200"})
-        for (const char* speed : {"150", "150.15", "299.85"})
-            sets.push_back({std::string("condition.altitude=") + altitude, std::string("condition.speed=") + speed});
-    const std::vector<std::string> vary{"condition.altitude=0,11000,0,-200", "condition.speed=150,150.15,299.85"};
+    for (const char* k : {"0.4", "0.45"})
+        for (const char* altitude : {"-200", "0", "11000"})
+            for (const char* speed : {"150", "150.15", "299.85"})
+                sets.push_back({std::string("aircraft.k=") + k, std::string("condition.altitude=") + altitude,
+                                std::string("condition.speed=") + speed});
+    const std::vector<std::string> vary{"aircraft.k=0.4,0.45", "condition.altitude=-200,0,11000",
+                                        "condition.speed=150,150.15,299.85"};
     for (int digits : {1, 3, 9, 17}) {
         io::CsvOptions csv;
         csv.precision = digits;
@@ -690,8 +880,57 @@ TEST(SweepCommand, RowsEqualAnalyzeWhereFieldsRepeatFromRowToRow) {
 
 TEST(SweepCommand, RowsEqualAnalyzeForALinearModel) {
     std::vector<std::vector<std::string>> sets;
-    for (int i = 0; i <= 2; ++i) sets.push_back({"linear_model.Gamma_H=" + io::format_roundtrip(-6e-6 + i * 5e-7)});
+    for (const char* gamma : {"-6e-6", "-5.5e-6", "-5e-6"})  // -6e-6 + i 5e-7
+        sets.push_back({std::string("linear_model.Gamma_H=") + gamma});
     expect_rows_equal_analyze({"linear_model.Gamma_H=-6e-6:-5e-6:5e-7"}, sets, {}, {}, "airbus-linear.yaml");
+}
+
+// The issue: the "11 km" row of 1.7:12.2:0.3 km was at 10999.999999999998 m, in the troposphere.
+// At 11000 m the ISA is isothermal (216.65 K), so rho_H = -g0/(R T).
+TEST(SweepCommand, TheElevenKilometreRowIsAtTheTropopause) {
+    const Result r = sweep({"condition.altitude=1.7:12.2:0.3 km"},
+                           {"--format", "csv", "--columns",
+                            "condition.altitude,condition.altitude_km,altitude_m,rho_H_per_m"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::vector<std::string> rows = lines(r.out);
+    ASSERT_EQ(rows.size(), 1u + 36);
+    const std::vector<std::string> row = fields(rows[1 + 31]);
+    EXPECT_EQ(row[0], "11000");
+    EXPECT_EQ(row[1], "11");
+    EXPECT_EQ(row[2], "11000");
+    const double stratosphere = -g0 / (287.05287 * 216.65);  // -1.5769e-4 /m; the troposphere's is -1.277e-4
+    EXPECT_NEAR(std::stod(row[3]), stratosphere, 1e-9 * -stratosphere) << rows[1 + 31];
+    EXPECT_EQ(fields(rows[1 + 30])[0], "10700");
+    EXPECT_EQ(fields(rows.back())[0], "12200");
+}
+
+// And -0.3:0.3:0.1 put Cm_alpha at 5.6e-17 instead of 0: a static margin -Cm_alpha/CL_alpha
+// below zero, an aircraft called statically unstable.
+TEST(SweepCommand, TheZeroOfACmAlphaRangeIsZero) {
+    const Result r = sweep({"aircraft.Cm_alpha=-0.3:0.3:0.1"},
+                           {"--format", "csv", "--columns", "aircraft.Cm_alpha,static_margin"}, "navion.yaml");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::vector<std::string> rows = lines(r.out);
+    ASSERT_EQ(rows.size(), 8u);
+    const char* expected[] = {"-0.3", "-0.2", "-0.1", "0", "0.1", "0.2", "0.3"};
+    for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(fields(rows[i + 1])[0], expected[i]) << rows[i + 1];
+    EXPECT_EQ(rows[4], "0,0");
+}
+
+TEST(SweepCommand, DecimalCommasAreInputErrors) {
+    const Result list = sweep({"aircraft.k=0,4,0,5"}, {"--format", "csv"});
+    EXPECT_EQ(list.code, 2);
+    EXPECT_TRUE(list.out.empty());
+    EXPECT_NE(list.err.find("phugoid: error: --vary:1:16: aircraft.k: the value \"0\" is repeated in the list "
+                            "\"0,4,0,5\" (items 1 and 3); use '.' for decimals, as in 0.4,0.5"),
+              std::string::npos)
+        << list.err;
+    const Result range = sweep({"condition.speed=100:200:0,5"}, {"--format", "csv"});
+    EXPECT_EQ(range.code, 2);
+    EXPECT_TRUE(range.out.empty());
+    EXPECT_NE(range.err.find("--vary:1:26: condition.speed: a comma in the range \"100:200:0,5\""), std::string::npos)
+        << range.err;
+    EXPECT_EQ(range.err.find("unknown unit"), std::string::npos) << range.err;
 }
 
 TEST(SweepCommand, FailedPointsKeepTheirRowAndExitFour) {

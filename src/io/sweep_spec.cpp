@@ -1,7 +1,10 @@
 #include "io/sweep_spec.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -77,6 +80,56 @@ double number(const Piece& p, std::string_view what, const std::string& key) {
     return r.quantity->value_si;
 }
 
+// The decimal a bare number of the SPEC is, read as number() reads it ("+5", "0.25", ".5", "1.5e3",
+// "-6e-6"), trailing zeros dropped ("0.10" is {1, -1}); empty for any other text and for more
+// significant digits than 64 bits hold (such a range then sums doubles).
+std::optional<Decimal> decimal(std::string_view text) {
+    if (text.size() > 1 && text.front() == '+' && text[1] != '-' && text[1] != '+') text.remove_prefix(1);
+    const bool negative = !text.empty() && text.front() == '-';
+    if (negative) text.remove_prefix(1);
+    constexpr std::int64_t max = std::numeric_limits<std::int64_t>::max();
+    std::int64_t digits = 0;
+    long exponent = 0;
+    int zeros = 0;  // zeros read and not yet in `digits`: they count only if a digit follows
+    bool any_digit = false, point = false;
+    std::size_t i = 0;
+    for (; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '.' && !point) {
+            point = true;
+            continue;
+        }
+        if (c < '0' || c > '9') break;
+        any_digit = true;
+        if (point) --exponent;
+        if (c == '0') {
+            ++zeros;
+            continue;
+        }
+        for (; zeros > 0; --zeros) {
+            if (digits > max / 10) return std::nullopt;
+            digits *= 10;
+        }
+        const int d = c - '0';
+        if (digits > (max - d) / 10) return std::nullopt;
+        digits = digits * 10 + d;
+    }
+    if (!any_digit) return std::nullopt;
+    exponent += zeros;
+    if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+        std::string_view power = text.substr(i + 1);
+        if (power.size() > 1 && power.front() == '+' && power[1] != '-') power.remove_prefix(1);
+        int e = 0;
+        const auto [end, ec] = std::from_chars(power.data(), power.data() + power.size(), e);
+        if (ec != std::errc() || end == power.data() || e > 100000 || e < -100000) return std::nullopt;
+        exponent += e;
+        i = text.size() - static_cast<std::size_t>(power.data() + power.size() - end);
+    }
+    if (i != text.size()) return std::nullopt;
+    if (digits == 0) return Decimal{0, 0};
+    return Decimal{negative ? -digits : digits, static_cast<int>(exponent)};
+}
+
 // The digits after the decimal point of a plain decimal ("0.25" -> 2, "1000" -> 0); -1 for an
 // exponent form or more than 9 places (no rounding then).
 int decimal_places(std::string_view text) {
@@ -123,18 +176,26 @@ void parse_range(SweepAxis& axis, Piece spec, const std::string& key) {
         throw InputError(at(step_part.offset), key,
                          fmt::format("the step of the range must be > 0, got {}", in_quotes(step_part.text)));
     }
-    if (stop < start) {
+    // In decimal, as written: 1.7:12.2:0.3 km has its 11 km point at 11 km, not 10.999999999999998
+    // km (which the ISA puts in the troposphere), and -0.3:0.3:0.1 has 0, not 5.6e-17. Sums of
+    // doubles only where the whole numbers would not be exact.
+    const std::optional<Decimal> start_decimal = decimal(parts[0].text), stop_decimal = decimal(parts[1].text),
+                                 step_decimal = decimal(step_part.text);
+    const std::optional<Range> exact = start_decimal && stop_decimal && step_decimal
+                                           ? decimal_range(*start_decimal, *stop_decimal, *step_decimal)
+                                           : std::nullopt;
+    const double count = exact ? static_cast<double>(exact->count) : range_count(start, stop, step);
+    if (stop < start || count < 1.0) {
         throw InputError(at(parts[1].offset), key,
                          fmt::format("empty range: the stop {} is below the start {}", in_quotes(parts[1].text),
                                      in_quotes(parts[0].text)));
     }
-    const double count = range_count(start, stop, step);
     if (!(count <= max_sweep_points)) {
         throw InputError(at(step_part.offset), key,
                          fmt::format("the range has {} points, more than the limit of {:.0f}",
                                      format_significant(count, 6), max_sweep_points));
     }
-    axis.range = Range{start, step, static_cast<std::size_t>(count)};
+    axis.range = exact ? *exact : Range{start, step, static_cast<std::size_t>(count)};
     if (const int a = decimal_places(parts[0].text), b = decimal_places(step_part.text); a >= 0 && b >= 0)
         axis.decimals = std::max(a, b);
     // Every value is checked once by the schema, before the sweep starts.
@@ -145,6 +206,63 @@ void parse_range(SweepAxis& axis, Piece spec, const std::string& key) {
                                                     : format_roundtrip(value) + " " + axis.unit;
         axis.key.check(value * axis.to_si, shown, at(spec.offset));
     }
+}
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// A number's SPEC with both ':' and ',' (outside braces and quotes) is no range and no list:
+// "100:200:0,5" is a range with a decimal comma (which would read as the list of "100:200:0" and
+// 5, and fail on the unit ":200:0"), located at its first comma.
+[[noreturn]] void reject_range_with_commas(Piece spec, const std::string& key) {
+    std::string with_points(spec.text);
+    std::optional<std::size_t> first_comma;
+    for (std::size_t i = 1; i + 1 < with_points.size(); ++i) {
+        if (with_points[i] != ',' || !is_digit(with_points[i - 1]) || !is_digit(with_points[i + 1])) continue;
+        with_points[i] = '.';
+        if (!first_comma) first_comma = i;
+    }
+    if (first_comma) {
+        throw InputError(at(spec.offset + *first_comma), key,
+                         fmt::format("a comma in the range {} (a range takes no list); use '.' for decimals, as "
+                                     "in {}",
+                                     in_quotes(spec.text), with_points));
+    }
+    throw InputError(at(spec.offset), key,
+                     fmt::format("expected {}, not both: got {}", spec_forms, in_quotes(spec.text)));
+}
+
+// "0,4,0,5" read with decimal commas, "0.4,0.5": when every other comma, with no space around it,
+// joins a whole number to digits (the last of which may carry the list's unit). Empty otherwise.
+std::string with_decimal_points(const std::vector<Piece>& items) {
+    if (items.size() % 2 != 0) return {};
+    std::vector<std::string> numbers;
+    for (std::size_t i = 0; i < items.size(); i += 2) {
+        const Piece& whole = items[i];
+        const Piece& fraction = items[i + 1];
+        if (fraction.offset != whole.offset + whole.text.size() + 1) return {};  // "0, 4" is a list
+        std::string_view sign_off = whole.text;
+        if (!sign_off.empty() && (sign_off.front() == '-' || sign_off.front() == '+')) sign_off.remove_prefix(1);
+        if (sign_off.empty() || !std::all_of(sign_off.begin(), sign_off.end(), is_digit)) return {};
+        const std::size_t digits = std::min(fraction.text.find_first_not_of("0123456789"), fraction.text.size());
+        if (digits == 0) return {};
+        if (digits < fraction.text.size() && (i + 2 != items.size() || !is_space(fraction.text[digits]))) return {};
+        numbers.push_back(fmt::format("{}.{}", whole.text, fraction.text));
+    }
+    return fmt::format("{}", fmt::join(numbers, ","));
+}
+
+// Whether two values of a list are the same point: the same number, name or model, or the same
+// engine law under the same name (turboprop and piston share their exponents, not their column).
+bool same_value(CaseKey::Kind kind, const CaseValue& a, const CaseValue& b) {
+    switch (kind) {
+        case CaseKey::Kind::quantity: return a.number == b.number;
+        case CaseKey::Kind::name: return a.text == b.text;
+        case CaseKey::Kind::engine:
+            return a.engine.n_V == b.engine.n_V && a.engine.n_rho == b.engine.n_rho &&
+                   a.engine.preset == b.engine.preset;
+        case CaseKey::Kind::atmosphere: return a.atmosphere == b.atmosphere;
+    }
+    return false;
 }
 
 bool is_bare_number(std::string_view text) {
@@ -171,10 +289,33 @@ void parse_list(SweepAxis& axis, Piece spec, const std::string& key) {
     }
     axis.unit = unit;
     if (!unit.empty()) axis.to_si = parse_quantity("1 " + unit, *dimension).quantity->value_si;
+    // A list of numbers that reads as decimal commas ("aircraft.k=0,4,0,5") gets the hint with
+    // whatever error it gives: most often a repeated value.
+    const std::string decimal_points = dimension ? with_decimal_points(items) : std::string();
+    auto hint = [&](const std::string& message) {
+        return decimal_points.empty() ? message
+                                      : fmt::format("{}; use '.' for decimals, as in {}", message, decimal_points);
+    };
+    std::vector<std::string> texts;
     for (std::size_t i = 0; i < items.size(); ++i) {
         const std::string text =
             unit.empty() || i + 1 == items.size() ? std::string(items[i].text) : fmt::format("{} {}", items[i].text, unit);
-        CaseValue value = axis.key.parse(text, at(items[i].offset));
+        texts.push_back(text);
+        CaseValue value;
+        try {
+            value = axis.key.parse(text, at(items[i].offset));
+        } catch (const InputError& e) {
+            throw InputError(e.where(), e.key_path(), hint(e.message()));
+        }
+        // A value twice is a point computed twice, and most often a typo (a decimal comma).
+        for (std::size_t j = 0; j < axis.values.size(); ++j) {
+            if (!same_value(axis.key.kind(), axis.values[j], value)) continue;
+            const std::string repeats =
+                texts[j] == text ? std::string() : fmt::format(", the same as {}", in_quotes(texts[j]));
+            throw InputError(at(items[i].offset), key,
+                             hint(fmt::format("the value {} is repeated in the list {} (items {} and {}{})",
+                                              in_quotes(text), in_quotes(spec.text), j + 1, i + 1, repeats)));
+        }
         if (!unit.empty()) {
             std::string_view bare = items[i].text;
             if (i + 1 == items.size()) bare = trimmed(bare.substr(0, bare.size() - unit.size()), 0).text;
@@ -198,7 +339,7 @@ void parse_list(SweepAxis& axis, Piece spec, const std::string& key) {
 double SweepAxis::in_unit(std::size_t i) const {
     if (!range) return written[i];
     const double value = range->at(i);
-    if (decimals < 0) return value;
+    if (range->places >= 0 || decimals < 0) return value;  // computed in decimal already, or no decimals known
     const double scale = std::pow(10.0, decimals);
     const double scaled = std::round(value * scale);
     // Beyond 2^53 the scaled value is no longer an exact integer: keep the sum.
@@ -223,7 +364,9 @@ SweepAxis parse_vary(const Case& base, std::string_view argument) {
         }
         const char first = spec.text.front();
         const bool structured = first == '{' || first == '[' || first == '"' || first == '\'';
-        if (!structured && split_top_level(spec, ',').size() == 1 && split_top_level(spec, ':').size() > 1)
+        const bool colons = split_top_level(spec, ':').size() > 1, commas = split_top_level(spec, ',').size() > 1;
+        if (!structured && colons && commas && axis.key.dimension()) reject_range_with_commas(spec, key);
+        if (!structured && !commas && colons)
             parse_range(axis, spec, key);
         else
             parse_list(axis, spec, key);
@@ -243,6 +386,14 @@ std::vector<SweepAxis> parse_axes(const Case& base, const std::vector<std::strin
                 throw InputError({"--vary", 0, 0}, axis.key.path(),
                                  fmt::format("varied twice (in --vary {} and --vary {})", in_quotes(earlier.argument),
                                              in_quotes(argument)));
+            }
+            // Each drops the other at every point: the rows would show values of the earlier one
+            // that were never used.
+            if (axis.key.is_alternative_to(earlier.key)) {
+                throw InputError({"--vary", 0, 0}, axis.key.path(),
+                                 fmt::format("varied together with {} (in --vary {} and --vary {}): the two set the "
+                                             "same quantity, the trim speed V_e = M a; vary one of them",
+                                             earlier.key.path(), in_quotes(earlier.argument), in_quotes(argument)));
             }
         }
         points *= static_cast<double>(axis.size());
