@@ -6,12 +6,15 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "core/full_modes.hpp"
 #include "core/linear_system.hpp"
+#include "core/modes.hpp"
 #include "test_support.hpp"
 
 namespace phugoid::test {
@@ -101,6 +104,44 @@ void expect_singular_step() {
 TEST(LinearSystem, SingularStepRampsAlongTheNullVectorForThreeAndFiveStates) {
     expect_singular_step<3>();  // the cross-product null vector
     expect_singular_step<5>();  // the SVD's
+}
+
+}  // namespace
+}  // namespace phugoid::test
+
+namespace phugoid::test {
+namespace {
+
+// A real part of rounding size beside roots of size 1 is neutral everywhere: the damp table, a
+// mode, the height root and the CG model's characteristics say the same. The full model's modes
+// and the damp table compared with zero exactly and gave a time to double of 1e17 s.
+TEST(StabilityRule, ARootOfRoundingSizeIsNeutralInEveryTableAlike) {
+    const double noise = 1e-17;  // below 64 eps of the spectral radius 2 (2.8e-14)
+    const std::vector<RootDamping> d = root_damping(std::vector<Complex>{{noise, 0.0}, {-1.0, 2.0}, {-1.0, -2.0}});
+    EXPECT_FALSE(d[0].time_to_double_s);
+    EXPECT_FALSE(d[0].time_to_half_s);
+    EXPECT_FALSE(d[0].time_constant_s);
+    EXPECT_TRUE(d[1].time_to_half_s);
+
+    const std::vector<Complex> roots{{-2.0, 0.0}, {noise, 0.3}, {noise, -0.3}, {-noise, 0.0}, {-3.0, 0.0}};
+    const FullModes m = classify_modes(roots);
+    ASSERT_TRUE(m.height);
+    EXPECT_TRUE(m.height->neutral);
+    EXPECT_FALSE(m.height->time_to_half_s);
+    EXPECT_EQ(m.phugoid.kind, ModeKind::oscillatory);
+    EXPECT_FALSE(m.phugoid.time_to_double_s);
+    EXPECT_FALSE(m.phugoid.time_to_half_s);
+    // A real growth is kept: 1e-6 is far above the tolerance.
+    const Mode growing = make_mode(Complex(1e-6, 0.3), Complex(1e-6, -0.3), neutral_tolerance(roots));
+    EXPECT_REL(growing.time_to_double_s, std::log(2.0) / 1e-6, 1e-15);
+
+    // The CG model's rule: the same tolerance, 64 ulp of the spectral radius.
+    Roots cg;
+    cg.s1 = -noise;
+    cg.a = noise;
+    cg.b = 0.3;
+    EXPECT_EQ(characterize(cg).stability, Stability::neutral);
+    EXPECT_EQ(neutral_tolerance(cg), neutral_tolerance(cg.eigenvalues()));
 }
 
 }  // namespace

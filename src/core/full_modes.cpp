@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "core/linear_system.hpp"
 #include "core/modes.hpp"
 
 namespace phugoid {
@@ -239,22 +240,21 @@ std::array<Complex, 5> quintic_roots(const Quintic& q) {
     return r;
 }
 
-Mode make_mode(Complex r1, Complex r2) {
+Mode make_mode(Complex r1, Complex r2, double tolerance) {
+    if (tolerance < 0.0) tolerance = neutral_tolerance(std::array<Complex, 2>{r1, r2});
     Mode m;
     if (r1.imag() != 0.0 || r2.imag() != 0.0) {
         const double a = r1.real(), b = std::abs(r1.imag());
         m.kind = ModeKind::oscillatory;
         m.eigenvalues = {Complex(a, b), Complex(a, -b)};
+        const RootDamping d = root_damping(m.eigenvalues[0], tolerance);
         m.natural_frequency_rad_s = modulus(a, b);
         m.characteristic_frequency_rad_s = *m.natural_frequency_rad_s;
         m.damping_ratio = -a / *m.natural_frequency_rad_s;
         m.period_s = 2.0 * pi / b;
-        if (a < 0.0) {
-            m.time_to_half_s = ln2 / -a;
-            m.cycles_to_half = *m.time_to_half_s / *m.period_s;
-        } else if (a > 0.0) {
-            m.time_to_double_s = ln2 / a;
-        }
+        m.time_to_half_s = d.time_to_half_s;
+        m.time_to_double_s = d.time_to_double_s;
+        if (m.time_to_half_s) m.cycles_to_half = *m.time_to_half_s / *m.period_s;
         return m;
     }
     const double s1 = std::min(r1.real(), r2.real()), s2 = std::max(r1.real(), r2.real());
@@ -265,10 +265,10 @@ Mode make_mode(Complex r1, Complex r2) {
         m.natural_frequency_rad_s = std::sqrt(s1 * s2);
         m.damping_ratio = -(s1 + s2) / (2.0 * *m.natural_frequency_rad_s);
     }
-    const std::array<double, 2> s{s1, s2};
     for (std::size_t i = 0; i < 2; ++i) {
-        if (s[i] < 0.0) m.root_time_to_half_s[i] = ln2 / -s[i];
-        else if (s[i] > 0.0) m.root_time_to_double_s[i] = ln2 / s[i];
+        const RootDamping d = root_damping(m.eigenvalues[i], tolerance);
+        m.root_time_to_half_s[i] = d.time_to_half_s;
+        m.root_time_to_double_s[i] = d.time_to_double_s;
     }
     // The mode's own times are those of s2, the larger root: it grows the fastest or decays the slowest.
     m.time_to_half_s = m.root_time_to_half_s[1];
@@ -276,16 +276,19 @@ Mode make_mode(Complex r1, Complex r2) {
     return m;
 }
 
-HeightMode make_height_mode(double s) {
+HeightMode make_height_mode(double s, double tolerance) {
+    if (tolerance < 0.0) tolerance = 0.0;
     HeightMode h;
     h.eigenvalue = s;
-    h.neutral = s == 0.0;
-    if (s < 0.0) h.time_to_half_s = ln2 / -s;
-    else if (s > 0.0) h.time_to_double_s = ln2 / s;
+    const RootDamping d = root_damping(Complex(s), tolerance);
+    h.neutral = !d.time_to_half_s && !d.time_to_double_s;
+    h.time_to_half_s = d.time_to_half_s;
+    h.time_to_double_s = d.time_to_double_s;
     return h;
 }
 
 FullModes classify_modes(std::span<const Complex> roots) {
+    const double tolerance = neutral_tolerance(roots);
     std::array<double, 5> reals{};
     std::array<Complex, 2> upper{};
     std::size_t n_reals = 0, n_upper = 0;
@@ -301,13 +304,13 @@ FullModes classify_modes(std::span<const Complex> roots) {
     FullModes modes;
     std::size_t first = 0;
     if (roots.size() % 2 == 1 && n_reals > 0) {
-        modes.height = make_height_mode(reals[0]);
+        modes.height = make_height_mode(reals[0], tolerance);
         first = 1;
     }
     std::array<Mode, 2> units{};
     std::size_t n_units = 0;
-    for (std::size_t i = 0; i < n_upper && n_units < 2; ++i) units[n_units++] = make_mode(upper[i], std::conj(upper[i]));
-    for (std::size_t i = first; i + 1 < n_reals && n_units < 2; i += 2) units[n_units++] = make_mode(reals[i], reals[i + 1]);
+    for (std::size_t i = 0; i < n_upper && n_units < 2; ++i) units[n_units++] = make_mode(upper[i], std::conj(upper[i]), tolerance);
+    for (std::size_t i = first; i + 1 < n_reals && n_units < 2; i += 2) units[n_units++] = make_mode(reals[i], reals[i + 1], tolerance);
     if (n_units == 2 && units[1].characteristic_frequency_rad_s > units[0].characteristic_frequency_rad_s)
         std::swap(units[0], units[1]);
     modes.short_period = units[0];

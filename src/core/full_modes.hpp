@@ -50,16 +50,19 @@ struct Mode {
     std::array<std::optional<double>, 2> root_time_to_half_s;    // real: each root's; oscillatory: empty
     std::array<std::optional<double>, 2> root_time_to_double_s;
 };
-// The mode of a pair of roots (conjugates, or two reals).
-Mode make_mode(Complex r1, Complex r2);
+// The mode of a pair of roots (conjugates, or two reals). A real part within `tolerance` of zero
+// is neutral (no time to half or double): the one stability rule, neutral_tolerance() of the
+// model's roots (linear_system.hpp); negative: that of the two roots alone.
+Mode make_mode(Complex r1, Complex r2, double tolerance = -1.0);
 
 // The aperiodic height mode.
 struct HeightMode {
     double eigenvalue = 0.0;
     std::optional<double> time_to_half_s, time_to_double_s;
-    bool neutral = false;  // s = 0 (constant density)
+    bool neutral = false;  // s within the tolerance of 0 (constant density, C_malpha = 0, ...)
 };
-HeightMode make_height_mode(double s);
+// The tolerance as make_mode's; negative: only s = 0 exactly is neutral.
+HeightMode make_height_mode(double s, double tolerance = -1.0);
 
 struct FullModes {
     Mode short_period;

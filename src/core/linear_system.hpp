@@ -7,8 +7,10 @@
 #include <array>
 #include <complex>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Dense>
@@ -38,6 +40,23 @@ inline constexpr double relative_noise = 1e-9;
 // The one stability rule: a real part within this of zero is neither decay nor growth. 64 ulp of
 // the spectral radius (independent of the states' units).
 double neutral_tolerance(std::span<const Complex> eigenvalues);
+
+// One root as MATLAB's and python-control's damp() show it: its natural frequency |s|, damping ratio
+// -Re s/|s| (-sign(s) for a real root), time constant -1/Re s, period 2 pi/|Im s| and time to half
+// (decaying) or double (growing) its amplitude; a root whose real part is within `tolerance` of
+// zero (neutral_tolerance of the model's roots) neither decays nor grows: no time constant and no
+// time to half or double. Absent where a quantity does not exist, never a division by zero.
+struct RootDamping {
+    Complex s;
+    double natural_frequency_rad_s = 0.0;   // |s|
+    std::optional<double> damping_ratio;    // none at s = 0
+    std::optional<double> time_constant_s;  // none for a neutral root
+    std::optional<double> period_s;         // none for a real root
+    std::optional<double> time_to_half_s, time_to_double_s;
+};
+RootDamping root_damping(Complex s, double tolerance);
+// Every root's, in their order, with the tolerance of them all.
+std::vector<RootDamping> root_damping(std::span<const Complex> eigenvalues);
 
 // The free response X(t) = e^{At} X0 as a sum of modes, X(t) = Re sum_j shares_j e^{s_j t}; e^{At}
 // itself when the eigenvectors are ill-conditioned (nearly repeated roots, where the modal sum

@@ -1,9 +1,12 @@
 #include "core/reduced_phugoid.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
 #include <Eigen/LU>
+
+#include "core/linear_system.hpp"
 
 namespace phugoid {
 namespace {
@@ -47,8 +50,11 @@ CubicPhugoid solve_cubic(const Eigen::Matrix3d& A, const Characteristic& c, bool
     p.characteristic = c;
     p.roots = fast ? split_cubic(c) : solve_characteristic(c);
     const Roots& r = p.roots;
-    p.height = make_height_mode(r.s1);
-    p.phugoid = r.kind == RootsKind::oscillatory ? make_mode({r.a, r.b}, {r.a, -r.b}) : make_mode(r.s3, r.s2);
+    const std::array<Complex, 3> roots = r.eigenvalues();
+    const double tolerance = neutral_tolerance(roots);
+    p.height = make_height_mode(r.s1, tolerance);
+    p.phugoid = r.kind == RootsKind::oscillatory ? make_mode({r.a, r.b}, {r.a, -r.b}, tolerance)
+                                                 : make_mode(r.s3, r.s2, tolerance);
     return p;
 }
 

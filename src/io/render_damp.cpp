@@ -1,7 +1,7 @@
 #include "io/render_damp.hpp"
 
 #include <cmath>
-#include <numbers>
+#include <array>
 
 #include <fmt/format.h>
 
@@ -11,19 +11,8 @@
 namespace phugoid::io {
 
 std::vector<RootDamping> damp(const Roots& roots) {
-    std::vector<RootDamping> out;
-    for (const std::complex<double>& s : roots.eigenvalues()) {
-        RootDamping d;
-        d.s = s;
-        d.natural_frequency_rad_s = std::abs(s);
-        if (d.natural_frequency_rad_s > 0.0) d.damping_ratio = -s.real() / d.natural_frequency_rad_s;
-        if (s.real() != 0.0) d.time_constant_s = -1.0 / s.real();
-        if (s.imag() != 0.0) d.period_s = 2.0 * std::numbers::pi / std::abs(s.imag());
-        if (s.real() < 0.0) d.time_to_half_s = std::numbers::ln2 / -s.real();
-        if (s.real() > 0.0) d.time_to_double_s = std::numbers::ln2 / s.real();
-        out.push_back(d);
-    }
-    return out;
+    const std::array<std::complex<double>, 3> s = roots.eigenvalues();
+    return root_damping(s);
 }
 
 std::string damp_text(const Analysis& an) {
