@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 
 #include "core/constants.hpp"
+#include "core/polar.hpp"
 
 namespace phugoid {
 
@@ -65,7 +66,7 @@ FullLinearization full_linearize(const Aircraft& ac, const PitchData& p, const C
     f.tau = c / (2.0 * V);
     f.G = g / (V * tr.E_prime);
     f.D = out.D;
-    f.CD_alpha = 2.0 * ac.k * tr.CL * ac.CL_alpha_per_rad;
+    f.CD_alpha = drag_slope_per_rad(ac, tr.CL);
     f.CD_delta = 2.0 * ac.k * tr.CL * p.CL_delta;
     const double M = f.mach, a_H = f.a_H_per_m, sigma = f.sigma, G = f.G, kappa = f.kappa;
 

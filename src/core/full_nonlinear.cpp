@@ -4,6 +4,7 @@
 
 #include "core/atmosphere.hpp"
 #include "core/linear_model.hpp"
+#include "core/polar.hpp"
 
 namespace phugoid {
 
@@ -24,13 +25,12 @@ Vector5d full_nonlinear_rates(const Aircraft& ac, const PitchData& p, const Cond
     const double rho = here.density_kg_m3;
     const double dM = V / here.speed_of_sound_mps - V_e / trim_atm.speed_of_sound_mps;
 
-    const double F = tr.thrust_N * (1.0 + u(1)) * std::pow(V / V_e, ac.engine.n_V) *
-                     std::pow(rho / trim_atm.density_kg_m3, ac.engine.n_rho);
+    const double F = thrust_N(ac, tr.thrust_N, u(1), V / V_e, rho / trim_atm.density_kg_m3);
     const double m = ac.mass_kg, S = ac.wing_area_m2, c = p.chord_m;
     const double qS = 0.5 * rho * V * V * S;
     const double rate_scale = c / (2.0 * V);  // q_hat = q c/(2V)
-    const double CL_static = ac.CL0 + ac.CL_alpha_per_rad * alpha + p.CL_delta * d_delta;
-    const double CD = ac.CD0 + ac.k * CL_static * CL_static + p.CD_M * dM;
+    const double CL_static = lift_coefficient(ac, alpha) + p.CL_delta * d_delta;
+    const double CD = drag_coefficient(ac, CL_static) + p.CD_M * dM;
     const double theta = alpha + ac.thrust_angle_rad;
 
     // m V gamma_dot = F sin + qS [C_L' + CL_alpha_dot (q - gamma_dot) c/(2V)] - m g cos gamma, solved for gamma_dot.

@@ -1,4 +1,5 @@
 #include "core/linear_model.hpp"
+#include "core/polar.hpp"
 
 #include <cmath>
 
@@ -91,10 +92,9 @@ Eigen::Vector3d nonlinear_rates(const Aircraft& ac, const Condition& cond, const
     }();
     const double rho_e = isa(cond.altitude_m, cond.isa_offset_K).density_kg_m3;
 
-    const double F = tr.thrust_N * (1.0 + u(1)) * std::pow(V / V_e, ac.engine.n_V) *
-                     std::pow(here.density_kg_m3 / rho_e, ac.engine.n_rho);
-    const double CL = ac.CL0 + ac.CL_alpha_per_rad * alpha;
-    const double CD = ac.CD0 + ac.k * CL * CL;
+    const double F = thrust_N(ac, tr.thrust_N, u(1), V / V_e, here.density_kg_m3 / rho_e);
+    const double CL = lift_coefficient(ac, alpha);
+    const double CD = drag_coefficient(ac, CL);
     const double qS = 0.5 * here.density_kg_m3 * V * V * ac.wing_area_m2;
     const double m = ac.mass_kg;
     const double theta = alpha + ac.thrust_angle_rad;

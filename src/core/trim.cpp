@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "core/constants.hpp"
+#include "core/polar.hpp"
 
 namespace phugoid {
 namespace {
@@ -33,16 +34,13 @@ struct LevelFlightResidual {
     const Aircraft& ac;
     double weight_coefficient;  // m g / (q S)
 
-    double CL(double alpha) const { return ac.CL0 + ac.CL_alpha_per_rad * alpha; }
-    double CD(double alpha) const {
-        const double cl = CL(alpha);
-        return ac.CD0 + ac.k * cl * cl;
-    }
+    double CL(double alpha) const { return lift_coefficient(ac, alpha); }
+    double CD(double alpha) const { return drag_coefficient(ac, CL(alpha)); }
     // f and f' with tan(alpha + alpha_F) given as t (the start estimates' approximations of it),
     // f' = C_Lalpha + C_Dalpha t + C_D (1 + t^2).
     double value_with_tan(double alpha, double t) const { return CL(alpha) + CD(alpha) * t - weight_coefficient; }
     double slope_with_tan(double alpha, double t) const {
-        return ac.CL_alpha_per_rad + 2.0 * ac.k * CL(alpha) * ac.CL_alpha_per_rad * t + CD(alpha) * (1.0 + t * t);
+        return ac.CL_alpha_per_rad + drag_slope_per_rad(ac, CL(alpha)) * t + CD(alpha) * (1.0 + t * t);
     }
     double operator()(double alpha) const { return value_with_tan(alpha, std::tan(alpha + ac.thrust_angle_rad)); }
     ValueAndSlope value_and_slope(double alpha) const {
@@ -50,8 +48,8 @@ struct LevelFlightResidual {
         const Direction d{std::sin(theta), std::cos(theta)};
         const double sec = 1.0 / d.cos;  // one division for tan and sec^2
         const double tan_theta = d.sin * sec, sec2 = sec * sec;
-        const double cl = CL(alpha), cd = ac.CD0 + ac.k * cl * cl;
-        const double CD_alpha = 2.0 * ac.k * cl * ac.CL_alpha_per_rad;
+        const double cl = CL(alpha), cd = drag_coefficient(ac, cl);
+        const double CD_alpha = drag_slope_per_rad(ac, cl);
         // f'' = 2 k C_Lalpha^2 tan + 2 C_Dalpha sec^2 + 2 C_D sec^2 tan
         const double curvature = 2.0 * (std::abs(ac.k * ac.CL_alpha_per_rad * ac.CL_alpha_per_rad * tan_theta) +
                                         std::abs(CD_alpha) * sec2 + std::abs(cd * tan_theta) * sec2);
@@ -242,7 +240,7 @@ TrimResult trim(const Aircraft& ac, const AtmosphereState& atm, double speed_mps
     r.alpha_rad = alpha;
     r.CL = f.CL(alpha);
     r.CD = f.CD(alpha);
-    r.CD_alpha_per_rad = 2.0 * ac.k * r.CL * ac.CL_alpha_per_rad;
+    r.CD_alpha_per_rad = drag_slope_per_rad(ac, r.CL);
     r.thrust_N = r.dynamic_pressure_Pa * ac.wing_area_m2 * r.CD / root.direction.cos;
     r.theta_rad = theta;
     r.tan_theta = root.direction.sin / root.direction.cos;

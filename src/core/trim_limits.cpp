@@ -1,12 +1,13 @@
 #include "core/trim_limits.hpp"
+#include "core/polar.hpp"
 
 #include <cmath>
 
 namespace phugoid {
 namespace {
 
-double CL(const Aircraft& ac, double alpha) { return ac.CL0 + ac.CL_alpha_per_rad * alpha; }
-double CD(const Aircraft& ac, double alpha) { return ac.CD0 + ac.k * CL(ac, alpha) * CL(ac, alpha); }
+double CL(const Aircraft& ac, double alpha) { return lift_coefficient(ac, alpha); }
+double CD(const Aircraft& ac, double alpha) { return drag_coefficient(ac, CL(ac, alpha)); }
 
 // E' cos(theta) = (C_L/C_D) cos(theta) + sin(theta) = m g/F: largest at least thrust.
 double thrust_figure(const Aircraft& ac, double alpha) {
