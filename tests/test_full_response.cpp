@@ -363,6 +363,36 @@ TEST(FullResponseCommand, TheNonlinearRunOfAStaticallyUnstableAirplaneStopsWhere
     for (std::size_t k = kept; k < alpha.size(); ++k) EXPECT_TRUE(alpha[k].is_null());
 }
 
+TEST(FullResponseCommand, ALinearHistoryStopsBeforeItOverflowsAndSaysSo) {
+    // A 4000 s horizon on the statically unstable Navion (C_malpha = +0.2, a root near +0.206 /s):
+    // e^{0.206 t} passes 1e308 near 3440 s, and the history was inf, then null, from there. It
+    // now stops where the scaled state passes 1e100, about ln(1e100)/0.206 = 1117 s, and says so.
+    const std::vector<std::string> args{"response", config("navion.yaml"), "--set", "aircraft.Cm_alpha=0.2",
+                                        "--model", "full", "--t-end", "4000"};
+    std::vector<std::string> json_args = args;
+    json_args.insert(json_args.end(), {"--format", "json"});
+    const Result r = run(json_args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j["time_grid"]["linear_stopped_at_s"].is_number());
+    const double stop = j["time_grid"]["linear_stopped_at_s"].get<double>();
+    EXPECT_REL(stop, std::log(1e100) / 0.206, 0.05);
+    const nlohmann::json& t = j["series"]["t_s"];
+    const nlohmann::json& v = j["series"]["dV_mps"];
+    for (std::size_t k = 0; k < t.size(); ++k) {
+        if (t[k].get<double>() < stop) ASSERT_TRUE(v[k].is_number() && std::isfinite(v[k].get<double>())) << k;
+        else ASSERT_TRUE(v[k].is_null()) << k;
+    }
+    std::vector<std::string> table_args = args;
+    table_args.insert(table_args.end(), {"--format", "table"});
+    const Result table = run(table_args);
+    EXPECT_NE(table.out.find("LINEAR HISTORY STOPPED at t = "), std::string::npos) << table.out;
+    EXPECT_EQ(table.out.find("inf"), std::string::npos);
+    // A decaying airplane's history is whole.
+    const Result whole = run({"response", config("navion.yaml"), "--model", "full", "--format", "json"});
+    EXPECT_TRUE(nlohmann::json::parse(whole.out)["time_grid"]["linear_stopped_at_s"].is_null());
+}
+
 TEST(FullStepCommand, ElevatorStepWithoutCmDeltaIsAnError) {
     const Result r = run({"step", write_case("navion-no-cm-delta.yaml", false), "--model", "full", "--delevator", "1 deg"});
     SKIP_WITHOUT_PITCH_LOADER(r);

@@ -57,9 +57,9 @@ FullResponseRun full_response_run(const Case& c, const Analysis& an, const FullA
     const FullModel& model = *full.linearization.model;
     run.x0 = full_perturbation_state(c.perturbations[req.perturbation], model.speed_mps);
     run.response = full_modal(model.A(), run.x0, full_scaling(model));
-    run.linear.reserve(run.times.size());
-    for (double t : run.times) run.linear.push_back(evaluate(run.response, t));
-    if (!run.times.empty() && run.times.front() == 0.0) run.linear.front() = run.x0;
+    run.linear_stopped_s = sample_linear<5>(run.times, [&](double t) { return evaluate(run.response, t); },
+                                            full_scaling(model), run.linear);
+    if (!run.linear.empty() && run.times.front() == 0.0) run.linear.front() = run.x0;
     run.linear_peaks = peaks(run.linear, run.times);
     run.decay = decay_tables(run.roots);
     run.tolerance = req.tolerance;
@@ -69,8 +69,8 @@ FullResponseRun full_response_run(const Case& c, const Analysis& an, const FullA
                                   Eigen::Vector2d::Zero(), run.times, req.tolerance);
     const std::vector<Vector5d>& nl = run.nonlinear->states;
     run.nonlinear_peaks = peaks(nl, run.times);
-    std::vector<Vector5d> difference(nl.size());
-    for (std::size_t k = 0; k < nl.size(); ++k) difference[k] = nl[k] - run.linear[k];
+    std::vector<Vector5d> difference(std::min(nl.size(), run.linear.size()));
+    for (std::size_t k = 0; k < difference.size(); ++k) difference[k] = nl[k] - run.linear[k];
     run.max_difference = peaks(difference, run.times);
     return run;
 }

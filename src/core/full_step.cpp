@@ -66,9 +66,9 @@ FullStepRun full_step_run(const Case& c, const Analysis& an, const FullAnalysis&
         else settling = std::max(settling, *run.metrics[i].settling_time_s);
     }
     if (all) run.settling_time_s = settling;
-    run.history.reserve(run.times.size());
-    for (double t : run.times) run.history.push_back(evaluate(run.response, t));
-    if (!run.times.empty() && run.times.front() == 0.0) run.history.front() = x0;
+    run.linear_stopped_s = sample_linear<5>(run.times, [&](double t) { return evaluate(run.response, t); },
+                                            full_scaling(model), run.history);
+    if (!run.history.empty() && run.times.front() == 0.0) run.history.front() = x0;
     run.tolerance = req.tolerance;
     if (!req.nonlinear) return run;
     run.nonlinear = full_simulate(*c.aircraft, *c.aircraft->pitch, *c.condition, *an.trim, x0, req.control, run.times,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/linear_system.hpp"
+
 namespace phugoid {
 
 Eigen::Vector3d evaluate_aperiodic(const FreeResponse& fr, double t) {
@@ -25,21 +27,17 @@ Eigen::Vector3d evaluate_oscillatory(const FreeResponse& fr, double t) {
     return x;
 }
 
-LinearHistory linear_history(const FreeResponse& fr, const std::vector<double>& times) {
+LinearHistory linear_history(const FreeResponse& fr, const std::vector<double>& times, const Eigen::Vector3d& scale) {
     LinearHistory h;
-    h.total.reserve(times.size());
     // The total by evaluate() (the matrix exponential where the modal coefficients are absent or
-    // ill-conditioned); the shares only from well-conditioned coefficients.
-    const bool shares = fr.variables && !fr.ill_conditioned;
-    if (shares) {
-        h.aperiodic.reserve(times.size());
-        h.oscillatory.reserve(times.size());
-    }
-    for (double t : times) {
-        h.total.push_back(evaluate(fr, t));
-        if (!shares) continue;
-        h.aperiodic.push_back(evaluate_aperiodic(fr, t));
-        h.oscillatory.push_back(evaluate_oscillatory(fr, t));
+    // ill-conditioned); the shares only from well-conditioned coefficients, as far as the total goes.
+    h.stopped_s = sample_linear<3>(times, [&](double t) { return evaluate(fr, t); }, scale, h.total);
+    if (!fr.variables || fr.ill_conditioned) return h;
+    h.aperiodic.reserve(h.total.size());
+    h.oscillatory.reserve(h.total.size());
+    for (std::size_t k = 0; k < h.total.size(); ++k) {
+        h.aperiodic.push_back(evaluate_aperiodic(fr, times[k]));
+        h.oscillatory.push_back(evaluate_oscillatory(fr, times[k]));
     }
     return h;
 }
@@ -82,7 +80,10 @@ ResponseRun response_run(const Case& c, const Analysis& an, const ResponseReques
     static_cast<HistoryGrid&>(run) = history_grid(an.roots, req.grid);
     run.x0 = perturbation_state(c.perturbations[req.perturbation], an.model->speed_mps);
     run.response = free_response(an.model->A(), an.roots, run.x0);
-    run.linear = linear_history(run.response, run.times);
+    const LinearModel& model = *an.model;
+    run.linear = linear_history(run.response, run.times,
+                                Eigen::Vector3d(1.0, model.gravity_mps2 / (model.speed_mps * model.speed_mps), 1.0));
+    run.linear_stopped_s = run.linear.stopped_s;
     run.linear_peaks = peaks(run.linear.total, run.times);
     run.decay = decay_tables(an.roots);
     if (!req.nonlinear) return run;
@@ -90,8 +91,8 @@ ResponseRun response_run(const Case& c, const Analysis& an, const ResponseReques
     run.nonlinear = nonlinear_history(c, an, run.x0, Eigen::Vector2d::Zero(), run.times, run.linear.total, req.integrator);
     const std::vector<Eigen::Vector3d>& nl = run.nonlinear->states;
     run.nonlinear_peaks = peaks(nl, run.times);
-    std::vector<Eigen::Vector3d> difference(nl.size());
-    for (std::size_t k = 0; k < nl.size(); ++k) difference[k] = nl[k] - run.linear.total[k];
+    std::vector<Eigen::Vector3d> difference(std::min(nl.size(), run.linear.total.size()));
+    for (std::size_t k = 0; k < difference.size(); ++k) difference[k] = nl[k] - run.linear.total[k];
     run.max_difference = peaks(difference, run.times);
     return run;
 }

@@ -25,13 +25,16 @@ struct LinearHistory {
     // Empty when the modal coefficients are absent (repeated roots) or ill-conditioned (nearly
     // coincident roots); the total then comes from the matrix exponential (evaluate()).
     std::vector<Eigen::Vector3d> aperiodic, oscillatory;
+    std::optional<double> stopped_s;  // sample_linear (linear_system.hpp): where a growing mode stopped it
 };
 
 // The aperiodic and oscillatory parts of a free response at t. Precondition: response.variables.
 Eigen::Vector3d evaluate_aperiodic(const FreeResponse& response, double t_s);
 Eigen::Vector3d evaluate_oscillatory(const FreeResponse& response, double t_s);
 
-LinearHistory linear_history(const FreeResponse& response, const std::vector<double>& times);
+// `scale` makes the state's components of one size, for the stop of sample_linear.
+LinearHistory linear_history(const FreeResponse& response, const std::vector<double>& times,
+                             const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 
 // The largest |x| of one variable over a history, with its sign, and when.
 struct Peak {

@@ -111,6 +111,25 @@ Eigen::Matrix<double, N, 1> evaluate(const Modal<N>& m, double t) {
     return (m.shares * e).real();
 }
 
+// A linear history stops, rather than overflow, at the first sample that is no longer finite or
+// whose scaled size (the largest |scale_i x_i|) passes this: a growing mode's, on a horizon the
+// user asked for.
+inline constexpr double linear_history_limit = 1e100;
+
+// x(t) = f(t) at each of `times` into `out`, up to the first sample beyond the limit; returns that
+// sample's time (none when the history is whole).
+template <int N, class F>
+std::optional<double> sample_linear(const std::vector<double>& times, F f, const Eigen::Matrix<double, N, 1>& scale,
+                                    std::vector<Eigen::Matrix<double, N, 1>>& out) {
+    out.reserve(out.size() + times.size());
+    for (double t : times) {
+        const Eigen::Matrix<double, N, 1> x = f(t);
+        if (!x.allFinite() || x.cwiseProduct(scale).cwiseAbs().maxCoeff() > linear_history_limit) return t;
+        out.push_back(x);
+    }
+    return std::nullopt;
+}
+
 // Where a step U held from t = 0 takes the system: X(t) -> steady_state + rates t.
 //   Regular A: the new equilibrium X_ss = -A^-1 B U, rates 0.
 //   Singular A (a zero root): no new equilibrium along the zero mode; with right and left null

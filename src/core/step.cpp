@@ -69,10 +69,11 @@ StepRun step_run(const Case& c, const Analysis& an, const StepRequest& req) {
     run.response = step_response(model, an.roots, x0, req.control);
     run.metrics = step_metrics(run.response);
     run.settling_time_s = settling_time(run.response.transient, run.metrics, run.response.settles);
-    run.history.reserve(run.times.size());
-    for (double t : run.times) run.history.push_back(evaluate(run.response, t));
+    const Eigen::Vector3d unit(1.0, model.gravity_mps2 / (model.speed_mps * model.speed_mps), 1.0);
+    run.linear_stopped_s = sample_linear<3>(run.times, [&](double t) { return evaluate(run.response, t); }, unit,
+                                            run.history);
     // X(0) = X0 by construction; the sum X_ss + transient(0) would differ from it by rounding.
-    if (!run.times.empty() && run.times.front() == 0.0) run.history.front() = x0;
+    if (!run.history.empty() && run.times.front() == 0.0) run.history.front() = x0;
     if (!req.nonlinear) return run;
     run.nonlinear = nonlinear_history(c, an, x0, req.control, run.times, run.history, req.integrator);
     run.retrim = nonlinear_retrim(*c.aircraft, *c.condition, *an.trim, req.control, run.response);

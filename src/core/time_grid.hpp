@@ -76,6 +76,9 @@ struct HistoryGrid {
     TimeGrid grid;                 // what was used
     bool default_used = true;
     std::vector<double> times;
+    // The time of the first sample the linear history does not reach (linear_history_limit: a
+    // growing mode); none when it covers every sample.
+    std::optional<double> linear_stopped_s;
 };
 HistoryGrid history_grid(const Roots& roots, const std::optional<TimeGrid>& requested,
                          std::span<const Complex> eigenvalues = {});

@@ -86,7 +86,8 @@ json grid_json(const HistoryGrid& h) {
             {"default", h.default_used},
             {"default_t_end_s", h.default_grid.grid.t_end_s},
             {"default_dt_s", h.default_grid.grid.dt_s},
-            {"default_rule", horizon_text(h.default_grid, false)}};
+            {"default_rule", horizon_text(h.default_grid, false)},
+            {"linear_stopped_at_s", optional_json(h.linear_stopped_s)}};
 }
 
 // The default horizon's rule in words: in the report's language, or in English (`translate`
@@ -122,6 +123,10 @@ std::string grid_text(const HistoryGrid& h) {
     std::string text =
         trf("Time grid: 0 to {} s by {} s, {} samples", number(h.grid.t_end_s), number(h.grid.dt_s), h.times.size());
     if (h.default_used) text += trf(" (default horizon: {})", horizon_text(h.default_grid, true));
+    if (h.linear_stopped_s)
+        text += "\n" + trf("LINEAR HISTORY STOPPED at t = {} s: a growing mode took the scaled state past {}; the "
+                           "later samples are left empty",
+                           number(*h.linear_stopped_s), format_significant(linear_history_limit, 1));
     return text + '\n';
 }
 
