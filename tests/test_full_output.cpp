@@ -1,5 +1,6 @@
 // The full model in `analyze` and `sweep`: the text report, the JSON keys and the CSV columns,
 // against docs/model.md §4 (its 747 FC2 comparison table) and the core.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -411,6 +412,42 @@ TEST(FullOutput, ZeroHeightRootNamesItsCause) {
     // The ISA Navion as it flies: no zero height root, no such note.
     const Result isa = run({"analyze", config("navion.yaml"), "--format", "table"});
     EXPECT_EQ(isa.out.find("neutrally stable"), std::string::npos);
+}
+
+TEST(FullOutput, TheEtkinFormSweepsLikeTheFullModel) {
+    // The sweep refused a stability_derivatives case. Its row at the case's own C_malpha is analyze's
+    // CSV row, and the phugoid there is Etkin & Reid's (docs/model.md §4.9: omega_n 0.0673151,
+    // zeta 0.0488829); a more stable C_malpha = -1.2 raises the damping.
+    const std::string file = config("boeing-747-etkin.yaml");
+    const Result analyzed = run({"analyze", file, "--format", "csv"});
+    ASSERT_EQ(analyzed.code, 0) << analyzed.err;
+    const Result swept =
+        run({"sweep", file, "--vary", "stability_derivatives.Cm_alpha=-1.2,-1.023", "--format", "csv"});
+    ASSERT_EQ(swept.code, 0) << swept.err;
+    const std::vector<std::string> rows = lines_of(swept.out);
+    ASSERT_EQ(rows.size(), 3u);
+    const std::string own = rows[2].substr(rows[2].find(',') + 1);  // without the varied column
+    EXPECT_EQ(own, lines_of(analyzed.out)[1]);
+    const std::vector<std::string> header = header_of(swept.out);
+    // The fields of a row, a quoted one (the name holds a comma) as one.
+    const auto fields = [](const std::string& row) {
+        std::vector<std::string> out(1);
+        bool quoted = false;
+        for (const char ch : row) {
+            if (ch == '"') quoted = !quoted;
+            else if (ch == ',' && !quoted) out.emplace_back();
+            else out.back() += ch;
+        }
+        return out;
+    };
+    const auto column = [&](const std::string& row, const std::string& name) {
+        const auto at = std::find(header.begin(), header.end(), name);
+        EXPECT_NE(at, header.end()) << name;
+        return std::stod(fields(row).at(static_cast<std::size_t>(at - header.begin())));
+    };
+    EXPECT_PRINTED(column(rows[2], "natural_frequency_full_rad_s"), 0.0673151);
+    EXPECT_PRINTED(column(rows[2], "damping_ratio_full"), 0.0488829);
+    EXPECT_GT(column(rows[1], "damping_ratio_full"), column(rows[2], "damping_ratio_full"));
 }
 
 }  // namespace

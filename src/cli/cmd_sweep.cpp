@@ -88,10 +88,6 @@ int run_sweep(const SweepOptions& o, Streams s) {
     std::vector<io::Override> overrides;
     for (const std::string& a : o.overrides) overrides.push_back({a});
     const Case base = io::load_case(sources, overrides);
-    if (base.stability_derivatives) {  // until the sweep's columns take the Etkin form
-        throw io::InputError({o.files.empty() ? "-" : o.files.front(), 0, 0}, "stability_derivatives",
-                             "a sweep needs aircraft and condition, or linear_model");
-    }
 
     const std::vector<io::SweepAxis> axes = io::parse_axes(base, o.vary);
     std::vector<std::size_t> sizes;
