@@ -44,6 +44,8 @@ for config in configs/*.yaml; do
       run "$case-step-thrust-$model-$format" step $config --model "$model" --dthrust 0.1 --format "$format"
     done
     run "$case-step-elevator-$format" step $config --model full --delevator "-1 deg" --nonlinear --format "$format"
+    run "$case-response-etkin-$format" response $config --model etkin --set "perturbations=[{dV: 10 ft/s}]" \
+      --format "$format"
   done
   for format in csv json; do
     run "$case-sweep-speed-$format" sweep $config --vary "condition.speed=100:300:50" --format "$format"

@@ -24,6 +24,7 @@ add_executable(phugoid_tests
   test_response_cmd.cpp
   test_step.cpp
   test_linear_system.cpp
+  test_etkin_history.cpp
   test_step_cmd.cpp
   test_settling.cpp
   test_retrim.cpp

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "core/etkin_history.hpp"
 #include "core/full_history.hpp"
 #include "core/history.hpp"
 #include "io/case_loader.hpp"
@@ -49,15 +50,23 @@ std::optional<TimeGrid> grid_from_options(const std::string& t_end_text, const s
     return g;
 }
 
-LoadedCase load_and_analyze(const std::vector<std::string>& files, const std::vector<std::string>& overrides_text) {
+LoadedCase load_and_analyze(const std::vector<std::string>& files, const std::vector<std::string>& overrides_text,
+                            const std::string& model) {
     std::vector<io::CaseSource> sources;
     for (const std::string& f : files) sources.push_back({f});
     std::vector<io::Override> overrides;
     for (const std::string& a : overrides_text) overrides.push_back({a});
     LoadedCase loaded{io::load_case(sources, overrides), {}};
-    if (loaded.c.stability_derivatives) {
+    if (loaded.c.stability_derivatives && model != "etkin") {
         throw io::InputError({files_label(files), 0, 0}, "stability_derivatives",
-                             "time histories need aircraft and condition, or linear_model");
+                             "the case is Etkin & Reid's stability-axis form: its history is --model etkin (the "
+                             "CG and full models need aircraft and condition)");
+    }
+    if (!loaded.c.stability_derivatives && model == "etkin") {
+        throw io::InputError({"--model", 0, 0}, "",
+                             fmt::format("--model etkin needs a case given by its stability_derivatives, which {} is "
+                                         "not",
+                                         files_label(files)));
     }
     loaded.analysis = analyze(loaded.c);
     return loaded;
@@ -85,12 +94,19 @@ FullAnalysis full_model_of(const LoadedCase& l, const std::vector<std::string>& 
     return full;
 }
 
-void add_model_option(CLI::App& cmd, std::string& model) {
+void add_model_option(CLI::App& cmd, std::string& model, bool etkin) {
+    const std::string models =
+        "cg: the notes' point-mass model (3 states); full: the rigid-body longitudinal model (5 states, needs the "
+        "aircraft's pitch data; docs/model.md)";
+    if (!etkin) {
+        cmd.add_option("--model", model, models)->capture_default_str()->check(CLI::IsMember({"cg", "full"}));
+        return;
+    }
     cmd.add_option("--model", model,
-                   "cg: the notes' point-mass model (3 states); full: the rigid-body longitudinal model (5 states, "
-                   "needs the aircraft's pitch data; docs/model.md)")
+                   models + "; etkin: Etkin & Reid's stability-axis form (4 states, a case given by its "
+                            "stability_derivatives; linear only)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"cg", "full"}));
+        ->check(CLI::IsMember({"cg", "full", "etkin"}));
 }
 
 namespace {
@@ -106,6 +122,31 @@ int run_response_full(const ResponseOptions& o, const LoadedCase& l, Streams s) 
     write_rendered({[&] { return io::full_response_text(l.analysis, full, run, o.perturbation); },
                     [&] { return io::full_response_table(l.analysis, run); },
                     [&] { return io::full_response_json(l.analysis, full, run, o.perturbation); }},
+                   o.precision, o.output, s);
+    return exit_ok;
+}
+
+// Etkin & Reid's form: the linear history of its 4 states, no trim, no nonlinear equations.
+int run_response_etkin(const ResponseOptions& o, const LoadedCase& l, Streams s) {
+    if (o.nonlinear)
+        throw io::InputError({"--nonlinear", 0, 0}, "",
+                             "Etkin & Reid's form has no nonlinear equations (its derivatives are all it gives): "
+                             "drop --nonlinear, or give the airplane as aircraft and condition");
+    const StabilityDerivatives& d = *l.c.stability_derivatives;
+    const EtkinAnalysis& an = *l.analysis.etkin;
+    if (!an.ok())
+        throw io::InputError({files_label(o.files), 0, 0}, "stability_derivatives", an.message);
+    const Perturbation& p = l.c.perturbations[o.perturbation - 1];
+    const std::optional<Vector4d> x0 = etkin_perturbation_state(p, d.speed_mps);
+    if (!x0)
+        throw io::InputError({files_label(o.files), 0, 0}, fmt::format("perturbations[{}].dH", o.perturbation - 1),
+                             "Etkin & Reid's form has no altitude state: its perturbation is a speed dV and a "
+                             "flight-path angle gamma (dH must be 0)");
+    const EtkinResponseRun run =
+        etkin_response_run(d, an, *x0, grid_from_options(o.t_end, o.dt, full_grid_roots(an.modes)));
+    write_rendered({[&] { return io::etkin_response_text(l.analysis, d, run, o.perturbation); },
+                    [&] { return io::etkin_response_table(d, run); },
+                    [&] { return io::etkin_response_json(l.analysis, d, run, o.perturbation); }},
                    o.precision, o.output, s);
     return exit_ok;
 }
@@ -133,7 +174,7 @@ CLI::App* setup_response(CLI::App& app, ResponseOptions& o) {
                     "below 1e-8 of the motion's size")
         ->capture_default_str()
         ->check(CLI::Range(1e-14, 1e-3));
-    add_model_option(*cmd, o.model);
+    add_model_option(*cmd, o.model, true);
     cmd->add_option("--precision", o.precision,
                     "CSV significant digits (default: shortest round-trip); CSV only, an error with a table (6 "
                     "digits) or JSON (exact)")
@@ -144,6 +185,10 @@ CLI::App* setup_response(CLI::App& app, ResponseOptions& o) {
                 "\n\nWith --model full: the 5 states (dalpha = q = 0 at t = 0), the grid from the full model's phugoid "
                 "and height roots, CSV columns t_s,dV_hat,dV_mps,dH_m,gamma_rad,gamma_deg,dalpha_rad,dalpha_deg,q_rad_s,"
                 "q_deg_s (+ the *_nonlinear forms: the full nonlinear equations), no mode shares."
+                "\n\nWith --model etkin (a case given by its stability_derivatives): Etkin & Reid's 4 states from the "
+                "perturbation's dV and gamma (du = dV, dtheta = gamma, dalpha = q = 0; dH must be 0), the grid from "
+                "its phugoid, CSV columns t_s,du_mps,dV_hat,dalpha_rad,dalpha_deg,q_rad_s,q_deg_s,dtheta_rad,"
+                "dtheta_deg; linear only."
                 "\n\nCSV columns: t_s,dV_hat,dV_mps,dH_m,gamma_rad,gamma_deg, then each one's _aperiodic and _oscillatory "
                 "parts, then with --nonlinear dV_hat_nonlinear,dV_mps_nonlinear,dH_m_nonlinear,gamma_rad_nonlinear,"
                 "gamma_deg_nonlinear.\n"
@@ -156,7 +201,7 @@ CLI::App* setup_response(CLI::App& app, ResponseOptions& o) {
 }
 
 int run_response(const ResponseOptions& o, Streams s) {
-    const LoadedCase l = load_and_analyze(o.files, o.overrides);
+    const LoadedCase l = load_and_analyze(o.files, o.overrides, o.model);
     if (l.analysis.status != AnalysisStatus::ok) return report_no_trim(l, o.files, s);
     const std::size_t count = l.c.perturbations.size();
     if (count == 0)
@@ -166,6 +211,7 @@ int run_response(const ResponseOptions& o, Streams s) {
         throw io::InputError({"--perturbation", 0, 0}, "",
                              fmt::format("expected 1 to {} (the case has {} perturbation{}), got {}", count, count,
                                          count == 1 ? "" : "s", o.perturbation));
+    if (o.model == "etkin") return run_response_etkin(o, l, s);
     if (o.nonlinear && !l.c.aircraft)
         throw io::InputError({"--nonlinear", 0, 0}, "",
                              "the case is given as a linear_model (an A matrix): the nonlinear equations need an "

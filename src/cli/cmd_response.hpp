@@ -49,15 +49,17 @@ struct LoadedCase {
     Case c;
     Analysis analysis;
 };
-LoadedCase load_and_analyze(const std::vector<std::string>& files, const std::vector<std::string>& overrides);
+// `model` is --model's value: a stability_derivatives case needs "etkin" (and "etkin" needs one).
+LoadedCase load_and_analyze(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
+                            const std::string& model);
 int report_no_trim(const LoadedCase& loaded, const std::vector<std::string>& files, Streams streams);
 
 // The full model of a loaded, trimmed case (--model full). Throws io::InputError (exit 2) when the
 // aircraft has no pitch data or the full model is singular.
 FullAnalysis full_model_of(const LoadedCase& loaded, const std::vector<std::string>& files);
 
-// The --model option of response and step.
-void add_model_option(CLI::App& cmd, std::string& model);
+// The --model option of response and step; `etkin`: the command takes Etkin & Reid's form too.
+void add_model_option(CLI::App& cmd, std::string& model, bool etkin);
 
 // The source label of an input error about the case as a whole: the files joined with " + ".
 std::string files_label(const std::vector<std::string>& files);

@@ -73,7 +73,7 @@ CLI::App* setup_step(CLI::App& app, StepOptions& o) {
     cmd->add_option("--tolerance", o.tolerance, "the integrator's relative tolerance")
         ->capture_default_str()
         ->check(CLI::Range(1e-14, 1e-3));
-    add_model_option(*cmd, o.model);
+    add_model_option(*cmd, o.model, false);
     cmd->add_option("--precision", o.precision,
                     "CSV significant digits (default: shortest round-trip); CSV only, an error with a table (6 "
                     "digits) or JSON (exact)")
@@ -118,7 +118,7 @@ int run_step(const StepOptions& o, Streams s) {
         throw io::InputError({"--delevator", 0, 0}, "",
                              fmt::format("expected a step within ±0.5 rad (28.6 deg), got \"{}\"", o.delevator));
 
-    const LoadedCase l = load_and_analyze(o.files, o.overrides);
+    const LoadedCase l = load_and_analyze(o.files, o.overrides, o.model);
     if (l.analysis.status != AnalysisStatus::ok) return report_no_trim(l, o.files, s);
     if (o.model == "full") return run_step_full(o, l, delevator, dthrust, s);
     if (!l.analysis.model->B())

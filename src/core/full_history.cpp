@@ -39,16 +39,6 @@ Vector5d full_perturbation_state(const Perturbation& p, double speed_mps) {
     return out;
 }
 
-std::array<Peak, 5> peaks(const std::vector<Vector5d>& history, const std::vector<double>& times) {
-    std::array<Peak, 5> p{};
-    for (std::size_t k = 0; k < history.size() && k < times.size(); ++k)
-        for (std::size_t i = 0; i < 5; ++i) {
-            const double x = history[k](static_cast<Eigen::Index>(i));
-            if (std::abs(x) > std::abs(p[i].value)) p[i] = {x, times[k]};
-        }
-    return p;
-}
-
 FullResponseRun full_response_run(const Case& c, const Analysis& an, const FullAnalysis& full,
                                   const FullResponseRequest& req) {
     FullResponseRun run;

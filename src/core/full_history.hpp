@@ -35,8 +35,6 @@ Roots full_grid_roots(const FullModes& modes);
 // X0 of a perturbation: (dV/V_e, dH, gamma, dalpha = 0, q = 0).
 Vector5d full_perturbation_state(const Perturbation& p, double speed_mps);
 
-std::array<Peak, 5> peaks(const std::vector<Vector5d>& history, const std::vector<double>& times);
-
 struct FullHistoryOptions {
     std::optional<TimeGrid> grid;  // the default for full_grid_roots when absent
     bool nonlinear = false;

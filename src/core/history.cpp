@@ -42,16 +42,6 @@ LinearHistory linear_history(const FreeResponse& fr, const std::vector<double>& 
     return h;
 }
 
-std::array<Peak, 3> peaks(const std::vector<Eigen::Vector3d>& history, const std::vector<double>& times) {
-    std::array<Peak, 3> p{};
-    for (std::size_t k = 0; k < history.size() && k < times.size(); ++k)
-        for (std::size_t i = 0; i < 3; ++i) {
-            const double x = history[k](static_cast<Eigen::Index>(i));
-            if (std::abs(x) > std::abs(p[i].value)) p[i] = {x, times[k]};
-        }
-    return p;
-}
-
 DecayTables decay_tables(const Roots& r) {
     DecayTables d;
     for (double minutes : {1.0, 2.0, 3.0, 4.0, 10.0, 20.0})

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -41,7 +42,19 @@ struct Peak {
     double value = 0.0;
     double t_s = 0.0;
 };
-std::array<Peak, 3> peaks(const std::vector<Eigen::Vector3d>& history, const std::vector<double>& times);
+// The largest |x_i| of a history of any model's states, and when.
+template <typename State>
+std::array<Peak, static_cast<std::size_t>(State::RowsAtCompileTime)> peaks(const std::vector<State>& history,
+                                                                           const std::vector<double>& times) {
+    constexpr auto n = static_cast<std::size_t>(State::RowsAtCompileTime);
+    std::array<Peak, n> p{};
+    for (std::size_t k = 0; k < history.size() && k < times.size(); ++k)
+        for (std::size_t i = 0; i < n; ++i) {
+            const double x = history[k](static_cast<Eigen::Index>(i));
+            if (std::abs(x) > std::abs(p[i].value)) p[i] = {x, times[k]};
+        }
+    return p;
+}
 
 // The notes' decay tables (App. 1): e^{s1 t} at 1, 2, 3, 4, 10 and 20 min, and e^{at} at T, 2T,
 // 3T and 5T (the phugoid's envelope, = e^{at} cos bt there).

@@ -28,6 +28,18 @@ std::vector<Form> forms(double speed_mps) {
             {"gamma_deg", 2, rad_deg, "γ [deg]", true, true}};
 }
 
+// Etkin & Reid's states (du, dalpha, q, dtheta); dV_hat = du/u0.
+std::vector<Form> etkin_forms(double u0_mps) {
+    return {{"du_mps", es_u, 1.0, "Δu [m/s]", true, true},
+            {"dV_hat", es_u, 1.0 / u0_mps, "Δu/u₀", false, true},
+            {"dalpha_rad", es_alpha, 1.0, "Δα [rad]", false, false},
+            {"dalpha_deg", es_alpha, rad_deg, "Δα [deg]", true, true},
+            {"q_rad_s", es_q, 1.0, "q [rad/s]", false, false},
+            {"q_deg_s", es_q, rad_deg, "q [deg/s]", true, true},
+            {"dtheta_rad", es_theta, 1.0, "Δθ [rad]", false, false},
+            {"dtheta_deg", es_theta, rad_deg, "Δθ [deg]", true, true}};
+}
+
 std::vector<Form> full_forms(double speed_mps) {
     std::vector<Form> fs = forms(speed_mps);
     fs.insert(fs.end(), {{"dalpha_rad", 3, 1.0, "Δα [rad]", false, false},
@@ -288,7 +300,7 @@ Table peaks_table(const std::vector<Form>& fs, const Run& run) {
     return p;
 }
 
-json full_roots_json(const FullAnalysis& full) {
+json full_roots_json(const FullModes& modes) {
     auto mode_json = [](const Mode& m) {
         return json{{"kind", m.kind == ModeKind::oscillatory ? "oscillatory" : "real"},
                     {"eigenvalues", {{{"re", m.eigenvalues[0].real()}, {"im", m.eigenvalues[0].imag()}},
@@ -296,9 +308,9 @@ json full_roots_json(const FullAnalysis& full) {
                     {"period_s", optional_json(m.period_s)},
                     {"damping_ratio", optional_json(m.damping_ratio)}};
     };
-    return {{"height", full.modes.height ? json(full.modes.height->eigenvalue) : json(nullptr)},
-            {"phugoid", mode_json(full.modes.phugoid)},
-            {"short_period", mode_json(full.modes.short_period)}};
+    return {{"height", modes.height ? json(modes.height->eigenvalue) : json(nullptr)},
+            {"phugoid", mode_json(modes.phugoid)},
+            {"short_period", mode_json(modes.short_period)}};
 }
 
 }  // namespace
@@ -394,7 +406,7 @@ json full_response_json(const Analysis& an, const FullAnalysis& full, const Full
     j["perturbation"] = perturbation;
     j["initial"] = state_json(run.x0);
     j["time_grid"] = grid_json(run);
-    j["roots"] = full_roots_json(full);
+    j["roots"] = full_roots_json(full.modes);
     j["summary"] = peaks_summary(full_forms(an.model->speed_mps), run);
     j["nonlinear"] = run.nonlinear ? integrator_json(*run.nonlinear, run.tolerance) : json(nullptr);
     j["series"] = columns_json(full_response_table(an, run));
@@ -421,6 +433,43 @@ std::string full_response_text(const Analysis& an, const FullAnalysis& full, con
     if (run.nonlinear) p.note = integrator_text(*run.nonlinear, run.tolerance);
     out += to_text(p, digits) + '\n';
     return out + sampled_history_text(full_response_table(an, run), fs, run.nonlinear.has_value());
+}
+
+Table etkin_response_table(const StabilityDerivatives& d, const EtkinResponseRun& run) {
+    return state_history_table(etkin_forms(d.speed_mps), run.times, run.linear, run.nonlinear);
+}
+
+json etkin_response_json(const Analysis& an, const StabilityDerivatives& d, const EtkinResponseRun& run,
+                         std::size_t perturbation) {
+    json j;
+    j["name"] = an.name;
+    j["model"] = "etkin";
+    j["perturbation"] = perturbation;
+    j["initial"] = {{"u_mps", run.x0(es_u)}, {"dalpha_rad", run.x0(es_alpha)}, {"q_rad_s", run.x0(es_q)},
+                    {"dtheta_rad", run.x0(es_theta)}};
+    j["time_grid"] = grid_json(run);
+    j["roots"] = full_roots_json(an.etkin->modes);
+    j["summary"] = peaks_summary(etkin_forms(d.speed_mps), run);
+    j["nonlinear"] = nullptr;
+    j["series"] = columns_json(etkin_response_table(d, run));
+    return j;
+}
+
+std::string etkin_response_text(const Analysis& an, const StabilityDerivatives& d, const EtkinResponseRun& run,
+                                std::size_t perturbation) {
+    const std::vector<Form> fs = etkin_forms(d.speed_mps);
+    std::string out = trf("phugoid response: {}, Etkin & Reid's form (4 states), perturbation {}: Δu = {} m/s, Δθ = {} "
+                          "deg",
+                          an.name, perturbation, number(run.x0(es_u)), number(run.x0(es_theta) * rad_deg)) +
+                      '\n';
+    out += grid_text(run);
+    const Mode& ph = an.etkin->modes.phugoid;
+    if (ph.period_s)
+        out += trf("Phugoid {} ± {}i 1/s (T = {} s)", number(ph.eigenvalues[0].real()),
+                   number(std::abs(ph.eigenvalues[0].imag())), number(*ph.period_s)) +
+               '\n';
+    out += '\n' + to_text(peaks_table(fs, run), digits) + '\n';
+    return out + sampled_history_text(etkin_response_table(d, run), fs, false);
 }
 
 }  // namespace phugoid::io

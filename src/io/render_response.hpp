@@ -9,6 +9,7 @@
 
 #include "core/analysis.hpp"
 #include "core/case.hpp"
+#include "core/etkin_history.hpp"
 #include "core/full_analysis.hpp"
 #include "core/full_history.hpp"
 #include "core/full_step.hpp"
@@ -38,6 +39,14 @@ nlohmann::json full_response_json(const Analysis& analysis, const FullAnalysis& 
                                   std::size_t perturbation);
 std::string full_response_text(const Analysis& analysis, const FullAnalysis& full, const FullResponseRun& run,
                                std::size_t perturbation);
+// Etkin & Reid's form (--model etkin): t_s,du_mps,dV_hat,dalpha_rad,dalpha_deg,q_rad_s,q_deg_s,
+// dtheta_rad,dtheta_deg; linear only.
+Table etkin_response_table(const StabilityDerivatives& d, const EtkinResponseRun& run);
+nlohmann::json etkin_response_json(const Analysis& analysis, const StabilityDerivatives& d, const EtkinResponseRun& run,
+                                   std::size_t perturbation);
+std::string etkin_response_text(const Analysis& analysis, const StabilityDerivatives& d, const EtkinResponseRun& run,
+                                std::size_t perturbation);
+
 Table full_step_table(const Analysis& analysis, const FullStepRun& run);
 nlohmann::json full_step_json(const Analysis& analysis, const FullStepRun& run);
 std::string full_step_text(const Case& c, const Analysis& analysis, const FullStepRun& run);
