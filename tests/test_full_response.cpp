@@ -393,6 +393,25 @@ TEST(FullResponseCommand, ALinearHistoryStopsBeforeItOverflowsAndSaysSo) {
     EXPECT_TRUE(nlohmann::json::parse(whole.out)["time_grid"]["linear_stopped_at_s"].is_null());
 }
 
+TEST(FullStepCommand, ASingularStepNamesItsCause) {
+    // C_malpha = 0 with the ISA: the height root is 0 and A singular because the moment fixes no
+    // alpha; the explanation said "the density does not change with height (rho_H = 0)".
+    const Result r = run({"step", config("navion.yaml"), "--set", "aircraft.Cm_alpha=0", "--model", "full",
+                          "--delevator", "-1 deg", "--nonlinear", "--format", "json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j["singular"].get<bool>());
+    const std::string why = j["explanation"].get<std::string>();
+    EXPECT_EQ(why.rfind("C_malpha = 0", 0), 0u) << why;
+    EXPECT_EQ(why.find("rho_H = 0"), std::string::npos) << why;
+    EXPECT_EQ(j["nonlinear"]["retrim"]["message"].get<std::string>(), "no equilibrium to re-trim to: " + why);
+    // Constant density is still that.
+    const Result constant = run({"step", config("navion.yaml"), "--set", "condition.atmosphere=constant_density",
+                                 "--model", "full", "--dthrust", "0.1", "--format", "json"});
+    ASSERT_EQ(constant.code, 0) << constant.err;
+    EXPECT_EQ(nlohmann::json::parse(constant.out)["explanation"].get<std::string>().rfind("the density does not", 0), 0u);
+}
+
 TEST(FullStepCommand, ElevatorStepWithoutCmDeltaIsAnError) {
     const Result r = run({"step", write_case("navion-no-cm-delta.yaml", false), "--model", "full", "--delevator", "1 deg"});
     SKIP_WITHOUT_PITCH_LOADER(r);

@@ -92,7 +92,7 @@ TEST(Retrim, RocketHasNoEquilibriumToRetrim) {
     const Prepared p = prepare(sc);
     const phugoid::Retrim r = phugoid::nonlinear_retrim(sc.aircraft, sc.condition, *p.analysis.trim, sc.control, p.step);
     EXPECT_EQ(r.status, phugoid::RetrimStatus::no_equilibrium);
-    EXPECT_FALSE(r.message.empty());
+    EXPECT_EQ(p.step.why_singular, phugoid::NoEquilibrium::drift_along_equilibria);  // the reason, worded by io
 }
 
 TEST(Retrim, ImpossibleRetrimIsReportedNotSilent) {

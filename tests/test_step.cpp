@@ -116,7 +116,7 @@ TEST(Step, ConstantDensityGivesASteadyClimbRate) {
     EXPECT_REL(p.step.rates(1), 200.0 * gamma, 1e-10);
     EXPECT_EQ(p.step.rates(0), 0.0);
     EXPECT_EQ(p.step.settles, (std::array<bool, 3>{true, false, true}));
-    EXPECT_NE(p.step.explanation.find("rho_H = 0"), std::string::npos);
+    EXPECT_EQ(p.step.why_singular, phugoid::NoEquilibrium::constant_density);
 }
 
 TEST(Step, RocketDriftsAlongConstantDynamicPressure) {
@@ -126,6 +126,7 @@ TEST(Step, RocketDriftsAlongConstantDynamicPressure) {
     EXPECT_REL(p.step.rates(1) / p.step.rates(0), -2.0 / -9.60028e-5, 1e-5);
     EXPECT_GT(p.step.rates(1), 0.0);  // more thrust: climbs and speeds up
     EXPECT_EQ(p.step.settles, (std::array<bool, 3>{false, false, true}));
+    EXPECT_EQ(p.step.why_singular, phugoid::NoEquilibrium::drift_along_equilibria);
 }
 
 }  // namespace

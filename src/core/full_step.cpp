@@ -20,10 +20,14 @@ FullStepResponse full_step_response(const FullModel& model, const Quintic& q, co
     s.steady_state = e.steady_state;
     s.rates = e.rates;
     s.settles = e.settles;
-    if (s.singular)
-        s.explanation = "the density does not change with height (rho_H = 0), so no new height restores the balance of "
-                        "forces: the airplane settles at a new speed and angle of attack on a steady climb or descent, "
-                        "dH/dt = V_e gamma";
+    if (s.singular) {
+        switch (neutral_height(model, q)) {
+            case NeutralHeight::constant_density: s.why_singular = NoEquilibrium::constant_density; break;
+            case NeutralHeight::no_pitch_stiffness: s.why_singular = NoEquilibrium::no_pitch_stiffness; break;
+            case NeutralHeight::force_balance: s.why_singular = NoEquilibrium::drift_along_equilibria; break;
+            case NeutralHeight::none: s.why_singular = NoEquilibrium::singular_to_rounding; break;
+        }
+    }
     s.transient = full_modal(system.A, x0 - s.steady_state, system.scale);
     return s;
 }
@@ -76,8 +80,7 @@ FullStepRun full_step_run(const Case& c, const Analysis& an, const FullAnalysis&
     const FullStepResponse& s = run.response;
     const bool climb = s.singular && !s.settles[1] && s.settles[0] && s.settles[2] && s.settles[3];
     if (s.singular && !climb) {
-        run.retrim = FullRetrim{};
-        run.retrim->message = "no equilibrium to re-trim to: " + s.explanation;
+        run.retrim = FullRetrim{};  // no_equilibrium: s.why_singular says why
     } else {
         run.retrim = full_nonlinear_retrim(*c.aircraft, *c.aircraft->pitch, *c.condition, *an.trim, req.control,
                                            s.steady_state, climb ? RetrimKind::climb : RetrimKind::level);

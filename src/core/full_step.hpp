@@ -18,6 +18,7 @@
 #include "core/full_history.hpp"
 #include "core/full_retrim.hpp"
 #include "core/settling.hpp"
+#include "core/step.hpp"
 
 namespace phugoid {
 
@@ -29,7 +30,7 @@ struct FullStepResponse {
     Vector5d rates = Vector5d::Zero();         // singular A: the constant rates v; zero otherwise
     std::array<bool, 5> settles{true, true, true, true, true};
     FullModal transient;  // e^{At} (X0 - steady_state)
-    std::string explanation;
+    NoEquilibrium why_singular = NoEquilibrium::none;
 };
 
 // Singular when |det A| <= 1e-10 |c4|^{5/4} (c4 = the sum of the 4x4 principal minors): the

@@ -27,16 +27,9 @@ StepResponse step_response(const LinearModel& model, const Roots& roots, const E
     s.steady_state = e.steady_state;
     s.rates = e.rates;
     s.settles = e.settles;
-    if (s.singular) {
-        const bool constant_density = model.Gamma_H == 0.0 && model.U_H == 0.0;
-        s.explanation =
-            constant_density
-                ? "the density does not change with height (rho_H = 0), so no new height restores the balance "
-                  "of forces: the airplane settles at a new speed on a steady climb or descent, dH/dt = V_e gamma"
-                : "A3 = 0 (n_V = 2 n_rho, as for a rocket or a ramjet): thrust and drag change alike along the "
-                  "level-flight equilibria, so none of them is picked out and the state drifts along them at "
-                  "constant rates";
-    }
+    if (s.singular)
+        s.why_singular = model.Gamma_H == 0.0 && model.U_H == 0.0 ? NoEquilibrium::constant_density
+                                                                  : NoEquilibrium::drift_along_equilibria;
     s.transient = free_response(A, roots, x0 - s.steady_state);
     return s;
 }
@@ -53,9 +46,7 @@ Retrim nonlinear_retrim(const Aircraft& ac, const Condition& cond, const TrimRes
                         const StepResponse& linear) {
     const bool climb = linear.singular && linear.settles[0] && linear.settles[2] && !linear.settles[1];
     if (linear.singular && !climb) {
-        Retrim none;
-        none.message = "no equilibrium to re-trim to: " + linear.explanation;
-        return none;
+        return Retrim{};  // no_equilibrium: linear.why_singular says why
     }
     return nonlinear_retrim(ac, cond, tr, u, linear.steady_state, climb ? RetrimKind::climb : RetrimKind::level);
 }

@@ -30,6 +30,15 @@
 
 namespace phugoid {
 
+// Why a step has no new equilibrium (A singular), as a value; io words it. Shared by every model.
+enum class NoEquilibrium {
+    none,                    // A is regular
+    constant_density,        // rho_H = 0: no new height restores the balance of forces (a steady climb)
+    drift_along_equilibria,  // A3 = 0, n_V = 2 n_rho (rocket, ramjet): thrust and drag change alike
+    no_pitch_stiffness,      // C_malpha = 0 and no moment of speed or height: the moment fixes no alpha
+    singular_to_rounding,    // A singular within rounding, none of the above exactly
+};
+
 struct StepResponse {
     Eigen::Vector3d x0 = Eigen::Vector3d::Zero();
     Eigen::Vector2d control = Eigen::Vector2d::Zero();
@@ -41,7 +50,7 @@ struct StepResponse {
     // Which components settle to a constant (all three unless A is singular).
     std::array<bool, 3> settles{true, true, true};
     FreeResponse transient;  // the free response of X0 - steady_state
-    std::string explanation; // why there is no new equilibrium, when singular
+    NoEquilibrium why_singular = NoEquilibrium::none;
 };
 
 // True when A is singular to rounding: |A3| <= 1e-10 (|A2|^{3/2} + |A1|^3).

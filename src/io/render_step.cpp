@@ -26,6 +26,44 @@ const char* retrim_status_name(RetrimStatus s) {
     return "no_equilibrium";
 }
 
+// Why a step has no new equilibrium, in words: in the report's language, or in English
+// (`translate` false) for the JSON, which never changes with the language. `full_model`: the full
+// model's constant-density climb also settles at a new angle of attack.
+std::string no_equilibrium_text(NoEquilibrium why, bool full_model, bool translate) {
+    std::optional<LanguageScope> english;
+    if (!translate) english.emplace(Language::en);
+    switch (why) {
+        case NoEquilibrium::none: break;
+        case NoEquilibrium::constant_density:
+            return full_model ? tr("the density does not change with height (rho_H = 0), so no new height restores the "
+                                   "balance of forces: the airplane settles at a new speed and angle of attack on a "
+                                   "steady climb or descent, dH/dt = V_e gamma")
+                              : tr("the density does not change with height (rho_H = 0), so no new height restores the "
+                                   "balance of forces: the airplane settles at a new speed on a steady climb or "
+                                   "descent, dH/dt = V_e gamma");
+        case NoEquilibrium::drift_along_equilibria:
+            return tr("A3 = 0 (n_V = 2 n_rho, as for a rocket or a ramjet): thrust and drag change alike along the "
+                      "level-flight equilibria, so none of them is picked out and the state drifts along them at "
+                      "constant rates");
+        case NoEquilibrium::no_pitch_stiffness:
+            return tr("C_malpha = 0 and no moment of speed or height: the moment fixes no angle of attack, so none "
+                      "of the level-flight equilibria is picked out and the state drifts along them at constant rates");
+        case NoEquilibrium::singular_to_rounding:
+            return tr("A is singular to rounding: the equilibria form a line and the state drifts along it at "
+                      "constant rates");
+    }
+    return {};
+}
+
+// The re-trim's message: its Newton solve's, or why there is no equilibrium to re-trim to.
+template <typename Retrim>
+std::string retrim_message(const Retrim& rt, NoEquilibrium why, bool full_model, bool translate) {
+    if (rt.status != RetrimStatus::no_equilibrium || !rt.message.empty()) return rt.message;
+    std::optional<LanguageScope> english;
+    if (!translate) english.emplace(Language::en);
+    return trf("no equilibrium to re-trim to: {}", no_equilibrium_text(why, full_model, translate));
+}
+
 // The keys of the steady rates under a singular A, in state order.
 constexpr std::array<const char*, 5> rate_keys{"V_hat_per_s", "H_mps", "gamma_rad_per_s", "dalpha_rad_per_s", "q_rad_s2"};
 
@@ -47,7 +85,7 @@ json step_json_common(const std::array<const char*, N>& keys, const Run& run, do
         for (std::size_t i = 0; i < N; ++i) rates[rate_keys[i]] = s.rates(static_cast<Eigen::Index>(i));
         j["steady_rates"] = rates;
         j["asymptote_at_t0"] = state_json(s.steady_state);
-        j["explanation"] = s.explanation;
+        j["explanation"] = no_equilibrium_text(s.why_singular, N == 5, false);
     } else {
         j["steady_rates"] = nullptr;
         j["asymptote_at_t0"] = nullptr;
@@ -87,7 +125,8 @@ json nonlinear_step_json(json nl, const std::array<const char*, N>& keys, const 
     nl["end_state"] = sim.states.size() == run.times.size() ? state_json(sim.states.back()) : json(nullptr);
     nl["end_time_s"] = run.times.back();
     json retrim = {{"status", retrim_status_name(rt.status)},
-                   {"message", rt.message.empty() ? json(nullptr) : json(rt.message)},
+                   {"message", rt.status == RetrimStatus::ok ? json(nullptr)
+                                                              : json(retrim_message(rt, s.why_singular, N == 5, false))},
                    {"iterations", rt.iterations},
                    {residual_key, rt.residual}};
     if (rt.status == RetrimStatus::ok) {
@@ -176,9 +215,9 @@ Table retrim_table(std::string title, const std::vector<Form>& fs, const Run& ru
 // What the re-trim solved (`climb_solved` at constant density, else `level_solved`), its Newton
 // iterations and residual (in `residual_unit`), or why it failed.
 template <typename Retrim>
-std::string retrim_note(const Retrim& rt, double V, double altitude_m, std::string_view climb_solved,
-                        std::string_view level_solved, std::string_view residual_unit) {
-    if (rt.status != RetrimStatus::ok) return trf("  re-trim: {}", rt.message);
+std::string retrim_note(const Retrim& rt, NoEquilibrium why, bool full_model, double V, double altitude_m,
+                        std::string_view climb_solved, std::string_view level_solved, std::string_view residual_unit) {
+    if (rt.status != RetrimStatus::ok) return trf("  re-trim: {}", retrim_message(rt, why, full_model, true));
     const std::string residual = format_significant(rt.residual, 2);
     if (rt.climb)
         return trf(
@@ -227,7 +266,7 @@ std::string step_text(const Case& c, const Analysis& an, const StepRun& run) {
     Table t = equilibrium_table(tr("No new equilibrium: A is singular (A3 = 0)"), fs, run);
     std::string note;
     if (s.singular) {
-        note += "  " + s.explanation + ".\n";
+        note += "  " + no_equilibrium_text(s.why_singular, false, true) + ".\n";
         note += trf("  Steady rates: dH/dt = {} m/s, d(ΔV)/dt = {} m/s², dγ/dt = {} deg/s; 'steady state' of a "
                     "ramping variable is blank.",
                     number(s.rates(1)), number(s.rates(0) * V), number(s.rates(2) * rad_deg)) +
@@ -245,7 +284,8 @@ std::string step_text(const Case& c, const Analysis& an, const StepRun& run) {
     if (run.nonlinear) {
         Table n =
             retrim_table(tr("Nonlinear: the notes' equations (1) at α_e + Δα and thrust × (1 + ΔF/F_e)"), fs, run);
-        n.note = retrim_note(*run.retrim, V, c.condition->altitude_m, tr("dV/dt = 0 and dγ/dt = 0 solved for V and γ"),
+        n.note = retrim_note(*run.retrim, s.why_singular, false, V, c.condition->altitude_m,
+                             tr("dV/dt = 0 and dγ/dt = 0 solved for V and γ"),
                              tr("dV/dt = 0 and dγ/dt = 0 at γ = 0 solved for V and H"), " g") +
                  '\n' + integrator_text(*run.nonlinear);
         out += to_text(n, digits) + '\n';
@@ -285,7 +325,7 @@ std::string full_step_text(const Case& c, const Analysis& an, const FullStepRun&
     std::string note;
     if (s.singular)
         note +=
-            "  " + s.explanation + ".\n" +
+            "  " + no_equilibrium_text(s.why_singular, true, true) + ".\n" +
             trf("  Steady rate: dH/dt = {} m/s; 'steady state' of a ramping variable is blank.", number(s.rates(1))) +
             '\n';
     note += settling_note(run.settling_time_s);
@@ -298,7 +338,8 @@ std::string full_step_text(const Case& c, const Analysis& an, const FullStepRun&
         Table n =
             retrim_table(tr("Nonlinear: the full model's equations at δ_e + Δδ_e and thrust × (1 + ΔF/F_e)"), fs, run);
         n.note =
-            retrim_note(*run.retrim, V, c.condition->altitude_m, tr("dV/dt = dγ/dt = dq/dt = 0 solved for V, γ and α"),
+            retrim_note(*run.retrim, s.why_singular, true, V, c.condition->altitude_m,
+                        tr("dV/dt = dγ/dt = dq/dt = 0 solved for V, γ and α"),
                         tr("dV/dt = dγ/dt = dq/dt = 0 at γ = 0, q = 0 solved for V, H and α"), "") +
             '\n' + integrator_text(*run.nonlinear, run.tolerance);
         out += to_text(n, digits) + '\n';
