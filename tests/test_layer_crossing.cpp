@@ -127,7 +127,7 @@ TEST(LayerCrossing, NonlinearHistoryFrom10950mMatchesFineRk4) {
         for (int k = 0; k <= steps / every; ++k) times.push_back(0.5 * k);
         const phugoid::Simulation sim =
             phugoid::simulate(mirage(), cond, *a.trim, x0, Eigen::Vector2d::Zero(), times);
-        ASSERT_EQ(sim.status, phugoid::SimulationStatus::ok) << sim.message;
+        ASSERT_EQ(sim.status, phugoid::SimulationStatus::ok) << sim.stopped_at_s;
         const auto f = [&](const Eigen::Vector3d& x) -> Eigen::Vector3d {
             return phugoid::nonlinear_rates(mirage(), cond, *a.trim, x, Eigen::Vector2d::Zero());
         };

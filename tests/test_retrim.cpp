@@ -51,7 +51,7 @@ TEST(Retrim, IsAnEquilibriumOfTheNonlinearEquations) {
     const std::vector<double> times{0.0, 10800.0};
     const phugoid::Simulation sim = phugoid::simulate(mirage(), sc.condition, *p.analysis.trim, Eigen::Vector3d::Zero(),
                                                       sc.control, times);
-    ASSERT_EQ(sim.states.size(), 2u) << sim.message;
+    ASSERT_EQ(sim.states.size(), 2u) << sim.stopped_at_s;
     EXPECT_REL(sim.states[1](0), r.state(0), 1e-3);
     EXPECT_REL(sim.states[1](1), r.state(1), 1e-3);
 }

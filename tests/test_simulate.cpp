@@ -83,7 +83,7 @@ TEST_P(NonlinearAt, TrimmedStartStaysAtTrim) {
     const std::vector<double> times = phugoid::grid_times({1200.0, 0.5});
     const phugoid::Simulation sim = phugoid::simulate(*p.c.aircraft, *p.c.condition, *p.analysis.trim,
                                                       Eigen::Vector3d::Zero(), Eigen::Vector2d::Zero(), times);
-    ASSERT_EQ(sim.status, phugoid::SimulationStatus::ok) << sim.message;
+    ASSERT_EQ(sim.status, phugoid::SimulationStatus::ok) << sim.stopped_at_s;
     ASSERT_EQ(sim.states.size(), times.size());
     for (std::size_t k = 0; k < times.size(); ++k) {
         EXPECT_LT(std::abs(sim.states[k](0)), 1e-9) << "dV/V_e at t = " << times[k];
@@ -106,7 +106,7 @@ TEST_P(NonlinearAt, TighterToleranceChangesLessThanTheClaimedAccuracy) {
     };
     const phugoid::ResponseRun standard = run(1e-10), halved = run(5e-11), reference = run(1e-13), loose = run(1e-6);
     for (const auto* r : {&standard, &halved, &reference, &loose})
-        ASSERT_EQ(r->nonlinear->states.size(), r->times.size()) << r->nonlinear->message;
+        ASSERT_EQ(r->nonlinear->states.size(), r->times.size()) << r->nonlinear->stopped_at_s;
     const auto& lin = standard.linear.total;
     const double halving = relative_difference(standard.nonlinear->states, halved.nonlinear->states, lin, V);
     const double error = relative_difference(standard.nonlinear->states, reference.nonlinear->states, lin, V);
@@ -161,7 +161,8 @@ TEST(Simulate, LeavingTheAtmosphereStopsWithAStatus) {
     const phugoid::Simulation sim = phugoid::simulate(*p.c.aircraft, *p.c.condition, *p.analysis.trim,
                                                       {0.0, 72500.0, 1.2}, Eigen::Vector2d::Zero(), times);
     EXPECT_EQ(sim.status, phugoid::SimulationStatus::left_atmosphere);
-    EXPECT_NE(sim.message.find("ISA"), std::string::npos) << sim.message;
+    EXPECT_GT(sim.stopped_at_s, 1.0);  // between the samples at 1 s and 2 s: 352 m at 186 m/s
+    EXPECT_LT(sim.stopped_at_s, 3.0);  // the end of the step that left the range
     EXPECT_EQ(sim.states.size(), 2u);  // 352 m at 186 m/s climb: about 1.9 s, so t = 0 and 1 s only
     for (const Eigen::Vector3d& x : sim.states) EXPECT_TRUE(x.allFinite());
 }
@@ -172,7 +173,7 @@ TEST(Simulate, SpeedCollapseStopsWithAStatus) {
     const std::vector<double> times = phugoid::grid_times({120.0, 0.5});
     const phugoid::Simulation sim = phugoid::simulate(*p.c.aircraft, *p.c.condition, *p.analysis.trim,
                                                       {-0.8, 0.0, 1.5}, Eigen::Vector2d::Zero(), times);
-    EXPECT_EQ(sim.status, phugoid::SimulationStatus::speed_collapsed) << sim.message;
+    EXPECT_EQ(sim.status, phugoid::SimulationStatus::speed_collapsed) << sim.stopped_at_s;
     EXPECT_LT(sim.states.size(), times.size());
     for (const Eigen::Vector3d& x : sim.states) EXPECT_TRUE(x.allFinite());
 }

@@ -1,7 +1,5 @@
 #include "core/integrator.hpp"
 
-#include <cstdio>
-
 #include "core/atmosphere.hpp"
 #include "core/constants.hpp"
 
@@ -16,12 +14,6 @@ ModelDomain model_domain(const Condition& cond, int alpha_index, double alpha_e_
         d.dz_max_m = height_between(cond.altitude_m, constants::isa_top_m, cond.isa_offset_K);
     }
     return d;
-}
-
-std::string stop_message(const char* what, double t) {
-    char text[160];
-    std::snprintf(text, sizeof text, "%s at t = %.4g s; the nonlinear history stops there", what, t);
-    return text;
 }
 
 }  // namespace phugoid

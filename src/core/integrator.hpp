@@ -17,7 +17,6 @@
 #include <cstddef>
 #include <functional>
 #include <numbers>
-#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -52,7 +51,7 @@ template <int N>
 struct SimulationOf {
     using State = Eigen::Matrix<double, N, 1>;
     SimulationStatus status = SimulationStatus::ok;
-    std::string message;       // why it stopped early, when status != ok
+    double stopped_at_s = 0.0;  // where it stopped, when status != ok (io words why)
     std::vector<State> states;  // at times[k], k < states.size()
     std::size_t steps = 0;        // accepted Dormand-Prince steps
     std::size_t evaluations = 0;  // right-hand side evaluations (including rejected steps)
@@ -73,9 +72,6 @@ struct ModelDomain {
 // The domain of the equations at `condition`: the ISA's range of heights (none for a constant density).
 ModelDomain model_domain(const Condition& condition, int alpha_index = -1, double alpha_e_rad = 0.0);
 
-// "WHAT at t = T s; the nonlinear history stops there".
-std::string stop_message(const char* what, double t_s);
-
 // Integrates dx/dt = rates(x) from x0 at times[0] and samples x at each of `times` (increasing).
 // A trial stage may reach a little beyond the ISA's range: rates() then sees the height held at the
 // range's limit (a continuous extension); accepted states are checked against `domain`.
@@ -90,7 +86,7 @@ SimulationOf<N> integrate(const std::function<Eigen::Matrix<double, N, 1>(const 
     constexpr std::size_t n = static_cast<std::size_t>(N);
     struct Stop {
         SimulationStatus status;
-        std::string message;
+        double t_s;
     };
     SimulationOf<N> sim;
     if (times.empty()) return sim;
@@ -111,34 +107,24 @@ SimulationOf<N> integrate(const std::function<Eigen::Matrix<double, N, 1>(const 
     const auto rhs = [&](const State& s, State& dsdt, double t) {
         ++sim.evaluations;
         for (double si : s)
-            if (!std::isfinite(si)) throw Stop{SimulationStatus::not_finite, stop_message("the state is no longer finite", t)};
-        if (domain.speed && s[0] <= -0.99)
-            throw Stop{SimulationStatus::speed_collapsed, stop_message("the speed fell below 5 % of V_e", t)};
+            if (!std::isfinite(si)) throw Stop{SimulationStatus::not_finite, t};
+        if (domain.speed && s[0] <= -0.99) throw Stop{SimulationStatus::speed_collapsed, t};
         Vector x = unscaled(s);
         x(1) = std::clamp(x(1), domain.dz_min_m, domain.dz_max_m);
         const Vector r = rates(x);
         for (std::size_t i = 0; i < n; ++i) dsdt[i] = r(static_cast<Eigen::Index>(i)) / unit(static_cast<Eigen::Index>(i));
     };
-    // Why an accepted state ends the history (with its status), or nullptr.
-    SimulationStatus why_status = SimulationStatus::ok;
-    const auto invalid = [&](const State& s) -> const char* {
+    // Why an accepted state ends the history, or ok.
+    const auto invalid = [&](const State& s) -> SimulationStatus {
         const double dz = s[1] * unit(1);
-        if (dz < domain.dz_min_m || dz > domain.dz_max_m) {
-            why_status = SimulationStatus::left_atmosphere;
-            return "the altitude left the ISA's range (-5000 m to 84852 m)";
-        }
-        if (domain.speed && s[0] <= -0.95) {
-            why_status = SimulationStatus::speed_collapsed;
-            return "the speed fell below 5 % of V_e";
-        }
+        if (dz < domain.dz_min_m || dz > domain.dz_max_m) return SimulationStatus::left_atmosphere;
+        if (domain.speed && s[0] <= -0.95) return SimulationStatus::speed_collapsed;
         if (domain.alpha_index >= 0) {
             const auto k = static_cast<std::size_t>(domain.alpha_index);
-            if (std::abs(domain.alpha_e_rad + s[k] * unit(domain.alpha_index)) > 0.5 * std::numbers::pi) {
-                why_status = SimulationStatus::alpha_beyond_90;
-                return "the angle of attack passed 90 deg";
-            }
+            if (std::abs(domain.alpha_e_rad + s[k] * unit(domain.alpha_index)) > 0.5 * std::numbers::pi)
+                return SimulationStatus::alpha_beyond_90;
         }
-        return nullptr;
+        return SimulationStatus::ok;
     };
     // Layer boundaries in the scaled height; a step ending within 100 absolute tolerances of one ends on it.
     for (double& b : boundaries) b /= unit(1);
@@ -151,23 +137,22 @@ SimulationOf<N> integrate(const std::function<Eigen::Matrix<double, N, 1>(const 
     std::size_t k = 1;
     try {
         while (k < times.size()) {
-            const char* why = invalid(stepper.current_state());
-            const SimulationStatus stop_status = why_status;
+            const SimulationStatus why = invalid(stepper.current_state());
             while (k < times.size() && times[k] <= stepper.current_time()) {
                 stepper.calc_state(times[k], z);
-                if (why && invalid(z)) break;
+                if (why != SimulationStatus::ok && invalid(z) != SimulationStatus::ok) break;
                 sim.states.push_back(unscaled(z));
                 ++k;
             }
-            if (why) {
-                sim.status = stop_status;
-                sim.message = stop_message(why, stepper.current_time());
+            if (why != SimulationStatus::ok) {
+                sim.status = why;
+                sim.stopped_at_s = stepper.current_time();
                 break;
             }
             if (k == times.size()) break;
             if (sim.steps >= o.max_steps) {
                 sim.status = SimulationStatus::too_many_steps;
-                sim.message = stop_message("the integrator took too many steps", stepper.current_time());
+                sim.stopped_at_s = stepper.current_time();
                 break;
             }
             step_without_crossing(stepper, rhs, boundaries, 100.0 * sim.absolute_tolerance, scaled_height);
@@ -175,7 +160,7 @@ SimulationOf<N> integrate(const std::function<Eigen::Matrix<double, N, 1>(const 
         }
     } catch (const Stop& stop) {
         sim.status = stop.status;
-        sim.message = stop.message;
+        sim.stopped_at_s = stop.t_s;
     }
     return sim;
 }

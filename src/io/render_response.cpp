@@ -156,6 +156,23 @@ const char* simulation_status_name(SimulationStatus s) {
     return "not_finite";
 }
 
+// Why a nonlinear history stopped, and when: "WHAT at t = T s; the nonlinear history stops there"
+// (English, as the README promises for the solvers' messages).
+std::string stop_text(SimulationStatus status, double t) {
+    const char* what = "";
+    switch (status) {
+        case SimulationStatus::ok: return {};
+        case SimulationStatus::left_atmosphere: what = "the altitude left the ISA's range (-5000 m to 84852 m)"; break;
+        case SimulationStatus::speed_collapsed: what = "the speed fell below 5 % of V_e"; break;
+        case SimulationStatus::alpha_beyond_90: what = "the angle of attack passed 90 deg"; break;
+        case SimulationStatus::not_finite: what = "the state is no longer finite"; break;
+        case SimulationStatus::too_many_steps: what = "the integrator took too many steps"; break;
+    }
+    char text[160];
+    std::snprintf(text, sizeof text, "%s at t = %.4g s; the nonlinear history stops there", what, t);
+    return text;
+}
+
 // Every `stride`-th sample and the last one, at most about 20 rows: the history a person reads.
 std::vector<std::size_t> sampled_rows(std::size_t n) {
     std::vector<std::size_t> rows;
@@ -170,7 +187,7 @@ std::vector<std::size_t> sampled_rows(std::size_t n) {
 
 json integrator_json(const Simulation& sim) {
     return {{"status", simulation_status_name(sim.status)},
-            {"message", sim.status == SimulationStatus::ok ? json(nullptr) : json(sim.message)},
+            {"message", sim.status == SimulationStatus::ok ? json(nullptr) : json(stop_text(sim.status, sim.stopped_at_s))},
             {"method", "Boost.Odeint runge_kutta_dopri5, controlled, dense output"},
             {"relative_tolerance", sim.relative_tolerance},
             {"absolute_tolerance_scaled", sim.absolute_tolerance},
@@ -184,13 +201,14 @@ std::string integrator_text(const Simulation& sim) {
         trf("  nonlinear: the notes' equations (1) integrated by Boost.Odeint's Dormand–Prince 5(4), tolerance {} "
             "({} steps); error below {} of the motion's size",
             format_significant(sim.relative_tolerance, 3), sim.steps, format_significant(integrator_accuracy, 1));
-    if (sim.status != SimulationStatus::ok) text += "\n  " + trf("NONLINEAR HISTORY STOPPED: {}", sim.message);
+    if (sim.status != SimulationStatus::ok)
+        text += "\n  " + trf("NONLINEAR HISTORY STOPPED: {}", stop_text(sim.status, sim.stopped_at_s));
     return text;
 }
 
 json integrator_json(const FullSimulation& sim, double tolerance) {
     return {{"status", simulation_status_name(sim.status)},
-            {"message", sim.ok() ? json(nullptr) : json(sim.message)},
+            {"message", sim.ok() ? json(nullptr) : json(stop_text(sim.status, sim.stopped_at_s))},
             {"equations", "full nonlinear longitudinal equations (docs/model.md §4.2)"},
             {"method", "Boost.Odeint runge_kutta_dopri5, controlled, dense output"},
             {"relative_tolerance", tolerance}};
@@ -201,7 +219,7 @@ std::string integrator_text(const FullSimulation& sim, double tolerance) {
         trf("  nonlinear: the full model's nonlinear equations integrated by Boost.Odeint's Dormand–Prince 5(4), "
             "tolerance {}",
             format_significant(tolerance, 3));
-    if (!sim.ok()) text += "\n  " + trf("NONLINEAR HISTORY STOPPED: {}", sim.message);
+    if (!sim.ok()) text += "\n  " + trf("NONLINEAR HISTORY STOPPED: {}", stop_text(sim.status, sim.stopped_at_s));
     return text;
 }
 
