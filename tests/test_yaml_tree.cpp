@@ -43,6 +43,63 @@ TEST(CaseLoaderErrors, EmptyFiles) {
                                "got \"~\"");
 }
 
+// Guards against advice that repeats the mistake: a key whose ':' has no space after it, or is '=',
+// was once told "write `mass:7400: kg`" and "write `CD0: = 0.015`".
+TEST(CaseLoaderErrors, KeyWithoutItsColonAndSpaceGetsTheFix) {
+    EXPECT_EQ(ErrorOf(Replace(kMirage, "mass: 7400 kg", "mass:7400 kg") + kCondition),
+              "mirage.yaml:3:7: `mass:7400 kg` needs a space after the ':' (write `mass: 7400 kg`)");
+    EXPECT_EQ(ErrorOf(Replace(kMirage, "wing_area: 36 m^2", "wing_area:36") + kCondition),
+              "mirage.yaml:4:12: `wing_area:36` needs a space after the ':' (write `wing_area: 36`)");
+    EXPECT_EQ(ErrorOf(Replace(kMirage, "CD0: 0.015", "CD0 = 0.015") + kCondition),
+              "mirage.yaml:6:7: `CD0 = 0.015` has '=' where YAML needs ':' (write `CD0: 0.015`, a colon, not '=')");
+    EXPECT_EQ(ErrorOf(Replace(kMirage, "CD0: 0.015", "CD0=0.015") + kCondition),
+              "mirage.yaml:6:6: `CD0=0.015` has '=' where YAML needs ':' (write `CD0: 0.015`, a colon, not '=')");
+    EXPECT_EQ(ErrorOf(Replace(kMirage, "wing_area: 36 m^2", "wing_area 36 m^2") + kCondition),
+              "mirage.yaml:4:3: `wing_area 36 m^2` has no ':' after the key (write `wing_area: 36 m^2`)");
+}
+
+// Guards against "a second ': ' in a value" or "expected a list, got a mapping" for a list item
+// written without the space after its '-', wherever yaml-cpp fails or not.
+TEST(CaseLoaderErrors, ListItemWithoutItsSpaceGetsTheFix) {
+    const std::string head = kMirage + kCondition + "perturbations:\n";  // the items from line 14
+    const std::string fix = " needs a space after the '-' of a list item (write `- ";
+    EXPECT_EQ(ErrorOf(head + "  -{dV: 3 m/s, dH: 10 m}\n"),
+              "mirage.yaml:14:3: `-{dV: 3 m/s, dH: 10 m}`" + fix + "{dV: 3 m/s, dH: 10 m}`)");
+    EXPECT_EQ(ErrorOf(head + "  - {dV: 2 m/s}\n  -{dV: 3 m/s}\n"),
+              "mirage.yaml:15:3: `-{dV: 3 m/s}`" + fix + "{dV: 3 m/s}`)");
+    EXPECT_EQ(ErrorOf(head + "  -{dV: 3 m/s}\n  - {dV: 2 m/s}\n"),
+              "mirage.yaml:14:3: `-{dV: 3 m/s}`" + fix + "{dV: 3 m/s}`)");
+    // yaml-cpp reads these as a mapping without complaint: the key "-{dV" or "-dV" tells.
+    EXPECT_EQ(ErrorOf(head + "  -{dV: 3 m/s}\n"), "mirage.yaml:14:3: perturbations: `-{dV: 3 m/s}`" + fix + "{dV: 3 m/s}`)");
+    EXPECT_EQ(ErrorOf(head + "  -dV: 3 m/s\n"), "mirage.yaml:14:3: perturbations: `-dV: 3 m/s`" + fix + "dV: 3 m/s`)");
+    // A negative number is not a list item.
+    EXPECT_EQ(ErrorOf(Replace(kMirage, "CL_alpha: 0.0384615 /deg", "CL_alpha:\n    -0.0384615 /deg") + kCondition),
+              "mirage.yaml:6:5: aircraft.CL_alpha: expected a lift-curve slope such as \"0.0384615 /deg\" or "
+              "\"2.20368 /rad\", got \"-0.0384615 /deg\" (must be > 0)");
+}
+
+// Guards against an unclosed quote being reported lines below it, in yaml-cpp's words, when a
+// later quote of the file closes it.
+TEST(CaseLoaderErrors, QuoteClosedOnALaterLineIsReportedWhereItOpens) {
+    EXPECT_EQ(ErrorOf(Replace(Replace(kMirage, "name: Mirage III", "name: \"Mirage III"), "engine: subsonic_jet",
+                              "engine: \"subsonic_jet\"") +
+                      kCondition),
+              "mirage.yaml:1:7: this '\"' is not closed on its line: the quoted value runs on to line 9, where the "
+              "next '\"' closes it (close the quote on this line)");
+    // yaml-cpp parses this one without complaint: k would be "0.4 alpha_max: 26 deg engine: subsonic_jet".
+    EXPECT_EQ(ErrorOf(Replace(Replace(kMirage, "  k: 0.4", "  k: '0.4"), "engine: subsonic_jet", "engine: subsonic_jet'") +
+                      kCondition),
+              "mirage.yaml:7:6: this \"'\" is not closed on its line: the quoted value runs on to line 9, where the "
+              "next \"'\" closes it (close the quote on this line)");
+    // In a later document of the file, the lines count from the file's first.
+    EXPECT_EQ(ErrorOf("name: x\n---\nname: \"y\nfoo: 1\"\n"),
+              "mirage.yaml:3:7: this '\"' is not closed on its line: the quoted value runs on to line 4, where the "
+              "next '\"' closes it (close the quote on this line)");
+    // A quoted value may span lines when what it swallows reads as text, not as a key.
+    EXPECT_EQ(Load(Replace(kMirage, "name: Mirage III", "name: \"Mirage III\n  at sea level\"") + kCondition).name,
+              "Mirage III at sea level");
+}
+
 // Guards against yaml-cpp 0.7's LoadAll looping forever (and allocating without bound) on a stray
 // leading comma; found by the fuzzer.
 TEST(CaseLoaderErrors, StrayCommaIsAnErrorNotAHang) {

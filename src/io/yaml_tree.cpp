@@ -103,6 +103,129 @@ std::string yaml_kind(const YAML::Node& node) {
     }
 }
 
+std::vector<std::string_view> lines_of(std::string_view text) {
+    std::vector<std::string_view> lines;
+    for (std::size_t pos = 0; pos <= text.size();) {
+        const std::size_t end = std::min(text.find('\n', pos), text.size());
+        std::string_view line = text.substr(pos, end - pos);
+        if (line.ends_with('\r')) line.remove_suffix(1);
+        lines.push_back(line);
+        pos = end + 1;
+    }
+    return lines;
+}
+
+std::size_t indent_of(std::string_view line) { return std::min(line.find_first_not_of(' '), line.size()); }
+
+bool is_content(std::string_view line) {
+    const std::size_t start = line.find_first_not_of(" \t");
+    return start != std::string_view::npos && line[start] != '#';
+}
+
+// The line without its indentation and trailing comment or blanks, for quoting in a message.
+std::string_view trimmed(std::string_view line) {
+    const std::size_t start = line.find_first_not_of(" \t");
+    if (start == std::string_view::npos) return {};
+    line.remove_prefix(start);
+    const std::size_t comment = line.find(" #");
+    if (comment != std::string_view::npos) line = line.substr(0, comment);
+    return line.substr(0, line.find_last_not_of(" \t") + 1);
+}
+
+// A block-mapping key on this line ("key:" or "key: value"), not a list item or a flow.
+bool has_key_colon(std::string_view line) {
+    const std::string_view t = trimmed(line);
+    const std::size_t colon = t.find(':');
+    return colon != std::string_view::npos && (colon + 1 == t.size() || t[colon + 1] == ' ');
+}
+
+std::string key_of(std::string_view line) {
+    const std::string_view t = trimmed(line);
+    return std::string(t.substr(0, t.find(':')));
+}
+
+// The line that `mark` is on, without its indentation and trailing comment or blanks.
+std::string_view source_line(const Origin& origin, const YAML::Mark& mark) {
+    if (mark.is_null() || mark.pos < 0 || static_cast<std::size_t>(mark.pos) >= origin.text.size()) return {};
+    const auto pos = static_cast<std::size_t>(mark.pos);
+    const std::size_t start = pos == 0 ? 0 : std::min(origin.text.rfind('\n', pos - 1) + 1, pos);
+    return trimmed(origin.text.substr(start, std::min(origin.text.find('\n', pos), origin.text.size()) - start));
+}
+
+// A list item written without the space after its '-' ("-{dV: 2 m/s}", "-dV: 2 m/s"): YAML reads
+// it as plain text that starts with '-', a key or a part of the value above. Not a negative number,
+// "--" nor a document marker. The message for the trimmed line `t`, if it is one.
+std::optional<std::string> dashed_item(std::string_view t) {
+    if (t.size() < 2 || t[0] != '-' || std::string_view(" -.0123456789").find(t[1]) != std::string_view::npos)
+        return std::nullopt;
+    return fmt::format("`{}` needs a space after the '-' of a list item (write `- {}`)", printable(t),
+                       printable(t.substr(1)));
+}
+
+struct Explained {
+    int line = 0;  // 0-based in the origin's text
+    int column = 0;
+    std::string message;
+};
+
+// The first unmatched '[' or '{' outside quotes and comments, if the text never closes it.
+std::optional<Explained> unclosed_flow(const std::vector<std::string_view>& lines) {
+    std::vector<std::pair<char, std::pair<int, int>>> open;
+    for (std::size_t n = 0; n < lines.size(); ++n) {
+        char quote = 0;
+        for (std::size_t i = 0; i < lines[n].size(); ++i) {
+            const char ch = lines[n][i];
+            if (quote != 0) {
+                if (ch == quote) quote = 0;
+                continue;
+            }
+            if (ch == '#' && (i == 0 || lines[n][i - 1] == ' ')) break;
+            if (ch == '"' || ch == '\'') quote = ch;
+            else if (ch == '[' || ch == '{') open.push_back({ch, {static_cast<int>(n), static_cast<int>(i)}});
+            else if ((ch == ']' || ch == '}') && !open.empty()) open.pop_back();
+        }
+    }
+    if (open.empty()) return std::nullopt;
+    const auto& [bracket, at] = open.front();
+    return Explained{at.first, at.second,
+                     bracket == '[' ? "this '[' is never closed: a list written in brackets needs its ']'"
+                                    : "this '{' is never closed: a mapping written in braces needs its '}'"};
+}
+
+// A line that yaml-cpp read as the plain text of the value above it, for want of a ": " after its
+// key: the fix for what was typed instead (no space after the ':', '=' for ':', or no ':' at all).
+Explained missing_colon(std::string_view line, int n) {
+    const std::string_view t = trimmed(line);
+    const auto column = [&](std::size_t in_t) { return static_cast<int>(indent_of(line) + in_t); };
+    const std::size_t space = t.find(' ');
+    const std::size_t colon = t.find(':');
+    if (colon != std::string_view::npos && colon > 0 && colon < space && colon + 1 < t.size()) {
+        // "mass:7400 kg": YAML reads a ':' as the key's end only when a blank follows it.
+        return Explained{n, column(colon),
+                         fmt::format("`{}` needs a space after the ':' (write `{}: {}`)", printable(t),
+                                     printable(t.substr(0, colon)), printable(t.substr(colon + 1)))};
+    }
+    const std::size_t equals = t.find('=');
+    if (equals != std::string_view::npos && equals > 0 && equals < std::min(colon, t.size() - 1)) {
+        // "CD0 = 0.015" or "CD0=0.015": the habit of other formats.
+        const std::string_view key = t.substr(0, t.find_last_not_of(' ', equals - 1) + 1);
+        const std::string_view value = t.substr(std::min(t.find_first_not_of(' ', equals + 1), t.size()));
+        return Explained{n, column(equals),
+                         fmt::format("`{}` has '=' where YAML needs ':' (write `{}: {}`, a colon, not '=')",
+                                     printable(t), printable(key), printable(value))};
+    }
+    std::string hint;
+    if (space != std::string_view::npos)
+        hint = fmt::format(" (write `{}: {}`)", printable(t.substr(0, space)), printable(t.substr(space + 1)));
+    return Explained{n, column(0), fmt::format("`{}` has no ':' after the key{}", printable(t), hint)};
+}
+
+std::optional<Explained> dash_without_space(std::string_view line, int n) {
+    std::optional<std::string> message = dashed_item(trimmed(line));
+    if (!message) return std::nullopt;
+    return Explained{n, static_cast<int>(indent_of(line)), std::move(*message)};
+}
+
 Node to_tree(const YAML::Node& yaml, const Origin& origin, const std::string& path);
 
 void add_entry(Node& map, const YAML::Node& key, const YAML::Node& value, const Origin& origin,
@@ -112,6 +235,19 @@ void add_entry(Node& map, const YAML::Node& key, const YAML::Node& value, const 
         fail(key_where, path, "expected a key name, got " + yaml_kind(key));
     }
     const std::string name = key.Scalar();
+    // Plain keys that are typing slips, which yaml-cpp reads without complaint (a quoted key starts
+    // its line with the quote): "-{dV", a list item without the space after its '-' read as a
+    // mapping; "speed:200 m/s" without a value, the last line of a mapping, whose ':' has no space
+    // after it, read as a key alone.
+    const std::string_view line = source_line(origin, key.Mark());
+    if (name.starts_with('-') && line.starts_with(name.substr(0, 2))) {
+        if (std::optional<std::string> message = dashed_item(line)) fail(key_where, path, std::move(*message));
+    }
+    if (const std::size_t colon = name.find(':');
+        colon > 0 && colon < name.find(' ') && colon + 1 < name.size() && value.IsNull() && line.starts_with(name)) {
+        fail({key_where.file, key_where.line, key_where.column + static_cast<int>(colon)}, path,
+             missing_colon(line, 0).message);
+    }
     const std::string key_path = join(path, name);
     for (const Entry& earlier : map.entries) {
         if (earlier.key == name) {
@@ -167,79 +303,9 @@ Node to_tree(const YAML::Node& yaml, const Origin& origin, const std::string& pa
     return node;
 }
 
-std::vector<std::string_view> lines_of(std::string_view text) {
-    std::vector<std::string_view> lines;
-    for (std::size_t pos = 0; pos <= text.size();) {
-        const std::size_t end = std::min(text.find('\n', pos), text.size());
-        std::string_view line = text.substr(pos, end - pos);
-        if (line.ends_with('\r')) line.remove_suffix(1);
-        lines.push_back(line);
-        pos = end + 1;
-    }
-    return lines;
-}
-
-std::size_t indent_of(std::string_view line) { return std::min(line.find_first_not_of(' '), line.size()); }
-
-bool is_content(std::string_view line) {
-    const std::size_t start = line.find_first_not_of(" \t");
-    return start != std::string_view::npos && line[start] != '#';
-}
-
-// The line without its indentation and trailing comment or blanks, for quoting in a message.
-std::string_view trimmed(std::string_view line) {
-    const std::size_t start = line.find_first_not_of(" \t");
-    if (start == std::string_view::npos) return {};
-    line.remove_prefix(start);
-    const std::size_t comment = line.find(" #");
-    if (comment != std::string_view::npos) line = line.substr(0, comment);
-    return line.substr(0, line.find_last_not_of(" \t") + 1);
-}
-
-// A block-mapping key on this line ("key:" or "key: value"), not a list item or a flow.
-bool has_key_colon(std::string_view line) {
-    const std::string_view t = trimmed(line);
-    const std::size_t colon = t.find(':');
-    return colon != std::string_view::npos && (colon + 1 == t.size() || t[colon + 1] == ' ');
-}
-
-std::string key_of(std::string_view line) {
-    const std::string_view t = trimmed(line);
-    return std::string(t.substr(0, t.find(':')));
-}
-
-struct Explained {
-    int line = 0;  // 0-based in the origin's text
-    int column = 0;
-    std::string message;
-};
-
-// The first unmatched '[' or '{' outside quotes and comments, if the text never closes it.
-std::optional<Explained> unclosed_flow(const std::vector<std::string_view>& lines) {
-    std::vector<std::pair<char, std::pair<int, int>>> open;
-    for (std::size_t n = 0; n < lines.size(); ++n) {
-        char quote = 0;
-        for (std::size_t i = 0; i < lines[n].size(); ++i) {
-            const char ch = lines[n][i];
-            if (quote != 0) {
-                if (ch == quote) quote = 0;
-                continue;
-            }
-            if (ch == '#' && (i == 0 || lines[n][i - 1] == ' ')) break;
-            if (ch == '"' || ch == '\'') quote = ch;
-            else if (ch == '[' || ch == '{') open.push_back({ch, {static_cast<int>(n), static_cast<int>(i)}});
-            else if ((ch == ']' || ch == '}') && !open.empty()) open.pop_back();
-        }
-    }
-    if (open.empty()) return std::nullopt;
-    const auto& [bracket, at] = open.front();
-    return Explained{at.first, at.second,
-                     bracket == '[' ? "this '[' is never closed: a list written in brackets needs its ']'"
-                                    : "this '{' is never closed: a mapping written in braces needs its '}'"};
-}
-
 // yaml-cpp's message for the common mistakes, in words that point at what to fix: a tab in the
-// indentation, a key without its ':', a key indented off its mapping, an unclosed bracket.
+// indentation, a list item or a key without its space or its ':', a key indented off its mapping,
+// an unclosed bracket.
 std::optional<Explained> explain(std::string_view text, const YAML::Exception& e) {
     if (e.mark.is_null()) return std::nullopt;
     const std::vector<std::string_view> lines = lines_of(text);
@@ -250,6 +316,12 @@ std::optional<Explained> explain(std::string_view text, const YAML::Exception& e
             return Explained{static_cast<int>(n), static_cast<int>(tab), "tab used for indentation; YAML needs spaces"};
     }
     if (e.msg.starts_with("end of sequence flow") || e.msg.starts_with("end of map flow")) return unclosed_flow(lines);
+    // The line of the error, or the content line above it (of which it may be the continuation).
+    for (std::size_t n = at + 1, seen = 0; n-- > 0 && seen < 2;) {
+        if (!is_content(lines[n])) continue;
+        ++seen;
+        if (const std::optional<Explained> x = dash_without_space(lines[n], static_cast<int>(n))) return x;
+    }
     if (e.msg == YAML::ErrorMsg::BLOCK_ENTRY || e.msg.starts_with("illegal map value") ||
         e.msg.starts_with("end of map not found")) {
         // A line without its ':' continues the value above it, so yaml-cpp fails on the next key.
@@ -260,15 +332,7 @@ std::optional<Explained> explain(std::string_view text, const YAML::Exception& e
             if (trimmed(lines[n]).starts_with("- ") || trimmed(lines[n]) == "-") break;
             missing = n;
         }
-        if (missing) {
-            const std::string_view t = trimmed(lines[*missing]);
-            const std::size_t space = t.find(' ');
-            std::string hint;
-            if (space != std::string_view::npos)
-                hint = fmt::format(" (write `{}: {}`)", t.substr(0, space), t.substr(space + 1));
-            return Explained{static_cast<int>(*missing), static_cast<int>(indent_of(lines[*missing])),
-                             fmt::format("`{}` has no ':' after the key{}", printable(t), hint)};
-        }
+        if (missing) return missing_colon(lines[*missing], static_cast<int>(*missing));
         const std::string_view here = lines[at];
         if (has_key_colon(here)) {
             for (std::size_t n = at; n-- > 0;) {
@@ -291,22 +355,31 @@ std::optional<Explained> explain(std::string_view text, const YAML::Exception& e
     return std::nullopt;
 }
 
-// A quoted scalar that runs to the end of the text: yaml-cpp 0.7 takes the rest of the file as its
-// value instead of failing, and the error would surface later as a missing key.
-std::optional<Explained> unclosed_quote(std::string_view text) {
+// A quoted scalar of the text: where its opening quote is, and its closing one (npos: none).
+struct Quoted {
     char quote = 0;
-    std::size_t opened = 0;
+    std::size_t open = 0;
+    std::size_t close = std::string_view::npos;
+};
+
+// The quoted scalars of the text, outside comments, in order. A quote opens a scalar only where a
+// value or key starts (after a line start, ':', '-', '[', '{' or ','); inside, "\"" and '' escape.
+std::vector<Quoted> quoted_scalars(std::string_view text) {
+    std::vector<Quoted> found;
+    char quote = 0;
     char before = '\n';  // the last character that is not a blank, outside quotes
     for (std::size_t i = 0; i < text.size(); ++i) {
         const char ch = text[i];
         if (quote == '"') {
             if (ch == '\\') ++i;
             else if (ch == '"') quote = 0;
+            if (quote == 0) found.back().close = i;
             continue;
         }
         if (quote == '\'') {
             if (ch == '\'' && i + 1 < text.size() && text[i + 1] == '\'') ++i;
             else if (ch == '\'') quote = 0;
+            if (quote == 0) found.back().close = i;
             continue;
         }
         if (ch == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) {
@@ -315,17 +388,54 @@ std::optional<Explained> unclosed_quote(std::string_view text) {
         }
         if ((ch == '"' || ch == '\'') && std::string_view("\n:-[{,").find(before) != std::string_view::npos) {
             quote = ch;
-            opened = i;
+            found.push_back({ch, i});
         }
         if (ch != ' ' && ch != '\t' && ch != '\r') before = ch;
     }
-    if (quote == 0) return std::nullopt;
-    const std::string_view head = text.substr(0, opened);
-    const std::size_t line_start = head.rfind('\n');
-    return Explained{static_cast<int>(std::count(head.begin(), head.end(), '\n')),
-                     static_cast<int>(opened - (line_start == std::string_view::npos ? 0 : line_start + 1)),
-                     fmt::format("this {} is never closed: the quoted value would run to the end of the text",
-                                 quote == '"' ? "'\"'" : "\"'\"")};
+    return found;
+}
+
+int line_number_at(std::string_view text, std::size_t pos) {
+    return static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
+}
+
+int column_at(std::string_view text, std::size_t pos) {
+    const std::size_t line_start = pos == 0 ? 0 : text.rfind('\n', pos - 1) + 1;  // npos + 1 is 0: line 1
+    return static_cast<int>(pos - line_start);
+}
+
+// A quote that does not close on its line and swallows the lines after it: to the end of the text
+// (yaml-cpp 0.7 takes the rest of the file as the value instead of failing, and the error would
+// surface later as a missing key), or to the next quote of the file, which closes it, so that
+// yaml-cpp fails, if at all, lines below the mistake. A quoted value may span lines, so one that is
+// closed counts as a runaway only when a line it swallowed reads as a `key:` line of its own.
+// Only quotes opened before `limit` (yaml-cpp's error) are considered.
+std::optional<Explained> runaway_quote(const Origin& origin, std::size_t limit = std::string_view::npos) {
+    const std::string_view text = origin.text;
+    for (const Quoted& q : quoted_scalars(text)) {
+        if (q.open >= limit) break;
+        const std::string_view quote_name = q.quote == '"' ? "'\"'" : "\"'\"";
+        const auto at = [&](std::string message) {
+            return Explained{line_number_at(text, q.open), column_at(text, q.open), std::move(message)};
+        };
+        if (q.close == std::string_view::npos)
+            return at(fmt::format("this {} is never closed: the quoted value would run to the end of the text",
+                                  quote_name));
+        const std::size_t line_end = text.find('\n', q.open);
+        if (line_end == std::string_view::npos || line_end > q.close) continue;  // closed on its line
+        bool swallows_a_key = false;
+        for (std::size_t pos = line_end + 1; pos <= q.close && !swallows_a_key;) {
+            const std::size_t end = std::min(text.find('\n', pos), q.close);
+            swallows_a_key = has_key_colon(text.substr(pos, end - pos));
+            pos = end + 1;
+        }
+        if (!swallows_a_key) continue;
+        const int close_line = line_number_at(text, q.close);
+        return at(fmt::format("this {} is not closed on its line: the quoted value runs on to line {}, where the "
+                              "next {} closes it (close the quote on this line)",
+                              quote_name, close_line + 1 + origin.line_offset, quote_name));
+    }
+    return std::nullopt;
 }
 
 [[noreturn]] void fail_at(const Origin& origin, const Explained& x, const std::string& key_path) {
@@ -336,6 +446,10 @@ std::optional<Explained> unclosed_quote(std::string_view text) {
 [[noreturn]] void fail_malformed(const Origin& origin, const YAML::Exception& e, const std::string& key_path) {
     if (dynamic_cast<const YAML::DeepRecursion*>(&e) != nullptr)
         fail(locate(origin, e.mark), key_path, "malformed YAML: nested too deeply");
+    // A runaway quote comes first: yaml-cpp's own error, if any, is lines below it.
+    const std::size_t at =
+        e.mark.is_null() || e.mark.pos < 0 ? std::string_view::npos : static_cast<std::size_t>(e.mark.pos);
+    if (const std::optional<Explained> x = runaway_quote(origin, at)) fail_at(origin, *x, key_path);
     if (const std::optional<Explained> x = explain(origin.text, e)) fail_at(origin, *x, key_path);
     fail(locate(origin, e.mark), key_path, "malformed YAML: " + printable(e.msg));
 }
@@ -380,7 +494,7 @@ Node parse_yaml(const YamlText& source, const std::string& key_path) {
     const Origin origin{source.file, source.text, source.column_offset, source.line_offset};
     try {
         const YAML::Node yaml = YAML::Load(std::string(source.text));
-        if (const std::optional<Explained> x = unclosed_quote(source.text)) fail_at(origin, *x, key_path);
+        if (const std::optional<Explained> x = runaway_quote(origin)) fail_at(origin, *x, key_path);
         return to_tree(yaml, origin, key_path);
     } catch (const YAML::Exception& e) {
         fail_malformed(origin, e, key_path);

@@ -56,7 +56,9 @@ struct YamlText {
 };
 
 // The tree of one YAML document; `key_path` names its root in messages. Throws InputError for
-// malformed YAML, a duplicate key, a non-scalar key, or a document nested or expanded beyond reason.
+// malformed YAML, a duplicate key, a non-scalar key, or a document nested or expanded beyond reason,
+// and for the slips that yaml-cpp reads without complaint: a quote that runs on past its line over
+// `key:` lines, a list item without the space after its '-', a last key without the space after its ':'.
 Node parse_yaml(const YamlText& source, const std::string& key_path);
 
 // One document of a YAML stream: its text and the number of lines before it.
