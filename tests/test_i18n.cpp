@@ -1,5 +1,6 @@
 // --lang and the environment choose the report's language (io/i18n.hpp); only labels change: the
 // numbers, the CSV and the JSON are the same bytes in English and in Portuguese.
+#include <cerrno>
 #include <charconv>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "io/i18n.hpp"
+#include "io/input_error.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -181,6 +183,26 @@ TEST(Portuguese, ARunInPortugueseLeavesTheNextInEnglish) {
     EXPECT_EQ(std::getenv("LANGUAGE"), nullptr);
     EXPECT_EQ(table({"analyze", config("mirage-iii.yaml")}).out, before);
     EXPECT_EQ(phugoid::io::current_language(), Language::en);
+}
+
+// Guards against the C library's Portuguese in an error message, with '?' for its accents
+// ("Arquivo ou diret?rio inexistente"), under LANG=pt_BR.UTF-8 where no pt_BR locale is generated:
+// error messages stay English, and UTF-8, whatever the language of the report.
+TEST(Portuguese, SystemErrorsStayEnglishUtf8WithoutAPortugueseLocale) {
+    const Environment portuguese(nullptr, nullptr, nullptr, "pt_BR.UTF-8");
+    ASSERT_NE(table({"analyze", config("mirage-iii.yaml")}).out.find("Raízes (estáveis)"), std::string::npos)
+        << "the report is not in Portuguese here, so this test would prove nothing";
+    const std::filesystem::path dir = empty_test_scratch_dir();
+    const std::string missing = (dir / "does-not-exist.yaml").string();
+    const Result read = run({"analyze", missing});
+    EXPECT_EQ(read.code, 1);
+    EXPECT_EQ(read.err, "phugoid: error: cannot read " + missing + ": No such file or directory\n");
+    EXPECT_EQ(phugoid::io::first_invalid_utf8(read.err), std::nullopt) << read.err;
+    const std::string unwritable = (dir / "no-such-directory" / "o.csv").string();
+    const Result write = run({"analyze", config("mirage-iii.yaml"), "--output", unwritable});
+    EXPECT_EQ(write.code, 1);
+    EXPECT_EQ(write.err, "phugoid: error: cannot write " + unwritable + ": No such file or directory\n");
+    EXPECT_EQ(phugoid::io::system_error_text(ENOSPC), "No space left on device");
 }
 
 TEST(Portuguese, UnknownLanguageIsABadCommandLine) {

@@ -91,7 +91,7 @@ void write_output(const std::string& text, const OutputOptions& o, std::ostream&
     out.flush();
     if (!out) {
         const int error = errno;
-        throw io::IoError(std::string("cannot write to standard output") + (error != 0 ? ": " + std::string(std::strerror(error)) : ""));
+        throw io::IoError(std::string("cannot write to standard output") + (error != 0 ? ": " + io::system_error_text(error) : ""));
     }
 }
 

@@ -141,7 +141,7 @@ void AtomicFile::commit(bool sync) {
     unregister_temp(std::exchange(signal_slot_, -1));
 }
 
-void AtomicFile::fail(int error) const { throw IoError("cannot write " + path_ + ": " + std::strerror(error)); }
+void AtomicFile::fail(int error) const { throw IoError("cannot write " + path_ + ": " + system_error_text(error)); }
 
 void write_file_atomically(const std::string& path, std::string_view text) {
     AtomicFile file(path);

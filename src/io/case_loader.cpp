@@ -45,7 +45,7 @@ SourceText read_source(const CaseSource& source) {
     if (!in) {
         const int error = errno;
         throw IoError(fmt::format("cannot read {}: {}", source.path,
-                                  error != 0 ? std::generic_category().message(error) : "cannot open the file"));
+                                  error != 0 ? system_error_text(error) : "cannot open the file"));
     }
     buffer << in.rdbuf();
     if (in.bad()) throw IoError(fmt::format("cannot read {}: read error", source.path));

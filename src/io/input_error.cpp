@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <locale.h>
+#include <string.h>
+
 #include <cstddef>
 #include <vector>
 #include <cctype>
@@ -150,6 +153,14 @@ std::optional<std::size_t> first_invalid_utf8(std::string_view text) {
         i += n;
     }
     return std::nullopt;
+}
+
+std::string system_error_text(int error) {
+    // strerror_l in the C locale: gettext ignores LANGUAGE when LC_MESSAGES is "C", so the text is
+    // the C library's untranslated English.
+    static const locale_t c_locale = ::newlocale(LC_ALL_MASK, "C", locale_t{});
+    if (c_locale == locale_t{}) return fmt::format("error {}", error);
+    return ::strerror_l(error, c_locale);
 }
 
 InputError::InputError(Location where, std::string key_path, std::string message)

@@ -52,4 +52,10 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// The C library's text of an errno value ("No such file or directory"), in English and ASCII
+// whatever the locale: error messages do not change with the language. strerror would follow
+// LANGUAGE=pt_BR, which the Portuguese report sets, and glibc would spell its Portuguese in the
+// "C" character set of a process that never calls setlocale: "Arquivo ou diret?rio inexistente".
+std::string system_error_text(int error);
+
 }  // namespace phugoid::io

@@ -35,7 +35,7 @@ void StreamSink::finish() {
 void StreamSink::check() {
     if (out_) return;
     if (errno == EPIPE) throw BrokenPipe{};
-    throw IoError("cannot write to standard output" + (errno != 0 ? ": " + std::string(std::strerror(errno)) : ""));
+    throw IoError("cannot write to standard output" + (errno != 0 ? ": " + system_error_text(errno) : ""));
 }
 
 std::unique_ptr<SweepSink> sweep_sink(const std::string& path, std::ostream& out) {

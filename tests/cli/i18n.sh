@@ -54,4 +54,12 @@ set +e
 code=$?
 set -e
 [ $code -eq 2 ] && grep -q 'unknown language "xx"' "$dir/err" || fail "--lang xx: exit $code, $(cat "$dir/err")"
+# System errors (strerror) stay English and UTF-8 where no pt_BR locale is generated, not glibc's
+# Portuguese spelt in ASCII ("Arquivo ou diret?rio inexistente").
+set +e
+LANG=pt_BR.UTF-8 "$phugoid" analyze "$dir/does-not-exist.yaml" > "$dir/out" 2> "$dir/err"
+code=$?
+set -e
+[ $code -eq 1 ] && grep -qx "phugoid: error: cannot read $dir/does-not-exist.yaml: No such file or directory" "$dir/err" &&
+  iconv -f UTF-8 -t UTF-8 "$dir/err" > /dev/null || fail "LANG=pt_BR.UTF-8, a missing file: exit $code, $(cat "$dir/err")"
 echo "catalog complete, language chosen as documented, CSV and JSON identical (analyze, response, step)"
