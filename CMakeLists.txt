@@ -128,6 +128,7 @@ target_compile_definitions(phugoid_io PRIVATE PHUGOID_BUILD_LOCALEDIR="${PROJECT
 add_library(phugoid_cli STATIC
   src/cli/app.cpp
   src/cli/output.cpp
+  src/cli/option_checks.cpp
   src/cli/cmd_analyze.cpp
   src/cli/cmd_atmosphere.cpp
   src/cli/cmd_response.cpp

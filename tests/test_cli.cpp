@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -177,9 +178,11 @@ TEST(CliMessages, EveryCommandLineErrorHasThePrefixAndExitsTwo) {
          "phugoid sweep: unknown option \"--thread\"; did you mean \"--threads\"?"},
         {{"analyze", mirage, "--precison=3"}, "phugoid analyze: unknown option \"--precison\"; did you mean \"--precision\"?"},
         {{"analyze", mirage, "--format"}, "--format: a value is missing"},
-        {{"analyze", mirage, "--format", "xml"}, "--format: xml not in {table,csv,json}"},
+        {{"analyze", mirage, "--format", "xml"}, "--format: expected table, csv or json, got \"xml\""},
         {{"analyze"}, "analyze: no case file given"},
-        {{"step", mirage, "--perturbation", "abc"}, "--perturbation: expected a number, got \"abc\""},
+        {{"step", mirage, "--perturbation", "abc"},
+         "--perturbation: expected a whole number >= 0 (0 starts from trim; the case's perturbations count from 1), "
+         "got \"abc\""},
         {{"atmosphere", "extra"}, "atmosphere: unexpected argument \"extra\""},
         {{"--verison"}, "unknown option \"--verison\"; did you mean \"--version\"?"},
     };
@@ -190,6 +193,141 @@ TEST(CliMessages, EveryCommandLineErrorHasThePrefixAndExitsTwo) {
         EXPECT_NE(r.err.find("--help' for"), std::string::npos) << r.err;
         EXPECT_TRUE(r.out.empty()) << r.out;
     }
+}
+
+// Guards against CLI11's own words for a refused value ("Value 0 not in range 0.000000 to
+// 17976931348623157...", "Could not convert") on any option that takes a number: each says
+// what it expects and what it got. The options whose text phugoid reads (quantities with units,
+// --shard) are here too.
+TEST(CliMessages, EveryNumericOptionSaysWhatItExpects) {
+    const std::string mirage = config("mirage-iii.yaml");
+    const std::vector<std::string> sweep{"sweep", mirage, "--vary", "condition.speed=100:200:50"};
+    const auto with = [](std::vector<std::string> args, std::initializer_list<std::string> more) {
+        args.insert(args.end(), more);
+        return args;
+    };
+    const std::string digits = "expected a whole number from 1 to 17 (significant digits), got ";
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+        {{"analyze", mirage, "--precision", "0"}, "--precision: " + digits + "\"0\""},
+        {{"atmosphere", "--precision", "18"}, "--precision: " + digits + "\"18\""},
+        {{"response", mirage, "--precision", "2.5"}, "--precision: " + digits + "\"2.5\""},
+        {{"step", mirage, "--dthrust", "0.1", "--precision", "x"}, "--precision: " + digits + "\"x\""},
+        {with(sweep, {"--precision=-1"}), "--precision: " + digits + "\"-1\""},
+        {with(sweep, {"--threads", "0"}), "--threads: expected a whole number from 1 to 1024, got \"0\""},
+        {with(sweep, {"--threads", "4x"}), "--threads: expected a whole number from 1 to 1024, got \"4x\""},
+        {with(sweep, {"--threads", "99999999999999999999"}),
+         "--threads: expected a whole number from 1 to 1024, got \"99999999999999999999\""},
+        {{"response", mirage, "--perturbation", "0"},
+         "--perturbation: expected a whole number >= 1 (the case's perturbations count from 1), got \"0\""},
+        {{"response", mirage, "--perturbation", "x"},
+         "--perturbation: expected a whole number >= 1 (the case's perturbations count from 1), got \"x\""},
+        {{"response", mirage, "--perturbation", "5"}, "--perturbation: expected 1 to 1 (the case has 1 perturbation), got 5"},
+        {{"step", mirage, "--dthrust", "0.1", "--perturbation=-1"},
+         "--perturbation: expected a whole number >= 0 (0 starts from trim; the case's perturbations count from 1), "
+         "got \"-1\""},
+        {{"response", mirage, "--tolerance", "1"}, "--tolerance: expected a number from 1e-14 to 0.001, got \"1\""},
+        {{"step", mirage, "--dthrust", "0.1", "--tolerance", "nan"},
+         "--tolerance: expected a number from 1e-14 to 0.001, got \"nan\""},
+        {{"atmosphere", "--from", "x"}, "--from: expected a length such as \"12000 m\", got \"x\""},
+        {{"atmosphere", "--to", "90 km"},
+         "--to: expected an altitude from -5000 m to 84852 m geopotential (the ISA's range, 86 km geometric), got "
+         "\"90 km\""},
+        {{"atmosphere", "--step", "0"}, "--step: expected a length > 0 such as \"1000 m\", got \"0\""},
+        {{"atmosphere", "--step", "0.001 m"},
+         "--step: expected at most a million altitudes from --from to --to, got 2e+07 with --step \"0.001 m\""},
+        {{"atmosphere", "--from", "1 km", "--to", "0 m"}, "--to: expected an altitude at or above --from \"1 km\", got \"0 m\""},
+        {{"atmosphere", "--isa-offset", "x"}, "--isa-offset: expected a temperature difference such as \"15 K\", got \"x\""},
+        {{"atmosphere", "--isa-offset", "200 K"}, "--isa-offset: expected a temperature difference within ±150 K, got \"200 K\""},
+        {{"response", mirage, "--t-end", "x"}, "--t-end: expected a time such as \"20 min\", got \"x\""},
+        {{"response", mirage, "--dt", "0"}, "--dt: expected a time > 0 such as \"20 min\" or 0.5, got \"0\""},
+        {{"step", mirage, "--dalpha", "x"}, "--dalpha: expected an angle such as \"2 deg\", got \"x\""},
+        {{"step", mirage, "--dthrust", "x"}, "--dthrust: expected a number, got \"x\""},
+        {{"step", mirage, "--dthrust", "20"}, "--dthrust: expected dF/F_e above -1 (no negative thrust) and at most 10, got \"20\""},
+        {{"step", config("airbus.yaml"), "--model", "full", "--delevator", "x"},
+         "--delevator: expected an angle such as \"2 deg\", got \"x\""},
+        {with(sweep, {"--shard", "x"}), "--shard:1:1: no '/' between K and N, got \"x\""},
+    };
+    for (const auto& [args, message] : cases) {
+        const Result r = run(args);
+        EXPECT_EQ(r.code, 2) << message;
+        EXPECT_TRUE(starts_with(r.err, "phugoid: error: " + message)) << r.err;
+        EXPECT_TRUE(r.out.empty()) << r.out;
+    }
+}
+
+// Guards against a numeric option added without a check of cli/option_checks: every option that
+// `phugoid COMMAND --help` lists with a number type (INT, UINT, FLOAT) refuses "x" in its own words.
+TEST(CliMessages, EveryNumericOptionOfEveryCommandIsChecked) {
+    const std::string mirage = config("mirage-iii.yaml");
+    const Result top = run({"--help"});
+    std::istringstream commands(top.out.substr(top.out.find("Subcommands:")));
+    int checked = 0;
+    for (std::string line; std::getline(commands, line);) {
+        if (!line.starts_with("  ") || line[2] == ' ') continue;
+        const std::string command = line.substr(2, line.find(' ', 2) - 2);
+        std::istringstream help(run({command, "--help"}).out);
+        for (std::string option; std::getline(help, option);) {
+            std::istringstream words(option);
+            std::string name, type;
+            words >> name >> type;
+            if (!name.starts_with("--") || !(type.starts_with("INT") || type.starts_with("UINT") || type.starts_with("FLOAT")))
+                continue;
+            std::vector<std::string> args{command, mirage};
+            if (command == "sweep") args.insert(args.end(), {"--vary", "condition.speed=100:200:50"});
+            if (command == "atmosphere") args.pop_back();
+            args.insert(args.end(), {name, "x"});
+            const Result r = run(args);
+            EXPECT_EQ(r.code, 2) << command << " " << name;
+            EXPECT_TRUE(starts_with(r.err, "phugoid: error: " + name + ": expected ")) << r.err;
+            EXPECT_NE(r.err.find(", got \"x\""), std::string::npos) << r.err;
+            ++checked;
+        }
+    }
+    EXPECT_EQ(checked, 10);  // the --precision of 5 commands, --perturbation and --tolerance of 2, --threads
+}
+
+// Guards against `--format CSV` refused while `--output o.CSV` is CSV: a name chosen from a list is
+// read in any case, and a misspelt one gets the nearest suggested.
+TEST(CliMessages, ChoicesAreReadInAnyCase) {
+    const std::string mirage = config("mirage-iii.yaml");
+    const Result csv = run({"analyze", mirage, "--format", "CSV"}, true);
+    EXPECT_EQ(csv.code, 0) << csv.err;
+    EXPECT_TRUE(starts_with(csv.out, "name,altitude_m,speed_mps,")) << csv.out.substr(0, 80);
+    EXPECT_EQ(csv.out, run({"analyze", mirage, "--format", "csv"}, true).out);
+    const Result responses = run({"analyze", config("airbus-linear.yaml"), "--table", "Responses", "--format", "Table"});
+    EXPECT_EQ(responses.code, 0) << responses.err;
+    EXPECT_NE(responses.out.find("psi_cos_deg"), std::string::npos) << responses.out;
+    const Result full = run({"response", config("airbus.yaml"), "--model", "FULL", "--format", "JSON"});
+    EXPECT_EQ(full.code, 0) << full.err;
+    EXPECT_NE(full.out.find("\"dalpha_rad\""), std::string::npos) << full.out.substr(0, 400);
+    const Result portuguese = run({"--lang", "PT_br", "analyze", mirage}, true);
+    EXPECT_EQ(portuguese.code, 0) << portuguese.err;
+    EXPECT_NE(portuguese.out.find("Raízes (estáveis)"), std::string::npos) << portuguese.out;
+    const Result typo = run({"analyze", mirage, "--format", "jsno"});
+    EXPECT_EQ(typo.code, 2);
+    EXPECT_TRUE(starts_with(typo.err, "phugoid: error: --format: expected table, csv or json, got \"jsno\"; did you "
+                                      "mean \"json\"?\n"))
+        << typo.err;
+    const Result model = run({"step", mirage, "--dthrust", "0.1", "--model", "point"});
+    EXPECT_TRUE(starts_with(model.err, "phugoid: error: --model: expected cg or full, got \"point\"")) << model.err;
+}
+
+// Guards against "swep" suggesting "step": both are one edit away, but "sweep" has every letter typed.
+TEST(CliMessages, MisspeltCommandSuggestsTheOneWithTheLettersTyped) {
+    const Result r = run({"swep", config("mirage-iii.yaml")});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(starts_with(r.err, "phugoid: error: unknown command \"swep\"; did you mean \"sweep\"?\n")) << r.err;
+    const Result stpe = run({"stpe"});
+    EXPECT_TRUE(starts_with(stpe.err, "phugoid: error: unknown command \"stpe\"; did you mean \"step\"?\n")) << stpe.err;
+}
+
+// Guards against "expected a number" for a flag given a value it cannot take.
+TEST(CliMessages, FlagGivenAValue) {
+    const Result r = run({"response", config("mirage-iii.yaml"), "--nonlinear=maybe"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(starts_with(r.err, "phugoid: error: --nonlinear: a flag takes no value (or true or false), got \"maybe\"\n"))
+        << r.err;
+    EXPECT_EQ(run({"response", config("mirage-iii.yaml"), "--nonlinear=true", "--format", "csv"}).code, 0);
 }
 
 TEST(CliMessages, OutputExtensionDecidesInAnyCaseAndOtherFilesGetCsv) {

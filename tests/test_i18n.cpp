@@ -106,7 +106,7 @@ TEST(Language, ParsesEnPtAndPtBrOnly) {
     EXPECT_EQ(parse_language("pt"), Language::pt);
     EXPECT_EQ(parse_language("pt_BR"), Language::pt);
     EXPECT_EQ(parse_language("xx"), std::nullopt);
-    EXPECT_EQ(parse_language("PT"), std::nullopt);
+    EXPECT_EQ(parse_language("PT"), std::nullopt);  // --lang PT is pt: its validator has made it so
     EXPECT_EQ(parse_language(""), std::nullopt);
 }
 
@@ -209,7 +209,7 @@ TEST(Portuguese, UnknownLanguageIsABadCommandLine) {
     const Result r = run({"analyze", config("mirage-iii.yaml"), "--lang", "xx"});
     EXPECT_EQ(r.code, 2);
     EXPECT_TRUE(r.out.empty()) << r.out;
-    EXPECT_NE(r.err.find("--lang: unknown language \"xx\" (en or pt)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--lang: expected en, pt or pt_BR, got \"xx\""), std::string::npos) << r.err;
 }
 
 TEST(Portuguese, FullModelAndStabilityAxisReports) {

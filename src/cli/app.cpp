@@ -1,7 +1,10 @@
 #include "cli/app.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <optional>
 #include <ostream>
+#include <set>
 #include <string_view>
 
 #include <CLI/CLI.hpp>
@@ -13,6 +16,7 @@
 #include "cli/cmd_step.hpp"
 #include "cli/cmd_sweep.hpp"
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "io/i18n.hpp"
 #include "io/input_error.hpp"
 #include "io/input_warning.hpp"
@@ -50,6 +54,26 @@ std::string unknown_option(const CLI::App& app, const CLI::App& command, const s
                        io::in_quotes(word), io::did_you_mean(word, views));
 }
 
+// The one value that CLI11 still converts unchecked is a flag's ("--nonlinear=maybe"): every option
+// that takes a value has a validator of cli/option_checks. The first flag given a value that is
+// not one of the usual words for true and false, if any.
+std::optional<std::string> bad_flag_value(const CLI::App& app, const CLI::App& command, const std::vector<std::string>& args) {
+    for (const std::string& a : args) {
+        const std::size_t equals = a.find('=');
+        if (!a.starts_with("--") || equals == std::string::npos) continue;
+        const std::string name = a.substr(0, equals), value = a.substr(equals + 1);
+        std::string lowered = value;
+        for (char& ch : lowered) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        if (std::set<std::string>{"true", "false", "1", "0", "yes", "no", "on", "off"}.contains(lowered)) continue;
+        for (const CLI::App* c : {&command, &app}) {
+            const CLI::Option* o = c->get_option_no_throw(name);
+            if (o != nullptr && o->get_expected_max() == 0)  // a flag: no value expected
+                return fmt::format("{}: a flag takes no value (or true or false), got {}", name, io::in_quotes(value));
+        }
+    }
+    return std::nullopt;
+}
+
 // CLI11's parse error in the words of phugoid's input errors: what was wrong, and the nearest
 // valid name for a misspelt command or option.
 std::string command_line_error(const CLI::App& app, const std::vector<std::string>& args, const CLI::ParseError& e) {
@@ -79,12 +103,11 @@ std::string command_line_error(const CLI::App& app, const std::vector<std::strin
                            command_name(app, command));
     if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) != nullptr && what.ends_with(" missing"))
         return fmt::format("{}: a value is missing", what.substr(0, what.find(':')));
-    if (dynamic_cast<const CLI::ConversionError*>(&e) != nullptr && what.starts_with("Could not convert: ")) {
-        const std::string rest = what.substr(std::string_view("Could not convert: ").size());
-        const std::size_t equals = rest.find(" = ");
-        if (equals != std::string::npos)
-            return fmt::format("{}: expected a number, got {}", rest.substr(0, equals), io::in_quotes(rest.substr(equals + 3)));
-    }
+    // The validators of cli/option_checks word their messages as phugoid's own, the value quoted
+    // and cut already: CLI11 only puts the option's name before them.
+    if (dynamic_cast<const CLI::ValidationError*>(&e) != nullptr) return what;
+    if (dynamic_cast<const CLI::ConversionError*>(&e) != nullptr)
+        if (std::optional<std::string> flag = bad_flag_value(app, command, args)) return *flag;
     return io::printable(what);
 }
 
@@ -106,12 +129,7 @@ int run(const std::vector<std::string>& args, Streams s) {
                    "of LANGUAGE, LC_ALL, LC_MESSAGES and LANG that is set, Portuguese when it starts with pt. "
                    "Numbers, CSV headers, JSON keys and error messages are the same in both")
         ->type_name("LANG")
-        ->check(CLI::Validator(
-            [](const std::string& v) {
-                return io::parse_language(v) ? std::string()
-                                             : fmt::format("unknown language {} (en or pt)", io::in_quotes(v));
-            },
-            "", "language"));
+        ->transform(one_of({"en", "pt", "pt_BR"}).description(""));
     app.fallthrough();  // --strict and --lang may also follow the command
     app.footer("Run 'phugoid COMMAND --help' for a command's options, 'phugoid keys' for the case-file keys,\n"
                "'phugoid units' for the units, 'phugoid columns' for the output columns, 'man phugoid' for all.\n"

@@ -29,11 +29,11 @@ CLI::App* setup_analyze(CLI::App& app, AnalyzeOptions& o) {
                     "summary (one row per case, default) or responses (the free-response coefficients, one row "
                     "per perturbation and variable): the CSV's rows, or with a table that table alone instead of "
                     "the report; not with JSON, which holds both")
-        ->check(CLI::IsMember({"summary", "responses"}));
+        ->transform(one_of({"summary", "responses"}));
     cmd->add_option("--precision", o.precision,
                     "CSV significant digits (default: shortest round-trip); CSV only, an error with a table (6 "
                     "digits) or JSON (exact)")
-        ->check(CLI::Range(1, 17));
+        ->transform(whole_number(1, 17, "significant digits"));
     add_output_options(*cmd, o.output);
     add_decimal_comma_option(*cmd, o.output);
     cmd->footer(

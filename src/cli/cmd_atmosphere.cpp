@@ -1,5 +1,6 @@
 #include <cmath>
 #include <ostream>
+#include <tuple>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -23,7 +24,7 @@ CLI::App* setup_atmosphere(CLI::App& app, AtmosphereOptions& o) {
     cmd->add_option("--precision", o.precision,
                     "significant digits of the table and of CSV (default: 6 in a table, shortest round-trip in "
                     "CSV); not with JSON (exact)")
-        ->check(CLI::Range(1, 17));
+        ->transform(whole_number(1, 17, "significant digits"));
     add_output_options(*cmd, o.output);
     add_decimal_comma_option(*cmd, o.output);
     cmd->footer("Example:\n  phugoid atmosphere --from 0 --to \"40000 ft\" --step \"5000 ft\" --format csv");
@@ -35,18 +36,30 @@ int run_atmosphere(const AtmosphereOptions& o, Streams s) {
     const double to = option_quantity("--to", o.to, io::Dimension::length);
     const double step = option_quantity("--step", o.step, io::Dimension::length);
     const double offset = option_quantity("--isa-offset", o.isa_offset, io::Dimension::temperature);
-    for (const auto& [name, h] : {std::pair{"--from", from}, std::pair{"--to", to}})
+    // Each message names the option, what it takes and the text given, as CLI11's checks do (cli/option_checks).
+    for (const auto& [name, h, text] : {std::tuple{"--from", from, &o.from}, std::tuple{"--to", to, &o.to}})
         if (!isa_altitude_in_range(h))
             throw io::InputError(
                 {name, 0, 0}, "",
-                fmt::format("the ISA is defined here from {:g} m to {:g} m geopotential (86 km geometric)",
-                            constants::isa_bottom_m, constants::isa_top_m));
-    if (!(step > 0.0)) throw io::InputError({"--step", 0, 0}, "", "the step must be > 0");
-    if (!(to >= from)) throw io::InputError({"--to", 0, 0}, "", "--to must not be below --from");
-    if ((to - from) / step > 1e6) throw io::InputError({"--step", 0, 0}, "", "more than a million altitudes");
+                fmt::format("expected an altitude from {:g} m to {:g} m geopotential (the ISA's range, 86 km "
+                            "geometric), got {}",
+                            constants::isa_bottom_m, constants::isa_top_m, io::in_quotes(*text)));
+    if (!(step > 0.0))
+        throw io::InputError({"--step", 0, 0}, "",
+                             fmt::format("expected a length > 0 such as \"1000 m\", got {}", io::in_quotes(o.step)));
+    if (!(to >= from))
+        throw io::InputError({"--to", 0, 0}, "",
+                             fmt::format("expected an altitude at or above --from {}, got {}", io::in_quotes(o.from),
+                                         io::in_quotes(o.to)));
+    if ((to - from) / step > 1e6)
+        throw io::InputError({"--step", 0, 0}, "",
+                             fmt::format("expected at most a million altitudes from --from to --to, got {:.3g} with "
+                                         "--step {}",
+                                         (to - from) / step, io::in_quotes(o.step)));
     if (!isa_offset_in_range(offset))
         throw io::InputError({"--isa-offset", 0, 0}, "",
-                             fmt::format("must be within ±{:g} K", constants::isa_offset_max_K));
+                             fmt::format("expected a temperature difference within ±{:g} K, got {}",
+                                         constants::isa_offset_max_K, io::in_quotes(o.isa_offset)));
 
     const io::Table t = io::atmosphere_table(from, to, step, offset);
     std::string text;

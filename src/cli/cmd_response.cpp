@@ -90,7 +90,7 @@ void add_model_option(CLI::App& cmd, std::string& model) {
                    "cg: the notes' point-mass model (3 states); full: the rigid-body longitudinal model (5 states, "
                    "needs the aircraft's pitch data; docs/model.md)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"cg", "full"}));
+        ->transform(one_of({"cg", "full"}));
 }
 
 namespace {
@@ -122,7 +122,7 @@ CLI::App* setup_response(CLI::App& app, ResponseOptions& o) {
     cmd->add_option("--set", o.overrides, "override a key after the files are merged (repeatable)")->allow_extra_args(false);
     cmd->add_option("--perturbation", o.perturbation, "which perturbation of the case file (1-based)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->transform(whole_number_from(1, "the case's perturbations count from 1"));
     cmd->add_option("--t-end", o.t_end, "horizon, a time such as \"20 min\" or 1200 (default: see below)");
     cmd->add_option("--dt", o.dt, "output step, a time such as \"0.5 s\" or 0.5 (default: see below)");
     cmd->add_flag("--nonlinear", o.nonlinear,
@@ -132,12 +132,12 @@ CLI::App* setup_response(CLI::App& app, ResponseOptions& o) {
                     "the integrator's relative tolerance (Dormand-Prince 5(4)); the default 1e-10 keeps the error "
                     "below 1e-8 of the motion's size")
         ->capture_default_str()
-        ->check(CLI::Range(1e-14, 1e-3));
+        ->transform(number_between(1e-14, 1e-3));
     add_model_option(*cmd, o.model);
     cmd->add_option("--precision", o.precision,
                     "CSV significant digits (default: shortest round-trip); CSV only, an error with a table (6 "
                     "digits) or JSON (exact)")
-        ->check(CLI::Range(1, 17));
+        ->transform(whole_number(1, 17, "significant digits"));
     add_output_options(*cmd, o.output);
     add_decimal_comma_option(*cmd, o.output);
     cmd->footer(std::string(time_grid_help) +

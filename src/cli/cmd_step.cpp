@@ -64,7 +64,8 @@ CLI::App* setup_step(CLI::App& app, StepOptions& o) {
                     "Cm_delta)")
         ->capture_default_str();
     cmd->add_option("--perturbation", o.perturbation,
-                    "start from this perturbation of the case file (1-based) instead of from trim");
+                    "start from this perturbation of the case file (1-based) instead of from trim")
+        ->transform(whole_number_from(0, "0 starts from trim; the case's perturbations count from 1"));
     cmd->add_option("--t-end", o.t_end, "horizon, a time such as \"20 min\" (default: see below)");
     cmd->add_option("--dt", o.dt, "output step, a time such as 0.5 (default: see below)");
     cmd->add_flag("--nonlinear", o.nonlinear,
@@ -72,12 +73,12 @@ CLI::App* setup_step(CLI::App& app, StepOptions& o) {
                   "and re-trim them at the new settings to compare the linear X_ss with the nonlinear equilibrium");
     cmd->add_option("--tolerance", o.tolerance, "the integrator's relative tolerance")
         ->capture_default_str()
-        ->check(CLI::Range(1e-14, 1e-3));
+        ->transform(number_between(1e-14, 1e-3));
     add_model_option(*cmd, o.model);
     cmd->add_option("--precision", o.precision,
                     "CSV significant digits (default: shortest round-trip); CSV only, an error with a table (6 "
                     "digits) or JSON (exact)")
-        ->check(CLI::Range(1, 17));
+        ->transform(whole_number(1, 17, "significant digits"));
     add_output_options(*cmd, o.output);
     add_decimal_comma_option(*cmd, o.output);
     cmd->footer(std::string(time_grid_help) +

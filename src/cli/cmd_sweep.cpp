@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli/option_checks.hpp"
 #include "core/sweep.hpp"
 #include "io/case_loader.hpp"
 #include "io/input_error.hpp"
@@ -56,13 +57,13 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
         ->delimiter(',');
     cmd->add_option("--precision", o.precision,
                     "significant digits, correctly rounded (default: shortest round-trip; table: 6)")
-        ->check(CLI::Range(1, 17));
+        ->transform(whole_number(1, 17, "significant digits"));
     cmd->add_flag("--no-header", o.no_header, "no header row (CSV) or headings (table)");
     cmd->add_flag("--decimal-comma", o.decimal_comma,
                   "CSV for spreadsheets in locales such as pt_BR: ';' between fields and ',' as the decimal mark "
                   "(CSV also on a terminal)");
     cmd->add_option("--threads", o.threads, "threads computing the rows (default: the cores available)")
-        ->check(CLI::Range(1, 1024));
+        ->transform(whole_number(1, 1024));
     cmd->add_option("--shard", o.shard,
                     "K/N: only the K-th of N contiguous blocks of the points (csv, json), for GNU parallel or a "
                     "Slurm array; shard 1 alone writes the header, so the N outputs concatenated are the whole sweep");

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/app.hpp"
+#include "cli/option_checks.hpp"  // the checks of the options that setup_x declares
 #include "cli/output.hpp"
 #include "core/analysis.hpp"
 

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/option_checks.hpp"
 #include "core/constants.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_schema.hpp"
@@ -45,7 +46,7 @@ void add_output_options(CLI::App& command, OutputOptions& options) {
     command.add_option("--format", options.format,
                        "table, csv or json (default: a table on a terminal, CSV when piped or redirected; with "
                        "--output the file's extension, in any case: .json JSON, .txt a table, any other CSV)")
-        ->check(CLI::IsMember({"table", "csv", "json"}));
+        ->transform(one_of({"table", "csv", "json"}));
     command.add_option("-o,--output", options.path,
                        "write to this file instead of standard output; written atomically (a failed run "
                        "leaves no partial file)");

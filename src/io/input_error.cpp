@@ -117,16 +117,36 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
     return row[b.size()];
 }
 
+// The length of the longest common subsequence: how many of the letters of `a` appear in `b`, in order.
+std::size_t common_letters(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1, 0);
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = 0;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] = a[i - 1] == b[j - 1] ? diagonal + 1 : std::max(row[j], row[j - 1]);
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
 // The name closest to `word` (Levenshtein, ignoring case), when close enough to be a likely typo.
+// Of names as close, the one that keeps more of the letters typed, in order: "swep" is one edit
+// from both "step" and "sweep", but all four of its letters are in "sweep" (a letter left out),
+// three in "step" (a letter changed).
 std::optional<std::string_view> nearest(std::string_view word, const std::vector<std::string_view>& names) {
     const std::string lowered = lowercase(word);
     std::optional<std::string_view> best;
-    std::size_t best_distance = 0;
+    std::size_t best_distance = 0, best_common = 0;
     for (const std::string_view name : names) {
-        const std::size_t d = edit_distance(lowered, lowercase(name));
-        if (!best || d < best_distance) {
+        const std::string candidate = lowercase(name);
+        const std::size_t d = edit_distance(lowered, candidate);
+        const std::size_t common = common_letters(lowered, candidate);
+        if (!best || d < best_distance || (d == best_distance && common > best_common)) {
             best = name;
             best_distance = d;
+            best_common = common;
         }
     }
     const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);

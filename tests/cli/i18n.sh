@@ -53,7 +53,7 @@ set +e
 "$phugoid" analyze configs/mirage-iii.yaml --lang xx > "$dir/out" 2> "$dir/err"
 code=$?
 set -e
-[ $code -eq 2 ] && grep -q 'unknown language "xx"' "$dir/err" || fail "--lang xx: exit $code, $(cat "$dir/err")"
+[ $code -eq 2 ] && grep -qe '--lang: expected en, pt or pt_BR, got "xx"' "$dir/err" || fail "--lang xx: exit $code, $(cat "$dir/err")"
 # System errors (strerror) stay English and UTF-8 where no pt_BR locale is generated, not glibc's
 # Portuguese spelt in ASCII ("Arquivo ou diret?rio inexistente").
 set +e
