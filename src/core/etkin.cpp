@@ -58,11 +58,13 @@ std::optional<EtkinReduced> etkin_reduced(const Eigen::Matrix4d& A, double u0, i
     return r;
 }
 
+bool etkin_singular(const EtkinDimensional& e, double mass_kg) { return !(std::abs(e.m_prime) >= 1e-12 * mass_kg); }
+
 EtkinAnalysis etkin_analysis(const StabilityDerivatives& d) {
     EtkinAnalysis out;
     const EtkinDimensional e = etkin_dimensional(d);
     out.dimensional = e;
-    if (!(std::abs(e.m_prime) >= 1e-12 * d.mass_kg)) {
+    if (etkin_singular(e, d.mass_kg)) {
         char text[200];
         std::snprintf(text, sizeof text,
                       "Cz_alpha_dot = %.6g equals 2mu = 4m/(rho S c) = %.6g: the equations do not determine w_dot",

@@ -61,6 +61,9 @@ struct EtkinAnalysis {
 
 // The matrix A alone (the first part of etkin_analysis), and the whole analysis.
 EtkinDimensional etkin_dimensional(const StabilityDerivatives& d);
+// The one check of the form's descriptor, for the analysis and the case schema alike: m' = m - Z_wdot
+// = 0 (Cz_alpha_dot = 2mu) leaves w_dot undetermined.
+bool etkin_singular(const EtkinDimensional& e, double mass_kg);
 EtkinAnalysis etkin_analysis(const StabilityDerivatives& d);
 
 // The slow-fast reduction of the Etkin A: y = (du, dgamma, dw, q), dtheta = dgamma + dw/u0, slow

@@ -31,13 +31,22 @@ double two_mu(const Aircraft& ac, const PitchData& p, double rho) {
     return 4.0 * ac.mass_kg / (rho * ac.wing_area_m2 * p.chord_m);
 }
 
+DescriptorCheck descriptor_check(const Aircraft& ac, const PitchData& p, double rho) {
+    DescriptorCheck d;
+    d.two_mu = two_mu(ac, p, rho);
+    d.D = 1.0 + p.CL_alpha_dot / d.two_mu;
+    d.singular = !(std::abs(d.D) >= singular_descriptor_tolerance);
+    return d;
+}
+
 FullLinearization full_linearize(const Aircraft& ac, const PitchData& p, const Condition& cond,
                                  const AtmosphereState& atm, const TrimResult& tr) {
     FullLinearization out;
     const double rho = atm.density_kg_m3;
-    out.two_mu = two_mu(ac, p, rho);
-    out.D = 1.0 + p.CL_alpha_dot / out.two_mu;
-    if (!(std::abs(out.D) >= singular_descriptor_tolerance)) {
+    const DescriptorCheck descriptor = descriptor_check(ac, p, rho);
+    out.two_mu = descriptor.two_mu;
+    out.D = descriptor.D;
+    if (descriptor.singular) {
         char text[200];
         std::snprintf(text, sizeof text,
                       "CL_alpha_dot = %.6g equals -2mu = -4m/(rho S c) = %.6g: the pitch equations do not "

@@ -44,6 +44,16 @@ FullTrim full_trim(const Aircraft& aircraft, const PitchData& pitch, const Condi
 inline constexpr double singular_descriptor_tolerance = 1e-12;
 double two_mu(const Aircraft& aircraft, const PitchData& pitch, double density_kg_m3);
 
+// The one check of the descriptor at a density, for the full model and the case schema alike: D and
+// 2mu, and whether E is singular (CL_alpha_dot = -2mu: alpha_dot undetermined). The schema locates
+// it at aircraft.CL_alpha_dot; the full model reports it as its status.
+struct DescriptorCheck {
+    double two_mu = 0.0;
+    double D = 1.0;
+    bool singular = false;
+};
+DescriptorCheck descriptor_check(const Aircraft& aircraft, const PitchData& pitch, double density_kg_m3);
+
 // Entries of the linear model; names as in docs/model.md §4. `_p` marks a
 // descriptor (primed) entry, before the alpha_dot coupling is solved. Units: per unit V_hat, per
 // metre, per radian, per rad/s, per unit F_hat; the V_hat row in 1/s, the gamma and alpha rows in

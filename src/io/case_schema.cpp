@@ -500,8 +500,9 @@ std::optional<PitchData> read_pitch(const MapView& map, const Node& node) {
 // det E = 1 + CL_alpha_dot/(2 mu) must not vanish at the case's density.
 void check_descriptor(const Aircraft& aircraft, const Condition& condition, const Node& aircraft_node) {
     if (!aircraft.pitch) return;
-    const double two_mu_e = two_mu(aircraft, *aircraft.pitch, atmosphere_at(condition).density_kg_m3);
-    if (std::abs(1.0 + aircraft.pitch->CL_alpha_dot / two_mu_e) >= singular_descriptor_tolerance) return;
+    const DescriptorCheck check = descriptor_check(aircraft, *aircraft.pitch, atmosphere_at(condition).density_kg_m3);
+    if (!check.singular) return;
+    const double two_mu_e = check.two_mu;
     const MapView map(aircraft_node, std::string(keys::aircraft), aircraft_keys());
     fail(map.entry("CL_alpha_dot")->value.where, "aircraft.CL_alpha_dot",
          fmt::format("CL_alpha_dot = {:.6g} equals -2mu = -4m/(rho S c) = {:.6g} at the condition's density: the "
@@ -548,7 +549,7 @@ StabilityDerivatives read_stability_derivatives(const Node& node, const Node* co
         }
     }
     const EtkinDimensional e = etkin_dimensional(d);
-    if (!(std::abs(e.m_prime) >= 1e-12 * d.mass_kg)) {
+    if (etkin_singular(e, d.mass_kg)) {
         fail(map.entry("Cz_alpha_dot")->value.where, map.path_of("Cz_alpha_dot"),
              fmt::format("Cz_alpha_dot = {:.6g} equals 2mu = 4m/(rho S c) = {:.6g}: m' = m - Z_wdot = 0 and the "
                          "equations do not determine w_dot",
