@@ -208,6 +208,42 @@ TEST(CliMessages, OutputExtensionDecidesInAnyCaseAndOtherFilesGetCsv) {
     EXPECT_EQ(read_file(dir / "f.csv").front(), '{');  // --format wins
 }
 
+TEST(CliMessages, SpreadsheetWorkbookOutputIsRefusedOnEveryCommand) {
+    // Text in a .xlsx, .ods or .xls is a file a spreadsheet calls corrupt: every command with
+    // --output refuses it before writing anything, whatever --format says, and says what to use.
+    const fs::path dir = empty_test_scratch_dir();
+    const std::string mirage = config("mirage-iii.yaml");
+    const std::vector<std::vector<std::string>> commands = {
+        {"analyze", mirage},
+        {"response", mirage},
+        {"step", mirage, "--dthrust", "0.1"},
+        {"sweep", mirage, "--vary", "condition.speed=200,250"},
+        {"atmosphere", "--to", "1000", "--step", "500"},
+        {"columns"},
+        {"keys"},
+        {"keys", "--names"},
+        {"units"}};
+    for (const std::string name : {"o.xlsx", "o.XLSX", "o.ods", "o.Xls", "o.xlsm"}) {
+        for (std::vector<std::string> args : commands) {
+            const fs::path file = dir / name;
+            args.insert(args.end(), {"--output", file.string()});
+            const Result r = run(args);
+            EXPECT_EQ(r.code, 2) << args[0] << " " << name << ": " << r.err;
+            EXPECT_TRUE(starts_with(r.err, "phugoid: error: --output: \"/")) << r.err;
+            EXPECT_NE(r.err.find("\": phugoid writes text, not a spreadsheet workbook"), std::string::npos) << r.err;
+            EXPECT_NE(r.err.find("; write o.csv instead"), std::string::npos) << r.err;
+            EXPECT_NE(r.err.find("--decimal-comma"), std::string::npos) << r.err;
+            EXPECT_FALSE(fs::exists(file)) << args[0] << " " << name;
+            EXPECT_TRUE(r.out.empty()) << r.out;
+        }
+    }
+    const Result explicit_format = run({"analyze", mirage, "--format", "csv", "--output", (dir / "o.xlsx").string()});
+    EXPECT_EQ(explicit_format.code, 2) << explicit_format.err;
+    // A name that only contains the letters is a file like any other.
+    const Result csv = run({"analyze", mirage, "--output", (dir / "xlsx.csv").string()});
+    EXPECT_EQ(csv.code, 0) << csv.err;
+}
+
 TEST(CliMessages, DecimalCommaOnEveryCsvCommandImpliesCsv) {
     // ISA at 11 km: 216.65 K, 22632.0 Pa (ISO 2533), with ',' as the decimal mark and ';' between.
     const Result atm = run({"atmosphere", "--from", "11 km", "--to", "11 km", "--decimal-comma"}, true);

@@ -1,5 +1,6 @@
 #include "cli/output.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cerrno>
@@ -8,6 +9,7 @@
 #include <string_view>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "core/constants.hpp"
 #include "io/atomic_file.hpp"
@@ -39,6 +41,26 @@ std::string extension(std::string_view path) {
     return e;
 }
 
+// The extensions of spreadsheet workbooks: zip or binary containers that a spreadsheet opens by
+// their extension, so the text phugoid writes in one reads as a corrupt workbook, not as a table.
+constexpr std::array<std::string_view, 5> workbook_extensions{"xlsx", "xlsm", "xlsb", "xls", "ods"};
+
+// Throws io::InputError for an --output path that names a spreadsheet workbook, with the name to
+// use instead (checked where the format is chosen, so before anything is written).
+void check_output_path(const OutputOptions& o) {
+    if (o.path.empty()) return;
+    const std::string e = extension(o.path);
+    if (std::find(workbook_extensions.begin(), workbook_extensions.end(), e) == workbook_extensions.end()) return;
+    const std::size_t slash = o.path.find_last_of('/');
+    const std::string name = o.path.substr(slash == std::string::npos ? 0 : slash + 1);
+    const std::string stem = io::printable(name.substr(0, name.size() - e.size()));  // with its dot
+    throw io::InputError({"--output", 0, 0}, "",
+                         fmt::format("{}: phugoid writes text, not a spreadsheet workbook, and a spreadsheet calls a "
+                                     ".{} file of text corrupt; write {}csv instead, which spreadsheets open as it is "
+                                     "(with --decimal-comma for one in pt-BR or another locale with a decimal comma)",
+                                     io::in_quotes(o.path), e, stem));
+}
+
 }  // namespace
 
 void add_output_options(CLI::App& command, OutputOptions& options) {
@@ -48,7 +70,8 @@ void add_output_options(CLI::App& command, OutputOptions& options) {
         ->check(CLI::IsMember({"table", "csv", "json"}));
     command.add_option("-o,--output", options.path,
                        "write to this file instead of standard output; written atomically (a failed run "
-                       "leaves no partial file)");
+                       "leaves no partial file); text, so a spreadsheet workbook's name (.xlsx, .xls, .ods) is "
+                       "refused");
 }
 
 void add_decimal_comma_option(CLI::App& command, OutputOptions& options) {
@@ -58,6 +81,7 @@ void add_decimal_comma_option(CLI::App& command, OutputOptions& options) {
 }
 
 Format resolve_format(const OutputOptions& o, bool stdout_is_terminal) {
+    check_output_path(o);
     if (o.format == "table") return Format::table;
     if (o.format == "csv") return Format::csv;
     if (o.format == "json") return Format::json;
@@ -83,6 +107,7 @@ double option_quantity(const std::string& option, const std::string& text, io::D
 
 void write_output(const std::string& text, const OutputOptions& o, std::ostream& out) {
     if (!o.path.empty()) {
+        check_output_path(o);  // also where no format is chosen (keys --names)
         io::write_file_atomically(o.path, text);
         return;
     }
