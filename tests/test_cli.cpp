@@ -248,7 +248,7 @@ TEST(CliMessages, DecimalCommaOnEveryCsvCommandImpliesCsv) {
     // ISA at 11 km: 216.65 K, 22632.0 Pa (ISO 2533), with ',' as the decimal mark and ';' between.
     const Result atm = run({"atmosphere", "--from", "11 km", "--to", "11 km", "--decimal-comma"}, true);
     EXPECT_EQ(atm.code, 0) << atm.err;
-    EXPECT_NE(atm.out.find("\n11000;216,65;22632,0"), std::string::npos) << atm.out;
+    EXPECT_NE(atm.out.find("\n11000;\"216,65\";\"22632,0"), std::string::npos) << atm.out;
     const std::string mirage = config("mirage-iii.yaml");
     for (const std::vector<std::string>& args :
          {std::vector<std::string>{"analyze", mirage, "--decimal-comma"},
@@ -264,6 +264,58 @@ TEST(CliMessages, DecimalCommaOnEveryCsvCommandImpliesCsv) {
     const Result json = run({"analyze", mirage, "--decimal-comma", "--format", "json"});
     EXPECT_EQ(json.code, 2);
     EXPECT_TRUE(starts_with(json.err, "phugoid: error: --decimal-comma: applies to CSV only")) << json.err;
+}
+
+// The fields of a decimal-comma CSV line, split at ';' outside quotes, as written (quotes kept).
+std::vector<std::string> semicolon_fields(const std::string& line) {
+    std::vector<std::string> out(1);
+    bool quoted = false;
+    for (char c : line) {
+        if (c == '"') quoted = !quoted;
+        if (c == ';' && !quoted)
+            out.emplace_back();
+        else
+            out.back() += c;
+    }
+    return out;
+}
+
+TEST(CliMessages, DecimalCommaFieldsAreQuotedForAPtBrSpreadsheet) {
+    // LibreOffice in pt-BR imports with ',', ';' and tab as separators: a bare 0,015 would be two
+    // cells, so every field that holds a comma is quoted, and a whole number is not.
+    const std::string mirage = config("mirage-iii.yaml");
+    const Result analyze = run({"analyze", mirage, "--decimal-comma"});
+    EXPECT_EQ(analyze.code, 0) << analyze.err;
+    EXPECT_TRUE(starts_with(analyze.out.substr(analyze.out.find('\n') + 1),
+                            "Mirage III;0;200;\"0,5877271037320436\";\"1,225000018124288\";\"-9,600284151538574e-05\";"))
+        << analyze.out.substr(0, 400);
+    const Result named = run({"analyze", mirage, "--decimal-comma", "--set", "name=Mirage III, clean"});
+    EXPECT_TRUE(starts_with(named.out.substr(named.out.find('\n') + 1), "\"Mirage III, clean\";0;200;\"0,58"))
+        << named.out.substr(0, 400);
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"analyze", mirage, "--decimal-comma"},
+          std::vector<std::string>{"analyze", mirage, "--decimal-comma", "--precision", "3"},
+          std::vector<std::string>{"analyze", config("airbus-linear.yaml"), "--decimal-comma", "--table", "responses"},
+          std::vector<std::string>{"response", mirage, "--decimal-comma"},
+          std::vector<std::string>{"step", mirage, "--dthrust", "0.1", "--decimal-comma"},
+          std::vector<std::string>{"atmosphere", "--decimal-comma"},
+          std::vector<std::string>{"sweep", mirage, "--vary", "condition.speed=200.5,250", "--decimal-comma"}}) {
+        const Result r = run(args);
+        EXPECT_EQ(r.code, 0) << r.err;
+        std::istringstream lines(r.out);
+        std::size_t quoted = 0;
+        for (std::string line; std::getline(lines, line);) {
+            for (const std::string& f : semicolon_fields(line)) {
+                if (f.find(',') == std::string::npos) {
+                    EXPECT_EQ(f.find('"'), std::string::npos) << args[0] << ": " << line;
+                    continue;
+                }
+                ++quoted;
+                EXPECT_TRUE(f.size() > 2 && f.front() == '"' && f.back() == '"') << args[0] << ": " << f << " in " << line;
+            }
+        }
+        EXPECT_GT(quoted, 3u) << args[0] << ": " << r.out.substr(0, 200);
+    }
 }
 
 TEST(CliMessages, OptionsThatWouldDoNothingAreAppliedOrRejected) {

@@ -78,7 +78,32 @@ TEST(Csv, DecimalCommaUsesSemicolons) {
     t.rows.push_back({-0.0035, std::string("x;y")});
     phugoid::io::CsvOptions o;
     o.decimal_comma = true;
-    EXPECT_EQ(phugoid::io::to_csv(t, o), "a;b\n-0,0035;\"x;y\"\n");
+    EXPECT_EQ(phugoid::io::to_csv(t, o), "a;b\n\"-0,0035\";\"x;y\"\n");
+}
+
+TEST(Csv, DecimalCommaQuotesEveryFieldWithAComma) {
+    // A pt-BR spreadsheet splits at ',' and tabs as well as at ';': a number with its decimal comma
+    // and a text with a comma or a tab are quoted; a whole number and other text are not.
+    Table t;
+    t.header = {"name", "x", "n", "big", "note"};
+    t.rows.push_back({std::string("Mirage III, clean"), 0.015, 200.0, 1.5e21, std::string("a\tb")});
+    t.rows.push_back({std::string("Mirage III"), -9.600284151538574e-05, 0.0, 1e21, std::monostate{}});
+    phugoid::io::CsvOptions o;
+    o.decimal_comma = true;
+    EXPECT_EQ(phugoid::io::to_csv(t, o),
+              "name;x;n;big;note\n"
+              "\"Mirage III, clean\";\"0,015\";200;\"1,5e+21\";\"a\tb\"\n"
+              "Mirage III;\"-9,600284151538574e-05\";0;1e+21;\n");
+    o.precision = 3;
+    EXPECT_EQ(phugoid::io::to_csv(t, o),
+              "name;x;n;big;note\n"
+              "\"Mirage III, clean\";\"0,015\";200;\"1,5e+21\";\"a\tb\"\n"
+              "Mirage III;\"-9,6e-05\";0;1e+21;\n");
+    // The plain CSV is as it was: a tab is no reason to quote there.
+    EXPECT_EQ(phugoid::io::to_csv(t),
+              "name,x,n,big,note\n"
+              "\"Mirage III, clean\",0.015,200,1.5e+21,a\tb\n"
+              "Mirage III,-9.600284151538574e-05,0,1e+21,\n");
 }
 
 TEST(Csv, PrecisionAndNoHeader) {

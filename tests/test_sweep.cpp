@@ -1021,7 +1021,44 @@ TEST(SweepCommand, DecimalCommaIsForCsv) {
                                                          "condition.speed,name,alpha_deg"});
     std::string alpha = fields(analyze_row({"condition.speed=200.5"}))[6];
     std::replace(alpha.begin(), alpha.end(), '.', ',');
-    EXPECT_EQ(csv.out, "condition.speed;name;alpha_deg\n200,5;Mirage III;" + alpha + "\n");
+    EXPECT_EQ(csv.out, "condition.speed;name;alpha_deg\n\"200,5\";Mirage III;\"" + alpha + "\"\n");
+}
+
+TEST(SweepCommand, DecimalCommaQuotesEveryFieldWithACommaOnEveryPath) {
+    // As analyze's decimal-comma CSV: a number with its comma is quoted, a whole number is not,
+    // on the batch path (--precision 1..9), the shortest path, a field repeated from the row
+    // above (copied: altitude_m of the inner loop), the varied keys' columns in SI and in the
+    // unit given, and a text with a comma (an engine map, a name).
+    const std::vector<std::string> vary{"condition.altitude=0,1500.5", "condition.speed=200,250"};
+    const Result shortest = sweep(vary, {"--decimal-comma", "--set", "name=Mirage III, clean", "--columns",
+                                         "condition.altitude,altitude_m,speed_mps,mach,n_V,name"});
+    ASSERT_EQ(shortest.code, 0) << shortest.err;
+    EXPECT_EQ(shortest.out,
+              "condition.altitude;altitude_m;speed_mps;mach;n_V;name\n"
+              "0;0;200;\"0,5877271037320436\";0;\"Mirage III, clean\"\n"
+              "0;0;250;\"0,7346588796650545\";0;\"Mirage III, clean\"\n"
+              "\"1500,5\";\"1500,5\";200;\"0,5979335889630998\";0;\"Mirage III, clean\"\n"
+              "\"1500,5\";\"1500,5\";250;\"0,7474169862038748\";0;\"Mirage III, clean\"\n");
+    const Result batch = sweep(vary, {"--decimal-comma", "--precision", "3", "--columns",
+                                      "condition.altitude,altitude_m,speed_mps,mach,n_V,name"});
+    EXPECT_EQ(batch.out,
+              "condition.altitude;altitude_m;speed_mps;mach;n_V;name\n"
+              "0;0;200;\"0,588\";0;Mirage III\n"
+              "0;0;250;\"0,735\";0;Mirage III\n"
+              "\"1,5e+03\";\"1,5e+03\";200;\"0,598\";0;Mirage III\n"
+              "\"1,5e+03\";\"1,5e+03\";250;\"0,747\";0;Mirage III\n");
+    const Result axes = sweep({"aircraft.engine={n_V: 0, n_rho: 1},rocket", "condition.speed=200:200.5:0.5 kt"},
+                              {"--decimal-comma", "--columns", "aircraft.engine,condition.speed,condition.speed_kt,n_rho"});
+    EXPECT_EQ(axes.out,
+              "aircraft.engine;condition.speed;condition.speed_kt;n_rho\n"
+              "\"{n_V: 0, n_rho: 1}\";\"102,8888888888889\";200;1\n"
+              "\"{n_V: 0, n_rho: 1}\";\"103,14611111111113\";\"200,5\";1\n"
+              "rocket;\"102,8888888888889\";200;0\n"
+              "rocket;\"103,14611111111113\";\"200,5\";0\n");
+    // The plain CSV is unchanged by it.
+    EXPECT_EQ(sweep(vary, {"--format", "csv", "--columns", "altitude_m,mach,n_V"}).out,
+              "altitude_m,mach,n_V\n0,0.5877271037320436,0\n0,0.7346588796650545,0\n"
+              "1500.5,0.5979335889630998,0\n1500.5,0.7474169862038748,0\n");
 }
 
 TEST(SweepCommand, JsonLinesHaveOneObjectPerPointWithNulls) {

@@ -59,8 +59,9 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
         ->check(CLI::Range(1, 17));
     cmd->add_flag("--no-header", o.no_header, "no header row (CSV) or headings (table)");
     cmd->add_flag("--decimal-comma", o.decimal_comma,
-                  "CSV for spreadsheets in locales such as pt_BR: ';' between fields and ',' as the decimal mark "
-                  "(CSV also on a terminal)");
+                  "CSV for spreadsheets in locales such as pt_BR: ';' between fields, ',' as the decimal mark and "
+                  "every field with a comma quoted (\"0,015\"), as such a spreadsheet imports it with its default "
+                  "settings (CSV also on a terminal)");
     cmd->add_option("--threads", o.threads, "threads computing the rows (default: the cores available)")
         ->check(CLI::Range(1, 1024));
     cmd->add_option("--shard", o.shard,

@@ -76,8 +76,9 @@ void add_output_options(CLI::App& command, OutputOptions& options) {
 
 void add_decimal_comma_option(CLI::App& command, OutputOptions& options) {
     command.add_flag("--decimal-comma", options.decimal_comma,
-                     "CSV for spreadsheets in locales such as pt_BR: ';' between fields and ',' as the decimal mark "
-                     "(CSV also on a terminal)");
+                     "CSV for spreadsheets in locales such as pt_BR: ';' between fields, ',' as the decimal mark and "
+                     "every field with a comma quoted (\"0,015\"), as such a spreadsheet imports it with its default "
+                     "settings (CSV also on a terminal)");
 }
 
 Format resolve_format(const OutputOptions& o, bool stdout_is_terminal) {

@@ -22,10 +22,13 @@ std::size_t display_width(std::string_view s) {
     }));
 }
 
+// With the decimal comma a number that has one is quoted ("0,015"): a pt-BR spreadsheet's default
+// import splits at commas as well as at semicolons, and would make 0,015 two cells.
 std::string csv_number(double x, const CsvOptions& o) {
     std::string s = chars(x, o.precision);
-    if (o.decimal_comma) std::replace(s.begin(), s.end(), '.', ',');
-    return s;
+    if (!o.decimal_comma) return s;
+    std::replace(s.begin(), s.end(), '.', ',');
+    return s.find(',') == std::string::npos ? s : '"' + s + '"';
 }
 
 }  // namespace
@@ -40,7 +43,9 @@ Cell cell(const std::optional<double>& x) {
 }
 
 void append_csv_field(std::string& out, std::string_view field, char separator) {
-    const bool quote = field.find_first_of(std::string{separator, '"', '\n', '\r'}) != std::string_view::npos;
+    // ';' is the --decimal-comma CSV's separator: its reader splits at ',' and tabs too.
+    const std::string special = separator == ';' ? std::string(";,\t\"\n\r") : std::string{separator, '"', '\n', '\r'};
+    const bool quote = field.find_first_of(special) != std::string_view::npos;
     if (!quote) {
         out += field;
         return;

@@ -29,12 +29,16 @@ struct Table {
 struct CsvOptions {
     bool header = true;
     std::optional<int> precision;  // significant digits; round-trip when absent
-    bool decimal_comma = false;    // ';' between fields and ',' as the decimal mark
+    // ';' between fields and ',' as the decimal mark, every field that holds a ',' quoted ("0,015"),
+    // as a pt-BR spreadsheet's default import (separators ',', ';' and tab) reads it.
+    bool decimal_comma = false;
 };
 
 // RFC 4180 quoting (a field with the separator, a quote or a line break is quoted, quotes doubled),
 // one record per line ending in LF.
 std::string to_csv(const Table& table, const CsvOptions& options = {});
+// A field so quoted for `separator`; with ';' (the decimal-comma CSV) a field with a ',' or a tab
+// is quoted too, as its reader splits there as well.
 void append_csv_field(std::string& out, std::string_view field, char separator);
 
 // Aligned columns for a terminal: numbers right-aligned to `digits` significant digits, text

@@ -149,7 +149,10 @@ void SweepFormatter::row(TextBuffer& out, const Analysis& analysis, std::span<co
 void SweepFormatter::rows(TextBuffer& out, std::span<const Analysis> analyses, std::span<const std::size_t> indices) {
     const std::size_t n_axes = analyses.empty() ? 0 : indices.size() / analyses.size();
     if (options_.format == SweepFormat::csv) {
-        csv_rows(out, analyses, indices, n_axes);
+        if (options_.decimal_comma)
+            csv_rows<true>(out, analyses, indices, n_axes);
+        else
+            csv_rows<false>(out, analyses, indices, n_axes);
         return;
     }
     for (std::size_t k = 0; k < analyses.size(); ++k) {
@@ -170,6 +173,38 @@ void SweepFormatter::rows(TextBuffer& out, std::span<const Analysis> analyses, s
     }
 }
 
+namespace {
+
+// The decimal-comma CSV's number, written at p + 1: in quotes when it holds the decimal comma
+// ("0,015"), else moved back to p (a whole number, "200"; "1e+21"). Returns the field's end. Written
+// after the opening quote's place, so that the usual number, with a comma, is not moved; the
+// comma, if any, is the first character after the sign and the leading digits, so the scan stops
+// there (a memchr over the whole text cost a third of the sweep's time).
+inline char* quote_if_comma(char* p, char* end) {
+    const char* q = p + 1 + (p[1] == '-' ? 1 : 0);
+    while (q < end && static_cast<unsigned char>(*q - '0') < 10) ++q;
+    if (q < end && *q == ',') {
+        *p = '"';
+        *end = '"';
+        return end + 1;
+    }
+    std::memmove(p, p + 1, static_cast<std::size_t>(end - (p + 1)));
+    return end - 1;
+}
+
+}  // namespace
+
+template <bool quote_commas>
+void SweepFormatter::csv_axis_number(TextBuffer& out, double x) const {
+    if constexpr (quote_commas) {
+        char* const p = out.reserve(max_number_chars + 2);
+        out.commit(quote_if_comma(p, number(p + 1, x)));
+    } else {
+        out.commit(number(out.reserve(max_number_chars), x));
+    }
+}
+
+template <bool quote_commas>
 void SweepFormatter::csv_rows(TextBuffer& out, std::span<const Analysis> analyses, std::span<const std::size_t> indices,
                               std::size_t n_axes) {
     // The number columns are read first, a column at a time over the rows (one call of a
@@ -194,7 +229,8 @@ void SweepFormatter::csv_rows(TextBuffer& out, std::span<const Analysis> analyse
     LastNumber* const last = last_.data();
     const double* const values = values_.data();
     const unsigned char* const present = present_.data();
-    const std::size_t room = columns.size() * (max_number_chars + 1) + 1;
+    // (A quoted number takes its two quotes more.)
+    const std::size_t room = columns.size() * (max_number_chars + 1 + (quote_commas ? 2 : 0)) + 1;
     for (std::size_t k = 0; k < count; ++k) {
         const std::span<const std::size_t> at = indices.subspan(k * n_axes, n_axes);
         char* p = out.reserve(room);
@@ -204,10 +240,14 @@ void SweepFormatter::csv_rows(TextBuffer& out, std::span<const Analysis> analyse
             if (c.reads_number()) {
                 const std::size_t i = j * count + k;
                 if (present[i] != 0) {
-                    p = last[j].write(p, values[i], [&](char* to) {
+                    const auto write_text = [&](char* to) {
                         return batch != nullptr ? batch->write(to, i, decimal_mark)
                                                 : write_number(to, values[i], significant, decimal_mark);
-                    });
+                    };
+                    if constexpr (quote_commas)
+                        p = quote_if_comma(p, last[j].write(p + 1, values[i], write_text));
+                    else
+                        p = last[j].write(p, values[i], write_text);
                 }
                 continue;
             }
@@ -218,11 +258,11 @@ void SweepFormatter::csv_rows(TextBuffer& out, std::span<const Analysis> analyse
                 const SweepAxis& axis = axes_[c.axis];
                 const std::size_t i = at[c.axis];
                 if (c.in_unit) {
-                    out.commit(number(out.reserve(max_number_chars), axis.in_unit(i)));
+                    csv_axis_number<quote_commas>(out, axis.in_unit(i));
                 } else if (axis.range) {
-                    out.commit(number(out.reserve(max_number_chars), axis.range->at(i) * axis.to_si));
+                    csv_axis_number<quote_commas>(out, axis.range->at(i) * axis.to_si);
                 } else if (const double* x = std::get_if<double>(&axis.shown[i])) {
-                    out.commit(number(out.reserve(max_number_chars), *x));
+                    csv_axis_number<quote_commas>(out, *x);
                 } else if (const std::string* s = std::get_if<std::string>(&axis.shown[i])) {
                     std::string field;
                     append_csv_field(field, *s, separator_);

@@ -76,7 +76,7 @@ struct SweepFormatOptions {
     SweepFormat format = SweepFormat::csv;
     std::optional<int> precision;  // significant digits; shortest round-trip when absent (table: 6)
     bool header = true;
-    bool decimal_comma = false;    // CSV: ';' between fields, ',' as the decimal mark
+    bool decimal_comma = false;    // CSV: ';' between fields, ',' as the decimal mark, a field with a ',' quoted
 };
 
 // Formats rows; one per thread, since a table block is gathered before it is aligned.
@@ -117,8 +117,13 @@ private:
 
     char* number(char* p, double x) const;
     std::string_view text_field(std::size_t j, const Analysis& analysis);
+    // `quote_commas`: the decimal-comma CSV, whose fields with a ',' are quoted; a template
+    // argument, so that the plain CSV's loop is the one it was.
+    template <bool quote_commas>
     void csv_rows(TextBuffer& out, std::span<const Analysis> analyses, std::span<const std::size_t> indices,
                   std::size_t n_axes);
+    template <bool quote_commas>
+    void csv_axis_number(TextBuffer& out, double x) const;
     void json_row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices);
 
     std::vector<SweepColumn> columns_;
