@@ -297,6 +297,14 @@ group() {
       if (differs) print "L", 1
     }' "$1"
 }
+# unit_text NAME: the unit a KEY_UNIT column names (ASCII, phugoid units' `column`), as a reader
+# writes it: kmh km/h, m2 m², per_deg /deg; ft, kt, deg as they are.
+unit_text() {
+  case $1 in
+    mps) echo "m/s" ;; kmh) echo "km/h" ;; fps) echo "ft/s" ;; mps2) echo "m/s²" ;; fps2) echo "ft/s²" ;;
+    m2) echo "m²" ;; ft2) echo "ft²" ;; per_*) echo "/${1#per_}" ;; *) echo "$1" ;;
+  esac
+}
 # label_of KEY VALUE [UNIT]: the legend entry of KEY=VALUE, VALUE in UNIT when the sweep gave the
 # key's values in a unit (condition.altitude_ft), else in SI units.
 label_of() {
@@ -390,7 +398,7 @@ sweep_figure() {
     case $tag in
       V) keys+=("$k"); count+=("$n"); numeric+=("$num") ;;
       D) values[$k]+="${values[$k]:+$'\n'}$n" ;;
-      U) kcol[$k]=$n; kunit[$k]=$num ;;
+      U) kcol[$k]=$n; kunit[$k]=$(unit_text "$num") ;;
       F) fixed[$k]=$n; isconst[$k]=$num ;;
       N) rows=$k; failed=$n ;;
     esac
@@ -403,7 +411,7 @@ sweep_figure() {
     if [ -z "${kcol[$k]:-}" ] &&
        [[ $k =~ ^(condition\.(altitude|speed|isa_offset|gravity)|aircraft\.(mass|wing_area|thrust_angle|CL_alpha|alpha_max))_(.+)$ ]]; then
       base=${BASH_REMATCH[1]}
-      keys[$i]=$base; kcol[$base]=$k; kunit[$base]=${BASH_REMATCH[4]}; values[$base]=${values[$k]:-}
+      keys[$i]=$base; kcol[$base]=$k; kunit[$base]=$(unit_text "${BASH_REMATCH[4]}"); values[$base]=${values[$k]:-}
       k=$base
     fi
     [ -n "${kcol[$k]:-}" ] || kcol[$k]=$k

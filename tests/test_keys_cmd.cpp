@@ -127,9 +127,23 @@ TEST(UnitsCommand, ListsEveryKindWithItsSpellings) {
 TEST(UnitsCommand, CsvGivesEachUnitsExactFactor) {
     const auto r = run({"units", "--format", "csv"});
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.out.find("\nkt,speed,m/s,0.5144444444444445,yes\n"), std::string::npos) << r.out;  // 1852/3600
-    EXPECT_NE(r.out.find("\nLBS,mass,kg,0.45359237,variant\n"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("\nft2,area,m^2,0.09290304,variant\n"), std::string::npos) << r.out;  // 0.3048^2
+    EXPECT_NE(r.out.find("\nkt,speed,m/s,0.5144444444444445,yes,kt\n"), std::string::npos) << r.out;  // 1852/3600
+    EXPECT_NE(r.out.find("\nLBS,mass,kg,0.45359237,variant,lb\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\nft2,area,m^2,0.09290304,variant,ft2\n"), std::string::npos) << r.out;  // 0.3048^2
+}
+
+TEST(UnitsCommand, CsvAndJsonGiveEachUnitsColumnName) {
+    // The name of a sweep's KEY_UNIT column: one per unit, whatever the spelling.
+    const auto csv = run({"units", "--format", "csv"});
+    ASSERT_EQ(csv.code, 0) << csv.err;
+    EXPECT_EQ(csv.out.substr(0, csv.out.find('\n')), "unit,kind,si_unit,factor,listed,column");
+    EXPECT_NE(csv.out.find("\nkm/h,speed,m/s,0.2777777777777778,yes,kmh\n"), std::string::npos) << csv.out;
+    EXPECT_NE(csv.out.find("\n°,angle,rad,0.017453292519943295,variant,deg\n"), std::string::npos) << csv.out;
+    EXPECT_NE(csv.out.find("\n1/deg,per-angle,/rad,57.29577951308232,variant,per_deg\n"), std::string::npos) << csv.out;
+    EXPECT_NE(csv.out.find("\nm^2,area,m^2,1,yes,m2\n"), std::string::npos) << csv.out;
+    const auto json = run({"units", "--format", "json"});
+    ASSERT_EQ(json.code, 0) << json.err;
+    EXPECT_NE(json.out.find("\"column\": \"per_m_s\""), std::string::npos) << json.out;
 }
 
 TEST(InitCommand, TemplateLoadsAndAnalyzesAsTheNotesMirage) {

@@ -1,6 +1,9 @@
 // phugoid sweep beyond one machine (--shard K/N), the progress line's time left, and the column
 // of a key varied with a unit, in that unit.
 #include <cstddef>
+#include <map>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -12,6 +15,7 @@
 #include "io/input_error.hpp"
 #include "io/sweep_sink.hpp"
 #include "io/sweep_spec.hpp"
+#include "io/units.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -200,11 +204,11 @@ TEST(SweepUnitColumn, IsInTheDefaultColumnsRightAfterTheKey) {
 
 TEST(SweepUnitColumn, DecimalStepsShowAsWritten) {
     // 100 + 3 x 0.1 is 100.30000000000001 in binary; the column shows 100.3.
-    const Result r = sweep({"condition.speed=100:101:0.1 m/s"}, {"--format", "csv", "--columns", "condition.speed_m/s"});
+    const Result r = sweep({"condition.speed=100:101:0.1 m/s"}, {"--format", "csv", "--columns", "condition.speed_mps"});
     ASSERT_EQ(r.code, 0) << r.err;
     const std::vector<std::string> rows = lines(r.out);
     ASSERT_EQ(rows.size(), 12u);
-    EXPECT_EQ(rows[0], "condition.speed_m/s");
+    EXPECT_EQ(rows[0], "condition.speed_mps");
     EXPECT_EQ(rows[1], "100");
     for (int i = 1; i < 10; ++i) EXPECT_EQ(rows[static_cast<std::size_t>(i) + 1], "100." + std::to_string(i));
     EXPECT_EQ(rows[11], "101");
@@ -222,6 +226,72 @@ TEST(SweepUnitColumn, ListsWithOneUnitHaveTheColumnMixedUnitsDoNot) {
     EXPECT_FALSE(mixed.has_unit_column());
     const Result engines = sweep({"aircraft.engine=rocket,ramjet"}, {"--format", "csv"});
     EXPECT_EQ(lines(engines.out).at(0).rfind("aircraft.engine,name,", 0), 0u);
+}
+
+TEST(SweepUnitColumn, EveryUnitOfTheTableGivesASafeNameAndEachUnitOne) {
+    // A column name is letters, digits, '_' and the key's dots (a name R, pandas and SQL take as it
+    // is): the same for every spelling of a unit (kt, kts, knots, KTS), and another for another unit
+    // of the kind (kt and mph).
+    const std::regex safe("[A-Za-z0-9_.]+");
+    std::map<std::pair<io::Dimension, double>, std::string> name_of_unit;
+    std::map<io::Dimension, std::set<std::string>> names_of_kind;
+    io::SweepAxis axis = io::parse_vary(mirage_case(), "condition.altitude=0,1000 m");
+    for (const io::UnitSpelling& u : io::unit_spellings()) {
+        axis.unit = std::string(u.symbol);
+        const std::string name = axis.unit_column_name();
+        EXPECT_TRUE(std::regex_match(name, safe)) << u.symbol << ": " << name;
+        EXPECT_EQ(name.rfind("condition.altitude_", 0), 0u) << name;
+        const auto [it, first] = name_of_unit.try_emplace({u.dimension, u.to_si}, name);
+        if (first)
+            EXPECT_TRUE(names_of_kind[u.dimension].insert(name).second)
+                << u.symbol << ": " << name << " names two units";
+        else
+            EXPECT_EQ(name, it->second) << u.symbol << ": one unit, one name";
+    }
+}
+
+TEST(SweepUnitColumn, TheIssuesUnitsGetOneSafeSpelling) {
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {"condition.speed=720,900 km/h", "condition.speed_kmh"},
+        {"condition.speed=200:250:50 m/s", "condition.speed_mps"},
+        {"condition.speed=400,500 kt", "condition.speed_kt"},
+        {"condition.speed=400,500 kts", "condition.speed_kt"},
+        {"condition.speed=400,500 KTS", "condition.speed_kt"},
+        {"condition.speed=600,700 ft/s", "condition.speed_fps"},
+        {"aircraft.CL_alpha=0.0384615,0.04 /deg", "aircraft.CL_alpha_per_deg"},
+        {"aircraft.CL_alpha=0.0384615,0.04 1/deg", "aircraft.CL_alpha_per_deg"},
+        {"aircraft.CL_alpha=2.2,2.3 /rad", "aircraft.CL_alpha_per_rad"},
+        {"aircraft.wing_area=36,40 m^2", "aircraft.wing_area_m2"},
+        {"aircraft.wing_area=36,40 m²", "aircraft.wing_area_m2"},
+        {"aircraft.wing_area=400,430 ft^2", "aircraft.wing_area_ft2"},
+        {"aircraft.thrust_angle=0,2 °", "aircraft.thrust_angle_deg"},
+        {"aircraft.thrust_angle=0,2 deg", "aircraft.thrust_angle_deg"},
+        {"aircraft.mass=16000,17000 lb", "aircraft.mass_lb"},
+        {"aircraft.mass=16000,17000 LBS", "aircraft.mass_lb"},
+        {"aircraft.mass=16000,17000 lbs", "aircraft.mass_lb"},
+        {"aircraft.mass=7,8 t", "aircraft.mass_t"},
+        {"condition.gravity=9.8,9.81 m/s^2", "condition.gravity_mps2"},
+        {"condition.altitude=0:2000:1000 ft", "condition.altitude_ft"},
+        {"condition.altitude=0:2000:1000 FT", "condition.altitude_ft"},
+        {"condition.altitude=0,1 km", "condition.altitude_km"},
+        {"condition.isa_offset=0,15 K", "condition.isa_offset_K"}};
+    for (const auto& [vary, column] : cases) {
+        const Result r = sweep({vary}, {"--format", "csv"});
+        ASSERT_EQ(r.code, 0) << vary << ": " << r.err;
+        const std::string header = lines(r.out).at(0);
+        const std::string key = vary.substr(0, vary.find('='));
+        EXPECT_EQ(header.rfind(key + "," + column + ",name,", 0), 0u) << vary << ": " << header;
+    }
+    // --columns takes the new name, and suggests it for the old one.
+    const Result picked =
+        sweep({"condition.speed=720,900 km/h"}, {"--format", "csv", "--columns", "condition.speed_kmh"});
+    EXPECT_EQ(picked.out, "condition.speed_kmh\n720\n900\n");
+    const Result old =
+        sweep({"condition.speed=720,900 km/h"}, {"--format", "csv", "--columns", "condition.speed_km/h"});
+    EXPECT_EQ(old.code, 2);
+    EXPECT_NE(old.err.find("unknown column \"condition.speed_km/h\"; did you mean \"condition.speed_kmh\"?"),
+              std::string::npos)
+        << old.err;
 }
 
 TEST(SweepUnitColumn, JsonAndTableHaveItToo) {

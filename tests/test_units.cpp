@@ -321,4 +321,28 @@ TEST(Units, TableHasOneSpellingOnceAndAListedUnitPerKind) {
     }
 }
 
+TEST(Units, EachUnitHasOneColumnNameOfLettersDigitsAndUnderscores) {
+    // A sweep's KEY_UNIT column: condition.speed_kmh, never condition.speed_km/h; the spellings of a
+    // unit (the same kind and factor) share the name, and two units of a kind never do.
+    using phugoid::io::unit_spellings;
+    for (const auto& u : unit_spellings()) {
+        EXPECT_FALSE(u.column.empty()) << u.symbol;
+        EXPECT_EQ(u.column.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_"),
+                  std::string_view::npos)
+            << u.symbol << ": " << u.column;
+        EXPECT_EQ(phugoid::io::unit_column_name(u.symbol), u.column) << u.symbol;
+        for (const auto& v : unit_spellings()) {
+            if (u.dimension != v.dimension) continue;
+            EXPECT_EQ(u.column == v.column, u.to_si == v.to_si) << u.symbol << " and " << v.symbol;
+        }
+    }
+    EXPECT_EQ(phugoid::io::unit_column_name("km/h"), "kmh");
+    EXPECT_EQ(phugoid::io::unit_column_name("/deg"), "per_deg");
+    EXPECT_EQ(phugoid::io::unit_column_name("°"), "deg");
+    EXPECT_EQ(phugoid::io::unit_column_name("m^2"), "m2");
+    EXPECT_EQ(phugoid::io::unit_column_name("LBS"), "lb");
+    EXPECT_EQ(phugoid::io::unit_column_name("kg/m^3"), "kg_m3");
+    EXPECT_EQ(phugoid::io::unit_column_name("ft"), "ft");
+}
+
 }  // namespace

@@ -45,7 +45,9 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
                     "last item applies to the bare numbers before it). Any quantity key of the case file, "
                     "aircraft.engine, condition.atmosphere or name. The key's column holds the value in SI "
                     "units (as a bare number in a case file), or the text of a preset, model or name; a key "
-                    "varied with a unit has a second column KEY_UNIT (condition.altitude_ft) in that unit")
+                    "varied with a unit has a second column KEY_UNIT in that unit, the unit named with letters, digits "
+                    "and _ only, one name per unit (condition.altitude_ft, condition.speed_kmh, "
+                    "aircraft.CL_alpha_per_deg; 'phugoid units --format csv' gives each)")
         ->required()
         ->allow_extra_args(false);
     cmd->add_option("--set", o.overrides, "override a key before the sweep, as for analyze (repeatable)")

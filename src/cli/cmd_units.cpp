@@ -9,15 +9,16 @@
 namespace phugoid::cli {
 namespace {
 
-// One row per spelling: its kind, the SI unit and the factor to it (value_si = value * factor).
+// One row per spelling: its kind, the SI unit and the factor to it (value_si = value * factor), and
+// its name in a sweep's KEY_UNIT column.
 io::Table units_table() {
     io::Table t;
-    t.header = {"unit", "kind", "si_unit", "factor", "listed"};
+    t.header = {"unit", "kind", "si_unit", "factor", "listed", "column"};
     for (const io::Dimension d : io::dimensions()) {
         for (const io::UnitSpelling& u : io::unit_spellings()) {
             if (u.dimension != d) continue;
             t.rows.push_back({std::string(u.symbol), std::string(io::dimension_name(d)), std::string(io::si_unit(d)),
-                              u.to_si, std::string(u.listed ? "yes" : "variant")});
+                              u.to_si, std::string(u.listed ? "yes" : "variant"), std::string(u.column)});
         }
     }
     return t;
@@ -30,7 +31,8 @@ nlohmann::json units_json() {
                         {"kind", io::dimension_name(u.dimension)},
                         {"si_unit", io::si_unit(u.dimension)},
                         {"factor", u.to_si},
-                        {"listed", u.listed}});
+                        {"listed", u.listed},
+                        {"column", u.column}});
     }
     return rows;
 }
@@ -61,7 +63,7 @@ CLI::App* setup_units(CLI::App& app, UnitsOptions& o) {
     CLI::App* cmd =
         app.add_subcommand("units",
                            "Every unit a quantity accepts, by kind (a listing by default; CSV or JSON give each "
-                           "unit's factor to SI units).");
+                           "unit's factor to SI units, and its name in a sweep's KEY_UNIT column).");
     add_output_options(*cmd, o.output);
     cmd->footer("Examples:\n  phugoid units\n  phugoid units --format csv");
     return cmd;

@@ -45,9 +45,10 @@ struct SweepAxis {
     }
     // The key's column at value i: a number in SI units, or text.
     Cell column(std::size_t i) const { return range ? Cell(range->at(i) * to_si) : shown[i]; }
-    // With a unit given: the column "<key>_<unit>" beside the key's, the value in that unit.
+    // With a unit given: the column "<key>_<unit>" beside the key's, the value in that unit, the
+    // unit named as in a column (units.hpp: condition.speed_kmh for km/h, whatever its spelling).
     bool has_unit_column() const { return !unit.empty(); }
-    std::string unit_column_name() const { return key.path() + "_" + unit; }
+    std::string unit_column_name() const { return key.path() + "_" + std::string(io::unit_column_name(unit)); }
     // Value i in the unit: start + i step in decimal (so 0:1:0.1 shows 0.3, not
     // 0.30000000000000004), or the list's number as written.
     double in_unit(std::size_t i) const;

@@ -35,12 +35,19 @@ std::string_view si_unit(Dimension d);
 // One accepted spelling of a unit: value_si = value * to_si.
 struct UnitSpelling {
     std::string_view symbol;
+    // The unit in a column's name (sweep's KEY_UNIT, condition.speed_kmh): letters, digits and '_'
+    // only, so that R, pandas and SQL take the name as it is, and the same for every spelling of
+    // the unit (kt, kts, knots and KTS: kt).
+    std::string_view column;
     Dimension dimension;
     double to_si;
     bool listed;  // shown in messages' lists of units (false for variants: kts, FT, m², 1/rad...)
 };
 // The one table of units, grouped by dimension in the order of dimensions().
 std::span<const UnitSpelling> unit_spellings();
+// The column name of a unit as written ("kmh" for "km/h"; UnitSpelling::column), or `symbol` itself
+// when the table does not have it.
+std::string_view unit_column_name(std::string_view symbol);
 
 // A short human description of what is expected, e.g. "an area such as \"36 m^2\"".
 std::string describe(Dimension d);
