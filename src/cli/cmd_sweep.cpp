@@ -46,7 +46,9 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
                     "last item applies to the bare numbers before it). Any quantity key of the case file, "
                     "aircraft.engine, condition.atmosphere or name. The key's column holds the value in SI "
                     "units (as a bare number in a case file), or the text of a preset, model or name; a key "
-                    "varied with a unit has a second column KEY_UNIT (condition.altitude_ft) in that unit")
+                    "varied with a unit has a second column KEY_UNIT in that unit, the unit named with letters, digits "
+                    "and _ only, one name per unit (condition.altitude_ft, condition.speed_kmh, "
+                    "aircraft.CL_alpha_per_deg; 'phugoid units --format csv' gives each)")
         ->required()
         ->allow_extra_args(false);
     cmd->add_option("--set", o.overrides, "override a key before the sweep, as for analyze (repeatable)")
@@ -60,8 +62,9 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
         ->transform(whole_number(1, 17, "significant digits"));
     cmd->add_flag("--no-header", o.no_header, "no header row (CSV) or headings (table)");
     cmd->add_flag("--decimal-comma", o.decimal_comma,
-                  "CSV for spreadsheets in locales such as pt_BR: ';' between fields and ',' as the decimal mark "
-                  "(CSV also on a terminal)");
+                  "CSV for spreadsheets in locales such as pt_BR: ';' between fields, ',' as the decimal mark and "
+                  "every field with a comma quoted (\"0,015\"), as such a spreadsheet imports it with its default "
+                  "settings (CSV also on a terminal)");
     cmd->add_option("--threads", o.threads, "threads computing the rows (default: the cores available)")
         ->transform(whole_number(1, 1024));
     cmd->add_option("--shard", o.shard,
