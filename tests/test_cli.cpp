@@ -1,4 +1,5 @@
 // The command layer in-process: exit codes, where output goes, and atomic --output.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -177,7 +178,7 @@ TEST(CliMessages, EveryCommandLineErrorHasThePrefixAndExitsTwo) {
          "phugoid sweep: unknown option \"--thread\"; did you mean \"--threads\"?"},
         {{"analyze", mirage, "--precison=3"}, "phugoid analyze: unknown option \"--precison\"; did you mean \"--precision\"?"},
         {{"analyze", mirage, "--format"}, "--format: a value is missing"},
-        {{"analyze", mirage, "--format", "xml"}, "--format: xml not in {table,csv,json}"},
+        {{"analyze", mirage, "--format", "xml"}, "--format: xml not in {table,csv,tsv,json}"},
         {{"analyze"}, "analyze: no case file given"},
         {{"step", mirage, "--perturbation", "abc"}, "--perturbation: expected a number, got \"abc\""},
         {{"atmosphere", "extra"}, "atmosphere: unexpected argument \"extra\""},
@@ -195,7 +196,7 @@ TEST(CliMessages, EveryCommandLineErrorHasThePrefixAndExitsTwo) {
 TEST(CliMessages, OutputExtensionDecidesInAnyCaseAndOtherFilesGetCsv) {
     const fs::path dir = empty_test_scratch_dir();
     const std::vector<std::pair<std::string, std::string>> files{
-        {"o.dat", "name,altitude_m,"}, {"o.tsv", "name,altitude_m,"}, {"o", "name,altitude_m,"},
+        {"o.dat", "name,altitude_m,"}, {"o.tsv", "name\taltitude_m\t"}, {"o", "name,altitude_m,"},
         {"o.CSV", "name,altitude_m,"}, {"o.Json", "{"},  {"o.TXT", "Level-flight trim"}};
     for (const auto& [name, start] : files) {
         const Result r = run({"analyze", config("mirage-iii.yaml"), "--output", (dir / name).string()}, true);
@@ -233,6 +234,7 @@ TEST(CliMessages, SpreadsheetWorkbookOutputIsRefusedOnEveryCommand) {
             EXPECT_NE(r.err.find("\": phugoid writes text, not a spreadsheet workbook"), std::string::npos) << r.err;
             EXPECT_NE(r.err.find("; write o.csv instead"), std::string::npos) << r.err;
             EXPECT_NE(r.err.find("--decimal-comma"), std::string::npos) << r.err;
+            EXPECT_NE(r.err.find(", or o.tsv (tab-separated)"), std::string::npos) << r.err;
             EXPECT_FALSE(fs::exists(file)) << args[0] << " " << name;
             EXPECT_TRUE(r.out.empty()) << r.out;
         }
@@ -320,25 +322,173 @@ TEST(CliMessages, DecimalCommaFieldsAreQuotedForAPtBrSpreadsheet) {
 
 TEST(CliMessages, OptionsThatWouldDoNothingAreAppliedOrRejected) {
     const std::string mirage = config("mirage-iii.yaml");
-    const Result table = run({"analyze", mirage, "--precision", "3"}, true);
-    EXPECT_EQ(table.code, 2);
-    EXPECT_TRUE(starts_with(table.err, "phugoid: error: --precision: applies to CSV only")) << table.err;
     const Result json = run({"response", mirage, "--precision", "3", "--format", "json"});
     EXPECT_EQ(json.code, 2);
-    EXPECT_TRUE(starts_with(json.err, "phugoid: error: --precision: applies to CSV only")) << json.err;
+    EXPECT_TRUE(starts_with(json.err, "phugoid: error: --precision: applies to CSV, TSV and tables only")) << json.err;
     const Result responses = run({"analyze", config("airbus-linear.yaml"), "--table", "responses"}, true);
     EXPECT_EQ(responses.code, 0) << responses.err;
     EXPECT_NE(responses.out.find("psi_cos_deg"), std::string::npos) << responses.out;
     EXPECT_EQ(responses.out.find("Characteristic"), std::string::npos) << responses.out;
     const Result responses_json = run({"analyze", mirage, "--table", "responses", "--format", "json"});
     EXPECT_EQ(responses_json.code, 2);
-    EXPECT_TRUE(starts_with(responses_json.err, "phugoid: error: --table: applies to CSV and the table only"))
+    EXPECT_TRUE(starts_with(responses_json.err, "phugoid: error: --table: applies to CSV, TSV and the table only"))
         << responses_json.err;
     // atmosphere's table honours --precision: 216.65 K to 3 digits is 217.
     const Result atm = run({"atmosphere", "--from", "11 km", "--to", "11 km", "--precision", "3"}, true);
     EXPECT_EQ(atm.code, 0) << atm.err;
     EXPECT_NE(atm.out.find("217"), std::string::npos) << atm.out;
     EXPECT_EQ(atm.out.find("216.65"), std::string::npos) << atm.out;
+}
+
+TEST(CliMessages, AnalyzeColumnsPicksAndOrdersTheSummaryColumns) {
+    const std::string mirage = config("mirage-iii.yaml");
+    const Result csv = run({"analyze", mirage, "--columns", "period_s,name,s1", "--format", "csv"});
+    EXPECT_EQ(csv.code, 0) << csv.err;
+    EXPECT_EQ(csv.out, "period_s,name,s1\n84.16421479888317,Mirage III,-0.0035082657650635555\n");
+    // --columns a,b and --columns a --columns b alike; --precision and --decimal-comma apply.
+    const Result short_csv = run({"analyze", mirage, "--columns", "period_s", "--columns", "s1", "--precision", "3",
+                                  "--decimal-comma"});
+    EXPECT_EQ(short_csv.out, "period_s;s1\n\"84,2\";\"-0,00351\"\n");
+    // With a table, that table alone instead of the report, as sweep's.
+    const Result table = run({"analyze", mirage, "--columns", "name,period_s,s1"}, true);
+    EXPECT_EQ(table.code, 0) << table.err;
+    EXPECT_EQ(table.out, "  name        period_s           s1\n  Mirage III   84.1642  -0.00350827\n");
+    // The full-model columns for a case with pitch data.
+    const Result full = run({"analyze", config("boeing-747-approach.yaml"), "--columns", "period_full_s,period_s",
+                             "--format", "csv"});
+    EXPECT_EQ(full.code, 0) << full.err;
+    EXPECT_EQ(full.out, "period_full_s,period_s\n45.000107709756676,37.92078788432819\n");
+
+    const Result typo = run({"analyze", mirage, "--columns", "name,perod_s", "--format", "csv"});
+    EXPECT_EQ(typo.code, 2);
+    EXPECT_TRUE(starts_with(typo.err, "phugoid: error: --columns: unknown column \"perod_s\"; did you mean \"period_s\"? "
+                                      "(columns: name,altitude_m,"))
+        << typo.err;
+    EXPECT_TRUE(typo.out.empty()) << typo.out;
+    const Result cg = run({"analyze", mirage, "--columns", "name,period_full_s", "--format", "csv"});
+    EXPECT_EQ(cg.code, 2);
+    EXPECT_TRUE(starts_with(cg.err, "phugoid: error: --columns: \"period_full_s\" is a full-model column: the case "
+                                    "has no pitch data"))
+        << cg.err;
+    const Result json = run({"analyze", mirage, "--columns", "name", "--format", "json"});
+    EXPECT_EQ(json.code, 2);
+    EXPECT_TRUE(starts_with(json.err, "phugoid: error: --columns: applies to ")) << json.err;
+    const Result responses = run({"analyze", mirage, "--columns", "name", "--table", "responses", "--format", "csv"});
+    EXPECT_EQ(responses.code, 2);
+    EXPECT_TRUE(starts_with(responses.err, "phugoid: error: --columns: ")) << responses.err;
+    EXPECT_NE(responses.err.find("--table responses"), std::string::npos) << responses.err;
+}
+
+// The first line of `text` that holds `needle` (empty if none).
+std::string line_with(const std::string& text, const std::string& needle) {
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        if (line.find(needle) != std::string::npos) return line;
+    return {};
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+TEST(CliMessages, PrecisionAppliesToEveryCommandsTable) {
+    const std::string mirage = config("mirage-iii.yaml");
+    // The report's numbers to 3 significant digits: T = 84.1642 s, s1 = -0.00350827 1/s.
+    const Result analyze = run({"analyze", mirage, "--precision", "3"}, true);
+    EXPECT_EQ(analyze.code, 0) << analyze.err;
+    EXPECT_TRUE(ends_with(line_with(analyze.out, "period T = 2π/b"), " 84.2  s")) << analyze.out;
+    EXPECT_TRUE(ends_with(line_with(analyze.out, "aperiodic root s1"), " -0.00351  1/s")) << analyze.out;
+    EXPECT_EQ(analyze.out.find("84.1642"), std::string::npos) << analyze.out;
+    const Result six = run({"analyze", mirage}, true);
+    EXPECT_TRUE(ends_with(line_with(six.out, "period T = 2π/b"), " 84.1642  s")) << six.out;
+    // The full model's report (the short period's natural frequency, 0.909418 rad/s) and the
+    // responses table (the Airbus's A and B of V_hat, 0.00198736 and 0.00801264) too.
+    const Result full = run({"analyze", config("boeing-747-approach.yaml"), "--precision", "3"}, true);
+    EXPECT_EQ(full.code, 0) << full.err;
+    EXPECT_EQ(full.out.find("0.909418"), std::string::npos) << full.out;
+    EXPECT_NE(line_with(full.out, "short period").find(" 0.909 "), std::string::npos) << full.out;
+    const Result responses = run({"analyze", config("airbus-linear.yaml"), "--table", "responses", "--precision", "2"}, true);
+    EXPECT_EQ(responses.code, 0) << responses.err;
+    const std::string v_hat = line_with(responses.out, "V_hat");
+    EXPECT_NE(v_hat.find(" 0.002 "), std::string::npos) << responses.out;
+    EXPECT_NE(v_hat.find(" 0.008 "), std::string::npos) << responses.out;
+    EXPECT_EQ(v_hat.find("0.00198736"), std::string::npos) << responses.out;
+    // response: the peak of ΔH, 54.0868 m; step: the new equilibrium's ΔH, 1041.64 m.
+    const Result response = run({"response", mirage, "--precision", "3", "--format", "table"});
+    EXPECT_EQ(response.code, 0) << response.err;
+    EXPECT_NE(line_with(response.out, "ΔH [m]").find(" 54.1 "), std::string::npos) << response.out;
+    EXPECT_EQ(response.out.find("54.0868"), std::string::npos) << response.out;
+    const Result step = run({"step", mirage, "--dthrust", "0.1", "--precision", "3", "--format", "table"});
+    EXPECT_EQ(step.code, 0) << step.err;
+    EXPECT_NE(line_with(step.out, "ΔH [m]").find(" 1.04e+03 "), std::string::npos) << step.out;
+    EXPECT_EQ(step.out.find("1041.64"), std::string::npos) << step.out;
+    // JSON's numbers are always exact.
+    const Result json = run({"step", mirage, "--dthrust", "0.1", "--precision", "3", "--format", "json"});
+    EXPECT_EQ(json.code, 2);
+    EXPECT_TRUE(starts_with(json.err, "phugoid: error: --precision: ")) << json.err;
+    EXPECT_NE(json.err.find("JSON numbers always read back to the exact doubles"), std::string::npos) << json.err;
+}
+
+TEST(CliMessages, TsvByFormatOrByExtension) {
+    // Tab-separated, '.' for decimals, fields as they are: no number or name has a tab.
+    const fs::path dir = empty_test_scratch_dir();
+    const std::string mirage = config("mirage-iii.yaml");
+    auto tabs = [](std::string text) {
+        std::replace(text.begin(), text.end(), ',', '\t');
+        return text;
+    };
+    const std::vector<std::vector<std::string>> commands = {
+        {"analyze", mirage},
+        {"analyze", mirage, "--precision", "4"},
+        {"analyze", config("airbus-linear.yaml"), "--table", "responses"},
+        {"response", mirage},
+        {"step", mirage, "--dthrust", "0.1"},
+        {"sweep", mirage, "--vary", "condition.speed=200,250", "--vary", "condition.altitude=0:1000:500 ft"},
+        {"sweep", mirage, "--vary", "condition.speed=200,250", "--precision", "5"},
+        {"atmosphere", "--to", "1000", "--step", "500"},
+        {"keys"}};
+    for (std::vector<std::string> args : commands) {
+        std::vector<std::string> csv_args = args;
+        csv_args.insert(csv_args.end(), {"--format", "csv"});
+        const Result csv = run(csv_args);
+        ASSERT_EQ(csv.code, 0) << args[0] << ": " << csv.err;
+        args.insert(args.end(), {"--format", "tsv"});
+        const Result tsv = run(args, true);
+        EXPECT_EQ(tsv.code, 0) << args[0] << ": " << tsv.err;
+        if (csv.out.find('"') == std::string::npos) {
+            EXPECT_EQ(tsv.out, tabs(csv.out)) << args[0];
+        } else {  // keys: its meanings have commas, quoted in CSV only
+            EXPECT_EQ(tsv.out.find('"'), std::string::npos) << args[0];
+            EXPECT_EQ(tsv.out.substr(0, tsv.out.find('\n')), "key\tkind\tsi_unit\trequired\tdefault\tmeaning");
+        }
+        args.resize(args.size() - 2);
+        for (const char* name : {"o.tsv", "o.TSV"}) {
+            args.insert(args.end(), {"--output", (dir / name).string()});
+            const Result file = run(args, true);
+            EXPECT_EQ(file.code, 0) << args[0] << ": " << file.err;
+            EXPECT_EQ(read_file(dir / name), tsv.out) << args[0] << " " << name;
+            args.resize(args.size() - 2);
+        }
+    }
+    const Result columns = run({"columns", "--format", "tsv"});
+    EXPECT_NE(columns.out.find("\nstability\t\tstable, neutral (a root with zero real part) or unstable"), std::string::npos)
+        << columns.out;
+    // A field with a tab, a quote or a line break is quoted as in CSV (quotes doubled).
+    const Result quoted = run({"analyze", mirage, "--set", "name=The \"Mirage\"", "--format", "tsv"});
+    EXPECT_TRUE(starts_with(quoted.out.substr(quoted.out.find('\n') + 1), "\"The \"\"Mirage\"\"\"\t0\t200\t0.587"))
+        << quoted.out;
+    const Result decimal_comma = run({"analyze", mirage, "--format", "tsv", "--decimal-comma"});
+    EXPECT_EQ(decimal_comma.code, 2);
+    EXPECT_TRUE(starts_with(decimal_comma.err, "phugoid: error: --decimal-comma: applies to CSV only")) << decimal_comma.err;
+    // Sharded TSV concatenates to the whole, as CSV.
+    const std::vector<std::string> sweep{"sweep", mirage, "--vary", "condition.speed=150:250:10", "--format", "tsv"};
+    std::string joined;
+    for (const char* shard : {"1/3", "2/3", "3/3"}) {
+        std::vector<std::string> part = sweep;
+        part.insert(part.end(), {"--shard", shard});
+        joined += run(part).out;
+    }
+    EXPECT_EQ(joined, run(sweep).out);
 }
 
 TEST(CliMessages, ApproximationErrorIsNeverMinusZero) {

@@ -106,6 +106,21 @@ TEST(Csv, DecimalCommaQuotesEveryFieldWithAComma) {
               "Mirage III,-9.600284151538574e-05,0,1e+21,\n");
 }
 
+TEST(Tsv, TabsBetweenFieldsAndQuotesOnlyForATabAQuoteOrALineBreak) {
+    // A comma is an ordinary character in TSV; the three a TSV reader cannot take bare are quoted
+    // as in CSV, quotes doubled.
+    Table t;
+    t.header = {"name", "x", "note", "q"};
+    t.rows.push_back({std::string("Mirage III, clean"), 0.015, std::string("a\tb"), std::string("x\"y")});
+    t.rows.push_back({std::string("two\nlines"), -9.600284151538574e-05, std::monostate{}, 200.0});
+    phugoid::io::CsvOptions o;
+    o.tab = true;
+    EXPECT_EQ(phugoid::io::to_csv(t, o),
+              "name\tx\tnote\tq\n"
+              "Mirage III, clean\t0.015\t\"a\tb\"\t\"x\"\"y\"\n"
+              "\"two\nlines\"\t-9.600284151538574e-05\t\t200\n");
+}
+
 TEST(Csv, PrecisionAndNoHeader) {
     Table t;
     t.header = {"a"};

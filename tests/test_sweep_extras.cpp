@@ -139,7 +139,7 @@ TEST(SweepShard, BadShardIsALocatedErrorExitTwo) {
 TEST(SweepShard, TableIsAnError) {
     const Result r = sweep({"condition.speed=100:200:50"}, {"--format", "table", "--shard", "1/2"});
     EXPECT_EQ(r.code, 2);
-    EXPECT_NE(r.err.find("--shard: applies to --format csv and json only"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--shard: applies to --format csv, tsv and json only"), std::string::npos) << r.err;
 }
 
 // ---- The progress line's time left ----

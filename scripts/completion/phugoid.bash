@@ -20,7 +20,7 @@ _phugoid() {
         return
     fi
     case $prev in
-        --format) mapfile -t COMPREPLY < <(compgen -W "table csv json" -- "$cur"); return ;;
+        --format) mapfile -t COMPREPLY < <(compgen -W "table csv tsv json" -- "$cur"); return ;;
         --model) mapfile -t COMPREPLY < <(compgen -W "cg full" -- "$cur"); return ;;
         --table) mapfile -t COMPREPLY < <(compgen -W "summary responses" -- "$cur"); return ;;
         --set | --vary)

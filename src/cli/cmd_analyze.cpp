@@ -9,6 +9,7 @@
 #include "io/input_error.hpp"
 #include "io/render.hpp"
 #include "io/render_full_report.hpp"
+#include "io/sweep_output.hpp"
 
 namespace phugoid::cli {
 
@@ -30,9 +31,14 @@ CLI::App* setup_analyze(CLI::App& app, AnalyzeOptions& o) {
                     "per perturbation and variable): the CSV's rows, or with a table that table alone instead of "
                     "the report; not with JSON, which holds both")
         ->check(CLI::IsMember({"summary", "responses"}));
+    cmd->add_option("--columns", o.columns,
+                    "the summary's columns to write, in this order, comma-separated (default: all; 'phugoid "
+                    "columns' lists them): the CSV's or TSV's, or with a table that table alone instead of the "
+                    "report; not with JSON or --table responses")
+        ->delimiter(',');
     cmd->add_option("--precision", o.precision,
-                    "CSV significant digits (default: shortest round-trip); CSV only, an error with a table (6 "
-                    "digits) or JSON (exact)")
+                    "significant digits of CSV, TSV and the table (default: shortest round-trip; the table 6); "
+                    "an error with JSON (exact)")
         ->check(CLI::Range(1, 17));
     add_output_options(*cmd, o.output);
     add_decimal_comma_option(*cmd, o.output);
@@ -42,6 +48,7 @@ CLI::App* setup_analyze(CLI::App& app, AnalyzeOptions& o) {
         "  phugoid analyze configs/mirage-iii-aircraft.yaml configs/sea-level-200mps.yaml\n"
         "  phugoid analyze configs/mirage-iii.yaml --set condition.altitude=\"12 km\" --format json\n"
         "  phugoid analyze configs/airbus-linear.yaml --format csv --table responses > responses.csv\n"
+        "  phugoid analyze configs/mirage-iii.yaml --columns name,s1,period_s,damping_ratio --format tsv\n"
         "Exit status: 0 ok, 1 I/O error, 2 bad input, 3 no trim (infeasible flight condition).");
     return cmd;
 }
@@ -52,14 +59,34 @@ int run_analyze(const AnalyzeOptions& o, Streams s) {
     std::vector<io::Override> overrides;
     for (const std::string& a : o.overrides) overrides.push_back({a});
     const Case c = io::load_case(sources, overrides);
-    const Analysis an = analyze(c);
 
     const bool responses = o.table == "responses";
-    if (responses && resolve_format(o.output, s.stdout_is_terminal) == Format::json)
+    const Format format = resolve_format(o.output, s.stdout_is_terminal);
+    if (responses && format == Format::json)
         throw io::InputError({"--table", 0, 0}, "",
-                             "applies to CSV and the table only: the JSON holds the summary and the responses");
-    write_rendered({[&] { return responses ? io::to_text(io::responses_table(an)) : io::analysis_text(c, an); },
-                    [&] { return responses ? io::responses_table(an) : io::summary_table({&an}); },
+                             "applies to CSV, TSV and the table only: the JSON holds the summary and the responses");
+    // --columns as sweep's (the same names, checks and suggestions), checked before the analysis.
+    std::vector<const io::Column*> chosen;
+    if (!o.columns.empty()) {
+        if (responses)
+            throw io::InputError({"--columns", 0, 0}, "",
+                                 "picks the summary's columns, not those of --table responses (always all of them)");
+        if (format == Format::json)
+            throw io::InputError({"--columns", 0, 0}, "",
+                                 "applies to CSV, TSV and the table only: the JSON holds every quantity, by name");
+        for (const io::SweepColumn& column : io::sweep_columns({}, o.columns, io::full_model_case(c)))
+            chosen.push_back(column.column);
+    }
+    const Analysis an = analyze(c);
+    write_rendered({[&] {
+                        if (responses) return io::to_text(io::responses_table(an), io::table_digits());
+                        if (!chosen.empty()) return io::to_text(io::summary_table({&an}, chosen), io::table_digits());
+                        return io::analysis_text(c, an);
+                    },
+                    [&] {
+                        if (responses) return io::responses_table(an);
+                        return chosen.empty() ? io::summary_table({&an}) : io::summary_table({&an}, chosen);
+                    },
                     [&] { return io::analysis_json(an); }},
                    o.precision, o.output, s);
     for (const std::string& w : io::analysis_warnings(c, an)) s.err << "phugoid: warning: " << w << '\n';

@@ -21,8 +21,8 @@ CLI::App* setup_atmosphere(CLI::App& app, AtmosphereOptions& o) {
     cmd->add_option("--isa-offset", o.isa_offset,
                     "temperature deviation (\"15 K\"); the altitude is then a pressure altitude")->capture_default_str();
     cmd->add_option("--precision", o.precision,
-                    "significant digits of the table and of CSV (default: 6 in a table, shortest round-trip in "
-                    "CSV); not with JSON (exact)")
+                    "significant digits of the table, CSV and TSV (default: 6 in a table, shortest round-trip in "
+                    "CSV and TSV); not with JSON (exact)")
         ->check(CLI::Range(1, 17));
     add_output_options(*cmd, o.output);
     add_decimal_comma_option(*cmd, o.output);
@@ -51,13 +51,15 @@ int run_atmosphere(const AtmosphereOptions& o, Streams s) {
     const io::Table t = io::atmosphere_table(from, to, step, offset);
     std::string text;
     const Format format = resolve_format(o.output, s.stdout_is_terminal);
-    check_csv_only_options(format, format == Format::table ? 0 : o.precision, o.output);  // a table honours it
+    check_csv_only_options(format, o.precision, o.output);
     switch (format) {
         case Format::table: text = io::to_text(t, o.precision > 0 ? o.precision : 6); break;
-        case Format::csv: {
+        case Format::csv:
+        case Format::tsv: {
             io::CsvOptions csv;
             if (o.precision > 0) csv.precision = o.precision;
             csv.decimal_comma = o.output.decimal_comma;
+            csv.tab = format == Format::tsv;
             text = io::to_csv(t, csv);
             break;
         }

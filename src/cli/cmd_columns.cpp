@@ -25,6 +25,12 @@ int run_columns(const ColumnsOptions& o, Streams s) {
     switch (resolve_format(o.output, s.stdout_is_terminal)) {
         case Format::table: text = io::to_text(io::columns_table()); break;
         case Format::csv: text = io::to_csv(io::columns_table()); break;
+        case Format::tsv: {
+            io::CsvOptions tsv;
+            tsv.tab = true;
+            text = io::to_csv(io::columns_table(), tsv);
+            break;
+        }
         case Format::json: {
             nlohmann::json rows = nlohmann::json::array();
             for (const io::Column& c : io::columns(true)) {

@@ -75,8 +75,8 @@ CLI::App* setup_step(CLI::App& app, StepOptions& o) {
         ->check(CLI::Range(1e-14, 1e-3));
     add_model_option(*cmd, o.model);
     cmd->add_option("--precision", o.precision,
-                    "CSV significant digits (default: shortest round-trip); CSV only, an error with a table (6 "
-                    "digits) or JSON (exact)")
+                    "significant digits of CSV, TSV and the table (default: shortest round-trip; the table 6); "
+                    "an error with JSON (exact)")
         ->check(CLI::Range(1, 17));
     add_output_options(*cmd, o.output);
     add_decimal_comma_option(*cmd, o.output);

@@ -59,7 +59,7 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
     cmd->add_option("--precision", o.precision,
                     "significant digits, correctly rounded (default: shortest round-trip; table: 6)")
         ->check(CLI::Range(1, 17));
-    cmd->add_flag("--no-header", o.no_header, "no header row (CSV) or headings (table)");
+    cmd->add_flag("--no-header", o.no_header, "no header row (CSV, TSV) or headings (table)");
     cmd->add_flag("--decimal-comma", o.decimal_comma,
                   "CSV for spreadsheets in locales such as pt_BR: ';' between fields, ',' as the decimal mark and "
                   "every field with a comma quoted (\"0,015\"), as such a spreadsheet imports it with its default "
@@ -67,7 +67,7 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
     cmd->add_option("--threads", o.threads, "threads computing the rows (default: the cores available)")
         ->check(CLI::Range(1, 1024));
     cmd->add_option("--shard", o.shard,
-                    "K/N: only the K-th of N contiguous blocks of the points (csv, json), for GNU parallel or a "
+                    "K/N: only the K-th of N contiguous blocks of the points (csv, tsv, json), for GNU parallel or a "
                     "Slurm array; shard 1 alone writes the header, so the N outputs concatenated are the whole sweep");
     add_output_options(*cmd, o.output);
     cmd->footer(
@@ -100,6 +100,7 @@ int run_sweep(const SweepOptions& o, Streams s) {
     io::SweepFormatOptions format;
     switch (resolve_format({o.output.format, o.output.path, o.decimal_comma}, s.stdout_is_terminal)) {
         case Format::csv: format.format = io::SweepFormat::csv; break;
+        case Format::tsv: format.format = io::SweepFormat::tsv; break;
         case Format::table: format.format = io::SweepFormat::table; break;
         case Format::json: format.format = io::SweepFormat::json_lines; break;
     }
@@ -108,7 +109,8 @@ int run_sweep(const SweepOptions& o, Streams s) {
     if (o.precision > 0) format.precision = o.precision;
     const io::Shard shard = o.shard ? io::parse_shard(*o.shard) : io::Shard{};
     if (o.shard && format.format == io::SweepFormat::table)
-        throw io::InputError({"--shard", 0, 0}, "", "applies to --format csv and json only (a table is aligned as a whole)");
+        throw io::InputError({"--shard", 0, 0}, "",
+                             "applies to --format csv, tsv and json only (a table is aligned as a whole)");
     const auto points = io::shard_points(shard, grid.size());
     format.header = !o.no_header && shard.k == 1;
     format.decimal_comma = o.decimal_comma;

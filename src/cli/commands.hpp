@@ -18,7 +18,8 @@ struct AnalyzeOptions {
     std::vector<std::string> files;
     std::vector<std::string> overrides;  // --set KEY=VALUE
     std::string table = "summary";       // CSV: summary | responses
-    int precision = 0;                   // CSV significant digits; 0: round-trip
+    std::vector<std::string> columns;    // --columns a,b,c: the summary's, in this order; empty: all
+    int precision = 0;                   // significant digits; 0: round-trip (CSV, TSV), 6 (table)
     OutputOptions output;
 };
 CLI::App* setup_analyze(CLI::App& app, AnalyzeOptions& options);

@@ -57,17 +57,19 @@ void check_output_path(const OutputOptions& o) {
     throw io::InputError({"--output", 0, 0}, "",
                          fmt::format("{}: phugoid writes text, not a spreadsheet workbook, and a spreadsheet calls a "
                                      ".{} file of text corrupt; write {}csv instead, which spreadsheets open as it is "
-                                     "(with --decimal-comma for one in pt-BR or another locale with a decimal comma)",
-                                     io::in_quotes(o.path), e, stem));
+                                     "(with --decimal-comma for one in pt-BR or another locale with a decimal comma), "
+                                     "or {}tsv (tab-separated)",
+                                     io::in_quotes(o.path), e, stem, stem));
 }
 
 }  // namespace
 
 void add_output_options(CLI::App& command, OutputOptions& options) {
     command.add_option("--format", options.format,
-                       "table, csv or json (default: a table on a terminal, CSV when piped or redirected; with "
-                       "--output the file's extension, in any case: .json JSON, .txt a table, any other CSV)")
-        ->check(CLI::IsMember({"table", "csv", "json"}));
+                       "table, csv, tsv (tab-separated) or json (default: a table on a terminal, CSV when piped or "
+                       "redirected; with --output the file's extension, in any case: .json JSON, .txt a table, .tsv "
+                       "TSV, any other CSV)")
+        ->check(CLI::IsMember({"table", "csv", "tsv", "json"}));
     command.add_option("-o,--output", options.path,
                        "write to this file instead of standard output; written atomically (a failed run "
                        "leaves no partial file); text, so a spreadsheet workbook's name (.xlsx, .xls, .ods) is "
@@ -85,11 +87,13 @@ Format resolve_format(const OutputOptions& o, bool stdout_is_terminal) {
     check_output_path(o);
     if (o.format == "table") return Format::table;
     if (o.format == "csv") return Format::csv;
+    if (o.format == "tsv") return Format::tsv;
     if (o.format == "json") return Format::json;
     if (o.path.empty()) return stdout_is_terminal && !o.decimal_comma ? Format::table : Format::csv;
     const std::string e = extension(o.path);
     if (e == "json") return Format::json;
     if (e == "txt") return Format::table;
+    if (e == "tsv") return Format::tsv;
     return Format::csv;  // .csv, and any other file, as when standard output is redirected
 }
 
@@ -126,10 +130,8 @@ void check_csv_only_options(Format format, int precision, const OutputOptions& o
         throw io::InputError({"--decimal-comma", 0, 0}, "", "applies to CSV only (--format csv)");
     if (precision > 0 && format == Format::json)
         throw io::InputError({"--precision", 0, 0}, "",
-                             "applies to CSV only: JSON numbers always read back to the exact doubles computed");
-    if (precision > 0 && format == Format::table)
-        throw io::InputError({"--precision", 0, 0}, "",
-                             "applies to CSV only: the table prints 6 significant digits (use --format csv)");
+                             "applies to CSV, TSV and tables only: JSON numbers always read back to the exact "
+                             "doubles computed");
 }
 
 void write_rendered(const Renderers& r, int precision, const OutputOptions& o, Streams s) {
@@ -137,12 +139,19 @@ void write_rendered(const Renderers& r, int precision, const OutputOptions& o, S
     const Format format = resolve_format(o, s.stdout_is_terminal);
     check_csv_only_options(format, precision, o);
     switch (format) {
-        case Format::table: text = r.table(); break;
+        case Format::table: {
+            // The renderers read the digits where they format a number (io::table_digits()).
+            const io::TableDigitsScope digits(precision > 0 ? precision : 6);
+            text = r.table();
+            break;
+        }
         case Format::json: text = r.json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n'; break;
-        case Format::csv: {
+        case Format::csv:
+        case Format::tsv: {
             io::CsvOptions csv;
             if (precision > 0) csv.precision = precision;
             csv.decimal_comma = o.decimal_comma;
+            csv.tab = format == Format::tsv;
             text = io::to_csv(r.csv(), csv);
             break;
         }

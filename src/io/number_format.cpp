@@ -31,6 +31,8 @@ std::string csv_number(double x, const CsvOptions& o) {
     return s.find(',') == std::string::npos ? s : '"' + s + '"';
 }
 
+int current_table_digits = 6;  // TableDigitsScope's
+
 }  // namespace
 
 std::string format_roundtrip(double x) { return chars(x, std::nullopt); }
@@ -59,7 +61,7 @@ void append_csv_field(std::string& out, std::string_view field, char separator) 
 }
 
 std::string to_csv(const Table& table, const CsvOptions& o) {
-    const char sep = o.decimal_comma ? ';' : ',';
+    const char sep = o.tab ? '\t' : o.decimal_comma ? ';' : ',';
     std::string out;
     auto record = [&](auto&& fields) {
         bool first = true;
@@ -79,6 +81,11 @@ std::string to_csv(const Table& table, const CsvOptions& o) {
     for (const auto& row : table.rows) record(row);
     return out;
 }
+
+int table_digits() { return current_table_digits; }
+
+TableDigitsScope::TableDigitsScope(int digits) : previous_(current_table_digits) { current_table_digits = digits; }
+TableDigitsScope::~TableDigitsScope() { current_table_digits = previous_; }
 
 std::string to_text(const Table& table, int digits) {
     const std::size_t columns = std::max(table.header.size(),

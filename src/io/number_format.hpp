@@ -32,6 +32,9 @@ struct CsvOptions {
     // ';' between fields and ',' as the decimal mark, every field that holds a ',' quoted ("0,015"),
     // as a pt-BR spreadsheet's default import (separators ',', ';' and tab) reads it.
     bool decimal_comma = false;
+    // TSV: a tab between fields, quoting as CSV's with the tab for the comma (only a field with a
+    // tab, a quote or a line break is quoted: no number or column name has one).
+    bool tab = false;
 };
 
 // RFC 4180 quoting (a field with the separator, a quote or a line break is quoted, quotes doubled),
@@ -44,5 +47,21 @@ void append_csv_field(std::string& out, std::string_view field, char separator);
 // Aligned columns for a terminal: numbers right-aligned to `digits` significant digits, text
 // left-aligned, "-" for an empty cell. Widths count UTF-8 code points.
 std::string to_text(const Table& table, int digits = 6);
+
+// The significant digits of the text reports' numbers (the tables of analyze, response and step):
+// 6, or --precision's while a TableDigitsScope lives. The renderers read it where they format a
+// number, so the option reaches every table without passing through each of them. One scope at
+// a time (the command layer's, around the rendering), as the language's.
+int table_digits();
+class TableDigitsScope {
+public:
+    explicit TableDigitsScope(int digits);
+    ~TableDigitsScope();
+    TableDigitsScope(const TableDigitsScope&) = delete;
+    TableDigitsScope& operator=(const TableDigitsScope&) = delete;
+
+private:
+    int previous_;
+};
 
 }  // namespace phugoid::io

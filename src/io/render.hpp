@@ -18,8 +18,9 @@ namespace phugoid::io {
 
 // A column's value as a table cell (empty where the quantity does not exist).
 Cell column_cell(const Column& column, const Analysis& analysis);
-// One row per analysis, with the columns of columns.hpp.
+// One row per analysis, with the columns of columns.hpp, or those `chosen` (analyze --columns).
 Table summary_table(const std::vector<const Analysis*>& analyses);
+Table summary_table(const std::vector<const Analysis*>& analyses, const std::vector<const Column*>& chosen);
 // phugoid columns: name, unit, meaning, one row per column (unit empty for text), the full-model
 // columns (written for a case with pitch data) last.
 Table columns_table();

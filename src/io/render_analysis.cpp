@@ -41,6 +41,16 @@ Table summary_table(const std::vector<const Analysis*>& analyses) {
     return t;
 }
 
+Table summary_table(const std::vector<const Analysis*>& analyses, const std::vector<const Column*>& chosen) {
+    Table t;
+    for (const Column* c : chosen) t.header.emplace_back(c->name);
+    for (const Analysis* an : analyses) {
+        auto& row = t.rows.emplace_back();
+        for (const Column* c : chosen) row.push_back(column_cell(*c, *an));
+    }
+    return t;
+}
+
 Table columns_table() {
     Table t;
     t.header = {"name", "unit", "meaning"};

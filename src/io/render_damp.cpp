@@ -27,15 +27,16 @@ std::string damp_text(const Analysis& an) {
     const std::vector<RootDamping> roots = damp(an.roots);
     for (std::size_t i = 0; i < roots.size(); ++i) {
         const RootDamping& d = roots[i];
-        const std::string s = d.s.imag() == 0.0 ? format_significant(d.s.real(), 6)
-                                                : fmt::format("{} {} {}i", format_significant(d.s.real(), 6),
+        const int digits = table_digits();
+        const std::string s = d.s.imag() == 0.0 ? format_significant(d.s.real(), digits)
+                                                : fmt::format("{} {} {}i", format_significant(d.s.real(), digits),
                                                               d.s.imag() < 0.0 ? "−" : "+",
-                                                              format_significant(std::abs(d.s.imag()), 6));
+                                                              format_significant(std::abs(d.s.imag()), digits));
         t.rows.push_back({std::string(labels[i]), s, d.natural_frequency_rad_s, cell(d.damping_ratio),
                           cell(d.time_constant_s), cell(d.period_s), cell(d.time_to_half_s), cell(d.time_to_double_s)});
     }
     t.note = tr("  ζ = −sign(s) for a real root; τ < 0 and a time to double for a growing one");
-    return to_text(t, 6) + '\n';
+    return to_text(t, table_digits()) + '\n';
 }
 
 nlohmann::json damp_json(const Analysis& an) {

@@ -16,10 +16,9 @@ namespace {
 using Row = std::vector<Cell>;
 using nlohmann::json;
 
-constexpr int digits = 6;
-
-std::string number(double x) { return format_significant(x, digits); }
-std::string section(const Table& t) { return to_text(t, digits) + '\n'; }
+// 6 significant digits, or --precision's (table_digits()).
+std::string number(double x) { return format_significant(x, table_digits()); }
+std::string section(const Table& t) { return to_text(t, table_digits()) + '\n'; }
 
 Row quantity(std::string label, const std::optional<double>& x, std::string unit, std::string remark = {}) {
     return {std::move(label), cell(x), std::move(unit), std::move(remark)};
@@ -267,7 +266,7 @@ std::string etkin_text(const EtkinAnalysis& e) {
     c.note = "  " + trf("MIL-F-8785C 3.2.1.2 phugoid: {}", level_reason(e.flying_qualities, e.modes.phugoid));
     c.note += fmt::format("\n  Phillips: R_s = {}, R_D = {}, R_P = {}", number(e.phillips.R_s), number(e.phillips.R_D),
                           number(e.phillips.R_P));
-    out += to_text(c, digits);
+    out += to_text(c, table_digits());
     return out;
 }
 

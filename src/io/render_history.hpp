@@ -22,7 +22,12 @@
 
 namespace phugoid::io::history {
 
-inline constexpr int digits = 6;
+// The tables' significant digits: 6, or --precision's (io::table_digits(), read where a number is
+// formatted, so `digits` follows a TableDigitsScope as the int it stands for would not).
+struct TableDigits {
+    operator int() const { return table_digits(); }  // implicit: used as the int it replaced
+};
+inline constexpr TableDigits digits{};
 
 // One output form of a state variable: dV_hat, dV_mps, dH_m, gamma_rad, gamma_deg (and for the
 // full model dalpha_rad, dalpha_deg, q_rad_s, q_deg_s).
@@ -77,7 +82,7 @@ Table state_history_table(const std::vector<Form>& fs, const std::vector<double>
     return history_table(columns, times.size());
 }
 
-std::string number(double x);  // 6 significant digits
+std::string number(double x);  // `digits` significant digits
 std::string percent(double share);  // "0.271 %", "1897 %"
 nlohmann::json optional_json(const std::optional<double>& x);
 // A table's columns as arrays, keyed by the header: the JSON series.

@@ -15,7 +15,6 @@ namespace phugoid::io {
 namespace {
 
 constexpr double rad_to_deg = constants::rad_deg;
-constexpr int digits = 6;
 
 using Row = std::vector<Cell>;
 
@@ -23,9 +22,10 @@ Row quantity(std::string label, const std::optional<double>& x, std::string unit
     return {std::move(label), cell(x), std::move(unit), std::move(remark)};
 }
 
-std::string number(double x) { return format_significant(x, digits); }
+// 6 significant digits, or --precision's (table_digits()).
+std::string number(double x) { return format_significant(x, table_digits()); }
 
-std::string section(Table t) { return to_text(t, digits) + '\n'; }
+std::string section(Table t) { return to_text(t, table_digits()) + '\n'; }
 
 std::string header_text(const Case& c, const Analysis& an) {
     std::string out = trf("phugoid analysis: {}", an.name) + "\n\n";

@@ -50,6 +50,11 @@ std::vector<SweepColumn> sweep_columns(const std::vector<SweepAxis>& axes, const
     for (const std::string& name : selection) {
         const auto it = std::find_if(all.begin(), all.end(), [&](const SweepColumn& c) { return c.name == name; });
         if (it == all.end()) {
+            if (const Column* c = find_column(name); c != nullptr && c->full_model)
+                throw InputError({"--columns", 0, 0}, "",
+                                 fmt::format("{} is a full-model column: the case has no pitch data (aircraft.chord, "
+                                             "pitch_inertia, Cm_alpha, Cm_q) and no stability_derivatives",
+                                             in_quotes(name)));
             throw InputError({"--columns", 0, 0}, "",
                              fmt::format("unknown column {}{} (columns: {})", in_quotes(name), suggestion(name, names),
                                          fmt::join(names, ",")));
@@ -62,12 +67,15 @@ std::vector<SweepColumn> sweep_columns(const std::vector<SweepAxis>& axes, const
 SweepFormatter::SweepFormatter(std::vector<SweepColumn> columns, SweepFormatOptions options,
                                std::span<const SweepAxis> axes)
     : columns_(std::move(columns)), options_(options), axes_(axes) {
-    if (options_.decimal_comma) {
+    if (options_.format == SweepFormat::tsv) {
+        separator_ = '\t';
+    } else if (options_.decimal_comma) {
         separator_ = ';';
         decimal_mark_ = ',';
     }
+    const bool delimited = options_.format == SweepFormat::csv || options_.format == SweepFormat::tsv;
     if (options_.precision) significant_ = significant_writer(*options_.precision);
-    if (options_.format == SweepFormat::csv && options_.precision && *options_.precision >= 1 && *options_.precision <= 9)
+    if (delimited && options_.precision && *options_.precision >= 1 && *options_.precision <= 9)
         batch_.emplace(*options_.precision);
     for (const SweepColumn& c : columns_) json_keys_.push_back(json_string(c.name) + ':');
     text_.resize(columns_.size());
@@ -112,7 +120,7 @@ char* SweepFormatter::LastNumber::write(char* p, double x, WriteText write_text)
 char* SweepFormatter::number(char* p, double x) const { return write_number(p, x, significant_, decimal_mark_); }
 
 void SweepFormatter::header(TextBuffer& out) const {
-    if (options_.format != SweepFormat::csv || !options_.header) return;
+    if ((options_.format != SweepFormat::csv && options_.format != SweepFormat::tsv) || !options_.header) return;
     std::string line;
     for (std::size_t j = 0; j < columns_.size(); ++j) {
         if (j > 0) line += separator_;
@@ -148,8 +156,8 @@ void SweepFormatter::row(TextBuffer& out, const Analysis& analysis, std::span<co
 
 void SweepFormatter::rows(TextBuffer& out, std::span<const Analysis> analyses, std::span<const std::size_t> indices) {
     const std::size_t n_axes = analyses.empty() ? 0 : indices.size() / analyses.size();
-    if (options_.format == SweepFormat::csv) {
-        if (options_.decimal_comma)
+    if (options_.format == SweepFormat::csv || options_.format == SweepFormat::tsv) {
+        if (decimal_mark_ == ',')
             csv_rows<true>(out, analyses, indices, n_axes);
         else
             csv_rows<false>(out, analyses, indices, n_axes);

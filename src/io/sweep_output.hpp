@@ -70,7 +70,7 @@ std::vector<SweepColumn> sweep_columns(const std::vector<SweepAxis>& axes, const
 // Whether the full-model columns apply to a case (it has pitch data or stability derivatives).
 bool full_model_case(const Case& c);
 
-enum class SweepFormat { csv, table, json_lines };
+enum class SweepFormat { csv, tsv, table, json_lines };  // tsv: CSV's rows with tabs
 
 struct SweepFormatOptions {
     SweepFormat format = SweepFormat::csv;
@@ -84,8 +84,8 @@ class SweepFormatter {
 public:
     SweepFormatter(std::vector<SweepColumn> columns, SweepFormatOptions options, std::span<const SweepAxis> axes);
 
-    // CSV: the header row (unless options.header is false); the other formats: nothing (a table
-    // has a header over each block, JSON lines name every field).
+    // CSV and TSV: the header row (unless options.header is false); the other formats: nothing (a
+    // table has a header over each block, JSON lines name every field).
     void header(TextBuffer& out) const;
     // One point: the Analysis at the values `indices` of the axes.
     void row(TextBuffer& out, const Analysis& analysis, std::span<const std::size_t> indices);

@@ -34,7 +34,7 @@ add_test(NAME cli.sweep_shards_concatenate
 phugoid_cli_test(sweep.shard_zero 2 "--shard:1:1: K is 0" sweep ${M} --vary condition.speed=100:200:50 --shard 0/4)
 phugoid_cli_test(sweep.shard_past_n 2 "--shard:1:1: shard 5 of only 4" sweep ${M} --vary condition.speed=100:200:50 --shard 5/4)
 phugoid_cli_test(sweep.shard_junk 2 "--shard:1:3: N is not a whole number" sweep ${M} --vary condition.speed=100:200:50 --shard 1/x)
-phugoid_cli_test(sweep.shard_table 2 "--shard: applies to --format csv and json only" sweep ${M} --vary condition.speed=100:200:50 --shard 1/2 --format table)
+phugoid_cli_test(sweep.shard_table 2 "--shard: applies to --format csv, tsv and json only" sweep ${M} --vary condition.speed=100:200:50 --shard 1/2 --format table)
 phugoid_cli_test(sweep.unit_column 0 "condition.altitude,condition.altitude_ft,name" sweep ${M} --vary "condition.altitude=0:40000:1000 ft" --format csv)
 # --vary grids in decimal: the "11 km" point of 1.7:12.2:0.3 km is 11000 m, not 10999.999999999998.
 phugoid_cli_test(sweep.decimal_grid 0 "11000,11,11000" sweep ${M} --vary "condition.altitude=1.7:12.2:0.3 km" --columns condition.altitude,condition.altitude_km,altitude_m --format csv)
