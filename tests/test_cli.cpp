@@ -306,8 +306,8 @@ TEST(CliMessages, ChoicesAreReadInAnyCase) {
     EXPECT_NE(portuguese.out.find("Raízes (estáveis)"), std::string::npos) << portuguese.out;
     const Result typo = run({"analyze", mirage, "--format", "jsno"});
     EXPECT_EQ(typo.code, 2);
-    EXPECT_TRUE(starts_with(typo.err, "phugoid: error: --format: expected table, csv or json, got \"jsno\"; did you "
-                                      "mean \"json\"?\n"))
+    EXPECT_TRUE(starts_with(typo.err, "phugoid: error: --format: expected table, csv, tsv or json, got \"jsno\"; "
+                                      "did you mean \"json\"?\n"))
         << typo.err;
     const Result model = run({"step", mirage, "--dthrust", "0.1", "--model", "point"});
     EXPECT_TRUE(starts_with(model.err, "phugoid: error: --model: expected cg or full, got \"point\"")) << model.err;
