@@ -15,7 +15,6 @@ namespace phugoid {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-constexpr double ln2 = std::numbers::ln2;
 
 // A monic polynomial s^n + c[0] s^(n-1) + ... + c[n-1] and its derivative, by Horner's rule.
 template <typename T, std::size_t N>
