@@ -71,8 +71,7 @@ ResponseRun response_run(const Case& c, const Analysis& an, const ResponseReques
     run.x0 = perturbation_state(c.perturbations[req.perturbation], an.model->speed_mps);
     run.response = free_response(an.model->A(), an.roots, run.x0);
     const LinearModel& model = *an.model;
-    run.linear = linear_history(run.response, run.times,
-                                Eigen::Vector3d(1.0, model.gravity_mps2 / (model.speed_mps * model.speed_mps), 1.0));
+    run.linear = linear_history(run.response, run.times, cg_scaling(model));
     run.linear_stopped_s = run.linear.stopped_s;
     run.linear_peaks = peaks(run.linear.total, run.times);
     run.decay = decay_tables(an.roots);

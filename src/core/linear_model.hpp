@@ -43,6 +43,12 @@ LinearModel linear_model_from_input(const LinearModelInput& input);
 // A3 = V (U_V Gamma_H - U_H Gamma_V)), A3 by the factored form when the model has it.
 Characteristic characteristic(const LinearModel& model);
 
+// (1, g/V_e^2, 1): scales (dV/V_e, dH, gamma) to components of one size (V_e^2/g is the height that
+// trades for the whole kinetic energy); the CG model's LinearSystem scale, as full_scaling() the full model's.
+inline Eigen::Vector3d cg_scaling(const LinearModel& model) {
+    return {1.0, model.gravity_mps2 / (model.speed_mps * model.speed_mps), 1.0};
+}
+
 // The pressure altitude (the ISA argument) at a real height dz_m above the trim altitude.
 double pressure_altitude_at(const Condition& condition, double dz_m);
 

@@ -19,9 +19,7 @@ StepResponse step_response(const LinearModel& model, const Roots& roots, const E
     s.x0 = x0;
     s.control = u;
     const Eigen::Matrix3d A = model.A();
-    // Scale (dV/V_e, g dH/V^2, gamma) to compare components of different units.
-    const Eigen::Vector3d unit(1.0, model.gravity_mps2 / (model.speed_mps * model.speed_mps), 1.0);
-    const LinearSystem<3, 2> system{A, *model.B(), unit};
+    const LinearSystem<3, 2> system{A, *model.B(), cg_scaling(model)};
     const Equilibrium<3> e = step_equilibrium(system, u, x0, is_singular(characteristic(model)));
     s.singular = e.singular;
     s.steady_state = e.steady_state;
@@ -60,9 +58,8 @@ StepRun step_run(const Case& c, const Analysis& an, const StepRequest& req) {
     run.response = step_response(model, an.roots, x0, req.control);
     run.metrics = step_metrics(run.response);
     run.settling_time_s = settling_time(run.response.transient, run.metrics, run.response.settles);
-    const Eigen::Vector3d unit(1.0, model.gravity_mps2 / (model.speed_mps * model.speed_mps), 1.0);
-    run.linear_stopped_s = sample_linear<3>(run.times, [&](double t) { return evaluate(run.response, t); }, unit,
-                                            run.history);
+    run.linear_stopped_s = sample_linear<3>(run.times, [&](double t) { return evaluate(run.response, t); },
+                                            cg_scaling(model), run.history);
     // X(0) = X0 by construction; the sum X_ss + transient(0) would differ from it by rounding.
     if (!run.history.empty() && run.times.front() == 0.0) run.history.front() = x0;
     if (!req.nonlinear) return run;
