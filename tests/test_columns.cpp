@@ -19,6 +19,7 @@
 #include "io/case_loader.hpp"
 #include "io/columns.hpp"
 #include "io/render.hpp"
+#include "column_contract.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -26,32 +27,10 @@ namespace {
 using namespace phugoid;
 using namespace phugoid::test;
 
-// The README's ("Output") summary columns and their SI units, written out independently of the registry.
-const std::vector<std::pair<std::string, std::string>> expected_columns{
-    {"name", ""},           {"altitude_m", "m"},      {"speed_mps", "m/s"},     {"mach", "1"},
-    {"density_kg_m3", "kg/m^3"}, {"rho_H_per_m", "1/m"}, {"alpha_deg", "deg"},   {"CL", "1"},
-    {"CD", "1"},            {"thrust_N", "N"},        {"E_prime", "1"},         {"n_V", "1"},
-    {"n_rho", "1"},         {"A1", "1/s"},            {"A2", "1/s^2"},          {"A3", "1/s^3"},
-    {"s1", "1/s"},          {"a", "1/s"},             {"b", "rad/s"},           {"period_s", "s"},
-    {"damping_ratio", "1"}, {"time_to_half_s", "s"},  {"s1_approx", "1/s"},     {"a_approx", "1/s"},
-    {"b_approx", "rad/s"},  {"period_approx_s", "s"}, {"period_lanchester_s", "s"}, {"status", ""},
-    // After status (the contract's columns keep their positions): the table of `damp`.
-    {"natural_frequency_rad_s", "rad/s"}, {"time_to_double_s", "s"}, {"cycles_to_half", "1"},
-    {"time_to_half_s1_s", "s"}, {"time_to_double_s1_s", "s"}, {"stability", ""}, {"rel_error_s1", "1"},
-    {"rel_error_a", "1"}, {"rel_error_b", "1"}, {"rel_error_period", "1"}, {"rel_error_period_lanchester", "1"}};
-// The contract's columns, name to status.
-constexpr std::size_t contract_column_count = 28;
-// The full model's columns (written after status for a case with pitch data), docs/model.md §4.
-const std::vector<std::pair<std::string, std::string>> expected_full_columns{
-    {"delta_e_deg", "deg"}, {"static_margin", "1"}, {"s1_full", "1/s"}, {"a_full", "1/s"}, {"b_full", "rad/s"},
-    {"natural_frequency_full_rad_s", "rad/s"}, {"damping_ratio_full", "1"}, {"period_full_s", "s"},
-    {"sp_natural_frequency_rad_s", "rad/s"}, {"sp_damping_ratio", "1"}, {"period_qs_s", "s"},
-    {"damping_ratio_qs", "1"}, {"period_error_cg", "1"}, {"damping_ratio_error_cg", "1"}, {"phugoid_level", ""},
-    {"phugoid_level_cg", ""}};
 // What `phugoid columns` lists: both, in that order.
 std::vector<std::pair<std::string, std::string>> listed_columns() {
-    std::vector<std::pair<std::string, std::string>> all = expected_columns;
-    all.insert(all.end(), expected_full_columns.begin(), expected_full_columns.end());
+    std::vector<std::pair<std::string, std::string>> all = summary_columns;
+    all.insert(all.end(), full_model_columns.begin(), full_model_columns.end());
     return all;
 }
 
@@ -59,15 +38,6 @@ std::vector<std::string> lines(const std::string& text) {
     std::vector<std::string> out;
     std::istringstream in(text);
     for (std::string line; std::getline(in, line);) out.push_back(line);
-    return out;
-}
-
-std::string joined_names() {
-    std::string out;
-    for (const auto& [name, unit] : expected_columns) {
-        if (!out.empty()) out += ',';
-        out += name;
-    }
     return out;
 }
 
@@ -112,10 +82,10 @@ Analysis mirage_with(const std::vector<std::string>& overrides) {
 
 TEST(ColumnRegistry, NamesAndUnitsInInterfaceOrder) {
     const auto registry = io::columns();
-    ASSERT_EQ(registry.size(), expected_columns.size());
+    ASSERT_EQ(registry.size(), summary_columns.size());
     for (std::size_t j = 0; j < registry.size(); ++j) {
-        EXPECT_EQ(registry[j].name, expected_columns[j].first);
-        EXPECT_EQ(registry[j].unit, expected_columns[j].second) << registry[j].name;
+        EXPECT_EQ(registry[j].name, summary_columns[j].first);
+        EXPECT_EQ(registry[j].unit, summary_columns[j].second) << registry[j].name;
         EXPECT_FALSE(registry[j].meaning.empty()) << registry[j].name;
         EXPECT_NE(registry[j].number == nullptr, registry[j].text == nullptr) << registry[j].name;
         EXPECT_EQ(io::find_column(registry[j].name), &registry[j]);
@@ -130,20 +100,20 @@ TEST(ColumnRegistry, AnalyzeAndSweepCsvHaveEveryColumnWithTheSameValues) {
     const Result analyzed = run({"analyze", config("mirage-iii.yaml"), "--format", "csv"});
     ASSERT_EQ(analyzed.code, 0) << analyzed.err;
     ASSERT_EQ(lines(analyzed.out).size(), 2u);
-    EXPECT_EQ(lines(analyzed.out)[0], joined_names());
+    EXPECT_EQ(lines(analyzed.out)[0], summary_header());
     const std::string row = lines(analyzed.out)[1];
     const std::string name = row.substr(0, row.find(','));
     // Varying the name alone leaves every other column as analyze computes it.
     const Result swept = run({"sweep", config("mirage-iii.yaml"), "--vary", "name=" + name, "--format", "csv"});
     ASSERT_EQ(swept.code, 0) << swept.err;
     ASSERT_EQ(lines(swept.out).size(), 2u);
-    EXPECT_EQ(lines(swept.out)[0], "name," + joined_names());
+    EXPECT_EQ(lines(swept.out)[0], "name," + summary_header());
     EXPECT_EQ(lines(swept.out)[1], name + "," + row);
     // The reference case fills every column but the two times to double (it decays).
     const std::vector<std::string> fields = csv_fields(row);
-    ASSERT_EQ(fields.size(), expected_columns.size());
+    ASSERT_EQ(fields.size(), summary_columns.size());
     for (std::size_t j = 0; j < fields.size(); ++j) {
-        const std::string& column = expected_columns[j].first;
+        const std::string& column = summary_columns[j].first;
         EXPECT_EQ(fields[j].empty(), column == "time_to_double_s" || column == "time_to_double_s1_s") << column;
     }
 }
@@ -178,7 +148,7 @@ TEST(ColumnRegistry, BatchReaderAgreesWithTheReaderOfEachValue) {
         }
     }
     // All but the 5 text columns (name, status, stability, phugoid_level, phugoid_level_cg).
-    EXPECT_EQ(numbers, expected_columns.size() + expected_full_columns.size() - 5);
+    EXPECT_EQ(numbers, summary_columns.size() + full_model_columns.size() - 5);
 }
 
 TEST(ColumnRegistry, SweepColumnsSelectionIsValidatedWithASuggestion) {

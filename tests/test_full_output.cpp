@@ -15,6 +15,7 @@
 #include "io/render_full_report.hpp"
 #include "io/sweep_output.hpp"
 #include "test_full_model_cases.hpp"
+#include "column_contract.hpp"
 #include "test_support.hpp"
 
 namespace phugoid::test {
@@ -269,10 +270,7 @@ TEST(FullOutput, SingularDescriptorIsATypedOutcome) {
     EXPECT_TRUE(j["comparison"].is_null());
 }
 
-const std::vector<std::string> full_columns = {
-    "delta_e_deg", "static_margin", "s1_full", "a_full", "b_full", "natural_frequency_full_rad_s",
-    "damping_ratio_full", "period_full_s", "sp_natural_frequency_rad_s", "sp_damping_ratio", "period_qs_s",
-    "damping_ratio_qs", "period_error_cg", "damping_ratio_error_cg", "phugoid_level", "phugoid_level_cg"};
+const std::vector<std::string> full_columns = column_names(full_model_columns);
 
 std::vector<std::string> header_of(const std::string& csv) {
     std::vector<std::string> out;

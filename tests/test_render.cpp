@@ -13,6 +13,7 @@
 #include "core/analysis.hpp"
 #include "io/case_loader.hpp"
 #include "io/render.hpp"
+#include "column_contract.hpp"
 
 namespace {
 
@@ -145,12 +146,7 @@ TEST(Text, AlignsColumnsCountingCodePoints) {
 
 TEST(Summary, ColumnsAreThoseOfTheInterfaceInOrder) {
     // README, "Output": the CSV of analyze and sweep.
-    const std::string expected =
-        "name,altitude_m,speed_mps,mach,density_kg_m3,rho_H_per_m,alpha_deg,CL,CD,thrust_N,E_prime,"
-        "n_V,n_rho,A1,A2,A3,s1,a,b,period_s,damping_ratio,time_to_half_s,s1_approx,a_approx,b_approx,"
-        "period_approx_s,period_lanchester_s,status,natural_frequency_rad_s,time_to_double_s,cycles_to_half,"
-        "time_to_half_s1_s,time_to_double_s1_s,stability,rel_error_s1,rel_error_a,rel_error_b,rel_error_period,"
-        "rel_error_period_lanchester";
+    const std::string expected = phugoid::test::summary_header();
     const Analysis an = phugoid::analyze(load_config("mirage-iii.yaml"));
     EXPECT_EQ(lines(phugoid::io::to_csv(phugoid::io::summary_table({&an})))[0], expected);
 }
