@@ -11,9 +11,18 @@ endif()
 
 option(PHUGOID_WERROR "Treat compiler warnings as errors" OFF)
 option(PHUGOID_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PHUGOID_TSAN "Build with ThreadSanitizer; the tests are then only the sweep's multi-threaded ones" OFF)
 option(PHUGOID_BUILD_TESTS "Build the tests" ON)
 option(PHUGOID_FUZZ "Build the libFuzzer target tests/fuzz (clang only)" OFF)
 option(PHUGOID_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+# Precompiled headers (Eigen, GoogleTest, nlohmann-json, ...): each parsed once per target rather than
+# once per file. Off by default under a compiler launcher such as ccache, which cannot cache a
+# compilation that reads a precompiled header.
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  option(PHUGOID_PCH "Precompile the headers the sources share" OFF)
+else()
+  option(PHUGOID_PCH "Precompile the headers the sources share" ON)
+endif()
 
 # All dependencies come from Debian packages (scripts/install-deps.sh); nothing is downloaded.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -28,13 +37,23 @@ add_library(phugoid_warnings INTERFACE)
 target_compile_options(phugoid_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wold-style-cast
   -Wdouble-promotion -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
-  -Wimplicit-fallthrough $<$<BOOL:${PHUGOID_WERROR}>:-Werror>)
+  -Wimplicit-fallthrough -Wformat=2 -Wnull-dereference
+  # GCC's alone (clang, which the fuzz build uses, has neither).
+  $<$<CXX_COMPILER_ID:GNU>:-Wduplicated-cond -Wlogical-op>
+  $<$<BOOL:${PHUGOID_WERROR}>:-Werror>)
 
 add_library(phugoid_options INTERFACE)
 if(PHUGOID_SANITIZE)
   target_compile_options(phugoid_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                   -fno-sanitize-recover=all)
   target_link_options(phugoid_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(PHUGOID_TSAN)
+  if(PHUGOID_SANITIZE OR PHUGOID_FUZZ)
+    message(FATAL_ERROR "PHUGOID_TSAN cannot be combined with PHUGOID_SANITIZE or PHUGOID_FUZZ")
+  endif()
+  target_compile_options(phugoid_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(phugoid_options INTERFACE -fsanitize=thread)
 endif()
 if(PHUGOID_FUZZ)
   target_compile_options(phugoid_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined

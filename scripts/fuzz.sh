@@ -12,8 +12,10 @@ seconds=${1:-60}
 shift || true
 scripts/install-deps.sh
 
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHUGOID_FUZZ=ON \
-  -DPHUGOID_BUILD_TESTS=OFF -DPHUGOID_WERROR=ON >/dev/null
+# -g1: line tables, all that a crash's stack trace reads (function, file:line), and cheaper to
+# compile than the full debug information of RelWithDebInfo's -g.
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" \
+  -DPHUGOID_FUZZ=ON -DPHUGOID_BUILD_TESTS=OFF -DPHUGOID_WERROR=ON >/dev/null
 cmake --build build-fuzz --target phugoid_fuzz --parallel "$(nproc)"
 
 # Seeds: the fuzz corpus, the shipped configs and the bad-input corpus. Only the first is written to.

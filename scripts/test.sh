@@ -1,34 +1,54 @@
 #!/usr/bin/env bash
 # The test command of the README and CI: installs the dependencies, builds with warnings as
 # errors, runs every test (GoogleTest and the binary's CLI tests) through CTest, then does the
-# same in a build with AddressSanitizer and UndefinedBehaviorSanitizer, then fuzzes the case
-# loader for about a minute: PHUGOID_FUZZ_RUNS executions from a fixed seed (default 40000, 0 to
-# skip), reproducible from one machine to the next. Fails if no test ran.
+# same in a build with AddressSanitizer and UndefinedBehaviorSanitizer, then builds the sweep's
+# multi-threaded tests with ThreadSanitizer and runs them, then fuzzes the case loader for about a
+# minute: PHUGOID_FUZZ_RUNS executions from a fixed seed (default 40000, 0 to skip), reproducible
+# from one machine to the next. Fails if no test ran. Each stage prints its wall-clock and CPU time.
+# PHUGOID_SKIP_SANITIZERS=1 skips the ASan+UBSan and TSan stages.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 jobs=$(nproc)
 
-run_suite() {
-  local dir=$1
+# stage NAME COMMAND...: runs COMMAND and prints its wall-clock time and its CPU time (user + sys,
+# children included: the figure that does not depend on what else the machine runs).
+stage() {
+  local name=$1
   shift
+  local TIMEFORMAT="== time of $name: %R s wall, %U s user + %S s sys"
+  time "$@"
+}
+
+# run_suite DIR TARGET CMAKE_ARGS...: configures DIR, builds TARGET (all: everything) and runs its
+# tests.
+run_suite() {
+  local dir=$1 target=$2
+  shift 2
   echo "== configure and build: $dir ($*)"
   cmake -S . -B "$dir" -DPHUGOID_WERROR=ON "$@"
-  cmake --build "$dir" --parallel "$jobs"
+  cmake --build "$dir" --parallel "$jobs" --target "$target"
   echo "== test: $dir"
   ctest --test-dir "$dir" --output-on-failure --no-tests=error --parallel "$jobs"
 }
 
-run_suite build -DCMAKE_BUILD_TYPE=Release
+stage release run_suite build all -DCMAKE_BUILD_TYPE=Release
 if [ "${PHUGOID_SKIP_SANITIZERS:-0}" != 1 ]; then
   # -g1: line tables only, which is all a sanitizer's stack trace reads (function, file:line); the
   # full debug information made each file of this, the longest build of the run, 8-20 % slower to
   # compile (measured on three).
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    run_suite build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DPHUGOID_SANITIZE=ON
+    stage asan+ubsan run_suite build-sanitize all -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 \
+      -DPHUGOID_SANITIZE=ON
+  # ThreadSanitizer: the libraries and the sweep's multi-threaded tests alone (phugoid_tsan_tests:
+  # the runner, and the sweep command on as many threads as there are cores or --threads N), at
+  # -O1 as TSan advises (at -O0 its checks make the sweeps several times slower).
+  TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+    stage tsan run_suite build-tsan phugoid_tsan_tests -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" \
+      -DPHUGOID_TSAN=ON
 fi
 export PHUGOID_FUZZ_RUNS=${PHUGOID_FUZZ_RUNS:-40000}
 if [ "$PHUGOID_FUZZ_RUNS" != 0 ]; then
   echo "== fuzz: $PHUGOID_FUZZ_RUNS runs"
-  scripts/fuzz.sh
+  stage fuzz scripts/fuzz.sh
 fi

@@ -1,6 +1,27 @@
 find_package(GTest 1.10 REQUIRED)
 include(GoogleTest)
 
+# The headers every test file reads, parsed once per build (PHUGOID_PCH) rather than once per file.
+set(PHUGOID_TEST_PCH <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense> <algorithm> <cmath> <complex>
+    <filesystem> <fstream> <optional> <sstream> <string> <string_view> <vector>)
+
+if(PHUGOID_TSAN)
+  # ThreadSanitizer: only the sweep's multi-threaded tests, those of the runner and of the command
+  # (which computes its rows on as many threads as there are cores, or on --threads N), in two
+  # GoogleTest shards.
+  add_executable(phugoid_tsan_tests test_sweep_runner.cpp test_sweep_cmd.cpp)
+  target_include_directories(phugoid_tsan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(phugoid_tsan_tests PRIVATE phugoid_cli GTest::gtest GTest::gtest_main phugoid_warnings)
+  target_compile_definitions(phugoid_tsan_tests PRIVATE PHUGOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  foreach(shard 0 1)
+    add_test(NAME unit.tsan${shard} COMMAND phugoid_tsan_tests)
+    set_tests_properties(unit.tsan${shard} PROPERTIES LABELS unit
+      ENVIRONMENT "GTEST_TOTAL_SHARDS=2;GTEST_SHARD_INDEX=${shard}"
+      ENVIRONMENT_MODIFICATION "LANGUAGE=unset:;LC_ALL=unset:;LC_MESSAGES=unset:;LANG=set:C.UTF-8")
+  endforeach()
+  return()
+endif()
+
 # Unit and reference tests (GoogleTest). Oracles are the spec's values, published ISA tables,
 # identities and finite differences: never the code's own constants.
 add_executable(phugoid_tests
@@ -32,6 +53,9 @@ add_executable(phugoid_tests
   test_time_grid.cpp
   test_fuzz_regressions.cpp
   test_sweep.cpp
+  test_fast_number.cpp
+  test_sweep_spec.cpp
+  test_sweep_cmd.cpp
   test_sweep_runner.cpp
   test_sweep_extras.cpp
   test_atomic_file.cpp
@@ -60,8 +84,16 @@ target_compile_definitions(phugoid_tests PRIVATE
 # the build type's -O3, while -O3 on the test files' many assertions made their compilation take
 # about 40 % longer (test_sweep.cpp: 18.2 s at -O3, 10.5 s at -O1) for no gain in the run.
 target_compile_options(phugoid_tests PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
+if(PHUGOID_PCH)
+  target_precompile_headers(phugoid_tests PRIVATE ${PHUGOID_TEST_PCH})
+endif()
 # Every test runs in English whatever the caller's locale (a test that wants Portuguese asks for it).
 set(PHUGOID_TEST_LOCALE "LANGUAGE=unset:;LC_ALL=unset:;LC_MESSAGES=unset:;LANG=set:C.UTF-8")
+# Each test has one CTest label: `reference` for the published-value checks (the notes' reference
+# values, the published airplanes, the ISA tables), `unit` for the other GoogleTest tests, `cli` for
+# the tests of the binary and the scripts; `ctest -L reference` runs the first alone.
+set(PHUGOID_REFERENCE_TESTS
+    "Reference*.*:PublishedConfigs.*:AirbusConfigs.*:FullModelNavion.*:FullModelBoeingFc2.*:FullModelEtkin747.*:Atmosphere.MatchesPublished*")
 if(PHUGOID_SANITIZE)
   # Under the sanitizers a process of phugoid_tests costs about 0.8 s to start and stop whatever
   # it runs (CI: 924 tests, one process each, took 1048 s of CPU, the shortest 0.81 s), so there
@@ -69,13 +101,18 @@ if(PHUGOID_SANITIZE)
   set(PHUGOID_TEST_SHARDS 8)
   math(EXPR last_shard "${PHUGOID_TEST_SHARDS} - 1")
   foreach(shard RANGE ${last_shard})
-    add_test(NAME unit.shard${shard} COMMAND phugoid_tests)
-    set_tests_properties(unit.shard${shard} PROPERTIES
+    add_test(NAME unit.shard${shard} COMMAND phugoid_tests "--gtest_filter=-${PHUGOID_REFERENCE_TESTS}")
+    set_tests_properties(unit.shard${shard} PROPERTIES LABELS unit
       ENVIRONMENT "GTEST_TOTAL_SHARDS=${PHUGOID_TEST_SHARDS};GTEST_SHARD_INDEX=${shard}"
       ENVIRONMENT_MODIFICATION "${PHUGOID_TEST_LOCALE}")
   endforeach()
+  add_test(NAME reference.all COMMAND phugoid_tests "--gtest_filter=${PHUGOID_REFERENCE_TESTS}")
+  set_tests_properties(reference.all PROPERTIES LABELS reference ENVIRONMENT_MODIFICATION "${PHUGOID_TEST_LOCALE}")
 else()
-  gtest_discover_tests(phugoid_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "${PHUGOID_TEST_LOCALE}")
+  gtest_discover_tests(phugoid_tests TEST_FILTER "-${PHUGOID_REFERENCE_TESTS}" TEST_LIST phugoid_unit_tests
+                       DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT_MODIFICATION "${PHUGOID_TEST_LOCALE}")
+  gtest_discover_tests(phugoid_tests TEST_FILTER "${PHUGOID_REFERENCE_TESTS}" TEST_LIST phugoid_reference_tests
+                       DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reference ENVIRONMENT_MODIFICATION "${PHUGOID_TEST_LOCALE}")
 endif()
 
 # The binary itself, as a user runs it: exit code and message for each shipped config and each
@@ -102,9 +139,12 @@ add_test(NAME cli.closed_pipe
 # Every shell example of the README runs (test_readme.cpp compares the outputs it shows).
 add_test(NAME cli.readme_commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_commands.sh $<TARGET_FILE:phugoid> ${PROJECT_SOURCE_DIR})
+# `phugoid COMMAND --help` runs for every subcommand `phugoid --help` lists.
+add_test(NAME cli.subcommand_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/subcommand_help.sh $<TARGET_FILE:phugoid>)
 # cmake --install into a scratch prefix: the installed binary, man page and completion work.
 add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/install.sh ${PROJECT_BINARY_DIR})
 # The Portuguese catalog is complete and matches the sources; LANG, LANGUAGE and --lang choose the language.
 add_test(NAME cli.i18n COMMAND bash tests/cli/i18n.sh $<TARGET_FILE:phugoid> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 get_directory_property(phugoid_cli_tests TESTS)
-set_tests_properties(${phugoid_cli_tests} PROPERTIES ENVIRONMENT_MODIFICATION "${PHUGOID_TEST_LOCALE}")
+list(FILTER phugoid_cli_tests EXCLUDE REGEX "^(unit|reference)[.]")
+set_tests_properties(${phugoid_cli_tests} PROPERTIES LABELS cli ENVIRONMENT_MODIFICATION "${PHUGOID_TEST_LOCALE}")

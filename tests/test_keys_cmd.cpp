@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -113,6 +114,106 @@ TEST(KeysCommand, JsonMarksTheListItemsNotSettable) {
         EXPECT_EQ(k.at("settable").get<bool>(), path.rfind("perturbations", 0) != 0) << path;
         EXPECT_FALSE(k.at("meaning").get<std::string>().empty()) << path;
     }
+}
+
+// The cells of a Markdown table row, split at the '|' that are not escaped as "\|".
+std::vector<std::string> TableCells(const std::string& row) {
+    std::vector<std::string> cells;
+    std::string cell;
+    for (std::size_t i = 1; i < row.size(); ++i) {
+        if (row[i] == '\\' && i + 1 < row.size() && row[i + 1] == '|') {
+            cell += '|';
+            ++i;
+        } else if (row[i] == '|') {
+            cells.push_back(cell);
+            cell.clear();
+        } else {
+            cell += row[i];
+        }
+    }
+    return cells;
+}
+
+// The `quoted` spans of a cell, in order.
+std::vector<std::string> Quoted(const std::string& cell) {
+    std::vector<std::string> out;
+    for (std::size_t b = cell.find('`'); b != std::string::npos; b = cell.find('`', b + 1)) {
+        const std::size_t e = cell.find('`', b + 1);
+        if (e == std::string::npos) break;
+        out.push_back(cell.substr(b + 1, e - b - 1));
+        b = e;
+    }
+    return out;
+}
+
+// README.md's key table (| key | kind | required | meaning |) names every key `phugoid keys` lists,
+// and no other, as the column reference does the columns. A row's first cell names its keys in
+// full (`aircraft.chord`), after the first by the last part alone (`CL_q`) or from the last dot
+// (`.dV_hat`), with [i] for a list's index; the keys of a map or of the engine are named in the
+// row of the map (`stability_derivatives`: `mass`, `wing_area`, ...; `{n_V, n_rho}`).
+TEST(KeysCommand, ReadmeKeyTableMatches) {
+    std::ifstream in(std::string(PHUGOID_SOURCE_DIR) + "/README.md");
+    ASSERT_TRUE(in) << "README.md";
+    const std::vector<std::string> readme = Lines(std::string(std::istreambuf_iterator<char>(in), {}));
+    const auto header = std::find(readme.begin(), readme.end(), "| key | kind | required | meaning |");
+    ASSERT_NE(header, readme.end()) << "README.md: the key table";
+    struct Row {
+        std::vector<std::string> keys;  // of the first cell, in full
+        std::vector<std::string> words;  // the names quoted in the other cells
+    };
+    std::vector<Row> rows;
+    for (auto it = header + 2; it != readme.end() && it->starts_with("| "); ++it) {
+        const std::vector<std::string> cells = TableCells(*it);
+        ASSERT_EQ(cells.size(), 4u) << *it;
+        Row row;
+        for (std::string key : Quoted(cells[0])) {
+            for (std::size_t i = key.find("[i]"); i != std::string::npos; i = key.find("[i]")) key.replace(i, 3, "[]");
+            if (!row.keys.empty() && (key.starts_with('.') || key.find('.') == std::string::npos)) {
+                const std::string& previous = row.keys.back();
+                key = previous.substr(0, previous.rfind('.')) + (key.starts_with('.') ? "" : ".") + key;
+            }
+            row.keys.push_back(key);
+        }
+        for (std::size_t c = 1; c < cells.size(); ++c)
+            for (const std::string& quoted : Quoted(cells[c])) {
+                std::string word;
+                for (const char ch : quoted + ' ') {
+                    if (std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_') {
+                        word += ch;
+                    } else if (!word.empty()) {
+                        row.words.push_back(word);
+                        word.clear();
+                    }
+                }
+            }
+        rows.push_back(row);
+    }
+    ASSERT_GE(rows.size(), 20u) << "README.md: the rows of the key table";
+
+    const nlohmann::json listed = nlohmann::json::parse(run({"keys", "--format", "json"}).out);
+    std::vector<std::string> keys;
+    for (const auto& k : listed) keys.push_back(k.at("key").get<std::string>());
+    const auto has = [](const std::vector<std::string>& v, const std::string& x) {
+        return std::find(v.begin(), v.end(), x) != v.end();
+    };
+    for (const std::string& key : keys) {
+        bool named = false;
+        for (const Row& row : rows) {
+            if (has(row.keys, key)) named = true;
+            const std::size_t dot = key.rfind('.');
+            if (dot != std::string::npos && has(row.keys, key.substr(0, dot)) && has(row.words, key.substr(dot + 1)))
+                named = true;
+        }
+        EXPECT_TRUE(named) << key << ": listed by `phugoid keys` but not in README.md's key table";
+    }
+    // Each key the table names is listed, or is the map or list holding listed keys.
+    for (const Row& row : rows)
+        for (const std::string& key : row.keys) {
+            const bool holds = std::any_of(keys.begin(), keys.end(), [&](const std::string& k) {
+                return k.starts_with(key + ".") || k.starts_with(key + "[].");
+            });
+            EXPECT_TRUE(has(keys, key) || holds) << key << ": in README.md's key table but not listed by `phugoid keys`";
+        }
 }
 
 TEST(UnitsCommand, ListsEveryKindWithItsSpellings) {
