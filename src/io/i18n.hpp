@@ -47,8 +47,9 @@ private:
 
 Language current_language();
 
-// The translation of `msgid` in the current language; `msgid` itself in English.
-const char* tr(const char* msgid);
+// The translation of `msgid` in the current language; `msgid` itself in English. format_arg: a
+// printf format passed through tr() is checked against its arguments as the literal msgid.
+[[gnu::format_arg(1)]] const char* tr(const char* msgid);
 
 // A translated fmt format string, formatted: trf("Roots ({})", tr("stable")).
 template <typename... Args>

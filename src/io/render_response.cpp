@@ -107,27 +107,29 @@ json grid_json(const HistoryGrid& h) {
 std::string horizon_text(const DefaultTimeGrid& d, bool translate) {
     std::optional<LanguageScope> english;
     if (!translate) english.emplace(Language::en);
-    const char* format = "";
+    // Each format straight in snprintf: tr() is a format_arg function, so the compiler checks the
+    // msgid's directives against the argument (-Wformat=2), and msgfmt --check each translation's.
+    char text[200] = "";
+    const double t = d.unrounded_horizon_s;
     switch (d.rule) {
         case HorizonRule::decay_to_1_percent:
-            format = tr("both modes decay to 1 %%: ln(100)/|slowest root| = %.4g s");
+            std::snprintf(text, sizeof text, tr("both modes decay to 1 %%: ln(100)/|slowest root| = %.4g s"), t);
             break;
         case HorizonRule::floor_5_periods:
-            format = tr("5 periods (the modes decay to 1 %% sooner, by %.4g s)");
+            std::snprintf(text, sizeof text, tr("5 periods (the modes decay to 1 %% sooner, by %.4g s)"), t);
             break;
         case HorizonRule::cap_2_hours:
-            format = tr("capped at 2 h (decay to 1 %% or 10 periods would take %.4g s)");
+            std::snprintf(text, sizeof text, tr("capped at 2 h (decay to 1 %% or 10 periods would take %.4g s)"), t);
             break;
         case HorizonRule::neutral_10_periods:
             return tr("10 periods: a mode is neutral (a root with zero real part) and never decays");
         case HorizonRule::unstable_10_periods:
             return tr("10 periods: a mode grows (unstable)");
         case HorizonRule::grows_100_fold:
-            format = tr("a root grows (unstable): ln(100)/its growth rate = %.4g s, a 100-fold growth");
+            std::snprintf(text, sizeof text,
+                          tr("a root grows (unstable): ln(100)/its growth rate = %.4g s, a 100-fold growth"), t);
             break;
     }
-    char text[200];
-    std::snprintf(text, sizeof text, format, d.unrounded_horizon_s);
     return text;
 }
 
@@ -179,7 +181,9 @@ std::vector<std::size_t> sampled_rows(std::size_t n) {
     if (n == 0) return rows;
     const std::size_t stride = std::max<std::size_t>(1, (n + 19) / 20);
     for (std::size_t k = 0; k < n; k += stride) rows.push_back(k);
-    if (rows.back() != n - 1) rows.push_back(n - 1);
+    // The loop's last row is (n - 1) / stride * stride (not rows.back(), which GCC's
+    // -Wnull-dereference reads as possibly of an empty vector).
+    if ((n - 1) % stride != 0) rows.push_back(n - 1);
     return rows;
 }
 
