@@ -160,6 +160,9 @@ add_library(phugoid_cli STATIC
   src/cli/cmd_init.cpp)
 target_include_directories(phugoid_cli PUBLIC src)
 target_link_libraries(phugoid_cli PUBLIC phugoid_io CLI11::CLI11 PRIVATE phugoid_warnings)
+# GCC's -Wnull-dereference flags CLI11's own code (the std::function of a CLI::Validator moved in
+# CLI::Option::transform, inlined at -O3), not this layer's: off here, on everywhere else.
+target_compile_options(phugoid_cli PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference>)
 target_compile_definitions(phugoid_cli PRIVATE PHUGOID_VERSION="${PROJECT_VERSION}"
                                                PHUGOID_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
 

@@ -195,7 +195,12 @@ void parse_range(SweepAxis& axis, Piece spec, const std::string& key) {
                          fmt::format("the range has {} points, more than the limit of {:.0f}",
                                      format_significant(count, 6), max_sweep_points));
     }
-    axis.range = exact ? *exact : Range{start, step, static_cast<std::size_t>(count)};
+    // Not `exact ? *exact : Range{...}`: copied through the conditional, GCC 12 at -O1 (the TSan
+    // build) takes the optional's Range for possibly uninitialized (-Wmaybe-uninitialized).
+    if (exact)
+        axis.range = exact;
+    else
+        axis.range = Range{start, step, static_cast<std::size_t>(count)};
     if (const int a = decimal_places(parts[0].text), b = decimal_places(step_part.text); a >= 0 && b >= 0)
         axis.decimals = std::max(a, b);
     // Every value is checked once by the schema, before the sweep starts.
