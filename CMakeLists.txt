@@ -37,7 +37,9 @@ add_library(phugoid_warnings INTERFACE)
 target_compile_options(phugoid_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wold-style-cast
   -Wdouble-promotion -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
-  -Wimplicit-fallthrough -Wformat=2 -Wnull-dereference
+  -Wimplicit-fallthrough -Wformat=2
+  # Unless the target sets PHUGOID_NO_NULL_DEREFERENCE_WARNING (its property, read per target).
+  $<$<NOT:$<BOOL:$<TARGET_PROPERTY:PHUGOID_NO_NULL_DEREFERENCE_WARNING>>>:-Wnull-dereference>
   # GCC's alone (clang, which the fuzz build uses, has neither).
   $<$<CXX_COMPILER_ID:GNU>:-Wduplicated-cond -Wlogical-op>
   $<$<BOOL:${PHUGOID_WERROR}>:-Werror>)
@@ -161,8 +163,8 @@ add_library(phugoid_cli STATIC
 target_include_directories(phugoid_cli PUBLIC src)
 target_link_libraries(phugoid_cli PUBLIC phugoid_io CLI11::CLI11 PRIVATE phugoid_warnings)
 # GCC's -Wnull-dereference flags CLI11's own code (the std::function of a CLI::Validator moved in
-# CLI::Option::transform, inlined at -O3), not this layer's: off here, on everywhere else.
-target_compile_options(phugoid_cli PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference>)
+# CLI::Option::transform, inlined at -O3), not this layer's: off here, on for every other target.
+set_target_properties(phugoid_cli PROPERTIES PHUGOID_NO_NULL_DEREFERENCE_WARNING ON)
 target_compile_definitions(phugoid_cli PRIVATE PHUGOID_VERSION="${PROJECT_VERSION}"
                                                PHUGOID_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
 
