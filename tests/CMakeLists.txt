@@ -13,6 +13,7 @@ if(PHUGOID_TSAN)
   target_include_directories(phugoid_tsan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(phugoid_tsan_tests PRIVATE phugoid_cli GTest::gtest GTest::gtest_main phugoid_warnings)
   target_compile_definitions(phugoid_tsan_tests PRIVATE PHUGOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(phugoid_tsan_tests PROPERTIES PHUGOID_NO_NULL_DEREFERENCE_WARNING ON)
   foreach(shard 0 1)
     add_test(NAME unit.tsan${shard} COMMAND phugoid_tsan_tests)
     set_tests_properties(unit.tsan${shard} PROPERTIES LABELS unit
@@ -84,6 +85,10 @@ target_compile_definitions(phugoid_tests PRIVATE
 # the build type's -O3, while -O3 on the test files' many assertions made their compilation take
 # about 40 % longer (test_sweep.cpp: 18.2 s at -O3, 10.5 s at -O1) for no gain in the run.
 target_compile_options(phugoid_tests PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
+# GCC's -Wnull-dereference flags libstdc++'s own code inlined into the test files (a vector's
+# insert in test_support.hpp's run(), a string built from an istreambuf_iterator): off for the
+# tests, on for the libraries.
+set_target_properties(phugoid_tests PROPERTIES PHUGOID_NO_NULL_DEREFERENCE_WARNING ON)
 if(PHUGOID_PCH)
   target_precompile_headers(phugoid_tests PRIVATE ${PHUGOID_TEST_PCH})
 endif()
