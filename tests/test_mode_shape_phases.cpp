@@ -16,7 +16,7 @@ namespace {
 using namespace phugoid::test;
 
 phugoid::Case airbus_case() {
-    return phugoid::io::load_case({{std::string(PHUGOID_SOURCE_DIR) + "/configs/airbus-linear.yaml"}}, {});
+    return phugoid::io::load_case({{config("airbus-linear.yaml")}}, {});
 }
 
 TEST(PhaseForms, CosineFormIsTheNegatedDifferenceIn0To360) {

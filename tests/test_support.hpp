@@ -215,7 +215,14 @@ inline std::filesystem::path empty_test_scratch_dir() {
 }
 
 // The path of a shipped config.
-inline std::string config(const std::string& name) { return std::string(PHUGOID_SOURCE_DIR) + "/configs/" + name; }
+// Appended in place: GCC 12 at -O1 takes `std::string(DIR) + "/configs/" + name` for a copy past
+// the end of a temporary (-Warray-bounds), depending on the length of the repository's path.
+inline std::string config(const std::string& name) {
+    std::string path = PHUGOID_SOURCE_DIR;
+    path += "/configs/";
+    path += name;
+    return path;
+}
 
 }  // namespace phugoid::test
 
