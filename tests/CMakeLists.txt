@@ -76,6 +76,7 @@ add_executable(phugoid_tests
   test_trim_limits.cpp
   test_damp.cpp
   test_i18n.cpp
+  matrix_exponential.cpp
   fuzz/harness.cpp)
 target_include_directories(phugoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phugoid_tests PRIVATE phugoid_cli GTest::gtest GTest::gtest_main phugoid_warnings)

@@ -10,8 +10,8 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unsupported/Eigen/MatrixFunctions>
 
+#include "matrix_exponential.hpp"
 #include "test_support.hpp"
 
 namespace phugoid::test {
@@ -41,7 +41,7 @@ TEST(EtkinResponse, HistoryIsTheExponentialOfEtkinsPrintedMatrix) {
     const auto& t = s["t_s"];
     double largest_u = 0.0, worst_u = 0.0, largest_theta = 0.0, worst_theta = 0.0;
     for (std::size_t k = 0; k < t.size(); k += 10) {
-        const Eigen::Vector4d x = Eigen::Matrix4d((A * t[k].get<double>()).exp()) * x0;
+        const Eigen::Vector4d x = Eigen::Matrix4d(matrix_exponential(A * t[k].get<double>())) * x0;
         largest_u = std::max(largest_u, std::abs(x(0) * ft));
         worst_u = std::max(worst_u, std::abs(s["du_mps"][k].get<double>() - x(0) * ft));
         largest_theta = std::max(largest_theta, std::abs(x(3)));

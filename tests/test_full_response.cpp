@@ -14,13 +14,13 @@
 
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/full_history.hpp"
 #include "core/full_retrim.hpp"
 #include "core/full_step.hpp"
 #include "io/render_response.hpp"
 #include "test_full_model_cases.hpp"
+#include "matrix_exponential.hpp"
 #include "test_support.hpp"
 
 namespace phugoid::test::full {
@@ -51,7 +51,7 @@ TEST(FullResponse, LinearHistoryMatchesTheMatrixExponential) {
         x0 << 0.01, 15.0, 0.004, 0.0, 0.0;
         const FullModal modal = full_modal(m.A(), x0, full_scaling(m));
         for (double t : {0.0, 0.5, 3.0, 20.0, 150.0, 600.0}) {
-            const Vector5d expected = Matrix5d((m.A() * t).exp()) * x0;
+            const Vector5d expected = Matrix5d(matrix_exponential(m.A() * t)) * x0;
             const Vector5d got = evaluate(modal, t);
             const double size = scaled(x0, m).cwiseAbs().maxCoeff();
             EXPECT_LE((scaled(got - expected, m)).cwiseAbs().maxCoeff(), 1e-10 * size) << "t = " << t;
@@ -78,7 +78,7 @@ TEST(FullResponse, ResponseRunStartsAtThePerturbationWithAlphaAndQZero) {
     EXPECT_EQ(run.x0(2), 0.01);
     EXPECT_EQ(run.x0(3), 0.0);
     EXPECT_EQ(run.x0(4), 0.0);
-    const Vector5d at_1s = Matrix5d(s.analysis.linearization.model->A().exp()) * run.x0;
+    const Vector5d at_1s = Matrix5d(matrix_exponential(s.analysis.linearization.model->A())) * run.x0;
     EXPECT_REL(run.linear[1](0), at_1s(0), 1e-9);
     EXPECT_REL(run.linear[1](3), at_1s(3), 1e-9);
 }

@@ -5,16 +5,17 @@
 #include <string>
 
 #include <gtest/gtest.h>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/analysis.hpp"
 #include "io/case_loader.hpp"
 #include "io/render.hpp"
+#include "matrix_exponential.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 using namespace phugoid;
+using phugoid::test::matrix_exponential;
 
 // The notes' Mirage III at sea level and 200 m/s.
 Case mirage_case() { return test::aircraft_case(test::mirage(), test::level_flight(0.0, 200.0)); }
@@ -37,7 +38,7 @@ LinearModel model_with_roots(double s1, double a, double b) {
 double max_relative_error(const FreeResponse& fr, const Eigen::Matrix3d& A, bool modal_sum) {
     double worst = 0.0;
     for (double t : {0.0, 10.0, 100.0, 300.0, 1000.0}) {
-        const Eigen::Vector3d exact = (A * t).exp() * fr.x0;
+        const Eigen::Vector3d exact = matrix_exponential(A * t) * fr.x0;
         Eigen::Vector3d got;
         if (modal_sum) {
             const Roots& r = fr.roots;
@@ -97,7 +98,7 @@ TEST(NearCoincidentRoots, RepeatedRealRootsStillHaveAHistory) {
     const FreeResponse fr = free_response(m.A(), r, {0.01, 0.0, 0.0});
     EXPECT_TRUE(fr.ill_conditioned);
     const Eigen::Vector3d x = evaluate(fr, 100.0);
-    const Eigen::Vector3d exact = (m.A() * 100.0).exp() * fr.x0;
+    const Eigen::Vector3d exact = matrix_exponential(m.A() * 100.0) * fr.x0;
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(x(i), exact(i), 1e-12 * std::abs(exact(i)) + 1e-15);
 }
 

@@ -8,11 +8,11 @@
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/analysis.hpp"
 #include "core/history.hpp"
 #include "core/time_grid.hpp"
+#include "matrix_exponential.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -51,7 +51,7 @@ TEST_P(HistoryOf, AnalyticHistoryMatchesMatrixExponential) {
     std::vector<Eigen::Vector3d> exact;
     Eigen::Vector3d amplitude = Eigen::Vector3d::Zero();
     for (double t : r.times) {
-        exact.push_back((A * t).exp() * r.x0);
+        exact.push_back(matrix_exponential(A * t) * r.x0);
         amplitude = amplitude.cwiseMax(exact.back().cwiseAbs());
     }
     ASSERT_GT(r.times.size(), 500u);

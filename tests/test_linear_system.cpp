@@ -10,11 +10,11 @@
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/full_modes.hpp"
 #include "core/linear_system.hpp"
 #include "core/modes.hpp"
+#include "matrix_exponential.hpp"
 #include "test_support.hpp"
 
 namespace phugoid::test {
@@ -31,7 +31,7 @@ void expect_modal_matches_exponential(const Eigen::Matrix<double, N, N>& A, cons
     const Modal<N> m = modal<N>(A, x0, Eigen::Matrix<double, N, 1>::Ones());
     ASSERT_FALSE(m.ill_conditioned);
     for (const double t : {0.0, 0.7, 3.0, 25.0}) {
-        const Eigen::Matrix<double, N, 1> exact = Eigen::Matrix<double, N, N>((A * t).exp()) * x0;
+        const Eigen::Matrix<double, N, 1> exact = Eigen::Matrix<double, N, N>(matrix_exponential(A * t)) * x0;
         const Eigen::Matrix<double, N, 1> got = evaluate(m, t);
         for (int i = 0; i < N; ++i) EXPECT_NEAR(got(i), exact(i), 1e-12 * (1.0 + exact.cwiseAbs().maxCoeff())) << t;
     }

@@ -10,10 +10,10 @@
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/analysis.hpp"
 #include "core/response.hpp"
+#include "matrix_exponential.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -81,14 +81,14 @@ TEST_P(FreeResponseOf, MatchesMatrixExponential) {
     const Eigen::Matrix3d A = rc.model.A();
     // Amplitude of each variable: max |x| over its history (exact, by the matrix exponential).
     Eigen::Vector3d amplitude = rc.x0.cwiseAbs();
-    const Eigen::Matrix3d step = (A * 2.0).exp();
+    const Eigen::Matrix3d step = matrix_exponential(A * 2.0);
     Eigen::Vector3d x = rc.x0;
     for (int i = 0; i < 600; ++i) {
         x = step * x;
         amplitude = amplitude.cwiseMax(x.cwiseAbs());
     }
     for (double t : {0.0, 10.0, 60.0, 300.0, 1200.0}) {
-        const Eigen::Vector3d exact = (A * t).exp() * rc.x0;
+        const Eigen::Vector3d exact = matrix_exponential(A * t) * rc.x0;
         const Eigen::Vector3d analytic = phugoid::evaluate(fr, t);
         for (int k = 0; k < 3; ++k)
             EXPECT_LE(std::abs(analytic(k) - exact(k)), 1e-9 * amplitude(k))

@@ -7,11 +7,11 @@
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/analysis.hpp"
 #include "core/step.hpp"
 #include "step_support.hpp"
+#include "matrix_exponential.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -25,7 +25,7 @@ Eigen::Vector3d augmented(const phugoid::LinearModel& m, const Eigen::Vector3d& 
     M.topRightCorner<3, 2>() = *m.B();
     Eigen::Matrix<double, 5, 1> z;
     z << x0, u;
-    return ((M * t).exp() * z).head<3>();
+    return (matrix_exponential(M * t) * z).head<3>();
 }
 
 class StepOf : public testing::TestWithParam<StepCase> {};
@@ -55,7 +55,7 @@ TEST_P(StepOf, HistoryIsSteadyStatePlusTheExponentialOfTheTransient) {
     const Eigen::Matrix3d A = p.analysis.model->A();
     const Eigen::Vector3d d0 = GetParam().x0 - p.step.steady_state;
     for (double t : {0.0, 5.0, 42.0, 300.0, 1200.0, 5000.0}) {
-        const Eigen::Vector3d expected = p.step.steady_state + p.step.rates * t + (A * t).exp() * d0;
+        const Eigen::Vector3d expected = p.step.steady_state + p.step.rates * t + matrix_exponential(A * t) * d0;
         const Eigen::Vector3d x = phugoid::evaluate(p.step, t);
         const Eigen::Vector3d scale = expected.cwiseAbs().cwiseMax(d0.cwiseAbs()) + Eigen::Vector3d::Constant(1e-12);
         for (int i = 0; i < 3; ++i) EXPECT_NEAR(x(i), expected(i), 1e-9 * scale(i)) << "t = " << t << ", variable " << i;
