@@ -94,6 +94,7 @@ add_library(phugoid_core STATIC
   src/core/full_simulate.cpp
   src/core/full_history.cpp
   src/core/etkin_history.cpp
+  src/core/etkin_step.cpp
   src/core/full_step.cpp
   src/core/full_retrim.cpp)
 target_include_directories(phugoid_core PUBLIC src)
@@ -102,6 +103,12 @@ target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE 
 # (without the call kept for a negative argument, to set errno). No result changes: not one of
 # -ffast-math's value-changing flags. About 1 % of a sweep's time (measured).
 target_compile_options(phugoid_core PRIVATE -fno-math-errno)
+
+# The exact number formatter of a sweep's output (src/io/fast_number/README.md): plain C++20, no
+# dependency on the rest of phugoid.
+add_library(phugoid_fast_number STATIC src/io/fast_number/fast_number.cpp)
+target_include_directories(phugoid_fast_number PUBLIC src)
+target_link_libraries(phugoid_fast_number PUBLIC phugoid_options PRIVATE phugoid_warnings)
 
 # Input (YAML, units) and rendering (table, CSV, JSON).
 add_library(phugoid_io STATIC
@@ -114,6 +121,7 @@ add_library(phugoid_io STATIC
   src/io/case_key.cpp
   src/io/case_loader.cpp
   src/io/number_format.cpp
+  src/io/outcome_text.cpp
   src/io/i18n.cpp
   src/io/render_analysis.cpp
   src/io/render_report.cpp
@@ -122,13 +130,13 @@ add_library(phugoid_io STATIC
   src/io/render_atmosphere.cpp
   src/io/render_response.cpp
   src/io/render_step.cpp
-  src/io/fast_number.cpp
   src/io/sweep_spec.cpp
+  src/io/trim_warnings.cpp
   src/io/columns.cpp
   src/io/sweep_output.cpp)
 target_sources(phugoid_io PRIVATE src/io/atomic_file.cpp src/io/sweep_sink.cpp)
 target_include_directories(phugoid_io PUBLIC src)
-target_link_libraries(phugoid_io PUBLIC phugoid_core fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(phugoid_io PUBLIC phugoid_core phugoid_fast_number fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp phugoid_warnings)
 
 # The Portuguese catalog (GNU gettext, Debian's gettext package): src/i18n/pt_BR.po compiled by msgfmt
@@ -151,6 +159,8 @@ add_library(phugoid_cli STATIC
   src/cli/app.cpp
   src/cli/output.cpp
   src/cli/option_checks.cpp
+  src/cli/loaded_case.cpp
+  src/cli/time_grid_options.cpp
   src/cli/cmd_analyze.cpp
   src/cli/cmd_atmosphere.cpp
   src/cli/cmd_response.cpp

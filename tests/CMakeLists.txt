@@ -47,6 +47,7 @@ add_executable(phugoid_tests
   test_step.cpp
   test_linear_system.cpp
   test_etkin_history.cpp
+  test_etkin_step.cpp
   test_step_cmd.cpp
   test_settling.cpp
   test_retrim.cpp
@@ -74,9 +75,11 @@ add_executable(phugoid_tests
   test_layer_crossing.cpp
   test_mode_shape_phases.cpp
   test_trim_limits.cpp
+  test_plausibility.cpp
   test_damp.cpp
   test_i18n.cpp
   matrix_exponential.cpp
+  test_polish.cpp
   fuzz/harness.cpp)
 target_include_directories(phugoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phugoid_tests PRIVATE phugoid_cli GTest::gtest GTest::gtest_main phugoid_warnings)
@@ -133,6 +136,7 @@ include(cli/shipped_configs.cmake)
 include(cli/sweep.cmake)
 include(bad_input.cmake)
 include(cli/response.cmake)
+include(cli/plausibility.cmake)
 
 # Standard input as a case file, through a real pipe.
 add_test(NAME cli.stdin
@@ -147,6 +151,13 @@ add_test(NAME cli.readme_commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_commands.sh $<TARGET_FILE:phugoid> ${PROJECT_SOURCE_DIR})
 # `phugoid COMMAND --help` runs for every subcommand `phugoid --help` lists.
 add_test(NAME cli.subcommand_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/subcommand_help.sh $<TARGET_FILE:phugoid>)
+# bash and zsh completion: a command after a global option, the values of aircraft.engine= and
+# condition.atmosphere= (zsh where it is installed).
+add_test(NAME cli.completion
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/completion.sh $<TARGET_FILE:phugoid> ${PROJECT_SOURCE_DIR})
+# The man page renders without a troff warning and its FILES list every shipped case.
+add_test(NAME cli.manpage
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/manpage.sh ${PROJECT_BINARY_DIR}/phugoid.1 ${PROJECT_SOURCE_DIR})
 # cmake --install into a scratch prefix: the installed binary, man page and completion work.
 add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/install.sh ${PROJECT_BINARY_DIR})
 # The Portuguese catalog is complete and matches the sources; LANG, LANGUAGE and --lang choose the language.

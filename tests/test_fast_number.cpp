@@ -1,6 +1,6 @@
-// The sweep's number formatting (io/fast_number.hpp): write_significant and SignificantBatch
-// must write exactly what std::to_chars(general, P) writes, and write_shortest what
-// format_roundtrip does.
+// The exact number formatter of phugoid sweep (src/io/fast_number/): write_significant and
+// SignificantBatch write what std::to_chars(general, P) writes, on millions of doubles and on
+// every edge of the algorithm (its README.md says why).
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -15,12 +15,14 @@
 
 #include <gtest/gtest.h>
 
-#include "io/fast_number.hpp"
+#include "io/fast_number/fast_number.hpp"
 #include "io/number_format.hpp"
 
 namespace {
 
 using namespace phugoid;
+
+// ---- Number formatting: write_significant must equal std::to_chars(general, P) ----
 
 std::string to_chars_text(double x, int digits) {
     if (x == 0.0) x = 0.0;

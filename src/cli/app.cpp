@@ -1,6 +1,7 @@
 #include "cli/app.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <optional>
 #include <ostream>
@@ -12,9 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/cmd_response.hpp"
-#include "cli/cmd_step.hpp"
-#include "cli/cmd_sweep.hpp"
+#include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
 #include "io/i18n.hpp"
@@ -31,6 +30,13 @@ std::string version_text() {
 }
 
 namespace {
+
+// Every subcommand, in the order of `phugoid --help`: run() adds each one and dispatches to the one
+// parsed from this table alone. A new command is its cmd_NAME.cpp and one line here.
+constexpr std::array command_table{
+    &analyze_command, &atmosphere_command, &response_command, &step_command, &sweep_command,
+    &columns_command, &keys_command,       &units_command,    &init_command,
+};
 
 // The subcommand being parsed when CLI11 threw, else the app itself.
 const CLI::App& active_command(const CLI::App& app) {
@@ -74,6 +80,42 @@ std::optional<std::string> bad_flag_value(const CLI::App& app, const CLI::App& c
     return std::nullopt;
 }
 
+// The arguments that no option or positional took, in the order given: those of the app, else of
+// the parsed subcommand, as CLI11 raises its ExtrasError for the first of them that has any (a
+// subcommand passes what it does not know to the app: fallthrough).
+std::vector<std::string> extra_arguments(const CLI::App& app) {
+    std::vector<std::string> extras = app.remaining(false);
+    for (const CLI::App* sub : app.get_subcommands()) {
+        if (!extras.empty()) break;
+        extras = extra_arguments(*sub);
+    }
+    return extras;
+}
+
+// The first option of `command` that is required and was not given: the one CLI11's RequiredError
+// is about (it checks them in the order they were added).
+const CLI::Option* first_missing_required(const CLI::App& command) {
+    for (const CLI::Option* o : command.get_options())
+        if (o->get_required() && o->count() == 0) return o;
+    return nullptr;
+}
+
+// The option whose value is missing: the last argument names an option that takes a value, with
+// no value after it ("--format" or "--format=" at the end). CLI11's ArgumentMismatch when the
+// arguments end there (elsewhere an option takes the next argument as its value, whatever it is).
+const CLI::Option* option_without_value(const CLI::App& app, const CLI::App& command,
+                                        const std::vector<std::string>& args) {
+    if (args.size() < 2 || !args.back().starts_with("-")) return nullptr;
+    const std::string& last = args.back();
+    const std::size_t equals = last.find('=');
+    if (equals != std::string::npos && equals + 1 != last.size()) return nullptr;
+    for (const CLI::App* c : {&command, &app}) {
+        const CLI::Option* o = c->get_option_no_throw(last.substr(0, equals));
+        if (o != nullptr && o->get_expected_min() > 0) return o;
+    }
+    return nullptr;
+}
+
 // CLI11's parse error in the words of phugoid's input errors: what was wrong, and the nearest
 // valid name for a misspelt command or option.
 std::string command_line_error(const CLI::App& app, const std::vector<std::string>& args, const CLI::ParseError& e) {
@@ -81,9 +123,7 @@ std::string command_line_error(const CLI::App& app, const std::vector<std::strin
     const std::string what = e.what();
     const bool required = dynamic_cast<const CLI::RequiredError*>(&e) != nullptr;
     if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
-        const std::size_t colon = what.find(": ");
-        const std::vector<std::string> extras =
-            CLI::detail::split(colon == std::string::npos ? what : what.substr(colon + 2), ' ');
+        const std::vector<std::string> extras = extra_arguments(app);
         const auto option = std::find_if(extras.begin(), extras.end(), [](const std::string& a) { return a.starts_with("-"); });
         if (option != extras.end()) return unknown_option(app, command, *option);
         return fmt::format("{}: unexpected argument {}", command.get_name(),
@@ -98,11 +138,13 @@ std::string command_line_error(const CLI::App& app, const std::vector<std::strin
             return fmt::format("unknown command {}{}", io::in_quotes(args[1]), io::did_you_mean(args[1], views));
         return fmt::format("a subcommand is required: {}", fmt::join(names, ", "));
     }
-    if (required && what == "files is required")
+    const CLI::Option* missing = required ? first_missing_required(command) : nullptr;
+    if (missing != nullptr && missing->get_name() == "files")
         return fmt::format("{}: no case file given (e.g. {} configs/mirage-iii.yaml)", command.get_name(),
                            command_name(app, command));
-    if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) != nullptr && what.ends_with(" missing"))
-        return fmt::format("{}: a value is missing", what.substr(0, what.find(':')));
+    if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) != nullptr)
+        if (const CLI::Option* o = option_without_value(app, command, args))
+            return fmt::format("{}: a value is missing", o->get_name());
     // The validators of cli/option_checks word their messages as phugoid's own, the value quoted
     // and cut already: CLI11 only puts the option's name before them.
     if (dynamic_cast<const CLI::ValidationError*>(&e) != nullptr) return what;
@@ -122,7 +164,9 @@ int run(const std::vector<std::string>& args, Streams s) {
     app.set_version_flag("--version", version_text());
     bool strict = false;
     app.add_flag("--strict", strict,
-                 "make input warnings (a bare number that is implausible in SI units) errors, exit status 2");
+                 "make input warnings errors, exit status 2 before anything is written: a bare number that is "
+                 "implausible in SI units (in a file, --set or --vary), a trim above 30 deg with no alpha_max, a "
+                 "Mach number beyond the polar");
     std::string lang;
     app.add_option("--lang", lang,
                    "the reports' labels in en (English) or pt (Brazilian Portuguese, also pt_BR); default: the first "
@@ -135,24 +179,12 @@ int run(const std::vector<std::string>& args, Streams s) {
                "'phugoid units' for the units, 'phugoid columns' for the output columns, 'man phugoid' for all.\n"
                "Exit status: 0 ok, 1 I/O error, 2 bad command line or input, 3 no trim, 4 sweep with failed points.");
 
-    AnalyzeOptions analyze;
-    CLI::App* analyze_cmd = setup_analyze(app, analyze);
-    AtmosphereOptions atmosphere;
-    CLI::App* atmosphere_cmd = setup_atmosphere(app, atmosphere);
-    ResponseOptions response;
-    CLI::App* response_cmd = setup_response(app, response);
-    StepOptions step;
-    CLI::App* step_cmd = setup_step(app, step);
-    SweepOptions sweep;
-    CLI::App* sweep_cmd = setup_sweep(app, sweep);
-    ColumnsOptions columns;
-    CLI::App* columns_cmd = setup_columns(app, columns);
-    KeysOptions keys;
-    CLI::App* keys_cmd = setup_keys(app, keys);
-    UnitsOptions units;
-    CLI::App* units_cmd = setup_units(app, units);
-    InitOptions init;
-    CLI::App* init_cmd = setup_init(app, init);
+    std::vector<std::pair<CLI::App*, CommandRun>> commands;
+    for (Command (*const entry)() : command_table) {
+        const Command c = entry();
+        CLI::App* command = app.add_subcommand(c.name, c.help);
+        commands.emplace_back(command, c.add(*command));
+    }
 
     std::vector<const char*> argv;
     for (const std::string& a : args) argv.push_back(a.c_str());
@@ -177,17 +209,10 @@ int run(const std::vector<std::string>& args, Streams s) {
     const io::WarningScope warnings([&](const io::InputError& w) {
         if (strict) throw io::InputError(w.where(), w.key_path(), w.message() + " (an error under --strict)");
         s.err << "phugoid: warning: " << w.what() << '\n';
-    });
+    }, strict);
     try {
-        if (analyze_cmd->parsed()) return run_analyze(analyze, s);
-        if (atmosphere_cmd->parsed()) return run_atmosphere(atmosphere, s);
-        if (response_cmd->parsed()) return run_response(response, s);
-        if (step_cmd->parsed()) return run_step(step, s);
-        if (sweep_cmd->parsed()) return run_sweep(sweep, s);
-        if (columns_cmd->parsed()) return run_columns(columns, s);
-        if (keys_cmd->parsed()) return run_keys(keys, s);
-        if (units_cmd->parsed()) return run_units(units, s);
-        if (init_cmd->parsed()) return run_init(init, s);
+        for (const auto& [command, run_parsed] : commands)
+            if (command->parsed()) return run_parsed(s);
     } catch (const io::InputError& e) {
         s.err << "phugoid: error: " << e.what() << '\n';
         return exit_bad_input;
@@ -195,7 +220,13 @@ int run(const std::vector<std::string>& args, Streams s) {
         s.err << "phugoid: error: " << e.what() << '\n';
         return exit_io_error;
     }
-    return exit_bad_input;
+    return exit_bad_input;  // not reached: CLI11 requires one of the commands (require_subcommand)
+}
+
+std::vector<std::string> command_names() {
+    std::vector<std::string> names;
+    for (Command (*const entry)() : command_table) names.push_back(entry().name);
+    return names;
 }
 
 }  // namespace phugoid::cli

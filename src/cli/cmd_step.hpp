@@ -24,12 +24,12 @@ struct StepOptions {
     std::string t_end;
     std::string dt;
     bool nonlinear = false;
-    std::string model = "cg";            // "cg" or "full"
+    std::string model = "cg";            // "cg", "full" or "etkin"
     double tolerance = 1e-10;
     int precision = 0;
     OutputOptions output;
 };
-CLI::App* setup_step(CLI::App& app, StepOptions& options);
+void setup_step(CLI::App& cmd, StepOptions& options);
 int run_step(const StepOptions& options, Streams streams);
 
 }  // namespace phugoid::cli

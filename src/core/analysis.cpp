@@ -10,10 +10,10 @@ namespace phugoid {
 namespace {
 
 // `target = f()` builds f's result in a temporary and then copies it, reading back 16 bytes at a
-// time what f has just stored 8 at a time: a store-forwarding stall at each copy, which cost a
-// sweep's point about 8 % (measured). rebuild() builds the result in the target itself instead
-// (copy elision: a trivially destructible T is simply replaced; an optional through emplace(),
-// whose conversion from Result GCC and Clang elide).
+// time what f has just stored 8 at a time: a store-forwarding stall at each copy. rebuild() builds
+// the result in the target itself instead (copy elision: a trivially destructible T is simply
+// replaced; an optional through emplace(), whose conversion from Result GCC and Clang elide).
+// rebuild(): 1.05x on bench-sweep's 10^6-point CG sweep, --threads 1 (tests/benchmarks/README.md).
 template <class T, class F>
 void rebuild(T& target, F&& f) {
     static_assert(std::is_trivially_destructible_v<T>);
@@ -38,11 +38,6 @@ void summarize_model(Analysis& an, const std::optional<PhysicalParameters>& phys
 }
 
 }  // namespace
-
-Eigen::Vector3d perturbation_state(const Perturbation& p, double speed_mps) {
-    const double V_hat = p.dV_hat ? *p.dV_hat : p.dV_mps.value_or(0.0) / speed_mps;
-    return {V_hat, p.dH_m, p.gamma_rad};
-}
 
 void analyze_summary(const Case& c, Analysis& an) { analyze_summary(c, an, nullptr); }
 
@@ -113,16 +108,6 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
     }
     if (!an.full) an.full.emplace();
     full_analysis(ac, *ac.pitch, cond, *an.atmosphere, *an.trim, *an.full, full_parts);
-}
-
-std::string_view failure_message(const Analysis& an) {
-    switch (an.status) {
-        case AnalysisStatus::ok: return {};
-        case AnalysisStatus::no_trim: return an.trim->message;
-        case AnalysisStatus::overflow: break;
-    }
-    return "numerical failure: the characteristic equation overflows (weight, speed or aircraft data far outside "
-           "any physical range?)";
 }
 
 Analysis analyze(const Case& c) {

@@ -84,6 +84,11 @@ std::string_view plausible_model_entry(double v) {
 std::string_view plausible_model_speed(double v) {
     return v > 0.0 && v <= 1e5 ? "" : "must be > 0 and at most 1e5 m/s";
 }
+// A control derivative: real ones are of order 1 (per rad, or per dF/F_e); the bound keeps B far
+// from overflow.
+std::string_view plausible_control_derivative(double v) {
+    return std::abs(v) <= 1e3 ? "" : "must be within +-1000 (per rad, or per unit of dF/F_e)";
+}
 std::string_view non_negative(double v) {
     return v >= 0.0 ? "" : "must be >= 0";
 }
@@ -263,7 +268,7 @@ const std::array pitch_table{
               "dC_L/dalpha_dot_hat"},
     Field<PD>{"CL_delta", D::per_angle, P::optional, any_value, &PD::CL_delta, "0",
               "dC_L/ddelta_e"},
-    Field<PD>{"Cm_delta", D::per_angle, P::optional, nonzero, &PD::Cm_delta, "",
+    Field<PD>{"Cm_delta", D::per_angle, P::optional, nonzero, &PD::Cm_delta, "none",
               "absent: the moment is taken as trimmed; dC_m/ddelta_e"},
     Field<PD>{"CL_M", D::dimensionless, P::optional, any_value, &PD::CL_M, "0",
               "dC_L/dM at the trim Mach"},
@@ -314,6 +319,19 @@ const std::array stability_derivative_table{
               "dC_m/dq_hat"},
     Field<SD>{"Cm_alpha_dot", D::per_angle, P::required, any_value, &SD::Cm_alpha_dot, "",
               "dC_m/dalpha_dot_hat"},
+    Field<SD>{"Cx_delta_e", D::per_angle, P::optional, plausible_control_derivative, &SD::Cx_delta_e, "none",
+              "dC_x/ddelta_e, trailing edge down > 0 (B; step --delevator needs the three Cx, Cz, Cm_delta_e)"},
+    Field<SD>{"Cz_delta_e", D::per_angle, P::optional, plausible_control_derivative, &SD::Cz_delta_e, "none",
+              "dC_z/ddelta_e (B)"},
+    Field<SD>{"Cm_delta_e", D::per_angle, P::optional, plausible_control_derivative, &SD::Cm_delta_e, "none",
+              "dC_m/ddelta_e (B)"},
+    Field<SD>{"Cx_delta_p", D::dimensionless, P::optional, plausible_control_derivative, &SD::Cx_delta_p, "none",
+              "dC_x/ddelta_p, delta_p = dF/F_e: T_e/(q S) for thrust along x (B; step --dthrust needs the three "
+              "Cx, Cz, Cm_delta_p)"},
+    Field<SD>{"Cz_delta_p", D::dimensionless, P::optional, plausible_control_derivative, &SD::Cz_delta_p, "none",
+              "dC_z/ddelta_p (B; 0 for thrust along x)"},
+    Field<SD>{"Cm_delta_p", D::dimensionless, P::optional, plausible_control_derivative, &SD::Cm_delta_p, "none",
+              "dC_m/ddelta_p (B; 0 for thrust through the CG)"},
 };
 
 const std::array perturbation_table{
@@ -403,12 +421,18 @@ double read_quantity(const Node& node, const std::string& path, Dimension dimens
     return read_parsed(node, path, dimension, check).value_si;
 }
 
+BareNumberCheck::BareNumberCheck(Dimension dimension, const Plausible& plausible)
+    : low_(plausible.low_si), high_(plausible.high_si) {
+    if (plausible.low_si == plausible.high_si) return;
+    const QuantityResult meant = parse_quantity(fmt::format("1 {}", plausible.unit), dimension);
+    if (!meant.quantity) return;
+    active_ = true;
+    meant_factor_ = meant.quantity->value_si;
+}
+
 std::string implausible_bare_number(std::string_view text, double value_si, Dimension dimension,
                                     const Plausible& plausible) {
-    if (plausible.low_si == plausible.high_si) return {};
-    const auto inside = [&](double v) { return v >= plausible.low_si && v <= plausible.high_si; };
-    const QuantityResult meant = parse_quantity(fmt::format("{} {}", text, plausible.unit), dimension);
-    if (inside(value_si) || !meant.quantity || !inside(meant.quantity->value_si)) return {};
+    if (!BareNumberCheck(dimension, plausible).implausible(value_si)) return {};
     const std::string in_degrees =
         dimension == Dimension::angle ? fmt::format(" ({:g} deg)", value_si * constants::rad_deg) : "";
     return fmt::format("{} is read in SI units as {} {}{}, outside the plausible {}; did you mean \"{} {}\"?",
@@ -625,6 +649,9 @@ void add_docs(std::vector<KeyDoc>& docs, std::string_view prefix, std::span<cons
     for (const Field<T>& f : fields) {
         std::string_view required = f.presence == Presence::required ? "yes" : "no";
         if (prefix == "condition." && alternative_to(f.key)) required = "speed or mach";
+        if (prefix == "aircraft." &&
+            std::find(pitch_enabling_keys.begin(), pitch_enabling_keys.end(), f.key) != pitch_enabling_keys.end())
+            required = "for the full model";
         docs.push_back({std::string(prefix) + std::string(f.key), f.dimension, dimension_name(f.dimension), required,
                         f.default_text, f.meaning, settable});
     }

@@ -9,6 +9,7 @@
 #include "io/i18n.hpp"
 #include "io/json_values.hpp"
 #include "io/number_format.hpp"
+#include "io/outcome_text.hpp"
 
 namespace phugoid::io {
 namespace {
@@ -58,7 +59,8 @@ std::string_view neutral_height_text(NeutralHeight why) {
 
 Table modes_table(const FullModes& modes, NeutralHeight neutral = NeutralHeight::none) {
     Table t{tr("Modes"),
-            {"", tr("roots [1/s]"), "ω_n [rad/s]", "ζ", "T [s]", "t_half [s]", "t_double [s]", tr("cycles to half")},
+            {"", tr("roots [1/s]"), "ω_n [rad/s]", "ζ", "T [s]", tr("t_half [s]"), tr("t_double [s]"),
+             tr("cycles to half")},
             {},
             {}};
     t.rows.push_back(mode_row(tr("short period"), modes.short_period));
@@ -114,7 +116,7 @@ Row comparison_cells(std::string label, const ComparisonRow& r, bool full) {
 
 Table comparison_header(std::string title) {
     return {std::move(title),
-            {tr("model"), "wn", "zeta", "T [s]", "s1", tr("err wn"), tr("err zeta"), tr("err T")},
+            {tr("model"), tr("wn"), tr("zeta"), "T [s]", "s1", tr("err wn"), tr("err zeta"), tr("err T")},
             {},
             {}};
 }
@@ -124,12 +126,12 @@ std::string level_reason(const PhugoidFlyingQualities& fq, const Mode& m) {
     if (m.kind == ModeKind::oscillatory && m.damping_ratio) {
         const std::string z = format_significant(*m.damping_ratio, 3);
         switch (fq.level) {
-            case FlyingQualitiesLevel::level_1: return out + fmt::format(" (zeta {} >= 0.04)", z);
-            case FlyingQualitiesLevel::level_2: return out + fmt::format(" (zeta {} < 0.04)", z);
+            case FlyingQualitiesLevel::level_1: return out + trf(" (zeta {} >= 0.04)", z);
+            case FlyingQualitiesLevel::level_2: return out + trf(" (zeta {} < 0.04)", z);
             case FlyingQualitiesLevel::level_3:
             case FlyingQualitiesLevel::below_level_3: break;
         }
-        out += fmt::format(" (zeta {} < 0", z);
+        out += trf(" (zeta {} < 0", z);
     } else {
         out += tr(" (real roots");
     }
@@ -193,7 +195,7 @@ std::string full_text(const FullAnalysis& f) {
     std::string out = trim_extras_text(f);
     if (!f.ok()) {
         Table t{tr("Full longitudinal model"), {}, {}, {}};
-        t.note = "  " + trf("NOT COMPUTED: {}", f.linearization.message);
+        t.note = "  " + trf("NOT COMPUTED: {}", full_model_failure_text(f.linearization, true));
         return out + section(t);
     }
     const FullModel& m = *f.linearization.model;
@@ -220,7 +222,7 @@ std::string full_text(const FullAnalysis& f) {
 std::string etkin_text(const EtkinAnalysis& e) {
     if (!e.ok()) {
         Table t{tr("Stability-axis model (Etkin & Reid)"), {}, {}, {}};
-        t.note = "  " + trf("NOT COMPUTED: {}", e.message);
+        t.note = "  " + trf("NOT COMPUTED: {}", etkin_failure_text(e, true));
         return section(t);
     }
     const EtkinDimensional& d = e.dimensional;
@@ -407,7 +409,7 @@ void add_full_json(json& j, const FullAnalysis& f) {
     }
     if (!f.ok()) {
         j["full_model"] = {{"status", f.linearization.status == FullModelStatus::singular_descriptor ? "singular_descriptor" : "not_finite"},
-                           {"message", f.linearization.message}};
+                           {"message", full_model_failure_text(f.linearization, false)}};
         for (const char* k : {"quasi_static", "quasi_static_1", "cg_model", "comparison", "phillips", "flying_qualities"})
             j[k] = nullptr;
         return;
@@ -447,7 +449,7 @@ json etkin_reduced_json(const std::optional<EtkinReduced>& r) {
 
 void add_etkin_json(json& j, const EtkinAnalysis& e) {
     if (!e.ok()) {
-        j["stability_model"] = {{"status", "singular_descriptor"}, {"message", e.message}};
+        j["stability_model"] = {{"status", "singular_descriptor"}, {"message", etkin_failure_text(e, false)}};
         for (const char* k : {"quasi_static", "quasi_static_1", "comparison", "phillips", "flying_qualities"}) j[k] = nullptr;
         return;
     }
