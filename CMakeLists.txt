@@ -172,6 +172,9 @@ add_library(phugoid_cli STATIC
   src/cli/cmd_init.cpp)
 target_include_directories(phugoid_cli PUBLIC src)
 target_link_libraries(phugoid_cli PUBLIC phugoid_io CLI11::CLI11 PRIVATE phugoid_warnings)
+# One translation unit (a unity build): CLI11 2.1 is header-only, and its inline code was compiled
+# again in each of these files (125 s of CPU at -O3 for the fourteen, against 22 s as one file).
+set_target_properties(phugoid_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 # GCC's -Wnull-dereference flags CLI11's own code (the std::function of a CLI::Validator moved in
 # CLI::Option::transform, inlined at -O3), not this layer's: off here, on for every other target.
 set_target_properties(phugoid_cli PROPERTIES PHUGOID_NO_NULL_DEREFERENCE_WARNING ON)

@@ -13,9 +13,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
-#include <unsupported/Eigen/MatrixFunctions>
 
 namespace phugoid {
 
@@ -71,41 +68,46 @@ struct Modal {
     bool ill_conditioned = false;
 };
 
+// The decompositions behind the templates below work on dynamic-size matrices, so that Eigen's
+// eigen-solver, LU, SVD and matrix exponential are compiled once (linear_system.cpp) for every
+// model's size: instantiated per fixed size in each file that used them they were the build's
+// longest compilations (31 s of CPU for the 5-state size at -O3, and again in six files). Each runs
+// once per history or step, where a few allocations cost nothing measurable; evaluate(), called
+// per sample, stays fixed-size.
+namespace detail {
+struct ModalParts {
+    Eigen::VectorXcd eigenvalues;  // empty when the eigen-solver failed
+    Eigen::MatrixXcd shares;       // empty when ill-conditioned
+};
+ModalParts modal_parts(const Eigen::MatrixXd& A, const Eigen::VectorXd& x0, const Eigen::VectorXd& scale);
+// e^{M} x for a square M.
+Eigen::VectorXd exponential_times(const Eigen::MatrixXd& M, const Eigen::VectorXd& x);
+struct EquilibriumParts {
+    Eigen::VectorXd steady_state, rates;
+    Eigen::Array<bool, Eigen::Dynamic, 1> settles;
+};
+EquilibriumParts forced_equilibrium(const Eigen::MatrixXd& A, const Eigen::VectorXd& BU, const Eigen::VectorXd& scale,
+                                    const Eigen::VectorXd& x0, bool singular);
+}  // namespace detail
+
 // The decomposition is of S A S^-1 with S = diag(scale), so that the eigenvectors' components are
 // of one size (the height in metres would dominate them otherwise).
 template <int N>
 Modal<N> modal(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, 1>& x0,
                const Eigen::Matrix<double, N, 1>& scale) {
-    using CMatrix = Eigen::Matrix<Complex, N, N>;
     Modal<N> m;
     m.A = A;
     m.x0 = x0;
-    const Eigen::Matrix<double, N, N> As = scale.asDiagonal() * A * scale.cwiseInverse().asDiagonal();
-    const Eigen::EigenSolver<Eigen::Matrix<double, N, N>> solver(As);
-    if (solver.info() != Eigen::Success) {
-        m.ill_conditioned = true;
-        return m;
-    }
-    m.eigenvalues = solver.eigenvalues();
-    const CMatrix V = solver.eigenvectors();
-    const Eigen::PartialPivLU<CMatrix> lu(V);
-    const CMatrix Vinv = lu.inverse();
-    // Condition number of the eigenvectors (1-norm): beyond 1e8 the modal sum loses too many digits.
-    auto norm1 = [](const CMatrix& matrix) { return matrix.cwiseAbs().colwise().sum().maxCoeff(); };
-    const double condition = norm1(V) * norm1(Vinv);
-    if (!(condition < 1e8)) {
-        m.ill_conditioned = true;
-        return m;
-    }
-    const Eigen::Matrix<double, N, 1> xs = x0.cwiseProduct(scale);
-    const Eigen::Matrix<Complex, N, 1> c = Vinv * xs.template cast<Complex>();
-    m.shares = scale.cwiseInverse().template cast<Complex>().asDiagonal() * V * c.asDiagonal();
+    const detail::ModalParts parts = detail::modal_parts(A, x0, scale);
+    if (parts.eigenvalues.size() == N) m.eigenvalues = parts.eigenvalues;
+    m.ill_conditioned = parts.shares.size() == 0;
+    if (!m.ill_conditioned) m.shares = parts.shares;
     return m;
 }
 
 template <int N>
 Eigen::Matrix<double, N, 1> evaluate(const Modal<N>& m, double t) {
-    if (m.ill_conditioned) return Eigen::Matrix<double, N, N>((m.A * t).exp()) * m.x0;
+    if (m.ill_conditioned) return detail::exponential_times(m.A * t, m.x0);
     Eigen::Matrix<Complex, N, 1> e;
     for (int j = 0; j < N; ++j) e(j) = std::exp(m.eigenvalues(j) * t);
     return (m.shares * e).real();
@@ -150,53 +152,13 @@ struct Equilibrium {
 template <int N, int M>
 Equilibrium<N> step_equilibrium(const LinearSystem<N, M>& system, const Eigen::Matrix<double, M, 1>& u,
                                 const Eigen::Matrix<double, N, 1>& x0, bool singular) {
-    using State = Eigen::Matrix<double, N, 1>;
-    using Matrix = Eigen::Matrix<double, N, N>;
+    const Eigen::Matrix<double, N, 1> BU = system.B * u;
+    const detail::EquilibriumParts parts = detail::forced_equilibrium(system.A, BU, system.scale, x0, singular);
     Equilibrium<N> e;
     e.singular = singular;
-    e.settles.fill(true);
-    const Matrix& A = system.A;
-    const State BU = system.B * u;
-    if (!singular) {
-        e.steady_state = A.fullPivLu().solve(-BU);
-    } else {
-        const auto null_vector = [](const Matrix& matrix) -> State {
-            if constexpr (N == 3) {
-                // A 3x3 of rank 2: its null vector is orthogonal to every row, the cross product of
-                // two of them (the largest of the three is the best conditioned); cheaper than an SVD.
-                State best = State::Zero();
-                for (const auto& [i, j] : {std::pair{0, 1}, std::pair{0, 2}, std::pair{1, 2}}) {
-                    const State v = matrix.row(i).transpose().cross(matrix.row(j).transpose());
-                    if (v.norm() > best.norm()) best = v;
-                }
-                return best;
-            } else {
-                const Eigen::JacobiSVD<Matrix> svd(matrix, Eigen::ComputeFullV);
-                return svd.matrixV().col(N - 1);
-            }
-        };
-        const State n = null_vector(A);
-        const State w = null_vector(A.transpose());
-        const double wn = w.dot(n);
-        const State n_scaled = n.cwiseProduct(system.scale);
-        for (int i = 0; i < N; ++i)
-            e.settles[static_cast<std::size_t>(i)] =
-                std::abs(n_scaled(i)) <= relative_noise * n_scaled.cwiseAbs().maxCoeff();
-        e.rates = wn != 0.0 ? State(w.dot(BU) / wn * n) : State::Zero();
-        for (int i = 0; i < N; ++i)
-            if (e.settles[static_cast<std::size_t>(i)]) e.rates(i) = 0.0;
-        // A X_p = v - B U is consistent (w^T (v - B U) = 0); then remove the zero mode of X0 - X_p.
-        const State Xp = A.completeOrthogonalDecomposition().solve(e.rates - BU);
-        e.steady_state = wn != 0.0 ? State(Xp + w.dot(x0 - Xp) / wn * n) : Xp;
-        if (!e.steady_state.allFinite() || !e.rates.allFinite()) {
-            e.steady_state.setZero();
-            e.rates.setZero();
-        }
-    }
-    const State change = (e.steady_state - x0).cwiseProduct(system.scale).cwiseAbs();
-    const double largest = change.maxCoeff();
-    for (int i = 0; i < N; ++i)
-        if (change(i) <= relative_noise * largest) e.steady_state(i) = x0(i);
+    e.steady_state = parts.steady_state;
+    e.rates = parts.rates;
+    for (std::size_t i = 0; i < e.settles.size(); ++i) e.settles[i] = parts.settles(static_cast<Eigen::Index>(i));
     return e;
 }
 
