@@ -78,7 +78,7 @@ add_executable(phugoid_tests
   test_plausibility.cpp
   test_damp.cpp
   test_i18n.cpp
-  matrix_exponential.cpp
+  linear_algebra.cpp
   test_polish.cpp
   fuzz/harness.cpp)
 target_include_directories(phugoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,11 +4,12 @@
 #include <numbers>
 #include <string>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include "io/render.hpp"
 #include "io/render_damp.hpp"
+#include "linear_algebra.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -65,7 +66,7 @@ TEST(Damp, MirageJsonRootsAreTheEigenvaluesOfA) {
     for (std::size_t i = 0; i < 3; ++i)
         for (std::size_t k = 0; k < 3; ++k)
             A(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = j["linear_model"]["A"][i][k].get<double>();
-    const Eigen::Vector3cd ev = A.eigenvalues();
+    const Eigen::Vector3cd ev = eigenvalues(A);
     for (const auto& root : j["damp"]) {
         const std::complex<double> s(root["re"].get<double>(), root["im"].get<double>());
         double nearest = 1e300;

@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "matrix_exponential.hpp"
+#include "linear_algebra.hpp"
 #include "test_support.hpp"
 
 namespace phugoid::test {

@@ -16,6 +16,7 @@
 #include "core/etkin.hpp"
 #include "core/etkin_step.hpp"
 #include "core/full_step.hpp"
+#include "linear_algebra.hpp"
 #include "test_full_model_cases.hpp"
 #include "test_support.hpp"
 
@@ -171,7 +172,7 @@ TEST(EtkinStep, SteadyStateIsMinusAInverseBU) {
     const EtkinAnalysis e = etkin_analysis(d);
     const Eigen::Vector2d u(-1.0 * deg, 0.05);
     const EtkinStepResponse s = etkin_step_response(d, e, Vector4d::Zero(), u);
-    const Vector4d x = e.A_alpha.colPivHouseholderQr().solve(-e.B_alpha * u);
+    const Vector4d x = solve_linear(e.A_alpha, -e.B_alpha * u);
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(s.steady_state(i), x(i), 1e-12 * x.cwiseAbs().maxCoeff()) << i;
 }
 
@@ -193,7 +194,7 @@ Eigen::Vector3d static_solution(const StabilityDerivatives& d, const Eigen::Vect
     const Eigen::Vector3d rhs(-(*d.Cx_delta_e * u(0) + *d.Cx_delta_p * u(1)),
                               -(*d.Cz_delta_e * u(0) + *d.Cz_delta_p * u(1)),
                               -(*d.Cm_delta_e * u(0) + *d.Cm_delta_p * u(1)));
-    return M.fullPivLu().solve(rhs);
+    return solve_linear(M, rhs);
 }
 
 TEST(EtkinStep, SteadyStateSolvesTheNondimensionalStaticEquations) {
@@ -273,7 +274,7 @@ TEST(EtkinStepCommand, JsonSteadyStateIsMinusAInverseBUOfItsOwnMatrices) {
     }
     const Eigen::Vector2d u(j["control"]["delevator_rad"].get<double>(), j["control"]["dthrust"].get<double>());
     EXPECT_REL(u(0), -1.0 * deg, 1e-15);
-    const Vector4d x = A.partialPivLu().solve(-B * u);
+    const Vector4d x = solve_linear(A, -B * u);
     const char* keys[4] = {"u_mps", "dalpha_rad", "q_rad_s", "dtheta_rad"};
     for (int i = 0; i < 4; ++i)
         EXPECT_NEAR(j["steady_state"][keys[i]].get<double>(), x(i), 1e-12 * x.cwiseAbs().maxCoeff()) << keys[i];

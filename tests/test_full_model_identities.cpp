@@ -9,13 +9,14 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Dense>
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "core/etkin.hpp"
 #include "core/full_analysis.hpp"
 #include "core/full_nonlinear.hpp"
+#include "linear_algebra.hpp"
 #include "test_full_model_cases.hpp"
 #include "test_support.hpp"
 
@@ -73,10 +74,9 @@ TEST_P(FullModelAt, ExplicitFormSolvesTheDescriptorForm) {
     const Solved s = solve(GetParam().c);
     const FullModel& f = *s.analysis.linearization.model;
     const Eigen::Matrix<double, 7, 1> x = scales(f);
-    const Eigen::PartialPivLU<Matrix5d> lu(f.E());
-    expect_rows_near(lu.solve(f.A_prime()), f.A(), x.head<5>(), 1e-14, "E^-1 A'");
-    expect_rows_near(lu.solve(f.B_prime()), f.B(), x.tail<2>(), 1e-14, "E^-1 B'");
-    EXPECT_REL(f.E().determinant(), f.D, 1e-15);
+    expect_rows_near(solve_linear(f.E(), f.A_prime()), f.A(), x.head<5>(), 1e-14, "E^-1 A'");
+    expect_rows_near(solve_linear(f.E(), f.B_prime()), f.B(), x.tail<2>(), 1e-14, "E^-1 B'");
+    EXPECT_REL(determinant(f.E()), f.D, 1e-15);
 }
 
 TEST_P(FullModelAt, JacobianIsTheCentralDifferenceOfTheNonlinearEquations) {
@@ -125,7 +125,7 @@ TEST_P(FullModelAt, QuinticIsTheCharacteristicPolynomialOfA) {
     // det(sI - A) at points around the roots' scale, by LU in complex arithmetic.
     for (const Complex z : {Complex(0.3, 0.1), Complex(-1.0, 2.0), Complex(0.05, -0.02), Complex(3.0, 0.0)}) {
         const Eigen::Matrix<Complex, 5, 5> M = z * Eigen::Matrix<Complex, 5, 5>::Identity() - A.cast<Complex>();
-        const Complex det = M.partialPivLu().determinant();
+        const Complex det = determinant_complex(M);
         Complex p = 1.0;
         double size = 1.0;
         for (double ci : q.c) {
@@ -140,7 +140,7 @@ TEST_P(FullModelAt, QuinticIsTheCharacteristicPolynomialOfA) {
         ASSERT_TRUE(s.analysis.modes.height);
         EXPECT_EQ(s.analysis.modes.height->eigenvalue, 0.0);
     } else {
-        EXPECT_REL(q.c[4], -A.determinant(), 1e-9);
+        EXPECT_REL(q.c[4], -determinant(A), 1e-9);
         if (GetParam().c.pitch.CL_M == 0.0 && GetParam().c.pitch.CD_M == 0.0 && GetParam().c.pitch.Cm_M == 0.0) {
             EXPECT_REL(q.c[4], -(f.kappa * GetParam().c.pitch.Cm_alpha / f.D) * s.analysis.cg.characteristic.A3, 1e-12);
         }
@@ -155,11 +155,11 @@ TEST_P(FullModelAt, RootsAreTheEigenvaluesOfA) {
     const double h = f.gravity_mps2 / (f.speed_mps * f.speed_mps);
     A.row(fs_H) *= h;
     A.col(fs_H) /= h;
-    const Eigen::EigenSolver<Matrix5d> es(A, false);
+    const Eigen::VectorXcd ev = eigenvalues(A);
     const auto& ours = s.analysis.eigenvalues;
-    const double largest = es.eigenvalues().cwiseAbs().maxCoeff();
+    const double largest = ev.cwiseAbs().maxCoeff();
     for (int i = 0; i < 5; ++i) {
-        const Complex e = es.eigenvalues()(i);
+        const Complex e = ev(i);
         double nearest = 1e300;
         for (const Complex& r : ours) nearest = std::min(nearest, std::abs(r - e));
         EXPECT_LE(nearest, 1e-9 * std::max(std::abs(e), 1e-3 * largest)) << e;
@@ -231,10 +231,10 @@ TEST_P(FullModelHardCase, RootsAreTheEigenvaluesOfA) {
     const double h = f.gravity_mps2 / (f.speed_mps * f.speed_mps);
     A.row(fs_H) *= h;
     A.col(fs_H) /= h;
-    const Eigen::EigenSolver<Matrix5d> es(A, false);
-    const double largest = es.eigenvalues().cwiseAbs().maxCoeff();
+    const Eigen::VectorXcd ev = eigenvalues(A);
+    const double largest = ev.cwiseAbs().maxCoeff();
     for (int i = 0; i < 5; ++i) {
-        const Complex e = es.eigenvalues()(i);
+        const Complex e = ev(i);
         double nearest = 1e300;
         for (const Complex& r : s.analysis.eigenvalues) nearest = std::min(nearest, std::abs(r - e));
         EXPECT_LE(nearest, 1e-8 * std::max(std::abs(e), 1e-3 * largest)) << e;

@@ -20,7 +20,7 @@
 #include "core/full_step.hpp"
 #include "io/render_response.hpp"
 #include "test_full_model_cases.hpp"
-#include "matrix_exponential.hpp"
+#include "linear_algebra.hpp"
 #include "test_support.hpp"
 
 namespace phugoid::test::full {
@@ -112,7 +112,7 @@ TEST(FullStep, ElevatorStepOfThe747Fc2MatchesADirectSolveOfTheDescriptorEquation
     Eigen::Matrix3d K;
     K << m.U_V, m.U_H, m.U_alpha, m.Gamma_p_V, m.Gamma_p_H, m.Gamma_p_alpha, m.M_p_V, m.M_p_H, m.M_p_alpha;
     const Eigen::Vector3d rhs(-m.U_delta * d, -m.Gamma_p_delta * d, -m.M_p_delta * d);
-    const Eigen::Vector3d direct = K.fullPivLu().solve(rhs);
+    const Eigen::Vector3d direct = solve_linear(K, rhs);
     EXPECT_REL(r.steady_state(0), direct(0), 1e-10);
     EXPECT_REL(r.steady_state(1), direct(1), 1e-10);
     EXPECT_REL(r.steady_state(3), direct(2), 1e-10);

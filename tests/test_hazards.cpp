@@ -10,7 +10,7 @@
 #include "io/case_loader.hpp"
 #include "io/outcome_text.hpp"
 #include "io/render.hpp"
-#include "matrix_exponential.hpp"
+#include "linear_algebra.hpp"
 #include "test_support.hpp"
 
 namespace {

@@ -12,7 +12,7 @@
 #include "core/analysis.hpp"
 #include "core/history.hpp"
 #include "core/time_grid.hpp"
-#include "matrix_exponential.hpp"
+#include "linear_algebra.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -68,10 +68,10 @@ TEST_P(HistoryOf, ModeSharesAreTheEigenvectorProjections) {
     const phugoid::Analysis an = analysis_of(GetParam().c);
     const phugoid::ResponseRun r = phugoid::response_run(GetParam().c, an.cg(), {});
     ASSERT_FALSE(r.linear.aperiodic.empty());
-    const Eigen::EigenSolver<Eigen::Matrix3d> es(an.model->A());
-    const Eigen::Vector3cd lambda = es.eigenvalues();
-    const Eigen::Matrix3cd V = es.eigenvectors();
-    const Eigen::Vector3cd c = V.partialPivLu().solve(r.x0.cast<std::complex<double>>());
+    const EigenPairs es = eigen_pairs(an.model->A());
+    const Eigen::Vector3cd lambda = es.values;
+    const Eigen::Matrix3cd V = es.vectors;
+    const Eigen::Vector3cd c = solve_complex(V, r.x0.cast<std::complex<double>>());
     Eigen::Index j1 = 0;
     for (Eigen::Index j = 0; j < 3; ++j)
         if (std::abs(lambda(j) - an.roots.s1) < std::abs(lambda(j1) - an.roots.s1)) j1 = j;

@@ -14,7 +14,7 @@
 #include "core/full_modes.hpp"
 #include "core/linear_system.hpp"
 #include "core/modes.hpp"
-#include "matrix_exponential.hpp"
+#include "linear_algebra.hpp"
 #include "test_support.hpp"
 
 namespace phugoid::test {

@@ -8,11 +8,12 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include "core/analysis.hpp"
 #include "core/modes.hpp"
+#include "linear_algebra.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -57,9 +58,9 @@ std::vector<ModelCase> model_cases() {
 }
 
 std::array<cd, 3> eigen_eigenvalues(const Eigen::Matrix3d& A) {
-    const Eigen::EigenSolver<Eigen::Matrix3d> solver(A, false);
-    EXPECT_EQ(solver.info(), Eigen::Success);
-    const Eigen::Vector3cd ev = solver.eigenvalues();
+    const EigenPairs solver = eigen_pairs(A);
+    EXPECT_TRUE(solver.ok);
+    const Eigen::Vector3cd ev = solver.values;
     return {ev(0), ev(1), ev(2)};
 }
 
@@ -384,11 +385,11 @@ TEST(ModeShapes, PhugoidPhaseMatchesEigenSolverEigenvector) {
     // Guards against eigenvector() returning the conjugate (Eigen's cross() conjugates complex results).
     for (const phugoid::LinearModel& m :
          {phugoid::linear_model_from_input(airbus()), phugoid::analyze(aircraft_case(mirage(), level_flight(0.0, 200.0))).model.value()}) {
-        const Eigen::EigenSolver<Eigen::Matrix3d> solver(m.A());
+        const EigenPairs solver = eigen_pairs(m.A());
         Eigen::Index k = 0;
         for (Eigen::Index i = 0; i < 3; ++i)
-            if (solver.eigenvalues()(i).imag() > 0.0) k = i;
-        const Eigen::Vector3cd w = solver.eigenvectors().col(k);
+            if (solver.values(i).imag() > 0.0) k = i;
+        const Eigen::Vector3cd w = solver.vectors.col(k);
         const phugoid::Roots r = phugoid::solve_characteristic(phugoid::characteristic(m));
         const phugoid::ModeShapes s = phugoid::mode_shapes(m.A(), r);
         ASSERT_TRUE(s.phugoid.has_value());

@@ -13,7 +13,7 @@
 
 #include "core/analysis.hpp"
 #include "core/response.hpp"
-#include "matrix_exponential.hpp"
+#include "linear_algebra.hpp"
 #include "test_support.hpp"
 
 namespace {

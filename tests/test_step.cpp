@@ -11,7 +11,7 @@
 #include "core/analysis.hpp"
 #include "core/step.hpp"
 #include "step_support.hpp"
-#include "matrix_exponential.hpp"
+#include "linear_algebra.hpp"
 #include "test_support.hpp"
 
 namespace {
