@@ -36,8 +36,8 @@ Case random_case(std::mt19937_64& rng) {
     return aircraft_case(ac, level_flight(uniform(0.0, 15000.0), uniform(40.0, 600.0)));
 }
 
-Long cubic(const Characteristic& c, Long s) { return ((s + c.A1) * s + c.A2) * s + c.A3; }
-Long cubic_slope(const Characteristic& c, Long s) { return (3.0L * s + 2.0L * c.A1) * s + c.A2; }
+Long cubic(const Characteristic& c, Long s) { return ((s + Long(c.A1)) * s + Long(c.A2)) * s + Long(c.A3); }
+Long cubic_slope(const Characteristic& c, Long s) { return (3.0L * s + 2.0L * Long(c.A1)) * s + Long(c.A2); }
 std::complex<Long> cubic(const Characteristic& c, std::complex<Long> s) {
     return ((s + Long(c.A1)) * s + Long(c.A2)) * s + Long(c.A3);
 }
@@ -65,14 +65,14 @@ TEST(Accuracy, RootsAreWithinAFewUlpsOfTheSpectralScaleTimesTheirCondition) {
         ++checked;
         const Characteristic& c = an.characteristic;
         const Roots& r = an.roots;
-        const std::complex<Long> pair = reference_root(c, std::complex<Long>(r.a, r.b));
+        const std::complex<Long> pair = reference_root(c, std::complex<Long>(Long(r.a), Long(r.b)));
         const Long s1 = reference_root(c, Long(r.s1));
         const Long scale = std::max(std::abs(s1), std::abs(pair));
         const Long s1_to_pair = std::abs(pair - s1);
         const Long condition_s1 = std::max(1.0L, scale / s1_to_pair);
         const Long condition_pair = std::max(1.0L, scale / std::min(s1_to_pair, 2.0L * pair.imag()));
-        worst_s1 = std::max(worst_s1, static_cast<double>(std::abs(r.s1 - s1) / (scale * condition_s1)));
-        worst_pair = std::max(worst_pair, static_cast<double>(std::abs(std::complex<Long>(r.a, r.b) - pair) /
+        worst_s1 = std::max(worst_s1, static_cast<double>(std::abs(Long(r.s1) - s1) / (scale * condition_s1)));
+        worst_pair = std::max(worst_pair, static_cast<double>(std::abs(std::complex<Long>(Long(r.a), Long(r.b)) - pair) /
                                                               (scale * condition_pair)));
     }
     EXPECT_GT(checked, 10000);
@@ -121,7 +121,7 @@ TEST(Accuracy, TrimResidualIsAtRoundingLevelInLongDouble) {
         const Aircraft& ac = *cs.aircraft;
         const TrimResult& t = *an.trim;
         const LongResidual f(cs, an);
-        const Long alpha = t.alpha_rad;
+        const Long alpha = Long(t.alpha_rad);
         // f's rounding level at the trim: the size of its terms, alpha's own included, times an ulp.
         const Long terms = std::abs(Long(ac.CL0)) + std::abs(Long(ac.CL_alpha_per_rad) * alpha) +
                            std::abs(f.drag_term(alpha)) + f.W;

@@ -268,7 +268,8 @@ TEST(Report, TextShowsEverySectionWithUnits) {
     const std::vector<std::pair<std::string, std::string>> with_units = {
         {"angle of attack", " 2.12221  deg"}, {"thrust F_e", " 15591.2  N"}, {"period T", " 84.1642  s"}};
     const auto l = lines(text);
-    for (const auto& [label, value] : with_units) {
+    for (const auto& [label_text, value] : with_units) {
+        const std::string& label = label_text;  // clang 14 cannot capture a structured binding
         const auto it = std::find_if(l.begin(), l.end(), [&](const std::string& x) { return x.find(label) != std::string::npos; });
         ASSERT_NE(it, l.end()) << label;
         EXPECT_NE(it->find(value), std::string::npos) << *it;

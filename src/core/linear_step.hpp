@@ -73,7 +73,7 @@ std::array<StepMetrics, static_cast<std::size_t>(N)> linear_step_metrics(const L
         const auto k = static_cast<Eigen::Index>(i);
         std::vector<EnvelopeTerm> terms;
         for (int j = 0; j < N; ++j) terms.push_back({std::abs(m.shares(k, j)), m.eigenvalues(j).real()});
-        out[i] = variable_metrics([&](double t) { return evaluate(m, t)(k); }, std::move(terms), s.steady_state(k),
+        out[i] = variable_metrics(modal_component(m, k), std::move(terms), s.steady_state(k),
                                   s.x0(k), reference_time_s);
     }
     return out;
