@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # The test command of the README and CI: installs the dependencies, builds with warnings as
-# errors, runs every test (GoogleTest and the binary's CLI tests) through CTest, then does the
-# same in a build with AddressSanitizer and UndefinedBehaviorSanitizer, then builds the sweep's
-# multi-threaded tests with ThreadSanitizer and runs them, then fuzzes the case loader for about a
-# minute: PHUGOID_FUZZ_RUNS executions from a fixed seed (default 40000, 0 to skip), reproducible
-# from one machine to the next. Fails if no test ran. Each stage prints its wall-clock and CPU time.
-# PHUGOID_SKIP_SANITIZERS=1 skips the ASan+UBSan and TSan stages.
+# errors (GCC, Release), runs every test (GoogleTest and the binary's CLI tests) through CTest, then
+# does the same in a build with AddressSanitizer and UndefinedBehaviorSanitizer (clang), builds the
+# sweep's multi-threaded tests with ThreadSanitizer (clang) and runs them, then fuzzes the case
+# loader for about a minute: PHUGOID_FUZZ_RUNS executions from a fixed seed (default 40000, 0 to
+# skip), reproducible from one machine to the next. Fails if no test ran. Each stage prints its
+# wall-clock and CPU time. PHUGOID_SKIP_SANITIZERS=1 skips the ASan+UBSan and TSan stages.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -34,18 +34,20 @@ run_suite() {
 
 stage release run_suite build all -DCMAKE_BUILD_TYPE=Release
 if [ "${PHUGOID_SKIP_SANITIZERS:-0}" != 1 ]; then
-  # -g1: line tables only, which is all a sanitizer's stack trace reads (function, file:line); the
-  # full debug information made each file of this, the longest build of the run, 8-20 % slower to
-  # compile (measured on three).
+  # AddressSanitizer + UndefinedBehaviorSanitizer, with clang: its -O0 compiles this tree in 333 s
+  # of CPU where GCC's took 756 (GCC 12.2 and clang 14, measured on this code). -g1: line tables
+  # only, all a sanitizer's stack trace reads (function, file:line). (The fuzzer keeps its own -O2
+  # tree below: in this one at -O0 its 40000 runs took 289 s instead of 35 s, more than the second
+  # build of the libraries costs.)
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    stage asan+ubsan run_suite build-sanitize all -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 \
-      -DPHUGOID_SANITIZE=ON
+    stage asan+ubsan run_suite build-sanitize all -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
+      -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DPHUGOID_SANITIZE=ON
   # ThreadSanitizer: the libraries and the sweep's multi-threaded tests alone (phugoid_tsan_tests:
-  # the runner, and the sweep command on as many threads as there are cores or --threads N), at
-  # -O1 as TSan advises (at -O0 its checks make the sweeps several times slower).
+  # the runner, and the sweep command on as many threads as there are cores or --threads N), with
+  # clang at -O0: its tests take 5 s there (1.5 s at -O1), and the build 35 s of CPU less.
   TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
-    stage tsan run_suite build-tsan phugoid_tsan_tests -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" \
-      -DPHUGOID_TSAN=ON
+    stage tsan run_suite build-tsan phugoid_tsan_tests -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
+      -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DPHUGOID_TSAN=ON
 fi
 export PHUGOID_FUZZ_RUNS=${PHUGOID_FUZZ_RUNS:-40000}
 if [ "$PHUGOID_FUZZ_RUNS" != 0 ]; then
