@@ -96,7 +96,9 @@ add_library(phugoid_core STATIC
   src/core/etkin_history.cpp
   src/core/etkin_step.cpp
   src/core/full_step.cpp
-  src/core/full_retrim.cpp)
+  src/core/full_retrim.cpp
+  src/core/identify.cpp
+  src/core/synthetic_flight.cpp)
 target_include_directories(phugoid_core PUBLIC src)
 target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE Boost::headers phugoid_warnings)
 # The core never reads errno after a math function, so std::sqrt compiles to the instruction alone
