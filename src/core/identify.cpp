@@ -12,6 +12,11 @@
 #include "core/full_modes.hpp"
 
 namespace phugoid::identify {
+
+// projection(), with the Jacobian only when asked (the iteration's function values need none).
+Projection project(const std::vector<double>& t, const std::vector<Eigen::VectorXd>& channels,
+                   const std::vector<double>& weights, Drift drift, double sigma, double omega_d, bool with_jacobian);
+
 namespace {
 
 using Eigen::Index;
@@ -76,7 +81,7 @@ struct VarproFunctor : Eigen::DenseFunctor<double> {
         : Eigen::DenseFunctor<double>(2, static_cast<int>(channels.size() * times.size())), t(&times),
           y(&channels), w(&weights), drift(d) {}
     int operator()(const VectorXd& x, VectorXd& f) const {
-        f = projection(*t, *y, *w, drift, x(0), x(1)).residual;
+        f = project(*t, *y, *w, drift, x(0), x(1), false).residual;
         return 0;
     }
     int df(const VectorXd& x, MatrixXd& J) const {
@@ -110,7 +115,7 @@ double lag1(const VectorXd& r) {
 }
 
 // Fills a fit's terms, covariances and derived quantities at its (sigma, omega_d).
-void finish(Fit& f, const Record& rec, const std::vector<double>& weights) {
+void finish(Fit& f, const Record& rec, const std::vector<double>& weights, bool coloured = true) {
     const std::vector<double>& t = rec.times_s;
     const Index N = size_of(t);
     const double Tw = t.back() - t.front();
@@ -155,7 +160,7 @@ void finish(Fit& f, const Record& rec, const std::vector<double>& weights) {
     f.lags = static_cast<int>(std::lround(two_pi / f.omega_d / (2.0 * dt)));
     f.lags = std::clamp(f.lags, 0, static_cast<int>(N) - 1);
     Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
-    for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t j = 0; j < n && coloured; ++j)
         for (std::size_t k = 0; k < n; ++k)
             S += lag_sum(weights[j] * f.channels[j].G, weights[j] * f.channels[j].residual,
                          weights[k] * f.channels[k].G, weights[k] * f.channels[k].residual, f.lags);
@@ -191,7 +196,7 @@ Minimum iterate(const Record& rec, const std::vector<double>& weights, Drift dri
     m.ok = true;
     m.sigma = x(0);
     m.omega_d = x(1);
-    m.cost = cost_of(projection(rec.times_s, rec.channels, weights, drift, x(0), x(1)).residual);
+    m.cost = cost_of(project(rec.times_s, rec.channels, weights, drift, x(0), x(1), false).residual);
     return m;
 }
 
@@ -240,19 +245,28 @@ double critical_value(double b) { return 1.96 + 2.9694 * b + 0.4160 * b * b - 0.
 
 MatrixXd lag_sum(const MatrixXd& Ga, const VectorXd& ra, const MatrixXd& Gb, const VectorXd& rb, int lags) {
     const Index N = ra.size();
+    const Index L = std::min<Index>(lags, N - 1);
     const double invN = 1.0 / static_cast<double>(N);
-    MatrixXd S = ra.dot(rb) * invN * (Ga.transpose() * Gb);
-    for (Index l = 1; l <= lags && l < N; ++l) {
+    // k(l) = kappa(l) R_ab(l) for l = -L..L (R_ab(-l) = R_ba(l)), then S = G_a^T K G_b with K the banded
+    // Toeplitz matrix K[i][i'] = k(i - i'): U = K G_b costs O(N L p), where lag by lag each Gamma_ab(l)
+    // would cost O(N p^2).
+    std::vector<double> k(static_cast<std::size_t>(2 * L + 1));
+    for (Index l = 0; l <= L; ++l) {
         const double kappa = 1.0 - static_cast<double>(l) / static_cast<double>(lags + 1);
         const Index len = N - l;
-        // l > 0: r_a[i] r_b[i-l] with G_a[i]^T G_b[i-l]; l < 0: r_a[i-l'] r_b[i] with G_a[i-l']^T G_b[i]
-        // (R_ab(-l) = R_ba(l), Gamma_ab(-l) = Gamma_ba(l)^T).
-        const double R_pos = ra.tail(len).dot(rb.head(len)) * invN;
-        const double R_neg = ra.head(len).dot(rb.tail(len)) * invN;
-        S.noalias() += kappa * R_pos * (Ga.bottomRows(len).transpose() * Gb.topRows(len));
-        S.noalias() += kappa * R_neg * (Ga.topRows(len).transpose() * Gb.bottomRows(len));
+        k[static_cast<std::size_t>(L + l)] = kappa * ra.tail(len).dot(rb.head(len)) * invN;
+        k[static_cast<std::size_t>(L - l)] = kappa * ra.head(len).dot(rb.tail(len)) * invN;
     }
-    return S;
+    MatrixXd U = MatrixXd::Zero(N, Gb.cols());
+    for (Index c = 0; c < Gb.cols(); ++c)
+        for (Index l = -L; l <= L; ++l) {
+            // U[i] += k(l) G_b[i - l] for the i where i - l is inside 0..N-1.
+            const Index len = N - std::abs(l);
+            const double kl = k[static_cast<std::size_t>(L + l)];
+            if (l >= 0) U.col(c).segment(l, len) += kl * Gb.col(c).head(len);
+            else U.col(c).head(len) += kl * Gb.col(c).segment(-l, len);
+        }
+    return Ga.transpose() * U;
 }
 
 double median_spacing(const std::vector<double>& t) {
@@ -272,31 +286,55 @@ MatrixXd basis(const std::vector<double>& t, Drift drift, double sigma, double o
     const int d = drift_terms(drift);
     const double Tw = t.back() - t.front();
     MatrixXd Phi(N, d + 2);
+    // e^{(-sigma + i omega_d) tau}: exactly (exp, cos, sin) every 32 samples and wherever the spacing
+    // changes by more than 1e-12 of itself, else by one complex multiplication by the step's factor
+    // (the transcendental functions were a quarter of a fit's time; the recurrence's rounding, 32
+    // multiplications at most, is ~1e-14 relative, far below any record's noise).
+    const std::complex<double> s(-sigma, omega_d);
+    std::complex<double> z, step;
+    double step_dt = 0.0;
     for (Index i = 0; i < N; ++i) {
         const double tau = t[static_cast<std::size_t>(i)] - t[0];
         const double u = tau / Tw;
         double p = 1.0;
         for (int k = 0; k < d; ++k, p *= u) Phi(i, k) = p;
-        const double e = std::exp(-sigma * tau);
-        Phi(i, d) = e * std::cos(omega_d * tau);
-        Phi(i, d + 1) = e * std::sin(omega_d * tau);
+        const double dt = i > 0 ? tau - (t[static_cast<std::size_t>(i - 1)] - t[0]) : 0.0;
+        if (i % 32 == 0 || !(std::abs(dt - step_dt) <= 1e-12 * step_dt)) {
+            const double e = std::exp(-sigma * tau);
+            z = {e * std::cos(omega_d * tau), e * std::sin(omega_d * tau)};
+            if (i > 0 && !(std::abs(dt - step_dt) <= 1e-12 * step_dt)) {
+                step_dt = dt;
+                step = std::exp(s * dt);
+            }
+        } else {
+            z *= step;
+        }
+        Phi(i, d) = z.real();
+        Phi(i, d + 1) = z.imag();
     }
     return Phi;
 }
 
 Projection projection(const std::vector<double>& t, const std::vector<VectorXd>& channels,
                       const std::vector<double>& weights, Drift drift, double sigma, double omega_d) {
+    return project(t, channels, weights, drift, sigma, omega_d, true);
+}
+
+Projection project(const std::vector<double>& t, const std::vector<VectorXd>& channels,
+                   const std::vector<double>& weights, Drift drift, double sigma, double omega_d, bool with_jacobian) {
     const MatrixXd Phi = basis(t, drift, sigma, omega_d);
     const Solved s = solve(Phi, channels);
-    const auto dPhi = basis_derivatives(t, Phi);
     const Index N = Phi.rows();
     Projection p;
     p.residual.resize(N * static_cast<Index>(channels.size()));
+    for (std::size_t j = 0; j < channels.size(); ++j)
+        p.residual.segment(static_cast<Index>(j) * N, N) = weights[j] * s.r[j];
+    if (!with_jacobian) return p;
+    const auto dPhi = basis_derivatives(t, Phi);
     p.jacobian.resize(p.residual.size(), 2);
     for (std::size_t j = 0; j < channels.size(); ++j) {
         const Index row = static_cast<Index>(j) * N;
         const double w = weights[j];
-        p.residual.segment(row, N) = w * s.r[j];
         for (int k = 0; k < 2; ++k) {
             // dr/dtheta_k = -P_perp Phi_k c - (Phi^+)^T Phi_k^T r, (Phi^+)^T = Q R^{-T}.
             const VectorXd first = project_out(s.Q, dPhi[static_cast<std::size_t>(k)] * s.c[j]);
@@ -342,7 +380,8 @@ std::optional<double> crossing_frequency(const std::vector<double>& t, const Vec
     return std::numbers::pi / spacing;
 }
 
-Fit fit(const Record& rec, Drift drift, const std::vector<double>& weights, std::optional<std::array<double, 2>> start) {
+Fit fit(const Record& rec, Drift drift, const std::vector<double>& weights, std::optional<std::array<double, 2>> start,
+        bool coloured) {
     Fit f;
     f.drift = drift;
     std::vector<Minimum> candidates;
@@ -361,7 +400,7 @@ Fit fit(const Record& rec, Drift drift, const std::vector<double>& weights, std:
         for (double fw : {0.8, 1.0, 1.25})
             for (double fs : {0.0, 0.03, 0.1}) {
                 const double wd = fw * *w_hat, sg = fs * wd;
-                starts.push_back({sg, wd, cost_of(projection(rec.times_s, rec.channels, weights, drift, sg, wd).residual)});
+                starts.push_back({sg, wd, cost_of(project(rec.times_s, rec.channels, weights, drift, sg, wd, false).residual)});
             }
         std::stable_sort(starts.begin(), starts.end(), [](const Start& a, const Start& b) { return a.cost < b.cost; });
         for (std::size_t i = 0; i < 3; ++i)
@@ -379,7 +418,7 @@ Fit fit(const Record& rec, Drift drift, const std::vector<double>& weights, std:
     f.sigma = best->sigma;
     f.omega_d = best->omega_d;
     f.iterations = best->iterations;
-    finish(f, rec, weights);
+    finish(f, rec, weights, coloured);
     return f;
 }
 
@@ -403,7 +442,11 @@ Fit fit_joint(const Record& rec, Drift drift, const std::vector<Fit>* single) {
     }
     if (rec.channels.size() == 1) w[0] = 1.0;
     // Exact (noise-free) channels have rms ~ 1e-15: weights of 1/rms would be arbitrary; keep them finite.
-    Fit pass1 = fit(rec, drift, w);
+    // Pass 1 starts from the first channel's own fit (the speed channel's when it is in the fit): the
+    // nine starts of §5.4 all reach that minimum on every record tried, and one run costs a third.
+    std::optional<std::array<double, 2>> start;
+    if (single->front().ok()) start = std::array<double, 2>{single->front().sigma, single->front().omega_d};
+    Fit pass1 = fit(rec, drift, w, start, false);
     if (pass1.channels.empty()) return pass1;
     for (std::size_t j = 0; j < w.size(); ++j) {
         const double rms = pass1.channels[j].rms_residual;

@@ -109,9 +109,10 @@ Projection projection(const std::vector<double>& times_s, const std::vector<Eige
 std::optional<double> crossing_frequency(const std::vector<double>& times_s, const Eigen::VectorXd& y);
 
 // One fit with given weights (1 for one channel). `start`: iterate once from it instead of the nine
-// starts of the zero-crossing estimate (the drift-sensitivity refit).
+// starts of the zero-crossing estimate (the drift-sensitivity refit). `coloured` false skips the
+// coloured covariance (an intermediate pass).
 Fit fit(const Record& record, Drift drift, const std::vector<double>& weights,
-        std::optional<std::array<double, 2>> start = std::nullopt);
+        std::optional<std::array<double, 2>> start = std::nullopt, bool coloured = true);
 // The joint fit: per-channel fits give the weights 1/rms, then two weighted passes.
 // `single` may hold the per-channel fits already made (same order), else they are made here.
 Fit fit_joint(const Record& record, Drift drift, const std::vector<Fit>* single = nullptr);
