@@ -98,7 +98,8 @@ add_library(phugoid_core STATIC
   src/core/full_step.cpp
   src/core/full_retrim.cpp
   src/core/identify.cpp
-  src/core/synthetic_flight.cpp)
+  src/core/synthetic_flight.cpp
+  src/core/identify_run.cpp)
 target_include_directories(phugoid_core PUBLIC src)
 target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE Boost::headers phugoid_warnings)
 # The core never reads errno after a math function, so std::sqrt compiles to the instruction alone
@@ -135,7 +136,9 @@ add_library(phugoid_io STATIC
   src/io/sweep_spec.cpp
   src/io/trim_warnings.cpp
   src/io/columns.cpp
-  src/io/sweep_output.cpp)
+  src/io/sweep_output.cpp
+  src/io/flight_test.cpp
+  src/io/render_identify.cpp)
 target_sources(phugoid_io PRIVATE src/io/atomic_file.cpp src/io/sweep_sink.cpp)
 target_include_directories(phugoid_io PUBLIC src)
 target_link_libraries(phugoid_io PUBLIC phugoid_core phugoid_fast_number fmt::fmt nlohmann_json::nlohmann_json
@@ -171,7 +174,9 @@ add_library(phugoid_cli STATIC
   src/cli/cmd_sweep.cpp
   src/cli/cmd_keys.cpp
   src/cli/cmd_units.cpp
-  src/cli/cmd_init.cpp)
+  src/cli/cmd_init.cpp
+  src/cli/cmd_identify.cpp
+  src/cli/cmd_simulate_flight_test.cpp)
 target_include_directories(phugoid_cli PUBLIC src)
 target_link_libraries(phugoid_cli PUBLIC phugoid_io CLI11::CLI11 PRIVATE phugoid_warnings)
 # One translation unit (a unity build): CLI11 2.1 is header-only, and its inline code was compiled

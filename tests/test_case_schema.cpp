@@ -663,8 +663,10 @@ TEST(CaseSchemaDocs, EveryKeyOfEveryMappingIsDocumented) {
         return false;
     };
     for (const auto k : phugoid::io::top_level_keys()) {
+        // flight_test and simulate are maps their commands read (io/flight_test.hpp), documented in
+        // docs/identify.md rather than key by key.
         if (k != "aircraft" && k != "condition" && k != "perturbations" && k != "linear_model" &&
-            k != "stability_derivatives") {
+            k != "stability_derivatives" && k != "flight_test" && k != "simulate") {
             EXPECT_TRUE(documented(std::string(k))) << k;
         }
     }

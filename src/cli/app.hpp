@@ -14,6 +14,7 @@ enum ExitCode : int {
     exit_bad_input = 2,
     exit_no_trim = 3,
     exit_sweep_failures = 4,
+    exit_identification_refused = 5,  // phugoid identify: the data do not support an answer (or --strict)
 };
 
 struct Streams {

@@ -27,6 +27,8 @@ Command columns_command();
 Command keys_command();
 Command units_command();
 Command init_command();
+Command identify_command();
+Command simulate_flight_test_command();
 
 struct AnalyzeOptions {
     std::vector<std::string> files;
@@ -80,5 +82,27 @@ struct InitOptions {
 };
 void setup_init(CLI::App& cmd, InitOptions& options);
 int run_init(const InitOptions& options, Streams streams);
+
+struct IdentifyOptions {
+    std::vector<std::string> files;
+    std::vector<std::string> overrides;
+    std::string method = "ls";       // ls | peaks | equation-error | output-error
+    std::string table = "summary";   // CSV: summary | fit | comparison
+    int precision = 0;
+    OutputOptions output;
+};
+void setup_identify(CLI::App& cmd, IdentifyOptions& options);
+int run_identify(const IdentifyOptions& options, Streams streams);
+
+struct SimulateFlightTestOptions {
+    std::vector<std::string> files;
+    std::vector<std::string> overrides;
+    std::string seed;         // empty: simulate.seed
+    std::string output_path;  // the CSV; empty: standard output
+    std::string case_path;    // --case: a ready case for phugoid identify
+    std::string truth_path;   // --truth: the generating model's phugoid and the settings (JSON)
+};
+void setup_simulate_flight_test(CLI::App& cmd, SimulateFlightTestOptions& options);
+int run_simulate_flight_test(const SimulateFlightTestOptions& options, Streams streams);
 
 }  // namespace phugoid::cli

@@ -27,18 +27,8 @@ double NormalStream::next() {
 }
 
 Eigen::Vector3d phugoid_initial_state(const LinearModel& model, const Roots& roots, double amplitude_mps) {
-    using C = std::complex<double>;
-    const Eigen::Matrix3cd M = model.A().cast<C>() - C(roots.a, roots.b) * Eigen::Matrix3cd::Identity();
-    // The null vector of a rank-2 3x3 matrix is the (unconjugated) cross product of two of its rows;
-    // the largest of the three products is the best conditioned (cheaper than an eigen-solver).
-    Eigen::Vector3cd best = Eigen::Vector3cd::Zero();
-    for (int i = 0; i < 3; ++i) {
-        const Eigen::Vector3cd r1 = M.row(i).transpose(), r2 = M.row((i + 1) % 3).transpose();
-        const Eigen::Vector3cd v(r1(1) * r2(2) - r1(2) * r2(1), r1(2) * r2(0) - r1(0) * r2(2),
-                                 r1(0) * r2(1) - r1(1) * r2(0));
-        if (v.norm() > best.norm()) best = v;
-    }
-    const Eigen::Vector3cd normalised = best / best(0);
+    const Eigen::Vector3cd v = eigenvector(model.A(), {roots.a, roots.b});
+    const Eigen::Vector3cd normalised = v / v(0);
     return (amplitude_mps / model.speed_mps) * normalised.real();
 }
 

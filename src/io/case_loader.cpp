@@ -53,7 +53,7 @@ SourceText read_source(const CaseSource& source) {
     return {source.path, buffer.str()};
 }
 
-Case load(const std::vector<SourceText>& sources, const std::vector<Override>& overrides) {
+CaseTree merged(const std::vector<SourceText>& sources, const std::vector<Override>& overrides) {
     Node root;
     root.kind = Node::Kind::map;
     for (const SourceText& source : sources) {
@@ -64,12 +64,15 @@ Case load(const std::vector<SourceText>& sources, const std::vector<Override>& o
             merge(root, std::move(tree));
     }
     for (const Override& override_ : overrides) merge(root, parse_override(override_.assignment));
-    return to_case(root, sources.empty() ? std::string("case") : default_name(sources.front().name));
+    return {std::move(root), sources.empty() ? std::string("case") : default_name(sources.front().name)};
 }
 
-}  // namespace
+Case load(const std::vector<SourceText>& sources, const std::vector<Override>& overrides) {
+    CaseTree tree = merged(sources, overrides);
+    return to_case(tree.root, std::move(tree.default_name));
+}
 
-Case load_case(const std::vector<CaseSource>& files, const std::vector<Override>& overrides) {
+std::vector<SourceText> read_sources(const std::vector<CaseSource>& files) {
     std::vector<SourceText> sources;
     sources.reserve(files.size());
     bool stdin_read = false;
@@ -82,7 +85,17 @@ Case load_case(const std::vector<CaseSource>& files, const std::vector<Override>
                                          i + 1));
         sources.push_back(read_source(files[i]));
     }
-    return load(sources, overrides);
+    return sources;
+}
+
+}  // namespace
+
+Case load_case(const std::vector<CaseSource>& files, const std::vector<Override>& overrides) {
+    return load(read_sources(files), overrides);
+}
+
+CaseTree load_case_tree(const std::vector<CaseSource>& files, const std::vector<Override>& overrides) {
+    return merged(read_sources(files), overrides);
 }
 
 Case load_case_from_strings(const std::vector<std::string>& names, const std::vector<std::string>& texts,

@@ -10,6 +10,7 @@
 #include "io/case_key.hpp"
 #include "io/input_error.hpp"
 #include "io/units.hpp"
+#include "io/yaml_tree.hpp"
 
 namespace phugoid::io {
 
@@ -26,6 +27,14 @@ struct Override {
 // several YAML documents, merged in order), then the overrides. Throws InputError for bad content
 // (exit code 2) and IoError when a file cannot be read (exit code 1).
 Case load_case(const std::vector<CaseSource>& files, const std::vector<Override>& overrides);
+
+// The merged tree of the files and overrides (for the sections the schema leaves to their command:
+// flight_test, simulate) and the name a case takes when it gives none.
+struct CaseTree {
+    Node root;
+    std::string default_name;
+};
+CaseTree load_case_tree(const std::vector<CaseSource>& files, const std::vector<Override>& overrides);
 
 // The same from text already in memory (tests, fuzzing): `texts[i]` is named `names[i]`.
 Case load_case_from_strings(const std::vector<std::string>& names,

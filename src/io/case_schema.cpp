@@ -389,8 +389,8 @@ std::span<const Field<StabilityDerivatives>> stability_derivative_fields() {
 }
 
 std::vector<std::string_view> top_level_keys() {
-    return {keys::name, keys::aircraft, keys::condition, keys::perturbations, keys::linear_model,
-            keys::stability_derivatives};
+    return {keys::name,         keys::aircraft,    keys::condition, keys::perturbations, keys::linear_model,
+            keys::stability_derivatives, keys::flight_test, keys::simulate};
 }
 std::vector<std::string_view> aircraft_keys() {
     std::vector<std::string_view> keys = keys_of(aircraft_table, {keys::engine});
@@ -602,7 +602,7 @@ std::vector<Perturbation> read_perturbations(const Node& node, const std::string
 
 }  // namespace
 
-Case to_case(const Node& root, std::string default_name) {
+Case to_case(const Node& root, std::string default_name, ModelRequirement requirement) {
     const MapView top(root, "", top_level_keys());
     Case result;
     const Node* name = top.find(keys::name);
@@ -625,6 +625,11 @@ Case to_case(const Node& root, std::string default_name) {
             fail(root.where, "", std::string(either_form));
         }
         result.linear_model = read_linear_model(*linear_model, "linear_model");
+    } else if (requirement == ModelRequirement::optional && aircraft == nullptr) {
+        // phugoid identify: a flight test alone, or with a condition that only says where it was flown.
+        if (condition != nullptr) result.condition = read_condition(*condition, "condition");
+    } else if (requirement == ModelRequirement::optional && condition == nullptr) {
+        result.aircraft = read_aircraft(*aircraft, "aircraft");  // flown at the condition of the record
     } else {
         if (aircraft == nullptr && condition == nullptr) {
             fail(root.where, "", "missing required keys \"aircraft\" and \"condition\" (or \"linear_model\")");

@@ -55,6 +55,9 @@ inline constexpr std::string_view linear_model = "linear_model";
 inline constexpr std::string_view stability_derivatives = "stability_derivatives";
 inline constexpr std::string_view engine = "engine";          // in aircraft
 inline constexpr std::string_view atmosphere = "atmosphere";  // in condition
+// Read by phugoid identify and simulate-flight-test (io/flight_test.hpp); every other command ignores them.
+inline constexpr std::string_view flight_test = "flight_test";
+inline constexpr std::string_view simulate = "simulate";
 }  // namespace keys
 
 // The quantity keys of each mapping, in the order messages list them.
@@ -139,6 +142,9 @@ AtmosphereModel read_atmosphere(const Node& node, const std::string& path);
 
 // The case the merged tree of all sources describes, every key validated; named `default_name`
 // when it gives no name. Throws InputError.
-Case to_case(const Node& root, std::string default_name);
+// `optional`: the case may have no model at all, or an aircraft without a condition (phugoid identify,
+// whose condition can come from the record).
+enum class ModelRequirement { required, optional };
+Case to_case(const Node& root, std::string default_name, ModelRequirement requirement = ModelRequirement::required);
 
 }  // namespace phugoid::io

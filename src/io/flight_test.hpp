@@ -1,0 +1,100 @@
+// The `flight_test:` and `simulate:` sections of a case (phugoid identify, phugoid simulate-flight-test)
+// and the recording a flight test points at: its CSV read with every value located (file:line:column),
+// units converted at the boundary (speed m/s, altitude m, time s; angles kept in degrees), missing values
+// and placeholders, the analysis window (fixed, or found from the elevator held in a band).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/identify.hpp"
+#include "core/synthetic_flight.hpp"
+#include "io/input_error.hpp"
+#include "io/yaml_tree.hpp"
+
+namespace phugoid::io {
+
+// The recorded quantities, in the order of the spec's tables.
+enum class Quantity { time, speed, altitude, pitch, alpha, elevator };
+inline constexpr std::array<std::string_view, 6> quantity_names{"time", "speed", "altitude", "pitch", "alpha",
+                                                                "elevator"};
+inline constexpr std::size_t quantity_count = quantity_names.size();
+std::string_view quantity_name(Quantity q);
+// The unit of a quantity once read: s, m/s, m, deg.
+std::string_view si_unit_of(Quantity q);
+
+struct ColumnRef {
+    std::optional<std::string> header;  // a header name
+    std::optional<std::size_t> index;   // 1-based
+    std::string unit;                   // as written
+    double to_si = 1.0;                 // value * to_si: the quantity's reported unit (angles: deg)
+    Location where;                     // of the mapping in the case file
+};
+
+struct AutoWindow {
+    std::optional<std::array<double, 2>> search_s;
+    double tolerance_deg = 0.05;
+    double settle_s = 2.0;
+};
+
+struct FlightTestSpec {
+    std::string file;  // resolved against the folder of the YAML file that names it
+    Location file_where;
+    char delimiter = 0;  // 0: auto
+    bool decimal_comma = false;
+    bool header = true;
+    std::array<std::optional<ColumnRef>, quantity_count> columns;
+    std::optional<std::array<double, 2>> window_s;  // fixed
+    std::optional<AutoWindow> auto_window;
+    Location window_where;
+    std::vector<Quantity> channels, joint;
+    identify::Drift drift = identify::Drift::linear;
+    std::vector<double> missing_values;
+    bool mapped(Quantity q) const { return columns[static_cast<std::size_t>(q)].has_value(); }
+};
+
+// Reads `flight_test:` (node) at `path`. Throws InputError located at the offending key.
+FlightTestSpec read_flight_test(const Node& node, const std::string& path);
+
+// `simulate:` into the core's settings (amplitude defaults to 5 % of V_e there) and the units written.
+struct SimulateSpec {
+    SyntheticSettings settings;
+    std::array<std::string, 5> units{"m/s", "m", "deg", "deg", "deg"};  // speed altitude pitch alpha elevator
+    bool duration_given = false;
+};
+SimulateSpec read_simulate(const Node& node, const std::string& path);
+
+// A recording read: every mapped quantity's values (NaN where missing) and where each row was.
+struct Recording {
+    std::string file;
+    std::size_t rows = 0;
+    std::vector<double> time_s;
+    std::array<std::vector<double>, quantity_count> values;  // empty when not mapped
+    std::array<std::string, quantity_count> column_names;    // the header (or "column N")
+    std::array<std::size_t, quantity_count> column_index{};  // 1-based field of each mapped quantity
+    std::vector<int> line;                                    // file line of each row
+};
+// Parses the CSV text named `file` (tests) or reads the spec's file (throws IoError if unreadable).
+Recording parse_recording(const FlightTestSpec& spec, const std::string& file, std::string_view text);
+Recording read_recording(const FlightTestSpec& spec);
+
+// The rows used: [first, last], with how they were chosen.
+struct Window {
+    std::size_t first = 0, last = 0;
+    bool automatic = false;
+    double run_start_s = 0.0, run_end_s = 0.0, elevator_mid_deg = 0.0, elevator_range_deg = 0.0;
+    std::size_t missing_ignored = 0;  // missing values of mapped columns outside the rows used
+    std::size_t samples() const { return last - first + 1; }
+};
+// The longest run of consecutive elevator samples whose spread is at most `band` (ties: the
+// earliest), by a two-pointer sweep with monotone deques, O(N); missing samples (NaN) end a run.
+// Returns [i, j] of the run, empty when there is no sample.
+std::optional<std::array<std::size_t, 2>> longest_band_run(const std::vector<double>& e, double band);
+
+// Chooses the window and checks the rows used: missing values, plausibility (exit 2, located).
+Window select_window(const FlightTestSpec& spec, const Recording& rec);
+
+}  // namespace phugoid::io
