@@ -178,6 +178,12 @@ add_library(phugoid_cli STATIC
   src/cli/cmd_identify.cpp
   src/cli/cmd_simulate_flight_test.cpp)
 target_include_directories(phugoid_cli PUBLIC src)
+# scripts/plot-identify.gp compiled into the binary for `phugoid identify --plot` (the same script ships
+# for a saved --table fit CSV): a header generated at configure time, regenerated when the script changes.
+file(READ ${PROJECT_SOURCE_DIR}/scripts/plot-identify.gp PHUGOID_PLOT_IDENTIFY_GP)
+configure_file(src/cli/plot_identify_script.hpp.in ${PROJECT_BINARY_DIR}/generated/cli/plot_identify_script.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/plot-identify.gp)
+target_include_directories(phugoid_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(phugoid_cli PUBLIC phugoid_io CLI11::CLI11 PRIVATE phugoid_warnings)
 # One translation unit (a unity build): CLI11 2.1 is header-only, and its inline code was compiled
 # again in each of these files (125 s of CPU at -O3 for the fourteen, against 22 s as one file).
@@ -208,6 +214,8 @@ if(PHUGOID_BUILD_BENCHMARKS)
   target_compile_definitions(bench_sweep PRIVATE PHUGOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(bench_full_model tests/benchmarks/bench_full_model.cpp)
   target_link_libraries(bench_full_model PRIVATE phugoid_core benchmark::benchmark phugoid_warnings)
+  add_executable(bench_identify tests/benchmarks/bench_identify.cpp)
+  target_link_libraries(bench_identify PRIVATE phugoid_core benchmark::benchmark phugoid_warnings)
 endif()
 
 # The man page phugoid(1), made from the binary's own --help texts (scripts/make-manpage.sh).
@@ -226,7 +234,8 @@ install(FILES ${PROJECT_BINARY_DIR}/phugoid.1 DESTINATION ${CMAKE_INSTALL_MANDIR
 install(FILES scripts/completion/phugoid.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME phugoid)
 install(FILES scripts/completion/_phugoid DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
-install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/phugoid/configs FILES_MATCHING PATTERN "*.yaml")
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/phugoid/configs FILES_MATCHING PATTERN "*.yaml"
+        PATTERN "*.csv")
 install(FILES scripts/plots.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/phugoid/scripts
         PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/phugoid/scripts FILES_MATCHING PATTERN "*.gp")

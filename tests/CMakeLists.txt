@@ -80,6 +80,9 @@ add_executable(phugoid_tests
   test_i18n.cpp
   matrix_exponential.cpp
   test_polish.cpp
+  test_identify.cpp
+  test_identify_monte_carlo.cpp
+  test_identify_io.cpp
   fuzz/harness.cpp)
 target_include_directories(phugoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phugoid_tests PRIVATE phugoid_cli GTest::gtest GTest::gtest_main phugoid_warnings)
@@ -137,6 +140,7 @@ include(cli/sweep.cmake)
 include(bad_input.cmake)
 include(cli/response.cmake)
 include(cli/plausibility.cmake)
+include(cli/identify.cmake)
 
 # Standard input as a case file, through a real pipe.
 add_test(NAME cli.stdin

@@ -201,7 +201,7 @@ TEST(CliMessages, EveryCommandLineErrorHasThePrefixAndExitsTwo) {
 // command of the table is listed by --help, has its own help, and runs through the real entry point.
 TEST(CliCommands, EveryCommandOfTheTableIsListedAndRuns) {
     const std::vector<std::string> names = phugoid::cli::command_names();
-    ASSERT_EQ(names.size(), 9u);
+    ASSERT_EQ(names.size(), 11u);
     const Result top = run({"--help"});
     std::istringstream listed(top.out.substr(top.out.find("Subcommands:")));
     std::vector<std::string> subcommands;
@@ -220,6 +220,8 @@ TEST(CliCommands, EveryCommandOfTheTableIsListedAndRuns) {
         {"keys", {"--names"}},
         {"units", {"--format", "csv"}},
         {"init", {}},
+        {"identify", {config("lab-airplane-flight.yaml"), "--format", "csv"}},
+        {"simulate-flight-test", {config("lab-airplane.yaml")}},
     };
     for (const std::string& name : names) {
         const Result help = run({name, "--help"});
@@ -361,7 +363,7 @@ TEST(CliMessages, EveryNumericOptionOfEveryCommandIsChecked) {
             ++checked;
         }
     }
-    EXPECT_EQ(checked, 10);  // the --precision of 5 commands, --perturbation and --tolerance of 2, --threads
+    EXPECT_EQ(checked, 11);  // the --precision of 6 commands, --perturbation and --tolerance of 2, --threads
 }
 
 // Guards against `--format CSV` refused while `--output o.CSV` is CSV: a name chosen from a list is

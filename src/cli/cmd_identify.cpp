@@ -1,11 +1,18 @@
 // phugoid identify: the phugoid measured from a flight-test record, beside the tool's predictions.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <ostream>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/plot_identify_script.hpp"
 #include "core/analysis.hpp"
 #include "core/atmosphere.hpp"
 #include "core/identify_run.hpp"
@@ -37,12 +44,16 @@ void setup_identify(CLI::App& cmd, IdentifyOptions& o) {
                    "baseline, residual) or comparison (measured vs models): the CSV's rows, or with a table that "
                    "table alone; not with JSON")
         ->transform(one_of({"summary", "fit", "comparison"}));
+    cmd.add_option("--plot", o.plot,
+                   "also draw the joint fit (data, fit and baseline above, residual below, per channel) with gnuplot "
+                   "into this file: .svg, .png or .pdf");
     add_precision_option(cmd, o.precision);
     add_output_options(cmd, o.output);
     add_decimal_comma_option(cmd, o.output);
     cmd.footer(
         "Examples:\n"
         "  phugoid identify configs/lab-airplane-flight.yaml\n"
+        "  phugoid identify configs/lab-airplane-flight.yaml --plot fit.svg\n"
         "  phugoid identify configs/lab-airplane-flight.yaml --format json\n"
         "  phugoid identify configs/lab-airplane-flight.yaml --table fit --format csv > fit.csv\n"
         "Exit status: 0 ok, 1 I/O error, 2 bad input or bad recording, 5 identification refused (the data do "
@@ -121,6 +132,73 @@ std::optional<io::Prediction> predictions(const Case& c, const identify::Run& ru
         p.rows.push_back({"equation_error", run.equation_error->natural_frequency, run.equation_error->damping_ratio,
                           run.equation_error->period_s});
     return p;
+}
+
+// The executable `name` on PATH, if any.
+std::optional<std::filesystem::path> on_path(const std::string& name) {
+    const char* path = std::getenv("PATH");
+    if (path == nullptr) return std::nullopt;
+    std::string_view rest(path);
+    while (!rest.empty()) {
+        const std::size_t colon = rest.find(':');
+        const std::string dir(rest.substr(0, colon));
+        rest = colon == std::string_view::npos ? std::string_view() : rest.substr(colon + 1);
+        const std::filesystem::path candidate = std::filesystem::path(dir.empty() ? "." : dir) / name;
+        if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+    }
+    return std::nullopt;
+}
+
+// Writes the fit table and the script to a scratch folder and runs gnuplot on them.
+void draw_fit(const io::IdentifyReport& report, const std::string& plot) {
+    const std::string ext = std::filesystem::path(plot).extension().string();
+    if (ext != ".svg" && ext != ".png" && ext != ".pdf")
+        throw io::InputError({"--plot", 0, 0}, "", fmt::format("expected a file ending in .svg, .png or .pdf, got {}", io::in_quotes(plot)));
+    const auto gnuplot = on_path("gnuplot");
+    if (!gnuplot) throw io::IoError("--plot: gnuplot not found on PATH (Debian: apt-get install gnuplot-nox)");
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / fmt::format("phugoid-plot-{}", ::getpid());
+    fs::create_directories(dir);
+    const fs::path data = dir / "fit.csv", script = dir / "plot-identify.gp";
+    {
+        std::ofstream d(data), g(script);
+        d << io::to_csv(io::identify_fit_table(report));
+        g << plot_identify_script;
+        if (!d || !g) throw io::IoError(fmt::format("--plot: cannot write to {}", dir.string()));
+    }
+    std::vector<std::string> names;
+    for (identify::Channel c : report.input->joint) names.emplace_back(io::channel_name(c));
+    const auto& f = report.run->joint;
+    std::string title = report.name;
+    if (f.ok())
+        title += fmt::format(", wn {} [{}, {}] rad/s, zeta {} [{}, {}], T {} s",
+                             io::format_significant(f.estimate.values[identify::q_natural_frequency], 5),
+                             io::format_significant(f.ci_coloured(identify::q_natural_frequency)[0], 5),
+                             io::format_significant(f.ci_coloured(identify::q_natural_frequency)[1], 5),
+                             io::format_significant(f.estimate.values[identify::q_damping_ratio], 3),
+                             io::format_significant(f.ci_coloured(identify::q_damping_ratio)[0], 3),
+                             io::format_significant(f.ci_coloured(identify::q_damping_ratio)[1], 3),
+                             io::format_significant(f.estimate.values[identify::q_period], 5));
+    auto quoted = [](const std::string& x) {
+        std::string q = "'";
+        for (char ch : x) q += ch == '\'' ? std::string("''") : std::string(1, ch);
+        return q + "'";
+    };
+    const std::string vars = fmt::format("data={}; out={}; channels={}; title={}", quoted(data.string()),
+                                         quoted(fs::absolute(plot).string()), quoted(fmt::format("{}", fmt::join(names, " "))),
+                                         quoted(title));
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        const std::string g = gnuplot->string(), s = script.string();
+        ::execl(g.c_str(), g.c_str(), "-e", vars.c_str(), s.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    int status = 0;
+    if (pid > 0) ::waitpid(pid, &status, 0);
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    if (pid < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        throw io::IoError(fmt::format("--plot: gnuplot failed writing {}", plot));
 }
 
 }  // namespace
@@ -211,6 +289,7 @@ int run_identify(const IdentifyOptions& o, Streams s) {
                         return j;
                     }},
                    o.precision, o.output, s);
+    if (!o.plot.empty()) draw_fit(report, o.plot);
     return exit_ok;
 }
 

@@ -88,6 +88,7 @@ struct IdentifyOptions {
     std::vector<std::string> overrides;
     std::string method = "ls";       // ls | peaks | equation-error | output-error
     std::string table = "summary";   // CSV: summary | fit | comparison
+    std::string plot;                // --plot PATH: the figure of the joint fit (gnuplot)
     int precision = 0;
     OutputOptions output;
 };
