@@ -179,7 +179,7 @@ TEST(CaseLoaderErrors, UnknownKeyFarFromAnyHasNoSuggestion) {
 TEST(CaseLoaderErrors, UnknownTopLevelKey) {
     EXPECT_EQ(ErrorOf(kMirage + Replace(kCondition, "condition:", "conditon:")),
               "mirage.yaml:10:1: conditon: unknown key; did you mean \"condition\"? "
-              "(valid keys: name, aircraft, condition, perturbations, linear_model, stability_derivatives)");
+              "(valid keys: name, aircraft, condition, perturbations, linear_model, stability_derivatives, flight_test, simulate)");
 }
 
 TEST(CaseLoaderErrors, MissingKeyPointsAtTheEnclosingMap) {

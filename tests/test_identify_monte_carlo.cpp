@@ -2,6 +2,7 @@
 // and spread of omega_n and zeta against the pass bands of the independent implementation's table,
 // and the coverage of the 95 % coloured interval (>= 0.90 for sensor noise; for gusts, where no
 // residual-based interval covers the truth, a regression guard >= 0.30). Prints the measured table.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -83,7 +84,6 @@ TEST(IdentifyMonteCarlo, BiasSpreadAndCoverageWithinTheSpecsBands) {
     const double wn_true = std::hypot(an.roots.a, an.roots.b), zeta_true = -an.roots.a / wn_true;
     std::printf("case fit    wn bias %%  wn 1sd %%  zeta bias  zeta 1sd  coloured cover wn/zeta  white cover wn/zeta\n");
     for (const NoiseCase& nc : cases()) {
-        // Two threads over the seeds (each its own records; the tallies merged in seed order).
         auto run = [&](int first, int step, Tally& speed, Tally& joint) {
             for (int seed = first; seed <= seeds; seed += step) {
                 SyntheticSettings s;
@@ -113,12 +113,20 @@ TEST(IdentifyMonteCarlo, BiasSpreadAndCoverageWithinTheSpecsBands) {
                 }
             }
         };
-        Tally speed[2], joint[2];
-        std::thread other(run, 2, 2, std::ref(speed[1]), std::ref(joint[1]));
-        run(1, 2, speed[0], joint[0]);
-        other.join();
-        speed[0].merge(speed[1]);
-        joint[0].merge(joint[1]);
+        // The seeds over the machine's threads (each its own records; the tallies merged in seed
+        // order of each thread, which no statistic depends on).
+        const int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 2u, 8u));
+        std::vector<Tally> speed(static_cast<std::size_t>(threads)), joint(static_cast<std::size_t>(threads));
+        std::vector<std::thread> pool;
+        for (int i = 1; i < threads; ++i)
+            pool.emplace_back(run, i + 1, threads, std::ref(speed[static_cast<std::size_t>(i)]),
+                              std::ref(joint[static_cast<std::size_t>(i)]));
+        run(1, threads, speed[0], joint[0]);
+        for (std::thread& th : pool) th.join();
+        for (std::size_t i = 1; i < speed.size(); ++i) {
+            speed[0].merge(speed[i]);
+            joint[0].merge(joint[i]);
+        }
         for (int k = 0; k < 2; ++k) {
             const Tally& t = k == 0 ? speed[0] : joint[0];
             const Band& band = k == 0 ? nc.speed : nc.joint;

@@ -239,6 +239,17 @@ int run_identify(const IdentifyOptions& o, Streams s) {
     in.drift = spec.drift;
     in.gravity_mps2 = c.condition ? c.condition->gravity_mps2 : constants::g0_mps2;
     if (c.condition && c.condition->speed_mps) in.condition_speed_mps = *c.condition->speed_mps;
+    // Pressure-altitude deviations to real height: dz = (T/T_ISA) dH at the window's mean pressure
+    // altitude, with the ISA offset of flight_test (else of the condition).
+    const double isa_offset = spec.isa_offset_K.value_or(c.condition ? c.condition->isa_offset_K : 0.0);
+    if (in.samples[identify::altitude] && isa_offset != 0.0) {
+        Condition at;
+        at.altitude_m = in.samples[identify::altitude]->mean();
+        if (isa_altitude_in_range(at.altitude_m)) {
+            const double T_isa = atmosphere_at(at).temperature_K;
+            in.height_scale = (T_isa + isa_offset) / T_isa;
+        }
+    }
     const identify::Run run = identify::identify_run(in);
 
     const io::Headline method = o.method == "peaks" ? io::Headline::peaks

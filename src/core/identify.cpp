@@ -68,6 +68,50 @@ std::array<MatrixXd, 2> basis_derivatives(const std::vector<double>& t, const Ma
 // P_perp x = x - Q Q^T x.
 VectorXd project_out(const MatrixXd& Q, const VectorXd& x) { return x - Q * (Q.transpose() * x); }
 
+// The basis at one (sigma, omega_d) and its projection of every channel.
+struct Evaluated {
+    MatrixXd Phi;
+    Solved s;
+};
+Evaluated evaluate_at(const std::vector<double>& t, const std::vector<VectorXd>& channels, Drift drift, double sigma,
+                      double omega_d) {
+    Evaluated e;
+    e.Phi = basis(t, drift, sigma, omega_d);
+    e.s = solve(e.Phi, channels);
+    return e;
+}
+
+// The stacked weighted Jacobian of the projected residuals (Golub & Pereyra's full form),
+// dr/dtheta_k = -P_perp Phi_k c - (Phi^+)^T Phi_k^T r with (Phi^+)^T = Q R^{-T}. Only the last two
+// columns of Phi_k are nonzero (-tau e^{-sigma tau} cos, sin and their rotation), so Phi_k c and Phi_k^T r
+// are formed from them directly.
+void fill_jacobian(const std::vector<double>& t, const Evaluated& e, const std::vector<double>& weights, MatrixXd& J) {
+    const Index N = e.Phi.rows(), m = e.Phi.cols(), d = m - 2;
+    VectorXd tau(N);
+    for (Index i = 0; i < N; ++i) tau(i) = t[static_cast<std::size_t>(i)] - t[0];
+    const VectorXd tec = tau.cwiseProduct(e.Phi.col(d)), tes = tau.cwiseProduct(e.Phi.col(d + 1));
+    const auto n = e.s.c.size();
+    J.resize(N * static_cast<Index>(n), 2);
+    const auto Rt = e.s.R.transpose().triangularView<Eigen::Lower>();
+    for (std::size_t j = 0; j < n; ++j) {
+        const VectorXd& c = e.s.c[j];
+        const VectorXd& r = e.s.r[j];
+        const double a = c(d), b = c(d + 1);
+        const std::array<VectorXd, 2> Phik_c{-(a * tec + b * tes), -a * tes + b * tec};
+        const double rc = tec.dot(r), rs = tes.dot(r);
+        std::array<VectorXd, 2> Phik_r{VectorXd::Zero(m), VectorXd::Zero(m)};
+        Phik_r[0](d) = -rc;
+        Phik_r[0](d + 1) = -rs;
+        Phik_r[1](d) = -rs;
+        Phik_r[1](d + 1) = rc;
+        for (std::size_t k = 0; k < 2; ++k) {
+            const VectorXd first = project_out(e.s.Q, Phik_c[k]);
+            const VectorXd second = e.s.Q * Rt.solve(Phik_r[k]);
+            J.block(static_cast<Index>(j) * N, static_cast<Index>(k), N, 1) = -weights[j] * (first + second);
+        }
+    }
+}
+
 struct VarproFunctor : Eigen::DenseFunctor<double> {
     const std::vector<double>* t;
     const std::vector<VectorXd>* y;
@@ -80,13 +124,27 @@ struct VarproFunctor : Eigen::DenseFunctor<double> {
                   const std::vector<double>& weights, Drift d)
         : Eigen::DenseFunctor<double>(2, static_cast<int>(channels.size() * times.size())), t(&times),
           y(&channels), w(&weights), drift(d) {}
+    // The last point's basis and projection: Levenberg-Marquardt asks for the Jacobian at the point
+    // whose residual it has just evaluated, and that half of the work is then done once.
+    mutable std::optional<std::array<double, 2>> cached_x;
+    mutable Evaluated cached;
+    const Evaluated& at(const VectorXd& x) const {
+        if (!cached_x || (*cached_x)[0] != x(0) || (*cached_x)[1] != x(1)) {
+            cached = evaluate_at(*t, *y, drift, x(0), x(1));
+            cached_x = std::array<double, 2>{x(0), x(1)};
+        }
+        return cached;
+    }
     int operator()(const VectorXd& x, VectorXd& f) const {
-        f = project(*t, *y, *w, drift, x(0), x(1), false).residual;
+        const Evaluated& e = at(x);
+        const Index N = e.Phi.rows();
+        f.resize(N * static_cast<Index>(y->size()));
+        for (std::size_t j = 0; j < y->size(); ++j) f.segment(static_cast<Index>(j) * N, N) = (*w)[j] * e.s.r[j];
         return 0;
     }
     int df(const VectorXd& x, MatrixXd& J) const {
         ++jacobians;
-        J = projection(*t, *y, *w, drift, x(0), x(1)).jacobian;
+        fill_jacobian(*t, at(x), *w, J);
         return 0;
     }
 };
@@ -322,27 +380,13 @@ Projection projection(const std::vector<double>& t, const std::vector<VectorXd>&
 
 Projection project(const std::vector<double>& t, const std::vector<VectorXd>& channels,
                    const std::vector<double>& weights, Drift drift, double sigma, double omega_d, bool with_jacobian) {
-    const MatrixXd Phi = basis(t, drift, sigma, omega_d);
-    const Solved s = solve(Phi, channels);
-    const Index N = Phi.rows();
+    const Evaluated e = evaluate_at(t, channels, drift, sigma, omega_d);
+    const Index N = e.Phi.rows();
     Projection p;
     p.residual.resize(N * static_cast<Index>(channels.size()));
     for (std::size_t j = 0; j < channels.size(); ++j)
-        p.residual.segment(static_cast<Index>(j) * N, N) = weights[j] * s.r[j];
-    if (!with_jacobian) return p;
-    const auto dPhi = basis_derivatives(t, Phi);
-    p.jacobian.resize(p.residual.size(), 2);
-    for (std::size_t j = 0; j < channels.size(); ++j) {
-        const Index row = static_cast<Index>(j) * N;
-        const double w = weights[j];
-        for (int k = 0; k < 2; ++k) {
-            // dr/dtheta_k = -P_perp Phi_k c - (Phi^+)^T Phi_k^T r, (Phi^+)^T = Q R^{-T}.
-            const VectorXd first = project_out(s.Q, dPhi[static_cast<std::size_t>(k)] * s.c[j]);
-            const VectorXd Ptr = dPhi[static_cast<std::size_t>(k)].transpose() * s.r[j];
-            const VectorXd second = s.Q * s.R.transpose().triangularView<Eigen::Lower>().solve(Ptr);
-            p.jacobian.block(row, k, N, 1) = -w * (first + second);
-        }
-    }
+        p.residual.segment(static_cast<Index>(j) * N, N) = weights[j] * e.s.r[j];
+    if (with_jacobian) fill_jacobian(t, e, weights, p.jacobian);
     return p;
 }
 

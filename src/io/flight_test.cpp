@@ -256,6 +256,7 @@ FlightTestSpec read_flight_test(const Node& node, const std::string& path) {
         else if (t == "quadratic") spec.drift = identify::Drift::quadratic;
         else fail(d->where, join(path, "drift"), fmt::format("expected constant, linear or quadratic, got {}", in_quotes(t)));
     }
+    if (const Node* o = find(node, "isa_offset")) spec.isa_offset_K = quantity(*o, join(path, "isa_offset"), Dimension::temperature);
     if (const Node* m = find(node, "missing_values")) {
         if (m->kind != Node::Kind::sequence) fail(m->where, join(path, "missing_values"), fmt::format("expected a list of numbers, got {}", found(*m)));
         for (std::size_t i = 0; i < m->items.size(); ++i)

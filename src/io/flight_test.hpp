@@ -53,6 +53,7 @@ struct FlightTestSpec {
     std::vector<Quantity> channels, joint;
     identify::Drift drift = identify::Drift::linear;
     std::vector<double> missing_values;
+    std::optional<double> isa_offset_K;  // for the height scale; default condition.isa_offset, else 0
     bool mapped(Quantity q) const { return columns[static_cast<std::size_t>(q)].has_value(); }
 };
 
