@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "io/i18n.hpp"
 #include "io/json_values.hpp"
 
 namespace phugoid::io {
@@ -41,15 +42,6 @@ std::string channels_joined(const std::vector<Channel>& c, std::string_view sep)
     return fmt::format("{}", fmt::join(names, sep));
 }
 
-std::string_view level_name(FlyingQualitiesLevel l) {
-    switch (l) {
-        case FlyingQualitiesLevel::level_1: return "Level 1";
-        case FlyingQualitiesLevel::level_2: return "Level 2";
-        case FlyingQualitiesLevel::level_3: return "Level 3";
-        case FlyingQualitiesLevel::below_level_3: return "below Level 3";
-    }
-    return "";
-}
 int level_number(FlyingQualitiesLevel l) { return static_cast<int>(l) + 1; }
 
 json quantities_json(const std::array<double, identify::quantity_count>& v) {
@@ -155,6 +147,30 @@ std::optional<bool> inside(const std::optional<double>& m, const std::optional<d
                            double c) {
     if (!m || !x || !sd) return std::nullopt;
     return std::abs(*m - *x) <= c * *sd;
+}
+
+// "speed [m/s]" in the report's language.
+const char* channel_word(Channel c) {
+    switch (c) {
+        case identify::speed: return tr("speed");
+        case identify::altitude: return tr("altitude");
+        case identify::pitch: return tr("pitch");
+        default: return tr("alpha");
+    }
+}
+const char* drift_word(identify::Drift d) {
+    switch (d) {
+        case identify::Drift::constant: return tr("constant");
+        case identify::Drift::linear: return tr("linear");
+        case identify::Drift::quadratic: return tr("quadratic");
+    }
+    return "";
+}
+std::string channel_label(Channel c) { return fmt::format("{} [{}]", channel_word(c), channel_unit(c)); }
+std::string channels_label(const std::vector<Channel>& c) {
+    std::vector<std::string> names;
+    for (Channel ch : c) names.emplace_back(channel_word(ch));
+    return fmt::format("{}", fmt::join(names, ", "));
 }
 
 std::string pct(const std::optional<double>& x) { return x ? fmt::format("{:+.2f}%", 100.0 * *x) : std::string("-"); }
@@ -275,20 +291,34 @@ std::string warning_text(const identify::Warning& w, const identify::Run& run) {
     return {};
 }
 
-std::string level_statement(const identify::LevelEstimate& L) {
+std::string level_statement(const identify::LevelEstimate& L, bool translate) {
+    // Named tr so that extract.sh finds the literals; the table translates, JSON does not.
+    const auto tr = [translate](const char* text) { return translate ? io::tr(text) : text; };
     const auto hi = L.ends[0].level, lo = L.ends[1].level;
     const std::string ci = fmt::format("[{}, {}]", num(L.damping_ratio_ci[0], 3), num(L.damping_ratio_ci[1], 3));
+    const auto name = [&](FlyingQualitiesLevel l) {
+        return std::string(l == FlyingQualitiesLevel::level_3 ? tr("Level 3") : tr("below Level 3"));
+    };
     if (hi == lo) {
         switch (hi) {
             case FlyingQualitiesLevel::level_1:
-                return fmt::format("Level 1: the whole 95 % interval of zeta {} lies above 0.04", ci);
+                // xgettext:no-c-format
+                return fmt::vformat(tr("Level 1: the whole 95 % interval of zeta {} lies above 0.04"), fmt::make_format_args(ci));
             case FlyingQualitiesLevel::level_2:
-                return fmt::format("Level 2: the whole 95 % interval of zeta {} lies below 0.04 (and above 0)", ci);
-            default: return fmt::format("{}: the whole 95 % interval of zeta {} lies below 0", level_name(hi), ci);
+                // xgettext:no-c-format
+                return fmt::vformat(tr("Level 2: the whole 95 % interval of zeta {} lies below 0.04 (and above 0)"),
+                                    fmt::make_format_args(ci));
+            default: {
+                const std::string n = name(hi);
+                // xgettext:no-c-format
+                return fmt::vformat(tr("{}: the whole 95 % interval of zeta {} lies below 0"), fmt::make_format_args(n, ci));
+            }
         }
     }
-    return fmt::format("Level {} or {}: the 95 % interval of zeta {} straddles {}", level_number(hi), level_number(lo),
-                       ci, hi == FlyingQualitiesLevel::level_1 ? "0.04" : "a boundary");
+    const int a = level_number(hi), b = level_number(lo);
+    const std::string boundary = hi == FlyingQualitiesLevel::level_1 ? "0.04" : tr("a boundary");
+    // xgettext:no-c-format
+    return fmt::vformat(tr("Level {} or {}: the 95 % interval of zeta {} straddles {}"), fmt::make_format_args(a, b, ci, boundary));
 }
 
 HeadlineEstimate headline_of(const identify::Run& run, Headline method, const std::vector<Channel>& joint) {
@@ -566,7 +596,7 @@ json identify_json(const IdentifyReport& r) {
                                  {"level", level_number(L.estimate.level)},
                                  {"level_ci", {level_number(L.ends[0].level), level_number(L.ends[1].level)}},
                                  {"time_to_double_s", opt(L.estimate.time_to_double_s)},
-                                 {"statement", level_statement(L)}};
+                                 {"statement", level_statement(L, false)}};
     } else {
         j["flying_qualities"] = nullptr;
     }
@@ -619,58 +649,60 @@ std::string identify_text(const IdentifyReport& r) {
     const Window& w = *r.window;
     const FlightTestSpec& spec = *r.spec;
     const identify::RunInput& in = *r.input;
-    std::string out = fmt::format("phugoid identify: {}\n", r.name);
+    std::string out = trf("phugoid identify: {}\n", r.name);
     std::vector<std::string> ch;
     for (std::size_t q = 1; q < quantity_count; ++q)
         if (spec.columns[q]) ch.push_back(fmt::format("{} {}", quantity_names[q], spec.columns[q]->unit));
-    out += fmt::format("Data    {} (table, {} rows, dt {} s, {}{}); {}\n", rec.file, rec.rows, num(run.sample_interval_s, 4),
-                       run.uniform ? "uniform" : "non-uniform",
-                       w.missing_ignored ? fmt::format(", {} missing values outside the window ignored", w.missing_ignored) : "",
+    out += trf("Data    {} (table, {} rows, dt {} s, {}{}); {}\n", rec.file, rec.rows, num(run.sample_interval_s, 4),
+                       run.uniform ? tr("uniform") : tr("non-uniform"),
+                       w.missing_ignored ? trf(", {} missing values outside the window ignored", w.missing_ignored) : "",
                        fmt::join(ch, ", "));
-    out += fmt::format("Window  {} - {} s ({}), {} samples, {} cycles\n", num(rec.time_s[w.first]), num(rec.time_s[w.last]),
-                       w.automatic ? "auto" : "fixed", w.samples(),
+    out += trf("Window  {} - {} s ({}), {} samples, {} cycles\n", num(rec.time_s[w.first]), num(rec.time_s[w.last]),
+                       w.automatic ? tr("auto") : tr("fixed"), w.samples(),
                        run.joint.channels.empty() ? std::string("-") : num(run.joint.cycles_in_window, 3));
     if (w.automatic)
-        out += fmt::format("        elevator held within {} deg of {} deg from {} s to {} s (settle {} s)\n",
+        out += trf("        elevator held within {} deg of {} deg from {} s to {} s (settle {} s)\n",
                            num(spec.auto_window->tolerance_deg, 3), num(w.elevator_mid_deg, 4), num(w.run_start_s),
                            num(w.run_end_s), num(spec.auto_window->settle_s, 3));
-    out += fmt::format("Reference V0 {} m/s{}\n", run.reference_speed_mps ? num(*run.reference_speed_mps) : std::string("-"),
-                       run.has_altitude ? fmt::format(", H {} m (mean pressure altitude)", num(run.mean_altitude_m)) : "");
+    out += trf("Reference V0 {} m/s{}\n", run.reference_speed_mps ? num(*run.reference_speed_mps) : std::string("-"),
+                       run.has_altitude ? trf(", H {} m (mean pressure altitude)", num(run.mean_altitude_m)) : "");
     const Fit& j = run.joint;
-    out += fmt::format("\nJoint fit ({}; shared sigma, omega_d; drift {})\n", channels_joined(in.joint, ", "), drift_name(in.drift));
+    out += trf("\nJoint fit ({}; shared sigma, omega_d; drift {})\n", channels_label(in.joint), drift_word(in.drift));
     if (!j.ok()) {
-        out += fmt::format("  refused ({}): {}\n", fit_status_code(j.status), fit_refusal_text(j));
+        out += trf("  refused ({}): {}\n", fit_status_code(j.status), fit_refusal_text(j));
     } else {
         Table t;
-        t.header = {"", "estimate", "95% coloured", "95% white"};
+        // xgettext:no-c-format
+        t.header = {"", tr("estimate"), tr("coloured 95%"), tr("white 95%")};
         auto row = [&](const char* label, identify::Quantity q, int digits) {
             t.rows.push_back({std::string(label), num(j.estimate.values[q], digits), interval_text(j.ci_coloured(q), digits),
                               interval_text(j.ci_white(q), digits)});
         };
-        row("wn [rad/s]", q_natural_frequency, 5);
-        row("zeta", q_damping_ratio, 3);
-        row("period T [s]", q_period, 5);
-        if (j.estimate.time_to_half_s()) row("time to half [s]", q_time_to_half, 4);
+        row(tr("wn [rad/s]"), q_natural_frequency, 5);
+        row(tr("zeta"), q_damping_ratio, 3);
+        row(tr("period T [s]"), q_period, 5);
+        if (j.estimate.time_to_half_s()) row(tr("time to half [s]"), q_time_to_half, 4);
         else if (j.estimate.time_to_double_s())
-            t.rows.push_back({std::string("time to double [s]"), num(*j.estimate.time_to_double_s(), 4), std::string(""), std::string("")});
+            t.rows.push_back({std::string(tr("time to double [s]")), num(*j.estimate.time_to_double_s(), 4), std::string(""), std::string("")});
         out += to_text(t);
-        out += fmt::format("  coloured: Bartlett lag window {} lags, critical value {}\n", j.lags, num(j.critical, 4));
+        out += trf("  coloured: Bartlett lag window {} lags, critical value {}\n", j.lags, num(j.critical, 4));
         Table terms;
-        terms.header = {"channel", "weight", "offset", "drift [/s]", "amplitude", "phase [deg]", "rms", "lag-1 rho"};
+        terms.header = {tr("channel"), tr("weight"), tr("offset"), tr("drift [/s]"), tr("amplitude"), tr("phase [deg]"), tr("rms"), tr("lag-1 rho")};
         for (std::size_t k = 0; k < in.joint.size(); ++k) {
             const identify::ChannelTerms& c = j.channels[k];
-            terms.rows.push_back({fmt::format("{} [{}]", channel_name(in.joint[k]), channel_unit(in.joint[k])), c.weight,
+            terms.rows.push_back({channel_label(in.joint[k]), c.weight,
                                   c.offset, c.drift_per_s, c.amplitude, c.phase_deg, c.rms_residual, c.lag1_autocorrelation});
         }
         out += to_text(terms, 4);
     }
     {
-        out += "\nPer channel\n";
+        out += std::string("\n") + tr("Per channel") + "\n";
         Table t;
-        t.header = {"channel", "wn [rad/s]", "95% coloured", "zeta", "95% coloured", "rms", "lag-1 rho"};
+        // xgettext:no-c-format
+        t.header = {tr("channel"), tr("wn [rad/s]"), tr("coloured 95%"), tr("zeta"), tr("coloured 95%"), tr("rms"), tr("lag-1 rho")};
         for (Channel c : in.channels) {
             const Fit& f = *run.single[c];
-            const std::string label = fmt::format("{} [{}]", channel_name(c), channel_unit(c));
+            const std::string label = channel_label(c);
             if (!f.ok()) {
                 t.rows.push_back({label, std::string(fit_status_code(f.status)), Cell{}, Cell{}, Cell{}, Cell{}, Cell{}});
                 continue;
@@ -681,59 +713,60 @@ std::string identify_text(const IdentifyReport& r) {
         }
         out += to_text(t, 3);
         if (run.spread)
-            out += fmt::format("  channel spread: W {} ({} dof), p {} - {}\n", num(run.spread->wald, 3), run.spread->dof,
+            out += trf("  channel spread: W {} ({} dof), p {} - {}\n", num(run.spread->wald, 3), run.spread->dof,
                                num(run.spread->p_value, 2),
-                               run.spread->p_value < 0.01 ? "the channels disagree at the 1 % level" : "consistent at the 1 % level");
+                               // xgettext:no-c-format
+                               run.spread->p_value < 0.01 ? tr("the channels disagree (p < 0.01)") : tr("consistent (p >= 0.01)"));
     }
     {
-        out += "\nLog decrement (peaks)\n";
+        out += std::string("\n") + tr("Log decrement (peaks)") + "\n";
         Table t;
-        t.header = {"channel", "extrema", "delta 1/2", "wn [rad/s]", "zeta", "period T [s]"};
+        t.header = {tr("channel"), tr("extrema"), tr("delta 1/2"), tr("wn [rad/s]"), tr("zeta"), tr("period T [s]")};
         for (Channel c : in.channels) {
             if (!run.peaks[c]) continue;
             const identify::Peaks& p = *run.peaks[c];
             if (p.status != identify::PeaksStatus::ok) {
-                t.rows.push_back({std::string(channel_name(c)), static_cast<double>(p.extrema.size()), std::string("too few extrema"), Cell{}, Cell{}, Cell{}});
+                t.rows.push_back({std::string(channel_word(c)), static_cast<double>(p.extrema.size()), std::string(tr("too few extrema")), Cell{}, Cell{}, Cell{}});
                 continue;
             }
-            t.rows.push_back({std::string(channel_name(c)), static_cast<double>(p.extrema.size()), p.log_decrement_half,
+            t.rows.push_back({std::string(channel_word(c)), static_cast<double>(p.extrema.size()), p.log_decrement_half,
                               p.natural_frequency, p.damping_ratio, p.period_s});
         }
         out += to_text(t, 5);
     }
     if (run.equation_error) {
         const auto& e = *run.equation_error;
-        out += fmt::format("\nEquation error (CG model's A; gamma from {})\n",
-                           run.gamma_from_pitch ? "pitch - alpha" : "the altitude rate");
+        out += trf("\nEquation error (CG model's A; gamma from {})\n",
+                           run.gamma_from_pitch ? tr("pitch - alpha") : tr("the altitude rate"));
         out += fmt::format("  U_V {} 1/s, Gamma_V {} 1/s, Gamma_H {} 1/(m s)   (R^2 {} and {})\n", num(e.U_V, 5),
                            num(e.Gamma_V, 5), num(e.Gamma_H, 5), num(e.r_squared_speed, 6), num(e.r_squared_gamma, 6));
         out += fmt::format("  A1 {} (+- {}), A2 {} (+- {}), A3 {} (+- {}); s1 {} 1/s\n", num(e.A1, 5), num(e.sd_A[0], 2),
                            num(e.A2, 5), num(e.sd_A[1], 2), num(e.A3, 5), num(e.sd_A[2], 2), num(e.roots.s1, 4));
         if (e.natural_frequency)
-            out += fmt::format("  phugoid: wn {} rad/s, zeta {}, T {} s\n", num(*e.natural_frequency, 5), num(*e.damping_ratio, 3),
+            out += trf("  phugoid: wn {} rad/s, zeta {}, T {} s\n", num(*e.natural_frequency, 5), num(*e.damping_ratio, 3),
                                num(*e.period_s, 5));
     }
     {
         std::vector<std::string> d;
-        if (run.energy_ratio) d.push_back(fmt::format("energy ratio {} (~ 1 expected)", num(*run.energy_ratio, 3)));
-        if (run.H_over_V) d.push_back(fmt::format("H/V {} m per unit V_hat", num(*run.H_over_V, 4)));
-        if (run.phase_H_minus_V_deg) d.push_back(fmt::format("phase H - V {} deg", num(*run.phase_H_minus_V_deg, 4)));
-        if (run.alpha_over_pitch) d.push_back(fmt::format("alpha/theta {}", num(*run.alpha_over_pitch, 3)));
+        if (run.energy_ratio) d.push_back(trf("energy ratio {} (~ 1 expected)", num(*run.energy_ratio, 3)));
+        if (run.H_over_V) d.push_back(trf("H/V {} m per unit V_hat", num(*run.H_over_V, 4)));
+        if (run.phase_H_minus_V_deg) d.push_back(trf("phase H - V {} deg", num(*run.phase_H_minus_V_deg, 4)));
+        if (run.alpha_over_pitch) d.push_back(trf("alpha/theta {}", num(*run.alpha_over_pitch, 3)));
         if (run.drift_next && run.drift_delta_zeta)
-            d.push_back(fmt::format("with a {} baseline zeta changes by {:+.2g}", drift_name(*run.drift_next), *run.drift_delta_zeta));
-        if (!d.empty()) out += fmt::format("\nDiagnostics  {}\n", fmt::join(d, "; "));
+            d.push_back(trf("with a {} baseline zeta changes by {:+.2g}", drift_word(*run.drift_next), *run.drift_delta_zeta));
+        if (!d.empty()) out += trf("\nDiagnostics  {}\n", fmt::format("{}", fmt::join(d, "; ")));
     }
-    if (run.level) out += fmt::format("MIL-F-8785C 3.2.1.2 phugoid: {}\n", level_statement(*run.level));
+    if (run.level) out += trf("MIL-F-8785C 3.2.1.2 phugoid: {}\n", level_statement(*run.level, true));
     if (r.prediction) {
         const Prediction& p = *r.prediction;
         const HeadlineEstimate& h = r.headline;
-        out += fmt::format("\nMeasured vs predicted phugoid (condition from the {}: {} m, {} m/s)\n", p.from_case ? "case" : "record",
+        out += trf("\nMeasured vs predicted phugoid (condition from the {}: {} m, {} m/s)\n", p.from_case ? tr("case") : tr("record"),
                            num(p.altitude_m, 5), num(p.speed_mps, 5));
         Table t;
-        t.header = {"model", "wn [rad/s]", "zeta", "T [s]", "err wn", "err zeta", "err T", "wn in CI", "zeta in CI"};
-        t.rows.push_back({fmt::format("measured ({})", h.estimate), cell(h.natural_frequency), cell(h.damping_ratio), cell(h.period_s),
+        t.header = {tr("model"), tr("wn [rad/s]"), tr("zeta"), tr("T [s]"), tr("err wn"), tr("err zeta"), tr("err T"), tr("wn in CI"), tr("zeta in CI")};
+        t.rows.push_back({trf("measured ({})", h.estimate), cell(h.natural_frequency), cell(h.damping_ratio), cell(h.period_s),
                           std::string("-"), std::string("-"), std::string("-"), std::string("-"), std::string("-")});
-        auto yes = [](const std::optional<bool>& b) { return std::string(!b ? "-" : *b ? "yes" : "no"); };
+        auto yes = [](const std::optional<bool>& b) { return std::string(!b ? "-" : *b ? tr("yes") : tr("no")); };
         for (const ModelRow& m : p.rows)
             t.rows.push_back({m.model, cell(m.natural_frequency), cell(m.damping_ratio), cell(m.period_s),
                               pct(rel(m.natural_frequency, h.natural_frequency)), pct(rel(m.damping_ratio, h.damping_ratio)),
@@ -743,9 +776,9 @@ std::string identify_text(const IdentifyReport& r) {
         out += to_text(t, 5);
     }
     for (const identify::Warning& wn : run.warnings)
-        out += fmt::format("Warning: {}: {}\n", warning_code(wn.code), warning_text(wn, run));
-    out += fmt::format("Note: {}\n", sensor_noise_note);
-    if (run.equation_error) out += fmt::format("Note: {}\n", equation_error_note);
+        out += trf("Warning: {}: {}\n", warning_code(wn.code), warning_text(wn, run));
+    out += trf("Note: {}\n", tr("intervals cover sensor noise; turbulence during the run widens the true uncertainty (repeat the run)"));
+    if (run.equation_error) out += trf("Note: {}\n", tr("equation-error damping is sensitive to channel time lags"));
     return out;
 }
 

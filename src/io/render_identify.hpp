@@ -57,7 +57,8 @@ std::string_view fit_status_code(identify::FitStatus s);
 std::string fit_refusal_text(const identify::Fit& f);
 std::string_view warning_code(identify::WarningCode c);
 std::string warning_text(const identify::Warning& w, const identify::Run& run);
-std::string level_statement(const identify::LevelEstimate& level);
+// In the report's language with `translate` (the table), else in English (JSON).
+std::string level_statement(const identify::LevelEstimate& level, bool translate);
 
 HeadlineEstimate headline_of(const identify::Run& run, Headline method, const std::vector<identify::Channel>& joint);
 
