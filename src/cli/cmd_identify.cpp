@@ -20,6 +20,7 @@
 #include "io/case_loader.hpp"
 #include "io/case_schema.hpp"
 #include "io/flight_test.hpp"
+#include "io/i18n.hpp"
 #include "io/input_error.hpp"
 #include "io/input_warning.hpp"
 #include "io/render_identify.hpp"
@@ -184,9 +185,9 @@ void draw_fit(const io::IdentifyReport& report, const std::string& plot) {
         for (char ch : x) q += ch == '\'' ? std::string("''") : std::string(1, ch);
         return q + "'";
     };
-    const std::string vars = fmt::format("data={}; out={}; channels={}; title={}", quoted(data.string()),
+    const std::string vars = fmt::format("data={}; out={}; channels={}; title={}; lang={}", quoted(data.string()),
                                          quoted(fs::absolute(plot).string()), quoted(fmt::format("{}", fmt::join(names, " "))),
-                                         quoted(title));
+                                         quoted(title), io::current_language() == io::Language::pt ? "'pt'" : "'en'");
     const pid_t pid = ::fork();
     if (pid == 0) {
         const std::string g = gnuplot->string(), s = script.string();

@@ -66,6 +66,12 @@ check strict_refuses 5 'identification refused: a warning under --strict' --stri
 check no_flight_test 2 'missing required key "flight_test"' identify "$repo/configs/mirage-iii.yaml"
 check unreadable 1 'cannot read' identify "$tmp/case.yaml" --set flight_test.file=/nonexistent/run.csv
 
+if command -v gnuplot >/dev/null; then
+  check plot 0 "" identify "$case_file" --format csv --plot "$tmp/fit.svg"
+  if [ -s "$tmp/fit.svg" ] && grep -q "<svg" "$tmp/fit.svg"; then echo "ok   plot_written"; else echo "FAIL plot_written"; failures=$((failures + 1)); fi
+fi
+check plot_extension 2 '--plot: expected a file ending in .svg, .png or .pdf, got "fit.gif"' identify "$case_file" --format csv --plot fit.gif
+
 # simulate-flight-test: --case writes a ready case whose identification finds the linear model's roots.
 check simulate 0 "" simulate-flight-test "$repo/configs/lab-airplane.yaml" --set simulate.model=linear --seed 3 --output "$tmp/sim.csv" --case "$tmp/sim.yaml" --truth "$tmp/truth.json"
 check simulate_round_trip 0 "Level 1" identify "$tmp/sim.yaml" --format table
