@@ -99,7 +99,8 @@ add_library(phugoid_core STATIC
   src/core/full_retrim.cpp
   src/core/identify.cpp
   src/core/synthetic_flight.cpp
-  src/core/identify_run.cpp)
+  src/core/identify_run.cpp
+  src/core/airspeed.cpp)
 target_include_directories(phugoid_core PUBLIC src)
 target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE Boost::headers phugoid_warnings)
 # The core never reads errno after a math function, so std::sqrt compiles to the instruction alone

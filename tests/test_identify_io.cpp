@@ -2,6 +2,7 @@
 // force, the recording's reader, the simulate -> identify round trip through --case (the linear
 // model's roots to 1e-8), and the fit table's measured - fitted = residual as printed.
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -11,6 +12,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/airspeed.hpp"
+#include "core/atmosphere.hpp"
 #include "io/flight_test.hpp"
 #include "io/input_error.hpp"
 #include "test_support.hpp"
@@ -147,6 +150,73 @@ TEST(IdentifyOutput, FitTableResidualIsMeasuredMinusFittedAsPrinted) {
         for (std::size_t k = 1; k < 13; k += 4) EXPECT_EQ(v[k] - v[k + 1], v[k + 3]) << line;
     }
     EXPECT_EQ(rows, 2001);
+}
+
+}  // namespace
+
+namespace {
+
+// The inverse, written from the textbook relations with the published constants (gamma 1.4,
+// R 287.05287 J/(kg K), p0 101325 Pa, T0 288.15 K): the oracle of the CAS -> TAS conversion.
+double calibrated_from_true(double V, double p, double T) {
+    const double g = 1.4, R = 287.05287, p0 = 101325.0, a0 = std::sqrt(g * R * 288.15);
+    const double M = V / std::sqrt(g * R * T);
+    const double qc = p * (std::pow(1.0 + 0.2 * M * M, 3.5) - 1.0);
+    return a0 * std::sqrt(5.0 * (std::pow(qc / p0 + 1.0, 1.0 / 3.5) - 1.0));
+}
+
+TEST(IdentifyAirspeed, CalibratedIsTrueAtSeaLevelIsa) {
+    for (double V : {20.0, 61.7, 150.0, 300.0}) EXPECT_NEAR(phugoid::true_airspeed(V, 101325.0, 288.15).speed_mps, V, 1e-13 * V);
+}
+
+TEST(IdentifyAirspeed, TrueToCalibratedToTrueRoundTrips) {
+    for (double H = 0.0; H <= 12000.0; H += 1500.0) {
+        phugoid::Condition at;
+        at.altitude_m = H;
+        const phugoid::AtmosphereState s = phugoid::atmosphere_at(at);
+        for (double M : {0.1, 0.3, 0.6, 0.9}) {
+            const double V = M * std::sqrt(1.4 * 287.05287 * s.temperature_K);
+            const double Vc = calibrated_from_true(V, s.pressure_Pa, s.temperature_K);
+            const phugoid::TrueAirspeed back = phugoid::true_airspeed(Vc, s.pressure_Pa, s.temperature_K);
+            EXPECT_NEAR(back.speed_mps, V, 1e-12 * V) << H << " m, M " << M;
+            EXPECT_NEAR(back.mach, M, 1e-12) << H;
+        }
+    }
+}
+
+// The shipped record with its speed rewritten as calibrated airspeed identifies as the true one.
+TEST(IdentifyAirspeed, CasRecordAgreesWithTasRecord) {
+    const std::filesystem::path dir = phugoid::test::empty_test_scratch_dir();
+    std::ifstream in(config("lab-airplane-run1.csv"));
+    std::ofstream out(dir / "cas.csv");
+    std::string line;
+    std::getline(in, line);
+    out << line << '\n';
+    const double kt = 1852.0 / 3600.0, ft = 0.3048;
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::istringstream fields(line);
+        for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+        phugoid::Condition at;
+        at.altitude_m = std::stod(f[2]) * ft;
+        const phugoid::AtmosphereState s = phugoid::atmosphere_at(at);
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.17g", calibrated_from_true(std::stod(f[1]) * kt, s.pressure_Pa, s.temperature_K) / kt);
+        out << f[0] << ',' << buf << ',' << f[2] << ',' << f[3] << ',' << f[4] << ',' << f[5] << '\n';
+    }
+    out.close();
+    const auto tas = run({"identify", config("lab-airplane-flight.yaml"), "--format", "json"});
+    const auto cas = run({"identify", config("lab-airplane-flight.yaml"), "--set", "flight_test.file=" + (dir / "cas.csv").string(),
+                          "--set", "flight_test.speed_is=cas", "--format", "json"});
+    ASSERT_EQ(tas.code, 0) << tas.err;
+    ASSERT_EQ(cas.code, 0) << cas.err;
+    const auto jt = nlohmann::json::parse(tas.out), jc = nlohmann::json::parse(cas.out);
+    EXPECT_EQ(jc["data"]["channels"]["speed"]["speed_is"], "cas");
+    for (const char* k : {"natural_frequency_rad_s", "damping_ratio"}) {
+        EXPECT_NEAR(jc["joint"][k].get<double>(), jt["joint"][k].get<double>(), 1e-6 * jt["joint"][k].get<double>()) << k;
+        EXPECT_NEAR(jc["channels"]["speed"][k].get<double>(), jt["channels"]["speed"][k].get<double>(),
+                    1e-6 * jt["channels"]["speed"][k].get<double>()) << k;
+    }
 }
 
 }  // namespace

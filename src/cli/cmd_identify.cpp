@@ -219,8 +219,10 @@ int run_identify(const IdentifyOptions& o, Streams s) {
         throw io::InputError(tree.root.where, "",
                              "missing required key \"flight_test\" (the recording: file, columns, units, window)");
     const io::FlightTestSpec spec = io::read_flight_test(ft->value, std::string(io::keys::flight_test));
-    const io::Recording rec = io::read_recording(spec);
+    io::Recording rec = io::read_recording(spec);
     const io::Window window = io::select_window(spec, rec);
+    const double isa_offset = spec.isa_offset_K.value_or(c.condition ? c.condition->isa_offset_K : 0.0);
+    io::convert_calibrated_airspeed(spec, rec, window, isa_offset);
 
     const Format format = resolve_format(o.output, s.stdout_is_terminal);
     if (format == Format::json && o.table != "summary")
@@ -242,7 +244,6 @@ int run_identify(const IdentifyOptions& o, Streams s) {
     if (c.condition && c.condition->speed_mps) in.condition_speed_mps = *c.condition->speed_mps;
     // Pressure-altitude deviations to real height: dz = (T/T_ISA) dH at the window's mean pressure
     // altitude, with the ISA offset of flight_test (else of the condition).
-    const double isa_offset = spec.isa_offset_K.value_or(c.condition ? c.condition->isa_offset_K : 0.0);
     if (in.samples[identify::altitude] && isa_offset != 0.0) {
         Condition at;
         at.altitude_m = in.samples[identify::altitude]->mean();

@@ -11,7 +11,10 @@
 #include <limits>
 #include <sstream>
 
+#include "core/airspeed.hpp"
+#include "core/atmosphere.hpp"
 #include "core/constants.hpp"
+#include "core/case.hpp"
 #include "io/units.hpp"
 
 namespace phugoid::io {
@@ -141,11 +144,11 @@ FlightTestSpec read_flight_test(const Node& node, const std::string& path) {
                              "implemented yet), got {}",
                              in_quotes(t)));
     }
-    if (const Node* s = find(node, "speed_is")) {
-        const std::string t = scalar(*s, join(path, "speed_is"), "tas");
-        if (t != "tas")
-            fail(s->where, join(path, "speed_is"),
-                 fmt::format("expected tas (calibrated airspeed, cas, is not implemented yet), got {}", in_quotes(t)));
+    const Node* speed_is = find(node, "speed_is");
+    if (speed_is) {
+        const std::string t = scalar(*speed_is, join(path, "speed_is"), "tas or cas");
+        if (t == "cas") spec.speed_is_cas = true;
+        else if (t != "tas") fail(speed_is->where, join(path, "speed_is"), fmt::format("expected tas or cas, got {}", in_quotes(t)));
     }
     if (const Node* d = find(node, "delimiter")) {
         const std::string t = scalar(*d, join(path, "delimiter"), "auto, \",\", \";\", tab or space");
@@ -238,6 +241,10 @@ FlightTestSpec read_flight_test(const Node& node, const std::string& path) {
     } else {
         fail(window->where, wpath, fmt::format("expected [start, end] (times such as \"100 s\") or auto, got {}", found(*window)));
     }
+    if (spec.speed_is_cas && !spec.mapped(Quantity::altitude))
+        fail(speed_is->where, join(path, "speed_is"),
+             "speed_is: cas needs the altitude column (flight_test.columns.altitude): the pressure altitude gives the "
+             "static pressure");
     if (spec.auto_window && !spec.mapped(Quantity::elevator))
         fail(window->where, wpath,
              "window: auto needs the elevator column (flight_test.columns.elevator): the window is where the "
@@ -540,6 +547,30 @@ Recording read_recording(const FlightTestSpec& spec) {
     std::ostringstream buffer;
     buffer << in.rdbuf();
     return parse_recording(spec, spec.file, buffer.str());
+}
+
+void convert_calibrated_airspeed(const FlightTestSpec& spec, Recording& rec, const Window& w, double isa_offset_K) {
+    if (!spec.speed_is_cas) return;
+    std::vector<double>& V = rec.values[static_cast<std::size_t>(Quantity::speed)];
+    const std::vector<double>& H = rec.values[static_cast<std::size_t>(Quantity::altitude)];
+    const auto qi = static_cast<std::size_t>(Quantity::speed);
+    for (std::size_t r = w.first; r <= w.last; ++r) {
+        Condition at;
+        at.altitude_m = H[r];
+        if (!isa_altitude_in_range(H[r]))
+            throw InputError({rec.file, rec.line[r], static_cast<int>(rec.column_index[static_cast<std::size_t>(Quantity::altitude)])}, "",
+                             fmt::format("altitude {:g} m at t = {:g} s is outside the ISA (-5 km to 84 852 m): speed_is: cas "
+                                         "needs the pressure altitude",
+                                         H[r], rec.time_s[r]));
+        const AtmosphereState isa = atmosphere_at(at);
+        const TrueAirspeed tas = true_airspeed(V[r], isa.pressure_Pa, isa.temperature_K + isa_offset_K);
+        if (!(tas.mach < 1.0))
+            throw InputError({rec.file, rec.line[r], static_cast<int>(rec.column_index[qi])}, "",
+                             fmt::format("speed (column {}) {:g} m/s calibrated is Mach {:.3g} at t = {:g} s: the subsonic "
+                                         "pitot formula of speed_is: cas needs M < 1",
+                                         in_quotes(rec.column_names[qi]), V[r], tas.mach, rec.time_s[r]));
+        V[r] = tas.speed_mps;
+    }
 }
 
 std::optional<std::array<std::size_t, 2>> longest_band_run(const std::vector<double>& e, double band) {

@@ -53,6 +53,7 @@ struct FlightTestSpec {
     std::vector<Quantity> channels, joint;
     identify::Drift drift = identify::Drift::linear;
     std::vector<double> missing_values;
+    bool speed_is_cas = false;            // speed_is: cas (converted to TAS in the window)
     std::optional<double> isa_offset_K;  // for the height scale; default condition.isa_offset, else 0
     bool mapped(Quantity q) const { return columns[static_cast<std::size_t>(q)].has_value(); }
 };
@@ -94,6 +95,11 @@ struct Window {
 // earliest), by a two-pointer sweep with monotone deques, O(N); missing samples (NaN) end a run.
 // Returns [i, j] of the run, empty when there is no sample.
 std::optional<std::array<std::size_t, 2>> longest_band_run(const std::vector<double>& e, double band);
+
+// speed_is: cas: the speed column's rows of the window converted to true airspeed, with the altitude
+// column as the pressure altitude (ISA) and T = T_ISA + isa_offset. Throws InputError (located) at the
+// first row with M >= 1.
+void convert_calibrated_airspeed(const FlightTestSpec& spec, Recording& rec, const Window& window, double isa_offset_K);
 
 // Chooses the window and checks the rows used: missing values, plausibility (exit 2, located).
 Window select_window(const FlightTestSpec& spec, const Recording& rec);

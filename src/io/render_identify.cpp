@@ -473,7 +473,7 @@ json identify_json(const IdentifyReport& r) {
     for (std::size_t q = 1; q < quantity_count; ++q) {
         if (!spec.columns[q]) continue;
         json c = {{"column", rec.column_names[q]}, {"unit", spec.columns[q]->unit}};
-        if (static_cast<Quantity>(q) == Quantity::speed) c["speed_is"] = "tas";
+        if (static_cast<Quantity>(q) == Quantity::speed) c["speed_is"] = spec.speed_is_cas ? "cas" : "tas";
         channels[std::string(quantity_names[q])] = c;
     }
     j["data"] = {{"file", rec.file},
