@@ -136,13 +136,15 @@ FlightTestSpec read_flight_test(const Node& node, const std::string& path) {
             p = std::filesystem::path(source).parent_path() / p;
         spec.file = p.lexically_normal().string();
     }
+    {
+        std::error_code ec;
+        spec.columns_layout = std::filesystem::is_directory(spec.file, ec);
+    }
     if (const Node* layout = find(node, "layout")) {
-        const std::string t = scalar(*layout, join(path, "layout"), "table");
-        if (t != "table")
-            fail(layout->where, join(path, "layout"),
-                 fmt::format("expected table (the columns layout, a folder of one file per quantity, is not "
-                             "implemented yet), got {}",
-                             in_quotes(t)));
+        const std::string t = scalar(*layout, join(path, "layout"), "table or columns");
+        if (t == "columns") spec.columns_layout = true;
+        else if (t == "table") spec.columns_layout = false;
+        else fail(layout->where, join(path, "layout"), fmt::format("expected table or columns, got {}", in_quotes(t)));
     }
     const Node* speed_is = find(node, "speed_is");
     if (speed_is) {
@@ -421,7 +423,49 @@ std::optional<double> parse_number(std::string_view t, bool decimal_comma) {
     return v;
 }
 
+// One recorded value in the quantity's reported unit; NaN where missing. Throws at a field that is
+// neither a number nor a missing marker.
+double read_value(const FlightTestSpec& spec, std::size_t qi, std::string_view raw, const Location& at,
+                  const std::string& column) {
+    const std::string_view t = trim(raw);
+    if (is_missing_word(t)) return nan;
+    const auto parsed = parse_number(t, spec.decimal_comma);
+    if (!parsed) {
+        const bool comma = !spec.decimal_comma && parse_number(t, true).has_value();
+        throw InputError(at, "",
+                         fmt::format("{} (column {}): expected a number, got {}{}", quantity_names[qi], in_quotes(column),
+                                     in_quotes(t), comma ? " (set flight_test.decimal_comma: true for a decimal comma)" : ""));
+    }
+    const double v = *parsed * spec.columns[qi]->to_si;
+    const bool sentinel =
+        std::find(spec.missing_values.begin(), spec.missing_values.end(), *parsed) != spec.missing_values.end();
+    // A placeholder: acquisition systems fill channels without data with denormal-range values.
+    const bool placeholder = *parsed != 0.0 && std::abs(*parsed) < 1e-30;
+    return sentinel || placeholder || !std::isfinite(v) ? nan : v;
+}
+
+// Every row's time present and strictly increasing over the whole record.
+void check_time(Recording& rec, double v, const Location& at, std::string_view raw) {
+    const auto qi = static_cast<std::size_t>(Quantity::time);
+    if (!std::isfinite(v))
+        throw InputError(at, "",
+                         fmt::format("time (column {}) is missing ({}): every row needs its time",
+                                     in_quotes(rec.column_names[qi]), trim(raw).empty() ? "empty" : printable(trim(raw))));
+    if (!rec.time_s.empty() && !(v > rec.time_s.back())) {
+        const std::size_t r = rec.time_s.size() - 1;
+        throw InputError(at, "",
+                         fmt::format("time {:g} s is not after {:g} s (line {}): time must increase strictly", v,
+                                     rec.time_s.back(), rec.where(qi, r).line));
+    }
+    rec.time_s.push_back(v);
+}
+
 }  // namespace
+
+Location Recording::where(std::size_t q, std::size_t r) const {
+    if (columns_layout) return {files[q], lines[q][r], 1};
+    return {file, line[r], static_cast<int>(column_index[q])};
+}
 
 Recording parse_recording(const FlightTestSpec& spec, const std::string& file, std::string_view text) {
     Recording rec;
@@ -504,35 +548,9 @@ Recording parse_recording(const FlightTestSpec& spec, const std::string& file, s
         for (std::size_t qi = 0; qi < quantity_count; ++qi) {
             if (rec.column_index[qi] == 0) continue;
             const Field& field = f[rec.column_index[qi] - 1];
-            const std::string_view t = trim(field.text);
-            double v = nan;
-            if (!is_missing_word(t)) {
-                const auto parsed = parse_number(t, spec.decimal_comma);
-                if (!parsed) {
-                    const bool comma = !spec.decimal_comma && parse_number(t, true).has_value();
-                    throw InputError({file, number, static_cast<int>(rec.column_index[qi])}, "",
-                                     fmt::format("{} (column {}): expected a number, got {}{}", quantity_names[qi],
-                                                 in_quotes(rec.column_names[qi]), in_quotes(t),
-                                                 comma ? " (set flight_test.decimal_comma: true for a decimal comma)" : ""));
-                }
-                v = *parsed * spec.columns[qi]->to_si;
-                const bool sentinel = std::find(spec.missing_values.begin(), spec.missing_values.end(), *parsed) !=
-                                      spec.missing_values.end();
-                // A placeholder: acquisition systems fill channels without data with denormal-range values.
-                const bool placeholder = *parsed != 0.0 && std::abs(*parsed) < 1e-30;
-                if (sentinel || placeholder || !std::isfinite(v)) v = nan;
-            }
-            if (static_cast<Quantity>(qi) == Quantity::time) {
-                if (!std::isfinite(v))
-                    throw InputError({file, number, static_cast<int>(rec.column_index[qi])}, "",
-                                     fmt::format("time (column {}) is missing ({}): every row needs its time",
-                                                 in_quotes(rec.column_names[qi]), t.empty() ? "empty" : printable(t)));
-                if (!rec.time_s.empty() && !(v > rec.time_s.back()))
-                    throw InputError({file, number, static_cast<int>(rec.column_index[qi])}, "",
-                                     fmt::format("time {:g} s is not after {:g} s (line {}): time must increase strictly",
-                                                 v, rec.time_s.back(), rec.line[rec.line.size() - 2]));
-                rec.time_s.push_back(v);
-            }
+            const Location at{file, number, static_cast<int>(rec.column_index[qi])};
+            const double v = read_value(spec, qi, field.text, at, rec.column_names[qi]);
+            if (static_cast<Quantity>(qi) == Quantity::time) check_time(rec, v, at, field.text);
             rec.values[qi].push_back(v);
         }
     }
@@ -541,7 +559,92 @@ Recording parse_recording(const FlightTestSpec& spec, const std::string& file, s
     return rec;
 }
 
+namespace {
+std::string read_text(const std::string& path, const std::string& what) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw IoError(fmt::format("cannot read {} ({})", path, what));
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    return buffer.str();
+}
+}  // namespace
+
+Recording parse_columns(const FlightTestSpec& spec, const std::string& folder,
+                        const std::array<std::optional<std::pair<std::string, std::string>>, quantity_count>& files) {
+    Recording rec;
+    rec.file = folder;
+    rec.columns_layout = true;
+    std::vector<std::string> counts;
+    std::optional<std::size_t> rows;
+    bool unequal = false;
+    for (std::size_t qi = 0; qi < quantity_count; ++qi) {
+        if (!files[qi]) continue;
+        const auto& [name, text] = *files[qi];
+        rec.files[qi] = name;
+        rec.column_index[qi] = 1;
+        rec.column_names[qi] = std::filesystem::path(name).filename().string();
+        std::vector<std::pair<int, std::string_view>> values;
+        int n = 0;
+        std::size_t start = 0;
+        bool first = true;
+        while (start <= text.size()) {
+            const std::size_t end = text.find('\n', start);
+            std::string_view l = std::string_view(text).substr(start, end == std::string::npos ? std::string_view::npos : end - start);
+            ++n;
+            const std::string_view tl = trim(l);
+            if (!tl.empty() && tl.front() != '#') {
+                // A first line that is not a number (nor a missing marker) is a header.
+                const bool header = first && !is_missing_word(tl) && !parse_number(tl, spec.decimal_comma);
+                if (!header) values.emplace_back(n, tl);
+                first = false;
+            }
+            if (end == std::string::npos) break;
+            start = end + 1;
+        }
+        counts.push_back(fmt::format("{} {} values", name, values.size()));
+        if (rows && *rows != values.size()) unequal = true;
+        if (!rows) rows = values.size();
+        for (const auto& [line, t] : values) {
+            rec.lines[qi].push_back(line);
+            const Location at{name, line, 1};
+            const double v = read_value(spec, qi, t, at, rec.column_names[qi]);
+            if (static_cast<Quantity>(qi) == Quantity::time) check_time(rec, v, at, t);
+            rec.values[qi].push_back(v);
+        }
+    }
+    if (unequal)
+        throw InputError({folder, 0, 0}, "flight_test.file",
+                         fmt::format("the column files have different numbers of values: {}", fmt::join(counts, ", ")));
+    rec.rows = rec.time_s.size();
+    if (rec.rows == 0) throw InputError({folder, 0, 0}, "flight_test.file", "the column files hold no values");
+    return rec;
+}
+
 Recording read_recording(const FlightTestSpec& spec) {
+    if (spec.columns_layout) {
+        std::array<std::optional<std::pair<std::string, std::string>>, quantity_count> files;
+        for (std::size_t qi = 0; qi < quantity_count; ++qi) {
+            const auto& ref = spec.columns[qi];
+            if (!ref) continue;
+            if (!ref->header)
+                fail(ref->where, fmt::format("flight_test.columns.{}", quantity_names[qi]),
+                     "layout: columns names each quantity's file, not a column index");
+            std::optional<std::string> found_path;
+            for (const char* ext : {"", ".csv", ".txt"}) {
+                const std::filesystem::path p = std::filesystem::path(spec.file) / (*ref->header + ext);
+                std::error_code ec;
+                if (std::filesystem::is_regular_file(p, ec)) {
+                    found_path = p.string();
+                    break;
+                }
+            }
+            if (!found_path)
+                fail(ref->where, fmt::format("flight_test.columns.{}", quantity_names[qi]),
+                     fmt::format("the folder {} has no file {} (nor with .csv or .txt)", spec.file, in_quotes(*ref->header)));
+            files[qi] = std::pair{*found_path, read_text(*found_path, "flight_test.file")};
+        }
+        return parse_columns(spec, spec.file, files);
+    }
     std::ifstream in(spec.file, std::ios::binary);
     if (!in) throw IoError(fmt::format("cannot read {} (flight_test.file)", spec.file));
     std::ostringstream buffer;
@@ -558,14 +661,14 @@ void convert_calibrated_airspeed(const FlightTestSpec& spec, Recording& rec, con
         Condition at;
         at.altitude_m = H[r];
         if (!isa_altitude_in_range(H[r]))
-            throw InputError({rec.file, rec.line[r], static_cast<int>(rec.column_index[static_cast<std::size_t>(Quantity::altitude)])}, "",
+            throw InputError(rec.where(static_cast<std::size_t>(Quantity::altitude), r), "",
                              fmt::format("altitude {:g} m at t = {:g} s is outside the ISA (-5 km to 84 852 m): speed_is: cas "
                                          "needs the pressure altitude",
                                          H[r], rec.time_s[r]));
         const AtmosphereState isa = atmosphere_at(at);
         const TrueAirspeed tas = true_airspeed(V[r], isa.pressure_Pa, isa.temperature_K + isa_offset_K);
         if (!(tas.mach < 1.0))
-            throw InputError({rec.file, rec.line[r], static_cast<int>(rec.column_index[qi])}, "",
+            throw InputError(rec.where(qi, r), "",
                              fmt::format("speed (column {}) {:g} m/s calibrated is Mach {:.3g} at t = {:g} s: the subsonic "
                                          "pitot formula of speed_is: cas needs M < 1",
                                          in_quotes(rec.column_names[qi]), V[r], tas.mach, rec.time_s[r]));
@@ -659,7 +762,7 @@ Window select_window(const FlightTestSpec& spec, const Recording& rec) {
         const std::vector<double>& v = rec.values[qi];
         const auto q = static_cast<Quantity>(qi);
         for (std::size_t r = w.first; r <= w.last; ++r) {
-            const Location at{rec.file, rec.line[r], static_cast<int>(rec.column_index[qi])};
+            const Location at = rec.where(qi, r);
             if (!std::isfinite(v[r]))
                 throw InputError(at, "",
                                  fmt::format("{} (column {}) is missing at t = {:g} s, inside the window {}",

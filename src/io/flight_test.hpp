@@ -42,6 +42,7 @@ struct AutoWindow {
 
 struct FlightTestSpec {
     std::string file;  // resolved against the folder of the YAML file that names it
+    bool columns_layout = false;  // layout: columns, a folder of one file per quantity (default for a folder)
     Location file_where;
     char delimiter = 0;  // 0: auto
     bool decimal_comma = false;
@@ -77,11 +78,19 @@ struct Recording {
     std::array<std::vector<double>, quantity_count> values;  // empty when not mapped
     std::array<std::string, quantity_count> column_names;    // the header (or "column N")
     std::array<std::size_t, quantity_count> column_index{};  // 1-based field of each mapped quantity
-    std::vector<int> line;                                    // file line of each row
+    std::vector<int> line;                                    // file line of each row (layout table)
+    bool columns_layout = false;
+    std::array<std::string, quantity_count> files;            // layout columns: each quantity's file
+    std::array<std::vector<int>, quantity_count> lines;       // layout columns: its line of each row
+    // Where row r of quantity q is: file:line:field.
+    Location where(std::size_t q, std::size_t r) const;
 };
 // Parses the CSV text named `file` (tests) or reads the spec's file (throws IoError if unreadable).
 Recording parse_recording(const FlightTestSpec& spec, const std::string& file, std::string_view text);
 Recording read_recording(const FlightTestSpec& spec);
+// layout: columns: the mapped quantities' files (name, text) of the folder, one value per line.
+Recording parse_columns(const FlightTestSpec& spec, const std::string& folder,
+                        const std::array<std::optional<std::pair<std::string, std::string>>, quantity_count>& files);
 
 // The rows used: [first, last], with how they were chosen.
 struct Window {

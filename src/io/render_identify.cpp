@@ -477,7 +477,7 @@ json identify_json(const IdentifyReport& r) {
         channels[std::string(quantity_names[q])] = c;
     }
     j["data"] = {{"file", rec.file},
-                 {"layout", "table"},
+                 {"layout", rec.columns_layout ? "columns" : "table"},
                  {"rows", rec.rows},
                  {"sample_interval_s", run.sample_interval_s},
                  {"uniform", run.uniform},
@@ -653,7 +653,7 @@ std::string identify_text(const IdentifyReport& r) {
     std::vector<std::string> ch;
     for (std::size_t q = 1; q < quantity_count; ++q)
         if (spec.columns[q]) ch.push_back(fmt::format("{} {}", quantity_names[q], spec.columns[q]->unit));
-    out += trf("Data    {} (table, {} rows, dt {} s, {}{}); {}\n", rec.file, rec.rows, num(run.sample_interval_s, 4),
+    out += trf("Data    {} ({}, {} rows, dt {} s, {}{}); {}\n", rec.file, rec.columns_layout ? tr("columns") : tr("table"), rec.rows, num(run.sample_interval_s, 4),
                        run.uniform ? tr("uniform") : tr("non-uniform"),
                        w.missing_ignored ? trf(", {} missing values outside the window ignored", w.missing_ignored) : "",
                        fmt::join(ch, ", "));

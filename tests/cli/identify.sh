@@ -72,6 +72,32 @@ if command -v gnuplot >/dev/null; then
 fi
 check plot_extension 2 '--plot: expected a file ending in .svg, .png or .pdf, got "fit.gif"' identify "$case_file" --format csv --plot fit.gif
 
+# layout: columns, a folder of one file per quantity (with and without a header line, .csv and .txt
+# left off), gives the same estimates as the table.
+mkdir "$tmp/cols"
+cut -d, -f1 "$csv" > "$tmp/cols/time.csv"
+cut -d, -f2 "$csv" > "$tmp/cols/tas.csv"
+cut -d, -f3 "$csv" | tail -n +2 > "$tmp/cols/alt.txt"
+cut -d, -f4 "$csv" > "$tmp/cols/theta.csv"
+cut -d, -f5 "$csv" > "$tmp/cols/aoa.csv"
+cat > "$tmp/cols.yaml" <<YAML
+flight_test:
+  file: cols
+  columns: {time: time, speed: tas, altitude: alt, pitch: theta, alpha: aoa}
+  units: {time: s, speed: kt, altitude: ft, pitch: deg, alpha: deg}
+  channels: [speed, altitude, pitch]
+  window: [0 s, 200 s]
+YAML
+"$exe" identify "$case_file" --format csv > "$tmp/table.csv"
+"$exe" identify "$tmp/cols.yaml" --format csv > "$tmp/columns.csv" 2>/dev/null
+if cmp -s "$tmp/table.csv" "$tmp/columns.csv"; then echo "ok   columns_layout_same"; else echo "FAIL columns_layout_same"; diff "$tmp/table.csv" "$tmp/columns.csv" | head -5; failures=$((failures + 1)); fi
+check columns_layout_json 0 '"layout": "columns"' identify "$tmp/cols.yaml" --format json
+head -n 1500 "$tmp/cols/tas.csv" > "$tmp/cols/short.csv"
+check columns_unequal 2 'the column files have different numbers of values: ' identify "$tmp/cols.yaml" --set flight_test.columns.speed=short
+check columns_missing_file 2 'has no file "nope" (nor with .csv or .txt)' identify "$tmp/cols.yaml" --set flight_test.columns.speed=nope
+sed '700s/.*/nan/' "$csv" | cut -d, -f4 > "$tmp/cols/theta.csv"
+check columns_nan_located 2 'theta.csv:700:1: pitch (column "theta.csv") is missing at t = 69.8 s' identify "$tmp/cols.yaml"
+
 # simulate-flight-test: --case writes a ready case whose identification finds the linear model's roots.
 check simulate 0 "" simulate-flight-test "$repo/configs/lab-airplane.yaml" --set simulate.model=linear --seed 3 --output "$tmp/sim.csv" --case "$tmp/sim.yaml" --truth "$tmp/truth.json"
 check simulate_round_trip 0 "Level 1" identify "$tmp/sim.yaml" --format table
