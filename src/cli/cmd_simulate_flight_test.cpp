@@ -11,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "core/analysis.hpp"
 #include "core/constants.hpp"
+#include "core/linear_model.hpp"
 #include "core/synthetic_flight.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_loader.hpp"
@@ -117,6 +118,14 @@ int run_simulate_flight_test(const SimulateFlightTestOptions& o, Streams s) {
     }
     if (an.roots.kind != RootsKind::oscillatory)
         throw io::InputError(sim->key_where, "simulate", "the CG model has no phugoid pair to start (start: phugoid)");
+    if (spec.perturbation) {
+        // start: perturbation: the case's own initial condition (both modes excited, as response shows).
+        if (*spec.perturbation > c.perturbations.size())
+            throw io::InputError(spec.perturbation_where.file.empty() ? sim->key_where : spec.perturbation_where, "simulate.perturbation",
+                                 fmt::format("start: perturbation {} of a case with {} perturbations", *spec.perturbation,
+                                             c.perturbations.size()));
+        spec.settings.x0 = perturbation_state(c.perturbations[*spec.perturbation - 1], an.trim->speed_mps);
+    }
     const SyntheticRecord rec = synthetic_flight(c, an.cg(), spec.settings);
     if (rec.status != SimulationStatus::ok)
         s.err << fmt::format("phugoid simulate-flight-test: warning: the nonlinear run stopped at {} s; the record is "

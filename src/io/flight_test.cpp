@@ -275,8 +275,8 @@ FlightTestSpec read_flight_test(const Node& node, const std::string& path) {
 }
 
 SimulateSpec read_simulate(const Node& node, const std::string& path) {
-    check_keys(node, path, {"model", "start", "amplitude", "duration", "sample_interval", "start_time", "seed", "noise",
-                            "drift", "units", "elevator"});
+    check_keys(node, path, {"model", "start", "amplitude", "perturbation", "duration", "sample_interval", "start_time", "seed",
+                            "noise", "drift", "units", "elevator"});
     SimulateSpec out;
     SyntheticSettings& s = out.settings;
     if (const Node* m = find(node, "model")) {
@@ -285,9 +285,19 @@ SimulateSpec read_simulate(const Node& node, const std::string& path) {
         else if (t != "nonlinear") fail(m->where, join(path, "model"), fmt::format("expected nonlinear or linear, got {}", in_quotes(t)));
     }
     if (const Node* m = find(node, "start")) {
-        const std::string t = scalar(*m, join(path, "start"), "phugoid");
-        if (t != "phugoid")
-            fail(m->where, join(path, "start"), fmt::format("expected phugoid (start: perturbation is not implemented yet), got {}", in_quotes(t)));
+        const std::string t = scalar(*m, join(path, "start"), "phugoid or perturbation");
+        if (t == "perturbation") out.perturbation = 1;
+        else if (t != "phugoid")
+            fail(m->where, join(path, "start"), fmt::format("expected phugoid or perturbation, got {}", in_quotes(t)));
+    }
+    if (const Node* n = find(node, "perturbation")) {
+        const std::string t = scalar(*n, join(path, "perturbation"), "a whole number >= 1");
+        std::size_t v = 0;
+        const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+        if (ec != std::errc() || ptr != t.data() + t.size() || v < 1)
+            fail(n->where, join(path, "perturbation"), fmt::format("expected a whole number >= 1, got {}", in_quotes(t)));
+        if (out.perturbation) out.perturbation = v;
+        out.perturbation_where = n->where;
     }
     if (const Node* a = find(node, "amplitude")) s.amplitude_mps = quantity(*a, join(path, "amplitude"), Dimension::speed);
     const Node* duration = find(node, "duration");

@@ -67,6 +67,8 @@ struct SimulateSpec {
     SyntheticSettings settings;
     std::array<std::string, 5> units{"m/s", "m", "deg", "deg", "deg"};  // speed altitude pitch alpha elevator
     bool duration_given = false;
+    std::optional<std::size_t> perturbation;  // start: perturbation: the case's perturbations[n - 1]
+    Location perturbation_where;
 };
 SimulateSpec read_simulate(const Node& node, const std::string& path);
 

@@ -101,6 +101,8 @@ check columns_nan_located 2 'theta.csv:700:1: pitch (column "theta.csv") is miss
 # simulate-flight-test: --case writes a ready case whose identification finds the linear model's roots.
 check simulate 0 "" simulate-flight-test "$repo/configs/lab-airplane.yaml" --set simulate.model=linear --seed 3 --output "$tmp/sim.csv" --case "$tmp/sim.yaml" --truth "$tmp/truth.json"
 check simulate_round_trip 0 "Level 1" identify "$tmp/sim.yaml" --format table
+check simulate_perturbation 0 "time_s,speed_mps" simulate-flight-test "$repo/configs/mirage-iii.yaml" --set simulate.duration=60 --set simulate.start=perturbation
+check simulate_perturbation_missing 2 'simulate.perturbation: start: perturbation 3 of a case with 1 perturbations' simulate-flight-test "$repo/configs/mirage-iii.yaml" --set simulate.duration=60 --set simulate.start=perturbation --set simulate.perturbation=3
 check simulate_no_simulate 2 'missing required key "simulate"' simulate-flight-test "$repo/configs/mirage-iii.yaml"
 "$exe" simulate-flight-test "$repo/configs/lab-airplane.yaml" --seed 3 > "$tmp/a.csv"
 "$exe" simulate-flight-test "$repo/configs/lab-airplane.yaml" --seed 3 > "$tmp/b.csv"
