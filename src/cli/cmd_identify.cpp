@@ -78,8 +78,19 @@ std::optional<double> mode_value(const std::optional<double>& x) { return x; }
 
 // The phugoid of every model the case allows, at the test's condition.
 std::optional<io::Prediction> predictions(const Case& c, const identify::Run& run, double gravity, std::vector<std::string>& extra_warnings) {
-    if (!c.aircraft && !c.linear_model) return std::nullopt;
     io::Prediction p;
+    if (!c.aircraft && !c.linear_model) {
+        // No model: Lanchester's phugoid needs only V0 (its damping needs a trim, so is absent).
+        if (!run.reference_speed_mps) return std::nullopt;
+        p.speed_mps = *run.reference_speed_mps;
+        p.altitude_m = run.has_altitude ? run.mean_altitude_m : 0.0;
+        const Lanchester l = lanchester(p.speed_mps, gravity, std::nullopt, std::nullopt);
+        p.rows.push_back({"lanchester", l.natural_frequency_rad_s, l.damping_ratio, l.period_s});
+        if (run.equation_error && run.equation_error->natural_frequency)
+            p.rows.push_back({"equation_error", run.equation_error->natural_frequency, run.equation_error->damping_ratio,
+                              run.equation_error->period_s});
+        return p;
+    }
     Case at = c;
     at.perturbations.clear();
     if (c.aircraft && !c.condition) {

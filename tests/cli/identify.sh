@@ -92,6 +92,7 @@ YAML
 "$exe" identify "$tmp/cols.yaml" --format csv > "$tmp/columns.csv" 2>/dev/null
 if cmp -s "$tmp/table.csv" "$tmp/columns.csv"; then echo "ok   columns_layout_same"; else echo "FAIL columns_layout_same"; diff "$tmp/table.csv" "$tmp/columns.csv" | head -5; failures=$((failures + 1)); fi
 check columns_layout_json 0 '"layout": "columns"' identify "$tmp/cols.yaml" --format json
+check lanchester_without_model 0 'lanchester,0.2245' identify "$tmp/cols.yaml" --format csv --table comparison
 head -n 1500 "$tmp/cols/tas.csv" > "$tmp/cols/short.csv"
 check columns_unequal 2 'the column files have different numbers of values: ' identify "$tmp/cols.yaml" --set flight_test.columns.speed=short
 check columns_missing_file 2 'has no file "nope" (nor with .csv or .txt)' identify "$tmp/cols.yaml" --set flight_test.columns.speed=nope
