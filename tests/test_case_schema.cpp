@@ -179,7 +179,7 @@ TEST(CaseLoaderErrors, UnknownKeyFarFromAnyHasNoSuggestion) {
 TEST(CaseLoaderErrors, UnknownTopLevelKey) {
     EXPECT_EQ(ErrorOf(kMirage + Replace(kCondition, "condition:", "conditon:")),
               "mirage.yaml:10:1: conditon: unknown key; did you mean \"condition\"? "
-              "(valid keys: name, aircraft, condition, perturbations, linear_model, stability_derivatives)");
+              "(valid keys: name, aircraft, condition, perturbations, linear_model, stability_derivatives, flight_test, simulate)");
 }
 
 TEST(CaseLoaderErrors, MissingKeyPointsAtTheEnclosingMap) {
@@ -663,8 +663,10 @@ TEST(CaseSchemaDocs, EveryKeyOfEveryMappingIsDocumented) {
         return false;
     };
     for (const auto k : phugoid::io::top_level_keys()) {
+        // flight_test and simulate are maps their commands read (io/flight_test.hpp), documented in
+        // docs/identify.md rather than key by key.
         if (k != "aircraft" && k != "condition" && k != "perturbations" && k != "linear_model" &&
-            k != "stability_derivatives") {
+            k != "stability_derivatives" && k != "flight_test" && k != "simulate") {
             EXPECT_TRUE(documented(std::string(k))) << k;
         }
     }
