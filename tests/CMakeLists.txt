@@ -111,9 +111,15 @@ if(PHUGOID_SANITIZE)
   # it runs (CI: 924 tests, one process each, took 1048 s of CPU, the shortest 0.81 s), so there
   # the tests run in a few processes of GoogleTest's own shards rather than one process each.
   set(PHUGOID_TEST_SHARDS 8)
+  # The identification's Monte-Carlo (800 synthetic flights identified: 15 s of CPU in Release) is
+  # a statistical check of the estimator, not of memory, and under the sanitizers' -O0 it ran for
+  # more than 16 min of CPU: it runs in the optimized build alone. Its code runs here in the other
+  # Identify* tests.
+  set(PHUGOID_NOT_UNDER_SANITIZERS "IdentifyMonteCarlo.*")
   math(EXPR last_shard "${PHUGOID_TEST_SHARDS} - 1")
   foreach(shard RANGE ${last_shard})
-    add_test(NAME unit.shard${shard} COMMAND phugoid_tests "--gtest_filter=-${PHUGOID_REFERENCE_TESTS}")
+    add_test(NAME unit.shard${shard} COMMAND phugoid_tests
+             "--gtest_filter=-${PHUGOID_REFERENCE_TESTS}:${PHUGOID_NOT_UNDER_SANITIZERS}")
     set_tests_properties(unit.shard${shard} PROPERTIES LABELS unit
       ENVIRONMENT "GTEST_TOTAL_SHARDS=${PHUGOID_TEST_SHARDS};GTEST_SHARD_INDEX=${shard}"
       ENVIRONMENT_MODIFICATION "${PHUGOID_TEST_LOCALE}")

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -40,7 +41,7 @@ TEST(IdentifyWindow, TwoPointerRunEqualsBruteForce) {
         for (std::size_t i = 0; i < e.size(); ++i)
             for (std::size_t j = i; j < e.size(); ++j) {
                 bool ok = true;
-                double mn = INFINITY, mx = -INFINITY;
+                double mn = std::numeric_limits<double>::infinity(), mx = -std::numeric_limits<double>::infinity();
                 for (std::size_t k = i; k <= j && ok; ++k) {
                     if (std::isnan(e[k])) ok = false;
                     mn = std::min(mn, e[k]);
