@@ -217,6 +217,7 @@ if(PHUGOID_BUILD_BENCHMARKS)
   target_link_libraries(bench_full_model PRIVATE phugoid_core benchmark::benchmark phugoid_warnings)
   add_executable(bench_identify tests/benchmarks/bench_identify.cpp)
   target_link_libraries(bench_identify PRIVATE phugoid_core benchmark::benchmark phugoid_warnings)
+  target_include_directories(bench_identify PRIVATE tests)  # identify_support.hpp: the tests' lab airplane
 endif()
 
 # The man page phugoid(1), made from the binary's own --help texts (scripts/make-manpage.sh).

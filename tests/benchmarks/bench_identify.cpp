@@ -9,26 +9,14 @@
 #include "core/analysis.hpp"
 #include "core/identify_run.hpp"
 #include "core/synthetic_flight.hpp"
+#include "identify_support.hpp"
 
 namespace {
 
 using namespace phugoid;
 
 identify::RunInput lab_record() {
-    Case c;
-    Aircraft a;
-    a.mass_kg = 2000.0;
-    a.wing_area_m2 = 19.39;
-    a.CL0 = 0.25;
-    a.CL_alpha_per_rad = 5.0;
-    a.CD0 = 0.015;
-    a.k = 0.055;
-    a.engine = {-1.0, 1.0, "piston"};
-    c.aircraft = a;
-    Condition k;
-    k.altitude_m = 914.4;
-    k.speed_mps = 61.7333333333;
-    c.condition = k;
+    const Case c = test::lab_airplane();
     const Analysis an = analyze(c);
     SyntheticSettings s;
     s.model = SyntheticModel::linear;
