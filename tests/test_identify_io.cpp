@@ -1,5 +1,5 @@
 // phugoid identify's input and outputs: the automatic window's two-pointer search against brute
-// force, the recording's reader, the simulate -> identify round trip through --case (the linear
+// force, the recording's reader, calibrated airspeed and the temperature column, the simulate -> identify round trip through --case (the linear
 // model's roots to 1e-8), and the fit table's measured - fitted = residual as printed.
 #include <cmath>
 #include <cstdio>
@@ -185,14 +185,16 @@ TEST(IdentifyAirspeed, TrueToCalibratedToTrueRoundTrips) {
     }
 }
 
-// The shipped record with its speed rewritten as calibrated airspeed identifies as the true one.
-TEST(IdentifyAirspeed, CasRecordAgreesWithTasRecord) {
-    const std::filesystem::path dir = phugoid::test::empty_test_scratch_dir();
+// The shipped record with its speed rewritten as the calibrated airspeed it is on a day of ISA +
+// dT (the static temperature T_ISA(H) + dT), and with that temperature as a column in degC when
+// `temperature_column`.
+std::filesystem::path write_calibrated_record(const std::filesystem::path& dir, double dT, bool temperature_column) {
+    const std::filesystem::path path = dir / (temperature_column ? "cas-t.csv" : "cas.csv");
     std::ifstream in(config("lab-airplane-run1.csv"));
-    std::ofstream out(dir / "cas.csv");
+    std::ofstream out(path);
     std::string line;
     std::getline(in, line);
-    out << line << '\n';
+    out << line << (temperature_column ? ",oat_C" : "") << '\n';
     const double kt = 1852.0 / 3600.0, ft = 0.3048;
     while (std::getline(in, line)) {
         std::vector<std::string> f;
@@ -201,13 +203,25 @@ TEST(IdentifyAirspeed, CasRecordAgreesWithTasRecord) {
         phugoid::Condition at;
         at.altitude_m = std::stod(f[2]) * ft;
         const phugoid::AtmosphereState s = phugoid::atmosphere_at(at);
+        const double T = s.temperature_K + dT;
         char buf[64];
-        std::snprintf(buf, sizeof buf, "%.17g", calibrated_from_true(std::stod(f[1]) * kt, s.pressure_Pa, s.temperature_K) / kt);
-        out << f[0] << ',' << buf << ',' << f[2] << ',' << f[3] << ',' << f[4] << ',' << f[5] << '\n';
+        std::snprintf(buf, sizeof buf, "%.17g", calibrated_from_true(std::stod(f[1]) * kt, s.pressure_Pa, T) / kt);
+        out << f[0] << ',' << buf << ',' << f[2] << ',' << f[3] << ',' << f[4] << ',' << f[5];
+        if (temperature_column) {
+            std::snprintf(buf, sizeof buf, "%.17g", T - 273.15);
+            out << ',' << buf;
+        }
+        out << '\n';
     }
-    out.close();
+    return path;
+}
+
+// The shipped record with its speed rewritten as calibrated airspeed identifies as the true one.
+TEST(IdentifyAirspeed, CasRecordAgreesWithTasRecord) {
+    const std::filesystem::path dir = phugoid::test::empty_test_scratch_dir();
+    const std::string cas_file = write_calibrated_record(dir, 0.0, false).string();
     const auto tas = run({"identify", config("lab-airplane-flight.yaml"), "--format", "json"});
-    const auto cas = run({"identify", config("lab-airplane-flight.yaml"), "--set", "flight_test.file=" + (dir / "cas.csv").string(),
+    const auto cas = run({"identify", config("lab-airplane-flight.yaml"), "--set", "flight_test.file=" + cas_file,
                           "--set", "flight_test.speed_is=cas", "--format", "json"});
     ASSERT_EQ(tas.code, 0) << tas.err;
     ASSERT_EQ(cas.code, 0) << cas.err;
@@ -218,6 +232,64 @@ TEST(IdentifyAirspeed, CasRecordAgreesWithTasRecord) {
         EXPECT_NEAR(jc["channels"]["speed"][k].get<double>(), jt["channels"]["speed"][k].get<double>(),
                     1e-6 * jt["channels"]["speed"][k].get<double>()) << k;
     }
+}
+
+// The temperature column (degC) is the static temperature of the CAS -> TAS conversion and of the
+// height scale: a calibrated record of an ISA + 15 K day with its temperature column identifies as
+// the true-airspeed record with flight_test.isa_offset = 15 K, the height-dependent numbers (the
+// equation error's Gamma_H, the height amplitude) included. Without the column the conversion takes
+// ISA's temperature, and the reference speed is low by sqrt(T_ISA/T) (about 2.6 %).
+TEST(IdentifyAirspeed, TemperatureColumnDrivesTheConversionAndTheHeightScale) {
+    const std::filesystem::path dir = phugoid::test::empty_test_scratch_dir();
+    const std::string with_t = write_calibrated_record(dir, 15.0, true).string();
+    const std::string without_t = write_calibrated_record(dir, 15.0, false).string();
+    const auto tas = run({"identify", config("lab-airplane-flight.yaml"), "--set", "flight_test.isa_offset=15 K", "--format", "json"});
+    const auto cas = run({"identify", config("lab-airplane-flight.yaml"), "--set", "flight_test.file=" + with_t, "--set",
+                          "flight_test.speed_is=cas", "--set", "flight_test.columns.temperature=oat_C", "--set",
+                          "flight_test.units.temperature=degC", "--format", "json"});
+    const auto isa = run({"identify", config("lab-airplane-flight.yaml"), "--set", "flight_test.file=" + without_t, "--set",
+                          "flight_test.speed_is=cas", "--format", "json"});
+    ASSERT_EQ(tas.code, 0) << tas.err;
+    ASSERT_EQ(cas.code, 0) << cas.err;
+    ASSERT_EQ(isa.code, 0) << isa.err;
+    const auto jt = nlohmann::json::parse(tas.out), jc = nlohmann::json::parse(cas.out), ji = nlohmann::json::parse(isa.out);
+    EXPECT_EQ(jc["data"]["channels"]["temperature"]["unit"], "degC");
+    for (const char* k : {"natural_frequency_rad_s", "damping_ratio"})
+        EXPECT_NEAR(jc["joint"][k].get<double>(), jt["joint"][k].get<double>(), 1e-6 * jt["joint"][k].get<double>()) << k;
+    for (const char* k : {"Gamma_H", "Gamma_V", "A3"}) {
+        const double a = jc["equation_error"][k].get<double>(), b = jt["equation_error"][k].get<double>();
+        EXPECT_NEAR(a, b, 1e-6 * std::abs(b)) << k;
+    }
+    const double V_t = jt["reference"]["speed_mps"].get<double>(), V_c = jc["reference"]["speed_mps"].get<double>();
+    const double V_i = ji["reference"]["speed_mps"].get<double>();
+    EXPECT_NEAR(V_c, V_t, 1e-7 * V_t);
+    // T_ISA at the record's 914 m pressure altitude: 288.15 - 0.0065 * 914.4 K.
+    const double T_isa = 288.15 - 0.0065 * 914.4;
+    EXPECT_NEAR(V_i / V_t, std::sqrt(T_isa / (T_isa + 15.0)), 2e-3);
+}
+
+TEST(IdentifyAirspeed, TemperatureColumnErrors) {
+    const std::filesystem::path dir = phugoid::test::empty_test_scratch_dir();
+    const std::string with_t = write_calibrated_record(dir, 15.0, true).string();
+    const std::vector<std::string> base{"identify", config("lab-airplane-flight.yaml"), "--set", "flight_test.file=" + with_t,
+                                        "--set", "flight_test.columns.temperature=oat_C"};
+    auto with = [&](std::vector<std::string> extra) {
+        std::vector<std::string> a = base;
+        a.insert(a.end(), extra.begin(), extra.end());
+        return run(a);
+    };
+    const auto no_unit = with({});
+    EXPECT_EQ(no_unit.code, 2);
+    EXPECT_NE(no_unit.err.find("temperature is mapped to column \"oat_C\" but has no unit: give flight_test.units.temperature (e.g. degC)"),
+              std::string::npos) << no_unit.err;
+    const auto fahrenheit = with({"--set", "flight_test.units.temperature=degF"});
+    EXPECT_EQ(fahrenheit.code, 2);
+    EXPECT_NE(fahrenheit.err.find("(K, degC), got \"degF\""), std::string::npos) << fahrenheit.err;
+    // degC given as kelvin: 20 K of static air is not plausible, located at the first row.
+    const auto kelvin = with({"--set", "flight_test.units.temperature=K"});
+    EXPECT_EQ(kelvin.code, 2);
+    EXPECT_NE(kelvin.err.find("cas-t.csv:2:7"), std::string::npos) << kelvin.err;
+    EXPECT_NE(kelvin.err.find("not plausible (check flight_test.units.temperature)"), std::string::npos) << kelvin.err;
 }
 
 }  // namespace

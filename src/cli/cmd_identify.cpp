@@ -77,7 +77,10 @@ Channel channel_of(io::Quantity q) {
 std::optional<double> mode_value(const std::optional<double>& x) { return x; }
 
 // The phugoid of every model the case allows, at the test's condition.
-std::optional<io::Prediction> predictions(const Case& c, const identify::Run& run, double gravity, std::vector<std::string>& extra_warnings) {
+// Without a condition in the case, the record's: its mean pressure altitude and reference speed, with
+// the record's ISA offset (from its temperature column, else flight_test.isa_offset).
+std::optional<io::Prediction> predictions(const Case& c, const identify::Run& run, double gravity, double record_isa_offset_K,
+                                          std::vector<std::string>& extra_warnings) {
     io::Prediction p;
     if (!c.aircraft && !c.linear_model) {
         // No model: Lanchester's phugoid needs only V0 (its damping needs a trim, so is absent).
@@ -99,6 +102,7 @@ std::optional<io::Prediction> predictions(const Case& c, const identify::Run& ru
         cond.altitude_m = run.mean_altitude_m;
         cond.speed_mps = *run.reference_speed_mps;
         cond.gravity_mps2 = gravity;
+        cond.isa_offset_K = record_isa_offset_K;
         at.condition = cond;
     }
     p.from_case = c.condition.has_value();
@@ -253,16 +257,10 @@ int run_identify(const IdentifyOptions& o, Streams s) {
     in.drift = spec.drift;
     in.gravity_mps2 = c.condition ? c.condition->gravity_mps2 : constants::g0_mps2;
     if (c.condition && c.condition->speed_mps) in.condition_speed_mps = *c.condition->speed_mps;
-    // Pressure-altitude deviations to real height: dz = (T/T_ISA) dH at the window's mean pressure
-    // altitude, with the ISA offset of flight_test (else of the condition).
-    if (in.samples[identify::altitude] && isa_offset != 0.0) {
-        Condition at;
-        at.altitude_m = in.samples[identify::altitude]->mean();
-        if (isa_altitude_in_range(at.altitude_m)) {
-            const double T_isa = atmosphere_at(at).temperature_K;
-            in.height_scale = (T_isa + isa_offset) / T_isa;
-        }
-    }
+    // Pressure-altitude deviations to real height (dz = (T/T_ISA) dH), with the temperature column,
+    // else the ISA offset of flight_test (else of the condition).
+    const std::optional<io::WindowTemperature> temperature = io::window_temperature(rec, window, isa_offset);
+    if (temperature) in.height_scale = temperature->height_scale();
     const identify::Run run = identify::identify_run(in);
 
     const io::Headline method = o.method == "peaks" ? io::Headline::peaks
@@ -277,7 +275,7 @@ int run_identify(const IdentifyOptions& o, Streams s) {
     report.input = &in;
     report.headline = io::headline_of(run, method, in.joint);
     std::vector<std::string> extra;
-    report.prediction = predictions(c, run, in.gravity_mps2, extra);
+    report.prediction = predictions(c, run, in.gravity_mps2, temperature ? temperature->isa_offset_K() : isa_offset, extra);
 
     // Refusals: the headline estimate does not exist (exit 5, with the reason and what to change).
     if (!report.headline.natural_frequency) {

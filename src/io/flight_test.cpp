@@ -73,18 +73,47 @@ Dimension dimension_of(Quantity q) {
         case Quantity::time: return Dimension::time;
         case Quantity::speed: return Dimension::speed;
         case Quantity::altitude: return Dimension::length;
+        case Quantity::temperature: return Dimension::temperature;
         default: return Dimension::angle;
     }
 }
 
-// The factor to the quantity's reported unit (s, m/s, m, deg) of a unit as written.
+// The factor to the quantity's reported unit (s, m/s, m, deg, K) of a unit as written.
 std::optional<double> unit_factor(Quantity q, std::string_view unit) {
     // Milliseconds, for a recording's clock: not a unit of the case files' quantities.
     if (q == Quantity::time && unit == "ms") return 1e-3;
+    // degC, an affine unit (its offset in unit_offset): allowed for a temperature column alone, where
+    // the case files' temperatures are differences (isa_offset).
+    if (q == Quantity::temperature && unit == "degC") return 1.0;
     const QuantityResult r = parse_quantity(fmt::format("1 {}", unit), dimension_of(q));
     if (!r.quantity) return std::nullopt;
     const double si = r.quantity->value_si;
     return dimension_of(q) == Dimension::angle ? si * constants::rad_deg : si;
+}
+
+double unit_offset(Quantity q, std::string_view unit) {
+    return q == Quantity::temperature && unit == "degC" ? 273.15 : 0.0;
+}
+
+// A unit's example, for the message of a column mapped without one.
+std::string_view unit_example(Quantity q) {
+    switch (q) {
+        case Quantity::speed: return "kt";
+        case Quantity::altitude: return "ft";
+        case Quantity::temperature: return "degC";
+        default: return "deg";
+    }
+}
+
+// The units a column of the quantity takes, for the message of a unit not understood.
+std::string_view units_accepted(Quantity q) {
+    switch (q) {
+        case Quantity::time: return "s, ms, min, h";
+        case Quantity::speed: return "m/s, km/h, kt, mph, ft/s";
+        case Quantity::altitude: return "m, km, ft";
+        case Quantity::temperature: return "K, degC";
+        default: return "deg, rad";
+    }
 }
 
 std::vector<Quantity> read_channel_list(const Node& node, const std::string& path, const FlightTestSpec& spec) {
@@ -118,6 +147,7 @@ std::string_view si_unit_of(Quantity q) {
         case Quantity::time: return "s";
         case Quantity::speed: return "m/s";
         case Quantity::altitude: return "m";
+        case Quantity::temperature: return "K";
         default: return "deg";
     }
 }
@@ -169,9 +199,10 @@ FlightTestSpec read_flight_test(const Node& node, const std::string& path) {
     const Node* columns = find(node, "columns");
     if (!columns) fail(node.where, path, "missing required key \"columns\" (quantity: column header or index)");
     const std::string cpath = join(path, "columns");
-    check_keys(*columns, cpath, {"time", "speed", "altitude", "pitch", "alpha", "elevator"});
+    const std::vector<std::string_view> quantity_keys(quantity_names.begin(), quantity_names.end());
+    check_keys(*columns, cpath, quantity_keys);
     const Node* units = find(node, "units");
-    if (units) check_keys(*units, join(path, "units"), {"time", "speed", "altitude", "pitch", "alpha", "elevator"});
+    if (units) check_keys(*units, join(path, "units"), quantity_keys);
     for (const Entry& e : columns->entries) {
         const Quantity q = *quantity_of(e.key);
         ColumnRef ref;
@@ -186,18 +217,15 @@ FlightTestSpec read_flight_test(const Node& node, const std::string& path) {
             fail(e.key_where, join(join(path, "units"), e.key),
                  fmt::format("{} is mapped to column {} but has no unit: give flight_test.units.{} (e.g. {}); a "
                              "silent SI default would be a silent wrong number",
-                             e.key, in_quotes(t), e.key,
-                             q == Quantity::speed ? "kt" : q == Quantity::altitude ? "ft" : "deg"));
+                             e.key, in_quotes(t), e.key, unit_example(q)));
         ref.unit = unit ? scalar(*unit, join(join(path, "units"), e.key), "a unit") : std::string("s");
         const auto f = unit_factor(q, ref.unit);
         if (!f)
             fail(unit != nullptr ? unit->where : e.value.where, join(join(path, "units"), e.key),
-                 fmt::format("expected a unit of {} ({}), got {}", dimension_name(dimension_of(q)),
-                             q == Quantity::time ? "s, ms, min, h" : q == Quantity::speed ? "m/s, km/h, kt, mph, ft/s"
-                                                 : q == Quantity::altitude                 ? "m, km, ft"
-                                                                                           : "deg, rad",
+                 fmt::format("expected a unit of {} ({}), got {}", dimension_name(dimension_of(q)), units_accepted(q),
                              in_quotes(ref.unit)));
         ref.to_si = *f;
+        ref.offset = unit_offset(q, ref.unit);
         spec.columns[static_cast<std::size_t>(q)] = ref;
     }
     if (units)
@@ -446,7 +474,7 @@ double read_value(const FlightTestSpec& spec, std::size_t qi, std::string_view r
                          fmt::format("{} (column {}): expected a number, got {}{}", quantity_names[qi], in_quotes(column),
                                      in_quotes(t), comma ? " (set flight_test.decimal_comma: true for a decimal comma)" : ""));
     }
-    const double v = *parsed * spec.columns[qi]->to_si;
+    const double v = *parsed * spec.columns[qi]->to_si + spec.columns[qi]->offset;
     const bool sentinel =
         std::find(spec.missing_values.begin(), spec.missing_values.end(), *parsed) != spec.missing_values.end();
     // A placeholder: acquisition systems fill channels without data with denormal-range values.
@@ -666,6 +694,7 @@ void convert_calibrated_airspeed(const FlightTestSpec& spec, Recording& rec, con
     if (!spec.speed_is_cas) return;
     std::vector<double>& V = rec.values[static_cast<std::size_t>(Quantity::speed)];
     const std::vector<double>& H = rec.values[static_cast<std::size_t>(Quantity::altitude)];
+    const std::vector<double>& T_column = rec.values[static_cast<std::size_t>(Quantity::temperature)];
     const auto qi = static_cast<std::size_t>(Quantity::speed);
     for (std::size_t r = w.first; r <= w.last; ++r) {
         Condition at;
@@ -676,7 +705,8 @@ void convert_calibrated_airspeed(const FlightTestSpec& spec, Recording& rec, con
                                          "needs the pressure altitude",
                                          H[r], rec.time_s[r]));
         const AtmosphereState isa = atmosphere_at(at);
-        const TrueAirspeed tas = true_airspeed(V[r], isa.pressure_Pa, isa.temperature_K + isa_offset_K);
+        const double T = T_column.empty() ? isa.temperature_K + isa_offset_K : T_column[r];
+        const TrueAirspeed tas = true_airspeed(V[r], isa.pressure_Pa, T);
         if (!(tas.mach < 1.0))
             throw InputError(rec.where(qi, r), "",
                              fmt::format("speed (column {}) {:g} m/s calibrated is Mach {:.3g} at t = {:g} s: the subsonic "
@@ -684,6 +714,25 @@ void convert_calibrated_airspeed(const FlightTestSpec& spec, Recording& rec, con
                                          in_quotes(rec.column_names[qi]), V[r], tas.mach, rec.time_s[r]));
         V[r] = tas.speed_mps;
     }
+}
+
+std::optional<WindowTemperature> window_temperature(const Recording& rec, const Window& w, double isa_offset_K) {
+    const std::vector<double>& H = rec.values[static_cast<std::size_t>(Quantity::altitude)];
+    const std::vector<double>& T = rec.values[static_cast<std::size_t>(Quantity::temperature)];
+    if (H.empty()) return std::nullopt;
+    const auto mean = [&](const std::vector<double>& v) {
+        double sum = 0.0;
+        for (std::size_t r = w.first; r <= w.last; ++r) sum += v[r];
+        return sum / static_cast<double>(w.samples());
+    };
+    WindowTemperature out;
+    out.pressure_altitude_m = mean(H);
+    if (!isa_altitude_in_range(out.pressure_altitude_m)) return std::nullopt;
+    Condition at;
+    at.altitude_m = out.pressure_altitude_m;
+    out.isa_temperature_K = atmosphere_at(at).temperature_K;
+    out.temperature_K = T.empty() ? out.isa_temperature_K + isa_offset_K : mean(T);
+    return out;
 }
 
 std::optional<std::array<std::size_t, 2>> longest_band_run(const std::vector<double>& e, double band) {
@@ -780,7 +829,8 @@ Window select_window(const FlightTestSpec& spec, const Recording& rec) {
             const double x = v[r];
             const bool bad = (q == Quantity::speed && !(x > 0.0)) ||
                              ((q == Quantity::pitch || q == Quantity::alpha) && std::abs(x) > 90.0) ||
-                             (q == Quantity::elevator && std::abs(x) > 60.0);
+                             (q == Quantity::elevator && std::abs(x) > 60.0) ||
+                             (q == Quantity::temperature && !(x >= 150.0 && x <= 350.0));
             if (bad)
                 throw InputError(at, "",
                                  fmt::format("{} (column {}) is {:g} {} at t = {:g} s: not plausible (check "

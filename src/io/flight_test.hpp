@@ -18,19 +18,21 @@
 namespace phugoid::io {
 
 // The recorded quantities, in the order of the spec's tables.
-enum class Quantity { time, speed, altitude, pitch, alpha, elevator };
-inline constexpr std::array<std::string_view, 6> quantity_names{"time", "speed", "altitude", "pitch", "alpha",
-                                                                "elevator"};
+// temperature: the static air temperature, for CAS to TAS and the height scale (not a channel).
+enum class Quantity { time, speed, altitude, pitch, alpha, elevator, temperature };
+inline constexpr std::array<std::string_view, 7> quantity_names{"time",  "speed",    "altitude",   "pitch",
+                                                                "alpha", "elevator", "temperature"};
 inline constexpr std::size_t quantity_count = quantity_names.size();
 std::string_view quantity_name(Quantity q);
-// The unit of a quantity once read: s, m/s, m, deg.
+// The unit of a quantity once read: s, m/s, m, deg, K.
 std::string_view si_unit_of(Quantity q);
 
 struct ColumnRef {
     std::optional<std::string> header;  // a header name
     std::optional<std::size_t> index;   // 1-based
     std::string unit;                   // as written
-    double to_si = 1.0;                 // value * to_si: the quantity's reported unit (angles: deg)
+    double to_si = 1.0;                 // value * to_si + offset: the quantity's reported unit (angles: deg)
+    double offset = 0.0;                // degC: 273.15 (the one affine unit, for a temperature column)
     Location where;                     // of the mapping in the case file
 };
 
@@ -108,9 +110,20 @@ struct Window {
 std::optional<std::array<std::size_t, 2>> longest_band_run(const std::vector<double>& e, double band);
 
 // speed_is: cas: the speed column's rows of the window converted to true airspeed, with the altitude
-// column as the pressure altitude (ISA) and T = T_ISA + isa_offset. Throws InputError (located) at the
-// first row with M >= 1.
+// column as the pressure altitude (ISA) and T the temperature column's where it is mapped, else
+// T_ISA + isa_offset. Throws InputError (located) at the first row with M >= 1.
 void convert_calibrated_airspeed(const FlightTestSpec& spec, Recording& rec, const Window& window, double isa_offset_K);
+
+// The static temperature of the window, at its mean pressure altitude: T the temperature column's mean
+// over the window where it is mapped, else T_ISA + isa_offset. Empty without the altitude column, or
+// outside the ISA.
+struct WindowTemperature {
+    double pressure_altitude_m = 0.0, temperature_K = 0.0, isa_temperature_K = 0.0;
+    // The factor from pressure-altitude deviations to real height: dz = (T/T_ISA) dH.
+    double height_scale() const { return temperature_K / isa_temperature_K; }
+    double isa_offset_K() const { return temperature_K - isa_temperature_K; }
+};
+std::optional<WindowTemperature> window_temperature(const Recording& rec, const Window& window, double isa_offset_K);
 
 // Chooses the window and checks the rows used: missing values, plausibility (exit 2, located).
 Window select_window(const FlightTestSpec& spec, const Recording& rec);
