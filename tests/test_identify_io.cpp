@@ -135,6 +135,33 @@ TEST(IdentifyRoundTrip, SimulateThenIdentifyReturnsTheModelsRoots) {
     EXPECT_EQ(j["flying_qualities"]["level"], 1);
 }
 
+// Each model's phugoid level beside the measured one (spec §11, §12), by MIL-F-8785C 3.2.1.2's
+// limits applied to the row's own zeta: Level 1 from 0.04, Level 2 from 0.
+TEST(IdentifyOutput, ComparisonRowsCarryTheModelsLevel) {
+    const auto r = run({"identify", config("lab-airplane-flight.yaml"), "--format", "json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& rows = j["prediction"]["comparison"];
+    ASSERT_GE(rows.size(), 3u);
+    int levels_1 = 0, levels_2 = 0;
+    for (const auto& row : rows) {
+        const double zeta = row["damping_ratio"].get<double>();
+        const int expected = zeta >= 0.04 ? 1 : zeta >= 0.0 ? 2 : 3;
+        EXPECT_EQ(row["level"].get<int>(), expected) << row["model"];
+        (expected == 1 ? levels_1 : levels_2) += 1;
+    }
+    // The record's models straddle 0.04: the CG model (0.0595) is Level 1, the equation error's 0.034 is 2.
+    EXPECT_GE(levels_1, 1);
+    EXPECT_GE(levels_2, 1);
+    const auto csv = run({"identify", config("lab-airplane-flight.yaml"), "--format", "csv", "--table", "comparison"});
+    ASSERT_EQ(csv.code, 0) << csv.err;
+    const std::string header = csv.out.substr(0, csv.out.find('\n'));
+    EXPECT_EQ(header.substr(header.rfind(',') + 1), "level");
+    // The measured row's level is the joint fit's (zeta 0.0592: Level 1).
+    const std::string measured = csv.out.substr(header.size() + 1, csv.out.find('\n', header.size() + 1) - header.size() - 1);
+    EXPECT_EQ(measured.substr(measured.rfind(',') + 1), "1") << measured;
+}
+
 TEST(IdentifyOutput, FitTableResidualIsMeasuredMinusFittedAsPrinted) {
     const auto r = run({"identify", config("lab-airplane-flight.yaml"), "--format", "csv", "--table", "fit"});
     ASSERT_EQ(r.code, 0) << r.err;

@@ -44,6 +44,18 @@ std::string channels_joined(const std::vector<Channel>& c, std::string_view sep)
 
 int level_number(FlyingQualitiesLevel l) { return static_cast<int>(l) + 1; }
 
+// A model's phugoid level (MIL-F-8785C 3.2.1.2, the tool's one rule), from its omega_n and zeta: no
+// interval, the model has none.
+std::optional<PhugoidFlyingQualities> model_level(const ModelRow& m) {
+    if (!m.natural_frequency || !m.damping_ratio || !(std::abs(*m.damping_ratio) < 1.0)) return std::nullopt;
+    const double wn = *m.natural_frequency, zeta = *m.damping_ratio;
+    return identify::level_of(zeta, zeta * wn, wn * std::sqrt(1.0 - zeta * zeta));
+}
+std::optional<double> model_level_number(const ModelRow& m) {
+    const auto l = model_level(m);
+    return l ? std::optional<double>(level_number(l->level)) : std::nullopt;
+}
+
 json quantities_json(const std::array<double, identify::quantity_count>& v) {
     return {{"sigma_per_s", finite(v[q_sigma])},
             {"omega_d_rad_s", finite(v[q_omega_d])},
@@ -447,17 +459,21 @@ Table identify_fit_table(const IdentifyReport& r) {
 Table identify_comparison_table(const IdentifyReport& r) {
     Table t;
     t.header = {"model", "natural_frequency_rad_s", "damping_ratio", "period_s", "rel_error_natural_frequency",
-                "rel_error_damping_ratio", "rel_error_period", "z_natural_frequency", "z_damping_ratio"};
+                "rel_error_damping_ratio", "rel_error_period", "z_natural_frequency", "z_damping_ratio", "level"};
     const HeadlineEstimate& h = r.headline;
+    const identify::Run& run = *r.run;
+    const bool joint = h.method == "ls" && h.estimate == "joint";
+    const std::optional<double> measured_level =
+        joint && run.level ? std::optional<double>(level_number(run.level->estimate.level)) : std::nullopt;
     t.rows.push_back({std::string("measured"), cell(h.natural_frequency), cell(h.damping_ratio), cell(h.period_s), Cell{},
-                      Cell{}, Cell{}, Cell{}, Cell{}});
+                      Cell{}, Cell{}, Cell{}, Cell{}, cell(measured_level)});
     if (!r.prediction) return t;
     for (const ModelRow& m : r.prediction->rows)
         t.rows.push_back({m.model, cell(m.natural_frequency), cell(m.damping_ratio), cell(m.period_s),
                           cell(rel(m.natural_frequency, h.natural_frequency)), cell(rel(m.damping_ratio, h.damping_ratio)),
                           cell(rel(m.period_s, h.period_s)),
                           cell(zscore(m.natural_frequency, h.natural_frequency, h.sd_natural_frequency)),
-                          cell(zscore(m.damping_ratio, h.damping_ratio, h.sd_damping_ratio))});
+                          cell(zscore(m.damping_ratio, h.damping_ratio, h.sd_damping_ratio)), cell(model_level_number(m))});
     return t;
 }
 
@@ -620,7 +636,8 @@ json identify_json(const IdentifyReport& r) {
                             {"z_damping_ratio", opt(zscore(m.damping_ratio, h.damping_ratio, h.sd_damping_ratio))},
                             {"inside_ci",
                              {{"natural_frequency", in_wn ? json(*in_wn) : json(nullptr)},
-                              {"damping_ratio", in_z ? json(*in_z) : json(nullptr)}}}});
+                              {"damping_ratio", in_z ? json(*in_z) : json(nullptr)}}},
+                            {"level", opt(model_level_number(m))}});
         }
         j["prediction"] = {{"condition",
                             {{"altitude_m", p.altitude_m},
@@ -763,16 +780,20 @@ std::string identify_text(const IdentifyReport& r) {
         out += trf("\nMeasured vs predicted phugoid (condition from the {}: {} m, {} m/s)\n", p.from_case ? tr("case") : tr("record"),
                            num(p.altitude_m, 5), num(p.speed_mps, 5));
         Table t;
-        t.header = {tr("model"), tr("wn [rad/s]"), tr("zeta"), tr("T [s]"), tr("err wn"), tr("err zeta"), tr("err T"), tr("wn in CI"), tr("zeta in CI")};
+        t.header = {tr("model"), tr("wn [rad/s]"), tr("zeta"), tr("T [s]"), tr("err wn"), tr("err zeta"), tr("err T"), tr("wn in CI"), tr("zeta in CI"), tr("level")};
+        const bool joint = h.method == "ls" && h.estimate == "joint";
+        auto level_cell = [](const std::optional<double>& n) { return n ? fmt::format("{}", *n) : std::string("-"); };
         t.rows.push_back({trf("measured ({})", h.estimate), cell(h.natural_frequency), cell(h.damping_ratio), cell(h.period_s),
-                          std::string("-"), std::string("-"), std::string("-"), std::string("-"), std::string("-")});
+                          std::string("-"), std::string("-"), std::string("-"), std::string("-"), std::string("-"),
+                          level_cell(joint && run.level ? std::optional<double>(level_number(run.level->estimate.level)) : std::nullopt)});
         auto yes = [](const std::optional<bool>& b) { return std::string(!b ? "-" : *b ? tr("yes") : tr("no")); };
         for (const ModelRow& m : p.rows)
             t.rows.push_back({m.model, cell(m.natural_frequency), cell(m.damping_ratio), cell(m.period_s),
                               pct(rel(m.natural_frequency, h.natural_frequency)), pct(rel(m.damping_ratio, h.damping_ratio)),
                               pct(rel(m.period_s, h.period_s)),
                               yes(inside(m.natural_frequency, h.natural_frequency, h.sd_natural_frequency, h.critical)),
-                              yes(inside(m.damping_ratio, h.damping_ratio, h.sd_damping_ratio, h.critical))});
+                              yes(inside(m.damping_ratio, h.damping_ratio, h.sd_damping_ratio, h.critical)),
+                              level_cell(model_level_number(m))});
         out += to_text(t, 5);
     }
     for (const identify::Warning& wn : run.warnings)
