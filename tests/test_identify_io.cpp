@@ -1,6 +1,7 @@
 // phugoid identify's input and outputs: the automatic window's two-pointer search against brute
 // force, the recording's reader, calibrated airspeed and the temperature column, the simulate -> identify round trip through --case (the linear
 // model's roots to 1e-8), and the fit table's measured - fitted = residual as printed.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -133,6 +134,36 @@ TEST(IdentifyRoundTrip, SimulateThenIdentifyReturnsTheModelsRoots) {
     EXPECT_LT(std::abs(cg["rel_error_natural_frequency"].get<double>()), 1e-8);
     EXPECT_EQ(j["ci_covers"], "measurement_noise");
     EXPECT_EQ(j["flying_qualities"]["level"], 1);
+}
+
+// The case --case writes is the case as merged, every model it holds included: a record of the lab
+// airplane given the Navion's pitch data (two files and a --set) identifies with the full model's rows
+// beside the CG model's, and the written case analyses to the same roots as the merged source.
+TEST(IdentifyRoundTrip, WrittenCaseKeepsThePitchDataAndEveryKey) {
+    const std::filesystem::path dir = phugoid::test::empty_test_scratch_dir();
+    const std::string csv = (dir / "run.csv").string(), cas = (dir / "run.yaml").string();
+    const std::vector<std::string> source{config("navion.yaml"), config("lab-airplane.yaml"), "--set", "aircraft.mass=1200 kg"};
+    std::vector<std::string> args{"simulate-flight-test"};
+    args.insert(args.end(), source.begin(), source.end());
+    args.insert(args.end(), {"--output", csv, "--case", cas});
+    const auto sim = run(args);
+    ASSERT_EQ(sim.code, 0) << sim.err;
+    std::vector<std::string> analyze_source{"analyze"};
+    analyze_source.insert(analyze_source.end(), source.begin(), source.end());
+    analyze_source.insert(analyze_source.end(), {"--format", "json"});
+    const auto a = run(analyze_source), b = run({"analyze", cas, "--format", "json"});
+    ASSERT_EQ(a.code, 0) << a.err;
+    ASSERT_EQ(b.code, 0) << b.err;
+    const nlohmann::json ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+    EXPECT_EQ(ja["roots"], jb["roots"]);
+    EXPECT_EQ(ja["full_model"]["modes"], jb["full_model"]["modes"]);
+    const auto id = run({"identify", cas, "--format", "json"});
+    ASSERT_EQ(id.code, 0) << id.err;
+    const nlohmann::json j = nlohmann::json::parse(id.out);
+    std::vector<std::string> models;
+    for (const auto& row : j["prediction"]["comparison"]) models.push_back(row["model"]);
+    for (const char* m : {"cg", "full", "quasi_static", "phillips", "lanchester"})
+        EXPECT_NE(std::find(models.begin(), models.end(), m), models.end()) << m;
 }
 
 // Each model's phugoid level beside the measured one (spec §11, §12), by MIL-F-8785C 3.2.1.2's

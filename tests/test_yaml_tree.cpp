@@ -5,6 +5,7 @@
 #include <string>
 
 #include "case_text.hpp"
+#include "io/yaml_tree.hpp"
 
 namespace {
 
@@ -128,6 +129,46 @@ TEST(CaseLoaderErrors, TopLevelMustBeAMapping) {
     EXPECT_EQ(
         ErrorOf("just words"),
         "mirage.yaml:1:1: expected a mapping with `aircraft` and `condition`, or `linear_model`, got \"just words\"");
+}
+
+}  // namespace
+
+namespace {
+
+// The text and shape of a tree, without locations: what to_yaml must keep.
+std::string shape(const phugoid::io::Node& n) {
+    using K = phugoid::io::Node::Kind;
+    switch (n.kind) {
+        case K::null: return "~";
+        case K::scalar: return "<" + n.text + ">";
+        case K::sequence: {
+            std::string s = "[";
+            for (const auto& i : n.items) s += shape(i) + ",";
+            return s + "]";
+        }
+        case K::map: {
+            std::string s = "{";
+            for (const auto& e : n.entries) s += e.key + ":" + shape(e.value) + ",";
+            return s + "}";
+        }
+    }
+    return "";
+}
+
+// to_yaml writes a tree that parses back to the same texts and shape, whatever a scalar holds (a
+// colon, a hash, quotes, brackets, a leading dash, a number, an empty string, a null).
+TEST(YamlTree, ToYamlParsesBackToTheSameTree) {
+    const std::string text =
+        "name: \"a: b # c\"\n"
+        "aircraft:\n  mass: 2000 kg\n  note: '- dash'\n  q: \"it's \\\"quoted\\\"\"\n  empty: \"\"\n  nothing:\n"
+        "  list: [1, 2 deg, '[x]']\n"
+        "perturbations:\n  - {dV: 2 ft/s, dgamma: -1 deg}\n  - dH: 10 m\n"
+        "nested:\n  deeper: {a: {b: '#hash'}}\n";
+    const phugoid::io::Node tree = phugoid::io::parse_yaml({"t.yaml", text}, "");
+    const std::string written = phugoid::io::to_yaml(tree);
+    const phugoid::io::Node back = phugoid::io::parse_yaml({"w.yaml", written}, "");
+    EXPECT_EQ(shape(back), shape(tree)) << written;
+    EXPECT_EQ(shape(tree).find("<a: b # c>") != std::string::npos, true);
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "io/number_format.hpp"
 #include "io/outcome_text.hpp"
 #include "io/units.hpp"
+#include "io/yaml_tree.hpp"
 
 namespace phugoid::cli {
 
@@ -35,7 +36,8 @@ void setup_simulate_flight_test(CLI::App& cmd, SimulateFlightTestOptions& o) {
         ->transform(whole_number_from(0, "seed"));
     cmd.add_option("--output", o.output_path, "the record's CSV file (default: standard output)");
     cmd.add_option("--case", o.case_path,
-                   "also write a ready case for phugoid identify: the aircraft and condition, and a flight_test: "
+                   "also write a ready case for phugoid identify: the case as merged (every model it holds) without "
+                   "its simulate: section, and a flight_test: "
                    "pointing at the --output CSV (which --case then requires)");
     cmd.add_option("--truth", o.truth_path, "also write the truth (the linear CG phugoid, trim, gust intensity, seed and settings) as JSON");
     cmd.footer(
@@ -61,24 +63,18 @@ OutUnit out_unit(const std::string& symbol, io::Dimension d) {
 
 std::string yaml_number(double x) { return io::format_roundtrip(x); }
 
-// The aircraft and condition, in SI, as a case file states them (the pitch data are not written).
-std::string case_text(const Case& c, const std::string& csv, const std::array<OutUnit, 5>& u, const SyntheticRecord& rec) {
-    const Aircraft& a = *c.aircraft;
-    const Condition& k = *c.condition;
+// The case as merged (its files and --set), without its simulate: and flight_test: sections, so
+// that every model the case holds (pitch data, derivatives, perturbations) is the identify case's
+// too; then a flight_test: pointing at the record.
+std::string case_text(const io::Node& root, const Case& c, const std::string& csv, const std::array<OutUnit, 5>& u,
+                      const SyntheticRecord& rec) {
+    io::Node kept = root;
+    std::erase_if(kept.entries, [](const io::Entry& e) {
+        return e.key == io::keys::simulate || e.key == io::keys::flight_test || e.key == io::keys::name;
+    });
     std::string t = fmt::format("# Written by phugoid simulate-flight-test: the record {} of this airplane.\n", csv);
     t += fmt::format("name: {}\n", nlohmann::json(c.name + " (synthetic flight test)").dump());
-    t += "aircraft:\n";
-    t += fmt::format("  mass: {}\n  wing_area: {}\n  thrust_angle: {}\n  CL0: {}\n  CL_alpha: {}\n  CD0: {}\n  k: {}\n",
-                     yaml_number(a.mass_kg), yaml_number(a.wing_area_m2), yaml_number(a.thrust_angle_rad), yaml_number(a.CL0),
-                     yaml_number(a.CL_alpha_per_rad), yaml_number(a.CD0), yaml_number(a.k));
-    if (a.alpha_max_rad) t += fmt::format("  alpha_max: {}\n", yaml_number(*a.alpha_max_rad));
-    t += fmt::format("  engine: {{n_V: {}, n_rho: {}}}\n", yaml_number(a.engine.n_V), yaml_number(a.engine.n_rho));
-    t += fmt::format("condition:\n  altitude: {}\n", yaml_number(k.altitude_m));
-    if (k.speed_mps) t += fmt::format("  speed: {}\n", yaml_number(*k.speed_mps));
-    if (k.mach) t += fmt::format("  mach: {}\n", yaml_number(*k.mach));
-    t += fmt::format("  atmosphere: {}\n  isa_offset: {}\n  gravity: {}\n",
-                     k.atmosphere == AtmosphereModel::isa ? "isa" : "constant_density", yaml_number(k.isa_offset_K),
-                     yaml_number(k.gravity_mps2));
+    if (!kept.entries.empty()) t += io::to_yaml(kept);
     t += fmt::format("flight_test:\n  file: {}\n", nlohmann::json(csv).dump());
     t += fmt::format("  columns: {{time: time_s, speed: speed_{}, altitude: altitude_{}, pitch: pitch_{}, alpha: alpha_{}, "
                      "elevator: elevator_{}}}\n",
@@ -175,7 +171,7 @@ int run_simulate_flight_test(const SimulateFlightTestOptions& o, Streams s) {
         namespace fs = std::filesystem;
         const fs::path case_dir = fs::absolute(fs::path(o.case_path)).parent_path();
         const std::string relative = fs::absolute(fs::path(o.output_path)).lexically_relative(case_dir).generic_string();
-        io::write_file_atomically(o.case_path, case_text(c, relative, u, rec));
+        io::write_file_atomically(o.case_path, case_text(tree.root, c, relative, u, rec));
     }
     if (o.output_path.empty()) {
         s.out << csv;

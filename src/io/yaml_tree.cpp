@@ -42,6 +42,37 @@ std::string found(const Node& node) {
     throw InputError(where, key_path, std::move(message));
 }
 
+namespace {
+void emit(YAML::Emitter& out, const Node& n) {
+    switch (n.kind) {
+        case Node::Kind::null: out << YAML::Null; break;
+        case Node::Kind::scalar: out << n.text; break;
+        case Node::Kind::sequence: {
+            const bool flat = std::all_of(n.items.begin(), n.items.end(), [](const Node& i) { return i.kind == Node::Kind::scalar; });
+            if (flat) out << YAML::Flow;
+            out << YAML::BeginSeq;
+            for (const Node& i : n.items) emit(out, i);
+            out << YAML::EndSeq;
+            break;
+        }
+        case Node::Kind::map:
+            out << YAML::BeginMap;
+            for (const Entry& e : n.entries) {
+                out << YAML::Key << e.key << YAML::Value;
+                emit(out, e.value);
+            }
+            out << YAML::EndMap;
+            break;
+    }
+}
+}  // namespace
+
+std::string to_yaml(const Node& map) {
+    YAML::Emitter out;
+    emit(out, map);
+    return std::string(out.c_str()) + "\n";
+}
+
 Entry* find_entry(Node& map, std::string_view key) {
     const auto it = std::find_if(map.entries.begin(), map.entries.end(), [&](const Entry& e) { return e.key == key; });
     return it == map.entries.end() ? nullptr : &*it;

@@ -42,6 +42,10 @@ Entry* find_entry(Node& map, std::string_view key);
 
 [[noreturn]] void fail(const Location& where, const std::string& key_path, std::string message);
 
+// The tree as a YAML document (block style; a list of scalars in flow style), every scalar as its
+// text, quoted where YAML needs it (yaml-cpp's emitter): parse_yaml of the result gives the same tree.
+std::string to_yaml(const Node& map);
+
 // Throws InputError at the first byte that is not UTF-8 (YAML is Unicode text, and every name we
 // echo must be valid UTF-8 in a terminal and in JSON), else at the first NUL byte (no YAML character,
 // which yaml-cpp reads unpredictably). `column_offset` is added on the first line.
