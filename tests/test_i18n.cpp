@@ -382,3 +382,22 @@ TEST(Portuguese, TablesStayAlignedWithAccentedLabels) {
 }
 
 }  // namespace
+
+namespace {
+
+// identify's warnings in the report speak the report's language; on standard error and in JSON they
+// stay English (like every other diagnostic of the tool).
+TEST(Portuguese, IdentifyReportWarningsInPortuguese) {
+    const Environment clean(nullptr, nullptr, nullptr, "C");
+    const std::vector<std::string> args{"identify", config("lab-airplane-flight.yaml"), "--set", "flight_test.window=[0 s, 60 s]"};
+    std::vector<std::string> pt_args = args;
+    pt_args.insert(pt_args.end(), {"--lang", "pt"});
+    const Result pt = table(pt_args);
+    ASSERT_EQ(pt.code, 0) << pt.err;
+    EXPECT_NE(pt.out.find("Aviso: few_cycles: só 2.2 ciclos na janela: zeta fica mal determinado"), std::string::npos) << pt.out;
+    EXPECT_NE(pt.out.find("Aviso: channel_spread: os canais discordam (p = 0.00059)"), std::string::npos) << pt.out;
+    EXPECT_EQ(pt.out.find("cycles in the window"), std::string::npos) << pt.out;
+    EXPECT_NE(pt.err.find("warning: few_cycles: only 2.2 cycles in the window"), std::string::npos) << pt.err;
+}
+
+}  // namespace

@@ -287,7 +287,7 @@ int run_identify(const IdentifyOptions& o, Streams s) {
         return exit_identification_refused;
     }
     for (const identify::Warning& w : run.warnings)
-        extra.push_back(fmt::format("{}: {}", io::warning_code(w.code), io::warning_text(w, run)));
+        extra.push_back(fmt::format("{}: {}", io::warning_code(w.code), io::warning_text(w, run, false)));
     for (const std::string& w : extra) s.err << "phugoid identify: warning: " << w << '\n';
     if (!extra.empty() && io::warnings_are_errors()) {
         s.err << "phugoid identify: error: identification refused: a warning under --strict\n";

@@ -6,6 +6,6 @@
 set -euo pipefail
 out=${1:-src/i18n/phugoid.pot}
 common=(--from-code=UTF-8 --no-location --package-name=phugoid --msgid-bugs-address="" -o "$out")
-xgettext "${common[@]}" --language=C++ -k -ktr -ktrf src/io/*.cpp src/cli/*.cpp
+xgettext "${common[@]}" --language=C++ -k -ktr -ktrf -ktr_if:2 src/io/*.cpp src/cli/*.cpp
 xgettext "${common[@]}" --join-existing --language=Shell -k -kt scripts/plots.sh
 xgettext "${common[@]}" --join-existing --language=Python -k -ktr scripts/*.gp

@@ -44,6 +44,13 @@ std::string channels_joined(const std::vector<Channel>& c, std::string_view sep)
 
 int level_number(FlyingQualitiesLevel l) { return static_cast<int>(l) + 1; }
 
+// A format in English (standard error, JSON) or in the report's language (the table); extract.sh
+// takes its second argument for the catalogue.
+template <typename... Args>
+std::string tr_if(bool translate, const char* format, const Args&... args) {
+    return fmt::vformat(translate ? tr(format) : format, fmt::make_format_args(args...));
+}
+
 // A model's phugoid level (MIL-F-8785C 3.2.1.2, the tool's one rule), from its omega_n and zeta: no
 // interval, the model has none.
 std::optional<PhugoidFlyingQualities> model_level(const ModelRow& m) {
@@ -256,7 +263,7 @@ std::string_view warning_code(identify::WarningCode c) {
     return "";
 }
 
-std::string warning_text(const identify::Warning& w, const identify::Run& run) {
+std::string warning_text(const identify::Warning& w, const identify::Run& run, bool translate) {
     using W = identify::WarningCode;
     const auto& v = w.values;
     switch (w.code) {
@@ -265,40 +272,48 @@ std::string warning_text(const identify::Warning& w, const identify::Run& run) {
             for (Channel c : run.spread_channels)
                 parts.push_back(fmt::format("{} zeta {}", channel_name(c),
                                             num(run.single[c]->estimate.values[q_damping_ratio], 3)));
-            return fmt::format("channels disagree (p = {}): {}; the model is inadequate for this record (drift, "
-                               "control motion, short window); trust the per-channel spread more than the joint "
-                               "interval",
-                               num(v[0], 2), fmt::join(parts, ", "));
+            return tr_if(translate,
+                         "channels disagree (p = {}): {}; the model is inadequate for this record (drift, control motion, "
+                         "short window); trust the per-channel spread more than the joint interval",
+                         num(v[0], 2), fmt::format("{}", fmt::join(parts, ", ")));
         }
         case W::drift_model:
-            return fmt::format("the result depends on the drift model: with a {} baseline zeta changes by {:+.2g} "
-                               "({:.2g} sigma) and wn by {:+.3g} rad/s",
-                               drift_name(*run.drift_next), v[0], v[2], v[1]);
+            return tr_if(translate,
+                         "the result depends on the drift model: with a {} baseline zeta changes by {:+.2g} ({:.2g} sigma) "
+                         "and wn by {:+.3g} rad/s",
+                         drift_name(*run.drift_next), v[0], v[2], v[1]);
         case W::baseline_drift:
-            return fmt::format("{} baseline drifts by {} {} over the window, more than the oscillation ({} {}): the "
-                               "trim was not steady",
-                               channel_name(*w.channel), num(std::abs(v[0]), 3), channel_unit(*w.channel), num(v[1], 3),
-                               channel_unit(*w.channel));
-        case W::few_cycles: return fmt::format("only {:.2g} cycles in the window: zeta is poorly determined", v[0]);
+            return tr_if(translate,
+                         "{} baseline drifts by {} {} over the window, more than the oscillation ({} {}): the trim was "
+                         "not steady",
+                         channel_name(*w.channel), num(std::abs(v[0]), 3), channel_unit(*w.channel), num(v[1], 3),
+                         channel_unit(*w.channel));
+        case W::few_cycles: return tr_if(translate, "only {:.2g} cycles in the window: zeta is poorly determined", v[0]);
         case W::frozen_alpha:
-            return fmt::format("alpha varies by {:.0f} % of theta at the phugoid frequency: the CG model's frozen-alpha "
-                               "assumption is strained",
-                               100.0 * v[0]);
+            return tr_if(translate,
+                         // xgettext:no-c-format
+                         "alpha varies by {:.0f} % of theta at the phugoid frequency: the CG model's frozen-alpha "
+                         "assumption is strained",
+                         100.0 * v[0]);
         case W::energy_ratio:
-            return fmt::format("energy ratio {} (Lanchester exchange predicts ~ 1): check the altitude/speed units or "
-                               "thrust changes",
-                               num(v[0], 2));
+            return tr_if(translate,
+                         "energy ratio {} (Lanchester exchange predicts ~ 1): check the altitude/speed units or thrust "
+                         "changes",
+                         num(v[0], 2));
         case W::phase:
-            return fmt::format("altitude and speed are not near antiphase (phase {:.0f} deg): check the channels' signs "
-                               "and mapping",
-                               v[0]);
+            return tr_if(translate,
+                         "altitude and speed are not near antiphase (phase {:.0f} deg): check the channels' signs and "
+                         "mapping",
+                         v[0]);
         case W::methods_disagree:
-            return fmt::format("log-decrement and least squares disagree on {}: zeta {} vs {}, wn {} vs {} rad/s",
-                               channel_name(*w.channel), num(v[0], 3), num(v[1], 3), num(v[2], 4), num(v[3], 4));
+            return tr_if(translate, "log-decrement and least squares disagree on {}: zeta {} vs {}, wn {} vs {} rad/s",
+                         channel_name(*w.channel), num(v[0], 3), num(v[1], 3), num(v[2], 4), num(v[3], 4));
         case W::nonuniform_sampling:
-            return fmt::format("the sampling is not uniform (a spacing differs from the median by {:.2g} %): the fits "
-                               "use the actual times, the coloured intervals count lags in samples",
-                               100.0 * v[0]);
+            return tr_if(translate,
+                         // xgettext:no-c-format
+                         "the sampling is not uniform (a spacing differs from the median by {:.2g} %): the fits use the "
+                         "actual times, the coloured intervals count lags in samples",
+                         100.0 * v[0]);
     }
     return {};
 }
@@ -651,7 +666,7 @@ json identify_json(const IdentifyReport& r) {
     }
     json warnings = json::array();
     for (const identify::Warning& wn : run.warnings)
-        warnings.push_back({{"code", warning_code(wn.code)}, {"message", warning_text(wn, run)}});
+        warnings.push_back({{"code", warning_code(wn.code)}, {"message", warning_text(wn, run, false)}});
     j["warnings"] = warnings;
     json notes = json::array({sensor_noise_note});
     if (run.equation_error) notes.push_back(equation_error_note);
@@ -797,7 +812,7 @@ std::string identify_text(const IdentifyReport& r) {
         out += to_text(t, 5);
     }
     for (const identify::Warning& wn : run.warnings)
-        out += trf("Warning: {}: {}\n", warning_code(wn.code), warning_text(wn, run));
+        out += trf("Warning: {}: {}\n", warning_code(wn.code), warning_text(wn, run, true));
     out += trf("Note: {}\n", tr("intervals cover sensor noise; turbulence during the run widens the true uncertainty (repeat the run)"));
     if (run.equation_error) out += trf("Note: {}\n", tr("equation-error damping is sensitive to channel time lags"));
     return out;

@@ -56,7 +56,8 @@ std::string_view fit_status_code(identify::FitStatus s);
 // The refusal's reason and what to change.
 std::string fit_refusal_text(const identify::Fit& f);
 std::string_view warning_code(identify::WarningCode c);
-std::string warning_text(const identify::Warning& w, const identify::Run& run);
+// In the report's language with `translate` (the table), else in English (standard error, JSON).
+std::string warning_text(const identify::Warning& w, const identify::Run& run, bool translate);
 // In the report's language with `translate` (the table), else in English (JSON).
 std::string level_statement(const identify::LevelEstimate& level, bool translate);
 
