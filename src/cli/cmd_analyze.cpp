@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/loaded_case.hpp"
 #include "core/analysis.hpp"
 #include "io/case_loader.hpp"
 #include "io/input_error.hpp"
@@ -16,14 +17,11 @@
 namespace phugoid::cli {
 
 void setup_analyze(CLI::App& cmd, AnalyzeOptions& o) {
-    cmd.add_option("files", o.files,
-                   "case files (YAML), merged in order: a later file overrides keys of an earlier one, so an "
-                   "aircraft file and a flight-condition file can be given separately; - reads standard input")
-        ->required();
-    cmd.add_option("--set", o.overrides,
-                   "override a key after the files are merged, e.g. --set condition.altitude=\"30000 ft\" "
-                   "--set aircraft.engine=turbofan (repeatable)")
-        ->allow_extra_args(false);
+    add_case_arguments(cmd, o.files, o.overrides,
+                       "case files (YAML), merged in order: a later file overrides keys of an earlier one, so an "
+                       "aircraft file and a flight-condition file can be given separately; - reads standard input",
+                       "override a key after the files are merged, e.g. --set condition.altitude=\"30000 ft\" "
+                       "--set aircraft.engine=turbofan (repeatable)");
     cmd.add_option("--table", o.table,
                    "summary (one row per case, default) or responses (the free-response coefficients, one row "
                    "per perturbation and variable): the CSV's rows, or with a table that table alone instead of "
@@ -48,11 +46,7 @@ void setup_analyze(CLI::App& cmd, AnalyzeOptions& o) {
 }
 
 int run_analyze(const AnalyzeOptions& o, Streams s) {
-    std::vector<io::CaseSource> sources;
-    for (const std::string& f : o.files) sources.push_back({f});
-    std::vector<io::Override> overrides;
-    for (const std::string& a : o.overrides) overrides.push_back({a});
-    const Case c = io::load_case(sources, overrides);
+    const Case c = case_of(o.files, o.overrides);
 
     const bool responses = o.table == "responses";
     const Format format = resolve_format(o.output, s.stdout_is_terminal);

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/loaded_case.hpp"
 #include "cli/plot_identify_script.hpp"
 #include "core/analysis.hpp"
 #include "core/atmosphere.hpp"
@@ -28,13 +29,10 @@
 namespace phugoid::cli {
 
 void setup_identify(CLI::App& cmd, IdentifyOptions& o) {
-    cmd.add_option("files", o.files,
-                   "case files (YAML) merged in order, with a flight_test: section (and optionally aircraft: and "
-                   "condition:, for the predictions); - reads standard input")
-        ->required();
-    cmd.add_option("--set", o.overrides,
-                   "override a key after the files are merged, e.g. --set flight_test.window=auto (repeatable)")
-        ->allow_extra_args(false);
+    add_case_arguments(cmd, o.files, o.overrides,
+                       "case files (YAML) merged in order, with a flight_test: section (and optionally aircraft: and "
+                       "condition:, for the predictions); - reads standard input",
+                       "override a key after the files are merged, e.g. --set flight_test.window=auto (repeatable)");
     cmd.add_option("--method", o.method,
                    "the headline estimate, which the level and the comparison use: ls (the joint least-squares "
                    "fit, default), peaks (the log decrement of the first joint channel), equation-error (the CG "
@@ -223,11 +221,7 @@ int run_identify(const IdentifyOptions& o, Streams s) {
     if (o.method == "output-error")
         throw io::InputError({"--method", 0, 0}, "",
                              "output-error is not implemented yet: use ls (default), peaks or equation-error");
-    std::vector<io::CaseSource> sources;
-    for (const std::string& f : o.files) sources.push_back({f});
-    std::vector<io::Override> overrides;
-    for (const std::string& a : o.overrides) overrides.push_back({a});
-    io::CaseTree tree = io::load_case_tree(sources, overrides);
+    io::CaseTree tree = case_tree_of(o.files, o.overrides);
     const Case c = io::to_case(tree.root, tree.default_name, io::ModelRequirement::optional);
     const io::Entry* ft = io::find_entry(tree.root, io::keys::flight_test);
     if (ft == nullptr)

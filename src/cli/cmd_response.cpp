@@ -62,9 +62,9 @@ int run_response_etkin(const ResponseOptions& o, const LoadedCase& l, Streams s)
 }  // namespace
 
 void setup_response(CLI::App& cmd, ResponseOptions& o) {
-    cmd.add_option("files", o.files, "case files (YAML), merged in order; - reads standard input")->required();
-    cmd.add_option("--set", o.overrides, "override a key after the files are merged (repeatable)")
-        ->allow_extra_args(false);
+    add_case_arguments(cmd, o.files, o.overrides,
+                       "case files (YAML), merged in order; - reads standard input",
+                       "override a key after the files are merged (repeatable)");
     cmd.add_option("--perturbation", o.perturbation, "which perturbation of the case file (1-based)")
         ->capture_default_str()
         ->transform(whole_number_from(1, "the case's perturbations count from 1"));

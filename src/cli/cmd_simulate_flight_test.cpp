@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/loaded_case.hpp"
 #include "core/analysis.hpp"
 #include "core/constants.hpp"
 #include "core/linear_model.hpp"
@@ -26,12 +27,10 @@
 namespace phugoid::cli {
 
 void setup_simulate_flight_test(CLI::App& cmd, SimulateFlightTestOptions& o) {
-    cmd.add_option("files", o.files,
-                   "case files (YAML) merged in order, with aircraft:, condition: and a simulate: section; - reads "
-                   "standard input")
-        ->required();
-    cmd.add_option("--set", o.overrides, "override a key after the files are merged, e.g. --set simulate.seed=7 (repeatable)")
-        ->allow_extra_args(false);
+    add_case_arguments(cmd, o.files, o.overrides,
+                       "case files (YAML) merged in order, with aircraft:, condition: and a simulate: section; - reads "
+                       "standard input",
+                       "override a key after the files are merged, e.g. --set simulate.seed=7 (repeatable)");
     cmd.add_option("--seed", o.seed, "the random generator's seed (a whole number >= 0; default simulate.seed, else 1)")
         ->transform(whole_number_from(0, "seed"));
     cmd.add_option("--output", o.output_path, "the record's CSV file (default: standard output)");
@@ -88,11 +87,7 @@ std::string case_text(const io::Node& root, const Case& c, const std::string& cs
 }  // namespace
 
 int run_simulate_flight_test(const SimulateFlightTestOptions& o, Streams s) {
-    std::vector<io::CaseSource> sources;
-    for (const std::string& f : o.files) sources.push_back({f});
-    std::vector<io::Override> overrides;
-    for (const std::string& a : o.overrides) overrides.push_back({a});
-    io::CaseTree tree = io::load_case_tree(sources, overrides);
+    io::CaseTree tree = case_tree_of(o.files, o.overrides);
     const Case c = io::to_case(tree.root, tree.default_name);
     if (!c.aircraft || !c.condition)
         throw io::InputError(tree.root.where, "", "simulate-flight-test needs aircraft: and condition: (the CG model)");

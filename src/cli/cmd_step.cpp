@@ -104,9 +104,9 @@ int run_step_etkin(const StepOptions& o, const LoadedCase& l, double delevator, 
 }  // namespace
 
 void setup_step(CLI::App& cmd, StepOptions& o) {
-    cmd.add_option("files", o.files, "case files (YAML), merged in order; - reads standard input")->required();
-    cmd.add_option("--set", o.overrides, "override a key after the files are merged (repeatable)")
-        ->allow_extra_args(false);
+    add_case_arguments(cmd, o.files, o.overrides,
+                       "case files (YAML), merged in order; - reads standard input",
+                       "override a key after the files are merged (repeatable)");
     cmd.add_option("--dalpha", o.dalpha,
                    "step in angle of attack, an angle such as \"1 deg\" (a bare number is rad); a step needs "
                    "--dalpha and/or --dthrust")

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/loaded_case.hpp"
 #include "cli/option_checks.hpp"
 #include "core/sweep.hpp"
 #include "io/case_loader.hpp"
@@ -85,11 +86,7 @@ void setup_sweep(CLI::App& cmd, SweepOptions& o) {
 }
 
 int run_sweep(const SweepOptions& o, Streams s) {
-    std::vector<io::CaseSource> sources;
-    for (const std::string& f : o.files) sources.push_back({f});
-    std::vector<io::Override> overrides;
-    for (const std::string& a : o.overrides) overrides.push_back({a});
-    const Case base = io::load_case(sources, overrides);
+    const Case base = case_of(o.files, o.overrides);
 
     const std::vector<io::SweepAxis> axes = io::parse_axes(base, o.vary);
     std::vector<std::size_t> sizes;

@@ -16,13 +16,35 @@ namespace phugoid::cli {
 
 std::string files_label(const std::vector<std::string>& files) { return fmt::format("{}", fmt::join(files, " + ")); }
 
-LoadedCase load_and_analyze(const std::vector<std::string>& files, const std::vector<std::string>& overrides_text,
+void add_case_arguments(CLI::App& cmd, std::vector<std::string>& files, std::vector<std::string>& overrides,
+                        const std::string& files_help, const std::string& set_help) {
+    cmd.add_option("files", files, files_help)->required();
+    cmd.add_option("--set", overrides, set_help)->allow_extra_args(false);
+}
+
+namespace {
+std::pair<std::vector<io::CaseSource>, std::vector<io::Override>> sources_of(const std::vector<std::string>& files,
+                                                                             const std::vector<std::string>& overrides) {
+    std::pair<std::vector<io::CaseSource>, std::vector<io::Override>> out;
+    for (const std::string& f : files) out.first.push_back({f});
+    for (const std::string& a : overrides) out.second.push_back({a});
+    return out;
+}
+}  // namespace
+
+io::CaseTree case_tree_of(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
+    const auto [sources, sets] = sources_of(files, overrides);
+    return io::load_case_tree(sources, sets);
+}
+
+Case case_of(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
+    const auto [sources, sets] = sources_of(files, overrides);
+    return io::load_case(sources, sets);
+}
+
+LoadedCase load_and_analyze(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
                             const std::string& model) {
-    std::vector<io::CaseSource> sources;
-    for (const std::string& f : files) sources.push_back({f});
-    std::vector<io::Override> overrides;
-    for (const std::string& a : overrides_text) overrides.push_back({a});
-    LoadedCase loaded{io::load_case(sources, overrides), {}};
+    LoadedCase loaded{case_of(files, overrides), {}};
     if (loaded.c.stability_derivatives && model != "etkin") {
         throw io::InputError({files_label(files), 0, 0}, "stability_derivatives",
                              "the case is Etkin & Reid's stability-axis form: phugoid response and step take it "

@@ -1,5 +1,6 @@
-// The case of a history command (phugoid response, phugoid step), loaded and analysed for the
-// model its --model option asks for, and the full model of it.
+// The case files and --set of every command that reads a case, and the case of a history command
+// (phugoid response, phugoid step), loaded and analysed for the model its --model option asks for,
+// and the full model of it.
 #pragma once
 
 #include <string>
@@ -9,12 +10,21 @@
 #include "core/analysis.hpp"
 #include "core/case.hpp"
 #include "core/full_analysis.hpp"
+#include "io/case_loader.hpp"
 
 namespace CLI {
 class App;
 }
 
 namespace phugoid::cli {
+
+// The positional case files (required; - reads standard input) and the repeatable --set KEY=VALUE,
+// with each command's own help texts.
+void add_case_arguments(CLI::App& cmd, std::vector<std::string>& files, std::vector<std::string>& overrides,
+                        const std::string& files_help, const std::string& set_help);
+// The files merged in order, then the overrides (io::load_case_tree, io::load_case).
+io::CaseTree case_tree_of(const std::vector<std::string>& files, const std::vector<std::string>& overrides);
+Case case_of(const std::vector<std::string>& files, const std::vector<std::string>& overrides);
 
 // Loads the case and analyses it; a no-trim case is reported on `err` and gives exit_no_trim.
 struct LoadedCase {
