@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/linear_model.hpp"
+#include "core/relative_error.hpp"
 #include "core/modes.hpp"
 
 namespace phugoid {
@@ -14,10 +15,7 @@ struct Estimate {
     std::optional<double> approx;
     std::optional<double> exact;
     // Computed when asked: a sweep that prints no error column does not pay its division.
-    std::optional<double> rel_error() const {
-        if (!approx || !exact || *exact == 0.0) return std::nullopt;
-        return (*approx - *exact) / *exact;
-    }
+    std::optional<double> rel_error() const { return relative_error(approx, exact); }
 };
 
 // What the physical-parameter forms need: a model that came from a trim.

@@ -7,16 +7,12 @@
 #include <Eigen/LU>
 
 #include "core/linear_system.hpp"
+#include "core/relative_error.hpp"
 
 namespace phugoid {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-
-std::optional<double> relative_error(std::optional<double> x, std::optional<double> full) {
-    if (!x || !full || *full == 0.0) return std::nullopt;
-    return (*x - *full) / *full;
-}
 
 // s^3 + A1 s^2 + A2 s + A3 = (s - r)(s^2 + P s + Q) with r the small real root, by the fixed point
 // P = A1 + r, Q = A2 + r P, r = -A3/Q (it converges like (r/omega)^2 per step: fast when the height

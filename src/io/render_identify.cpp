@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/relative_error.hpp"
 #include "io/i18n.hpp"
 #include "io/json_values.hpp"
 
@@ -153,11 +154,7 @@ json peaks_json(const identify::Peaks& p) {
             {"period_s", v(p.period_s)}};
 }
 
-// (model - measured)/measured, and z = (model - measured)/sd.
-std::optional<double> rel(const std::optional<double>& m, const std::optional<double>& x) {
-    if (!m || !x || *x == 0.0) return std::nullopt;
-    return (*m - *x) / *x;
-}
+// z = (model - measured)/sd, and whether the model lies inside the measured interval +- c sd.
 std::optional<double> zscore(const std::optional<double>& m, const std::optional<double>& x, const std::optional<double>& sd) {
     if (!m || !x || !sd || !(*sd > 0.0)) return std::nullopt;
     return (*m - *x) / *sd;
@@ -166,6 +163,42 @@ std::optional<bool> inside(const std::optional<double>& m, const std::optional<d
                            double c) {
     if (!m || !x || !sd) return std::nullopt;
     return std::abs(*m - *x) <= c * *sd;
+}
+
+// A model's row against the headline estimate, computed once for the CSV, the JSON and the table.
+struct Compared {
+    const ModelRow* model = nullptr;
+    std::optional<double> rel_natural_frequency, rel_damping_ratio, rel_period;  // (model - measured)/measured
+    std::optional<double> error_damping_ratio;                                   // model - measured
+    std::optional<double> z_natural_frequency, z_damping_ratio;
+    std::optional<bool> inside_natural_frequency, inside_damping_ratio;
+    std::optional<double> level;  // MIL-F-8785C 3.2.1.2, of the model's own zeta
+};
+
+std::vector<Compared> compared_rows(const Prediction& p, const HeadlineEstimate& h) {
+    std::vector<Compared> out;
+    for (const ModelRow& m : p.rows) {
+        Compared c;
+        c.model = &m;
+        c.rel_natural_frequency = relative_error(m.natural_frequency, h.natural_frequency);
+        c.rel_damping_ratio = relative_error(m.damping_ratio, h.damping_ratio);
+        c.rel_period = relative_error(m.period_s, h.period_s);
+        if (m.damping_ratio && h.damping_ratio) c.error_damping_ratio = *m.damping_ratio - *h.damping_ratio;
+        c.z_natural_frequency = zscore(m.natural_frequency, h.natural_frequency, h.sd_natural_frequency);
+        c.z_damping_ratio = zscore(m.damping_ratio, h.damping_ratio, h.sd_damping_ratio);
+        c.inside_natural_frequency = inside(m.natural_frequency, h.natural_frequency, h.sd_natural_frequency, h.critical);
+        c.inside_damping_ratio = inside(m.damping_ratio, h.damping_ratio, h.sd_damping_ratio, h.critical);
+        c.level = model_level_number(m);
+        out.push_back(c);
+    }
+    return out;
+}
+
+// The measured row's level: the joint fit's, when it is the headline.
+std::optional<double> measured_level(const IdentifyReport& r) {
+    const bool joint = r.headline.method == "ls" && r.headline.estimate == "joint";
+    if (!joint || !r.run->level) return std::nullopt;
+    return level_number(r.run->level->estimate.level);
 }
 
 // "speed [m/s]" in the report's language.
@@ -476,19 +509,15 @@ Table identify_comparison_table(const IdentifyReport& r) {
     t.header = {"model", "natural_frequency_rad_s", "damping_ratio", "period_s", "rel_error_natural_frequency",
                 "rel_error_damping_ratio", "rel_error_period", "z_natural_frequency", "z_damping_ratio", "level"};
     const HeadlineEstimate& h = r.headline;
-    const identify::Run& run = *r.run;
-    const bool joint = h.method == "ls" && h.estimate == "joint";
-    const std::optional<double> measured_level =
-        joint && run.level ? std::optional<double>(level_number(run.level->estimate.level)) : std::nullopt;
     t.rows.push_back({std::string("measured"), cell(h.natural_frequency), cell(h.damping_ratio), cell(h.period_s), Cell{},
-                      Cell{}, Cell{}, Cell{}, Cell{}, cell(measured_level)});
+                      Cell{}, Cell{}, Cell{}, Cell{}, cell(measured_level(r))});
     if (!r.prediction) return t;
-    for (const ModelRow& m : r.prediction->rows)
+    for (const Compared& c : compared_rows(*r.prediction, h)) {
+        const ModelRow& m = *c.model;
         t.rows.push_back({m.model, cell(m.natural_frequency), cell(m.damping_ratio), cell(m.period_s),
-                          cell(rel(m.natural_frequency, h.natural_frequency)), cell(rel(m.damping_ratio, h.damping_ratio)),
-                          cell(rel(m.period_s, h.period_s)),
-                          cell(zscore(m.natural_frequency, h.natural_frequency, h.sd_natural_frequency)),
-                          cell(zscore(m.damping_ratio, h.damping_ratio, h.sd_damping_ratio)), cell(model_level_number(m))});
+                          cell(c.rel_natural_frequency), cell(c.rel_damping_ratio), cell(c.rel_period),
+                          cell(c.z_natural_frequency), cell(c.z_damping_ratio), cell(c.level)});
+    }
     return t;
 }
 
@@ -635,24 +664,23 @@ json identify_json(const IdentifyReport& r) {
         const Prediction& p = *r.prediction;
         const HeadlineEstimate& h = r.headline;
         json rows = json::array();
-        for (const ModelRow& m : p.rows) {
-            const auto in_wn = inside(m.natural_frequency, h.natural_frequency, h.sd_natural_frequency, h.critical);
-            const auto in_z = inside(m.damping_ratio, h.damping_ratio, h.sd_damping_ratio, h.critical);
+        for (const Compared& c : compared_rows(p, h)) {
+            const ModelRow& m = *c.model;
+            const auto flag = [](const std::optional<bool>& b) { return b ? json(*b) : json(nullptr); };
             rows.push_back({{"model", m.model},
                             {"natural_frequency_rad_s", opt(m.natural_frequency)},
                             {"damping_ratio", opt(m.damping_ratio)},
                             {"period_s", opt(m.period_s)},
-                            {"rel_error_natural_frequency", opt(rel(m.natural_frequency, h.natural_frequency))},
-                            {"rel_error_damping_ratio", opt(rel(m.damping_ratio, h.damping_ratio))},
-                            {"rel_error_period", opt(rel(m.period_s, h.period_s))},
-                            {"error_damping_ratio",
-                             m.damping_ratio && h.damping_ratio ? json(*m.damping_ratio - *h.damping_ratio) : json(nullptr)},
-                            {"z_natural_frequency", opt(zscore(m.natural_frequency, h.natural_frequency, h.sd_natural_frequency))},
-                            {"z_damping_ratio", opt(zscore(m.damping_ratio, h.damping_ratio, h.sd_damping_ratio))},
+                            {"rel_error_natural_frequency", opt(c.rel_natural_frequency)},
+                            {"rel_error_damping_ratio", opt(c.rel_damping_ratio)},
+                            {"rel_error_period", opt(c.rel_period)},
+                            {"error_damping_ratio", opt(c.error_damping_ratio)},
+                            {"z_natural_frequency", opt(c.z_natural_frequency)},
+                            {"z_damping_ratio", opt(c.z_damping_ratio)},
                             {"inside_ci",
-                             {{"natural_frequency", in_wn ? json(*in_wn) : json(nullptr)},
-                              {"damping_ratio", in_z ? json(*in_z) : json(nullptr)}}},
-                            {"level", opt(model_level_number(m))}});
+                             {{"natural_frequency", flag(c.inside_natural_frequency)},
+                              {"damping_ratio", flag(c.inside_damping_ratio)}}},
+                            {"level", opt(c.level)}});
         }
         j["prediction"] = {{"condition",
                             {{"altitude_m", p.altitude_m},
@@ -796,19 +824,17 @@ std::string identify_text(const IdentifyReport& r) {
                            num(p.altitude_m, 5), num(p.speed_mps, 5));
         Table t;
         t.header = {tr("model"), tr("wn [rad/s]"), tr("zeta"), tr("T [s]"), tr("err wn"), tr("err zeta"), tr("err T"), tr("wn in CI"), tr("zeta in CI"), tr("level")};
-        const bool joint = h.method == "ls" && h.estimate == "joint";
         auto level_cell = [](const std::optional<double>& n) { return n ? fmt::format("{}", *n) : std::string("-"); };
         t.rows.push_back({trf("measured ({})", h.estimate), cell(h.natural_frequency), cell(h.damping_ratio), cell(h.period_s),
                           std::string("-"), std::string("-"), std::string("-"), std::string("-"), std::string("-"),
-                          level_cell(joint && run.level ? std::optional<double>(level_number(run.level->estimate.level)) : std::nullopt)});
+                          level_cell(measured_level(r))});
         auto yes = [](const std::optional<bool>& b) { return std::string(!b ? "-" : *b ? tr("yes") : tr("no")); };
-        for (const ModelRow& m : p.rows)
+        for (const Compared& c : compared_rows(p, h)) {
+            const ModelRow& m = *c.model;
             t.rows.push_back({m.model, cell(m.natural_frequency), cell(m.damping_ratio), cell(m.period_s),
-                              pct(rel(m.natural_frequency, h.natural_frequency)), pct(rel(m.damping_ratio, h.damping_ratio)),
-                              pct(rel(m.period_s, h.period_s)),
-                              yes(inside(m.natural_frequency, h.natural_frequency, h.sd_natural_frequency, h.critical)),
-                              yes(inside(m.damping_ratio, h.damping_ratio, h.sd_damping_ratio, h.critical)),
-                              level_cell(model_level_number(m))});
+                              pct(c.rel_natural_frequency), pct(c.rel_damping_ratio), pct(c.rel_period),
+                              yes(c.inside_natural_frequency), yes(c.inside_damping_ratio), level_cell(c.level)});
+        }
         out += to_text(t, 5);
     }
     for (const identify::Warning& wn : run.warnings)
