@@ -139,6 +139,8 @@ add_library(phugoid_io STATIC
   src/io/columns.cpp
   src/io/sweep_output.cpp
   src/io/flight_test.cpp
+  src/io/flight_recording.cpp
+  src/io/flight_window.cpp
   src/io/render_identify.cpp)
 target_sources(phugoid_io PRIVATE src/io/atomic_file.cpp src/io/sweep_sink.cpp)
 target_include_directories(phugoid_io PUBLIC src)
