@@ -98,6 +98,8 @@ add_library(phugoid_core STATIC
   src/core/full_step.cpp
   src/core/full_retrim.cpp
   src/core/identify.cpp
+  src/core/identify_equation_error.cpp
+  src/core/identify_checks.cpp
   src/core/synthetic_flight.cpp
   src/core/identify_run.cpp
   src/core/airspeed.cpp)
