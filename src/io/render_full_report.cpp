@@ -10,20 +10,16 @@
 #include "io/json_values.hpp"
 #include "io/number_format.hpp"
 #include "io/outcome_text.hpp"
+#include "io/report_rows.hpp"
 
 namespace phugoid::io {
 namespace {
 
-using Row = std::vector<Cell>;
 using nlohmann::json;
-
-// 6 significant digits, or --precision's (table_digits()).
-std::string number(double x) { return format_significant(x, table_digits()); }
-std::string section(const Table& t) { return to_text(t, table_digits()) + '\n'; }
-
-Row quantity(std::string label, const std::optional<double>& x, std::string unit, std::string remark = {}) {
-    return {std::move(label), cell(x), std::move(unit), std::move(remark)};
-}
+using report::number;
+using report::quantity;
+using report::Row;
+using report::section;
 
 std::string root_text(Complex s) {
     if (s.imag() == 0.0) return number(s.real());

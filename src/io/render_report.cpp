@@ -11,22 +11,17 @@
 #include "io/render_damp.hpp"
 #include "io/render.hpp"
 #include "io/render_full_report.hpp"
+#include "io/report_rows.hpp"
 
 namespace phugoid::io {
 namespace {
 
 constexpr double rad_to_deg = constants::rad_deg;
 
-using Row = std::vector<Cell>;
-
-Row quantity(std::string label, const std::optional<double>& x, std::string unit, std::string remark = {}) {
-    return {std::move(label), cell(x), std::move(unit), std::move(remark)};
-}
-
-// 6 significant digits, or --precision's (table_digits()).
-std::string number(double x) { return format_significant(x, table_digits()); }
-
-std::string section(Table t) { return to_text(t, table_digits()) + '\n'; }
+using report::number;
+using report::quantity;
+using report::Row;
+using report::section;
 
 // An engine preset as the report names it: the case file's word in English, words in Portuguese
 // (the msgids of the presets without an underscore are the figures' legends too).
