@@ -96,13 +96,7 @@ add_library(phugoid_core STATIC
   src/core/etkin_history.cpp
   src/core/etkin_step.cpp
   src/core/full_step.cpp
-  src/core/full_retrim.cpp
-  src/core/identify.cpp
-  src/core/identify_equation_error.cpp
-  src/core/identify_checks.cpp
-  src/core/synthetic_flight.cpp
-  src/core/identify_run.cpp
-  src/core/airspeed.cpp)
+  src/core/full_retrim.cpp)
 target_include_directories(phugoid_core PUBLIC src)
 target_link_libraries(phugoid_core PUBLIC Eigen3::Eigen phugoid_options PRIVATE Boost::headers phugoid_warnings)
 # The core never reads errno after a math function, so std::sqrt compiles to the instruction alone
@@ -139,11 +133,7 @@ add_library(phugoid_io STATIC
   src/io/sweep_spec.cpp
   src/io/trim_warnings.cpp
   src/io/columns.cpp
-  src/io/sweep_output.cpp
-  src/io/flight_test.cpp
-  src/io/flight_recording.cpp
-  src/io/flight_window.cpp
-  src/io/render_identify.cpp)
+  src/io/sweep_output.cpp)
 target_sources(phugoid_io PRIVATE src/io/atomic_file.cpp src/io/sweep_sink.cpp)
 target_include_directories(phugoid_io PUBLIC src)
 target_link_libraries(phugoid_io PUBLIC phugoid_core phugoid_fast_number fmt::fmt nlohmann_json::nlohmann_json
@@ -163,6 +153,24 @@ add_custom_target(phugoid_catalog ALL DEPENDS ${PHUGOID_CATALOG})
 add_dependencies(phugoid_io phugoid_catalog)
 target_compile_definitions(phugoid_io PRIVATE PHUGOID_BUILD_LOCALEDIR="${PROJECT_BINARY_DIR}/locale"
                                               PHUGOID_INSTALL_LOCALEDIR="${CMAKE_INSTALL_LOCALEDIR}")
+
+# Flight tests (phugoid identify, simulate-flight-test): the estimator and the synthetic records
+# (core), the flight_test: section, the recording and the outputs (io). A library of its own, so that
+# what does not use it (the fuzz target) does not build it.
+add_library(phugoid_flight_test STATIC
+  src/core/identify.cpp
+  src/core/identify_equation_error.cpp
+  src/core/identify_checks.cpp
+  src/core/identify_run.cpp
+  src/core/synthetic_flight.cpp
+  src/core/airspeed.cpp
+  src/io/flight_test.cpp
+  src/io/flight_recording.cpp
+  src/io/flight_window.cpp
+  src/io/render_identify.cpp)
+target_include_directories(phugoid_flight_test PUBLIC src)
+target_link_libraries(phugoid_flight_test PUBLIC phugoid_io PRIVATE phugoid_warnings)
+target_compile_options(phugoid_flight_test PRIVATE -fno-math-errno)  # as the core's (no result changes)
 
 # The command layer, runnable in-process (tests call it without a shell).
 add_library(phugoid_cli STATIC
@@ -189,7 +197,7 @@ file(READ ${PROJECT_SOURCE_DIR}/scripts/plot-identify.gp PHUGOID_PLOT_IDENTIFY_G
 configure_file(src/cli/plot_identify_script.hpp.in ${PROJECT_BINARY_DIR}/generated/cli/plot_identify_script.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/plot-identify.gp)
 target_include_directories(phugoid_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(phugoid_cli PUBLIC phugoid_io CLI11::CLI11 PRIVATE phugoid_warnings)
+target_link_libraries(phugoid_cli PUBLIC phugoid_io phugoid_flight_test CLI11::CLI11 PRIVATE phugoid_warnings)
 # One translation unit (a unity build): CLI11 2.1 is header-only, and its inline code was compiled
 # again in each of these files (125 s of CPU at -O3 for the fourteen, against 22 s as one file).
 set_target_properties(phugoid_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
@@ -220,7 +228,7 @@ if(PHUGOID_BUILD_BENCHMARKS)
   add_executable(bench_full_model tests/benchmarks/bench_full_model.cpp)
   target_link_libraries(bench_full_model PRIVATE phugoid_core benchmark::benchmark phugoid_warnings)
   add_executable(bench_identify tests/benchmarks/bench_identify.cpp)
-  target_link_libraries(bench_identify PRIVATE phugoid_core benchmark::benchmark phugoid_warnings)
+  target_link_libraries(bench_identify PRIVATE phugoid_flight_test benchmark::benchmark phugoid_warnings)
   target_include_directories(bench_identify PRIVATE tests)  # identify_support.hpp: the tests' lab airplane
 endif()
 
