@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/identify_run.hpp"
 #include "identify_support.hpp"
 
 namespace {
@@ -151,6 +152,70 @@ TEST(IdentifyMonteCarlo, BiasSpreadAndCoverageWithinTheSpecsBands) {
             std::printf("%-10s channel_spread warnings %d of %d\n", nc.name.c_str(), speed[0].spread_warnings,
                         speed[0].spread_tests);
             EXPECT_LE(speed[0].spread_warnings, speed[0].spread_tests / 10) << nc.name;
+        }
+    }
+}
+
+// The equation error's intervals, which the spec leaves unchecked for coverage (§8: "approximate"),
+// measured on the sensor-noise cases a and b, through the whole run (identify_run, as the command
+// calls it: gamma from pitch - alpha, the alpha channel without noise). Printed for the method's page
+// (docs/identify.md). Measured (200 seeds): white noise (a) omega_n bias -0.016 %, sd 0.21 %, coverage
+// 0.98, zeta bias -0.0030 (5 % low: the integral of the pitch noise), coverage 0.79; coloured noise (b)
+// omega_n bias -5.6 %, sd 4.5 %, coverage 0.67 / 0.70: the regressors are integrals of noisy signals
+// (errors in variables), which no residual-based interval accounts for. Asserted: case a's omega_n
+// within 1.5 % (§8's "about 1 %") with its coverage >= 0.90; otherwise regression guards below the
+// measured coverages.
+TEST(IdentifyMonteCarlo, EquationErrorIntervalsMeasured) {
+    const Case c = test::lab_airplane();
+    const Analysis an = analyze(c);
+    ASSERT_TRUE(an.ok());
+    const double wn_true = std::hypot(an.roots.a, an.roots.b), zeta_true = -an.roots.a / wn_true;
+    std::printf("equation error  wn bias %%  wn 1sd %%  zeta bias  zeta 1sd  coloured cover wn/zeta\n");
+    for (const NoiseCase& nc : cases()) {
+        if (!nc.sensor_noise) continue;
+        std::vector<double> wn, zeta;
+        int cover_wn = 0, cover_zeta = 0;
+        for (int seed = 1; seed <= seeds; ++seed) {
+            SyntheticSettings s;
+            s.model = SyntheticModel::linear;
+            s.amplitude_mps = 5.0;
+            s.duration_s = 200.0;
+            s.white = nc.white;
+            s.coloured = nc.coloured;
+            s.seed = static_cast<std::uint64_t>(seed);
+            const SyntheticRecord r = synthetic_flight(c, an.cg(), s);
+            RunInput in;
+            in.times_s = r.times_s;
+            auto samples = [](const std::vector<double>& v) {
+                return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+            };
+            in.samples[speed] = samples(r.speed_mps);
+            in.samples[altitude] = samples(r.altitude_m);
+            in.samples[pitch] = samples(r.pitch_deg);
+            in.samples[alpha] = samples(r.alpha_deg);
+            in.channels = {speed, altitude, pitch};
+            in.joint = in.channels;
+            const identify::Run run = identify_run(in);
+            ASSERT_TRUE(run.equation_error) << nc.name << " seed " << seed;
+            const EquationError& e = *run.equation_error;
+            ASSERT_TRUE(e.natural_frequency && e.damping_ratio && e.sd_natural_frequency && e.sd_damping_ratio)
+                << nc.name << " seed " << seed;
+            wn.push_back(*e.natural_frequency);
+            zeta.push_back(*e.damping_ratio);
+            cover_wn += std::abs(*e.natural_frequency - wn_true) <= e.critical * *e.sd_natural_frequency;
+            cover_zeta += std::abs(*e.damping_ratio - zeta_true) <= e.critical * *e.sd_damping_ratio;
+        }
+        const double n = static_cast<double>(wn.size());
+        const double wn_bias = 100.0 * (mean(wn) - wn_true) / wn_true;
+        std::printf("%-15s %+8.3f %9.3f %+10.5f %9.5f        %.3f / %.3f\n", nc.name.c_str(), wn_bias, 100.0 * sd(wn) / wn_true,
+                    mean(zeta) - zeta_true, sd(zeta), cover_wn / n, cover_zeta / n);
+        if (nc.name == "a") {
+            EXPECT_LT(std::abs(wn_bias), 1.5);
+            EXPECT_GE(cover_wn / n, 0.90);
+            EXPECT_GE(cover_zeta / n, 0.70);
+        } else {
+            EXPECT_GE(cover_wn / n, 0.55) << nc.name;
+            EXPECT_GE(cover_zeta / n, 0.55) << nc.name;
         }
     }
 }
