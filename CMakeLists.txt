@@ -167,7 +167,9 @@ add_library(phugoid_flight_test STATIC
   src/io/flight_test.cpp
   src/io/flight_recording.cpp
   src/io/flight_window.cpp
-  src/io/render_identify.cpp)
+  src/io/render_identify.cpp
+  src/io/render_identify_json.cpp
+  src/io/render_identify_text.cpp)
 target_include_directories(phugoid_flight_test PUBLIC src)
 target_link_libraries(phugoid_flight_test PUBLIC phugoid_io PRIVATE phugoid_warnings)
 target_compile_options(phugoid_flight_test PRIVATE -fno-math-errno)  # as the core's (no result changes)
