@@ -91,6 +91,7 @@ add_library(phugoid_core STATIC
   src/core/flying_qualities.cpp
   src/core/full_analysis.cpp
   src/core/etkin.cpp
+  src/core/transfer_function.cpp
   src/core/full_simulate.cpp
   src/core/full_history.cpp
   src/core/etkin_history.cpp
@@ -137,6 +138,11 @@ add_library(phugoid_io STATIC
   src/io/sweep_spec.cpp
   src/io/trim_warnings.cpp
   src/io/columns.cpp
+  src/io/export_model.cpp
+  src/io/export_octave.cpp
+  src/io/export_python.cpp
+  src/io/export_json.cpp
+  src/io/export_csv.cpp
   src/io/sweep_output.cpp
   src/io/flight_test.cpp
   src/io/render_identify.cpp)
@@ -176,6 +182,7 @@ add_library(phugoid_cli STATIC
   src/cli/cmd_keys.cpp
   src/cli/cmd_units.cpp
   src/cli/cmd_init.cpp
+  src/cli/cmd_export.cpp
   src/cli/cmd_identify.cpp
   src/cli/cmd_simulate_flight_test.cpp)
 target_include_directories(phugoid_cli PUBLIC src)

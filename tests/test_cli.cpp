@@ -201,7 +201,7 @@ TEST(CliMessages, EveryCommandLineErrorHasThePrefixAndExitsTwo) {
 // command of the table is listed by --help, has its own help, and runs through the real entry point.
 TEST(CliCommands, EveryCommandOfTheTableIsListedAndRuns) {
     const std::vector<std::string> names = phugoid::cli::command_names();
-    ASSERT_EQ(names.size(), 11u);
+    ASSERT_EQ(names.size(), 12u);
     const Result top = run({"--help"});
     std::istringstream listed(top.out.substr(top.out.find("Subcommands:")));
     std::vector<std::string> subcommands;
@@ -222,6 +222,7 @@ TEST(CliCommands, EveryCommandOfTheTableIsListedAndRuns) {
         {"init", {}},
         {"identify", {config("lab-airplane-flight.yaml"), "--format", "csv"}},
         {"simulate-flight-test", {config("lab-airplane.yaml")}},
+        {"export", {"json", mirage}},
     };
     for (const std::string& name : names) {
         const Result help = run({name, "--help"});

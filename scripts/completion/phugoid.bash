@@ -47,8 +47,15 @@ _phugoid() {
     fi
     case $prev in
         --format) mapfile -t COMPREPLY < <(compgen -W "table csv tsv json" -- "$cur"); return ;;
-        --model) mapfile -t COMPREPLY < <(compgen -W "cg full etkin" -- "$cur"); return ;;
-        --table) mapfile -t COMPREPLY < <(compgen -W "summary responses" -- "$cur"); return ;;
+        --model)
+            local models="cg full etkin"
+            [[ $cmd == export ]] && models="all full cg etkin"
+            mapfile -t COMPREPLY < <(compgen -W "$models" -- "$cur"); return ;;
+        --table)
+            local tables="summary responses"
+            [[ $cmd == export ]] && tables="matrices transfer_functions"
+            [[ $cmd == identify ]] && tables="summary fit comparison"
+            mapfile -t COMPREPLY < <(compgen -W "$tables" -- "$cur"); return ;;
         --set | --vary)
             local keys
             keys=$("$bin" keys --names 2>/dev/null)
@@ -61,6 +68,11 @@ _phugoid() {
         local options
         options=$("$bin" "$cmd" --help 2>/dev/null | grep -oE '^ +-[-a-zA-Z0-9,]+' | tr ',' '\n' | tr -d ' ')
         mapfile -t COMPREPLY < <(compgen -W "$options" -- "$cur")
+        return
+    fi
+    # export's first word is the format
+    if [[ $cmd == export && $prev == export ]]; then
+        mapfile -t COMPREPLY < <(compgen -W "octave matlab python json csv" -- "$cur")
         return
     fi
     compopt -o filenames 2>/dev/null

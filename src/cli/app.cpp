@@ -36,7 +36,7 @@ namespace {
 constexpr std::array command_table{
     &analyze_command, &atmosphere_command, &response_command, &step_command, &sweep_command,
     &columns_command, &keys_command,       &units_command,    &init_command,
-    &identify_command, &simulate_flight_test_command,
+    &identify_command, &simulate_flight_test_command, &export_command,
 };
 
 // The subcommand being parsed when CLI11 threw, else the app itself.
@@ -141,8 +141,8 @@ std::string command_line_error(const CLI::App& app, const std::vector<std::strin
     }
     const CLI::Option* missing = required ? first_missing_required(command) : nullptr;
     if (missing != nullptr && missing->get_name() == "files")
-        return fmt::format("{}: no case file given (e.g. {} configs/mirage-iii.yaml)", command.get_name(),
-                           command_name(app, command));
+        return fmt::format("{}: no case file given (e.g. {}{} configs/mirage-iii.yaml)", command.get_name(),
+                           command_name(app, command), command.get_name() == "export" ? " csv" : "");
     if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) != nullptr)
         if (const CLI::Option* o = option_without_value(app, command, args))
             return fmt::format("{}: a value is missing", o->get_name());

@@ -29,6 +29,7 @@ Command units_command();
 Command init_command();
 Command identify_command();
 Command simulate_flight_test_command();
+Command export_command();
 
 struct AnalyzeOptions {
     std::vector<std::string> files;
@@ -105,5 +106,17 @@ struct SimulateFlightTestOptions {
 };
 void setup_simulate_flight_test(CLI::App& cmd, SimulateFlightTestOptions& options);
 int run_simulate_flight_test(const SimulateFlightTestOptions& options, Streams streams);
+
+// The linear models as a script or a file for control work (docs/export.md).
+struct ExportOptions {
+    std::string format;  // octave | matlab | python | json | csv
+    std::vector<std::string> files;
+    std::vector<std::string> overrides;
+    std::string model = "all";  // all | full | cg | etkin
+    std::string table;          // CSV: matrices (default) | transfer_functions
+    OutputOptions output;       // the path and --decimal-comma
+};
+void setup_export(CLI::App& cmd, ExportOptions& options);
+int run_export(const ExportOptions& options, Streams streams);
 
 }  // namespace phugoid::cli

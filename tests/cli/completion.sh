@@ -45,6 +45,9 @@ expect_bash "phugoid analyze x.yaml --set aircraft.engine=turbo" "turbofan turbo
 expect_bash "phugoid sweep x.yaml --vary condition.atmosphere=" "$models"
 expect_bash "phugoid sweep x.yaml --vary aircraft.engine=rocket,su" "rocket,supersonic_jet rocket,subsonic_jet"
 expect_bash "phugoid analyze x.yaml --set condition.atm" "condition.atmosphere="
+expect_bash "phugoid export m" "matlab"
+expect_bash "phugoid export csv x.yaml --table " "matrices transfer_functions"
+expect_bash "phugoid export json x.yaml --model " "all full cg etkin"
 echo "bash completion checked"
 
 if ! command -v zsh >/dev/null; then
@@ -79,4 +82,6 @@ expect_zsh "phugoid --strict analyze x.yaml --for" "--format"
 expect_zsh "phugoid analyze x.yaml --set aircraft.engine=" "$presets"
 expect_zsh "phugoid sweep x.yaml --vary condition.atmosphere=con" "constant_density"
 expect_zsh "phugoid sweep x.yaml --vary aircraft.engine=rocket,turbo" "turbofan turboprop"
+expect_zsh "phugoid export p" "python"
+expect_zsh "phugoid export csv x.yaml --table t" "transfer_functions"
 echo "zsh completion checked"
