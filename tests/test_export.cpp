@@ -205,6 +205,20 @@ TEST(ExportIdentities, EtkinFormOfThe747HasNoInputs) {
     expect_poles_are_eigenvalues(models[0]);
 }
 
+// A linear_model case without B's entries: B of 0 columns, no inputs, no transfer functions.
+TEST(ExportIdentities, LinearModelWithoutBHasNoInputs) {
+    const Analysis an = analyze_config("airbus-linear.yaml");
+    const std::vector<io::ExportModel> models = io::export_models(an, "all");
+    ASSERT_EQ(models.size(), 1u);
+    EXPECT_EQ(models[0].model, "cg");
+    EXPECT_EQ(models[0].B.rows(), 3);
+    EXPECT_EQ(models[0].B.cols(), 0);
+    EXPECT_TRUE(models[0].inputs.empty());
+    EXPECT_TRUE(models[0].transfer_functions.empty());
+    EXPECT_EQ(models[0].A(2, 1), -5.90646e-6);  // Gamma_H as the case gives it
+    expect_poles_are_eigenvalues(models[0]);
+}
+
 // A neutral height root (constant density: s1 = 0 exactly) leaves no DC gain.
 TEST(ExportIdentities, NoDcGainWithANeutralHeightRoot) {
     for (const char* model : {"full", "cg"}) {
@@ -354,13 +368,13 @@ TEST(ExportCommand, ErrorsSayWhatAndWriteNothing) {
     const std::vector<ExportError> cases{
         {{"export", "octave", config("mirage-iii.yaml"), "--model", "full"},
          2,
-         "--model: the case has no full model: it needs the pitch data aircraft.chord, aircraft.pitch_inertia"},
+         "mirage-iii.yaml has no full model: it needs the pitch data aircraft.chord, aircraft.pitch_inertia"},
         {{"export", "json", config("navion.yaml"), "--model", "etkin"},
          2,
-         "--model: the case has no etkin model: Etkin & Reid's form is the model of a case of stability_derivatives"},
+         "navion.yaml has no etkin model: Etkin & Reid's form is the model of a case of stability_derivatives"},
         {{"export", "python", config("boeing-747-etkin.yaml"), "--model", "cg"},
          2,
-         "--model: the case has no cg model: a case of stability_derivatives has Etkin & Reid's form alone"},
+         "boeing-747-etkin.yaml has no cg model: a case of stability_derivatives has Etkin & Reid's form alone"},
         {{"export", "octave", config("navion.yaml"), "--table", "matrices"}, 2, "--table: applies to export csv only"},
         {{"export", "json", config("navion.yaml"), "--decimal-comma"}, 2, "--decimal-comma: applies to export csv only"},
         {{"export", "simulink", config("navion.yaml")}, 2, "simulink"},
@@ -421,7 +435,7 @@ void expect_printed_eigenvalues_are_the_roots(const std::string& printed, const 
     }
 }
 
-const std::vector<std::string> script_cases{"navion", "airbus", "mirage-iii", "boeing-747-etkin"};
+const std::vector<std::string> script_cases{"navion", "airbus", "mirage-iii", "boeing-747-etkin", "airbus-linear"};
 
 TEST(ExportScripts, OctaveScriptsRunAndTheirEigenvaluesAreAnalyzesRoots) {
     if (std::system("octave --no-gui -q --eval \"pkg load control\" >/dev/null 2>&1") != 0)
@@ -431,7 +445,8 @@ TEST(ExportScripts, OctaveScriptsRunAndTheirEigenvaluesAreAnalyzesRoots) {
     for (const std::string& name : script_cases) {
         const test::Result r = run({"export", "octave", config(name + ".yaml")});
         ASSERT_EQ(r.code, 0) << r.err;
-        const std::string file = "m_" + std::string(name == "mirage-iii" ? "mirage" : name == "boeing-747-etkin" ? "b747" : name);
+        std::string file = "m_" + name;  // an Octave script's name is an identifier
+        std::replace(file.begin(), file.end(), '-', '_');
         write_text(dir / (file + ".m"), r.out);
         driver += file + ";\n";
         for (const std::string model : {"full", "cg", "etkin"})

@@ -63,7 +63,7 @@ int run_export(const ExportOptions& o, Streams s) {
     loaded.analysis = analyze(loaded.c);
     if (loaded.analysis.trim) io::warn_of_trim(loaded.c, *loaded.analysis.trim, {files_label(o.files), 0, 0});
     if (loaded.analysis.status != AnalysisStatus::ok) return report_no_trim(loaded, o.files, s);
-    const std::vector<io::ExportModel> models = io::export_models(loaded.analysis, o.model);
+    const std::vector<io::ExportModel> models = io::export_models(loaded.analysis, o.model, files_label(o.files));
     if (models.empty())
         throw io::InputError({files_label(o.files), 0, 0}, "", "the case has no linear model to export");
 

@@ -118,7 +118,7 @@ ExportModel build(const ModelLayout& layout, const ModelNumbers& n) {
     ExportModel m;
     m.model = std::string(layout.model);
     m.states = layout.states;
-    m.inputs = layout.inputs;
+    if (n.B.cols() > 0) m.inputs = layout.inputs;  // a linear_model case without B's entries has none
     m.A = n.A;
     m.B = n.B;
     const auto states = static_cast<Eigen::Index>(layout.states.size());
@@ -154,7 +154,7 @@ std::vector<std::string_view> export_model_names() {
     return names;
 }
 
-std::vector<ExportModel> export_models(const Analysis& an, std::string_view which) {
+std::vector<ExportModel> export_models(const Analysis& an, std::string_view which, std::string_view case_label) {
     std::vector<ExportModel> models;
     for (const ModelLayout& layout : layouts()) {
         if (which != "all" && which != layout.model) continue;
@@ -163,7 +163,7 @@ std::vector<ExportModel> export_models(const Analysis& an, std::string_view whic
         if (n) {
             models.push_back(build(layout, *n));
         } else if (which != "all") {
-            throw InputError({"--model", 0, 0}, "", fmt::format("the case has no {} model: {}", layout.model, why));
+            throw InputError({"--model", 0, 0}, "", fmt::format("{} has no {} model: {}", case_label, layout.model, why));
         }
     }
     return models;

@@ -47,9 +47,10 @@ struct ExportModel {
 std::vector<std::string_view> export_model_names();
 
 // The models of an analysis that succeeded (an.status == ok): `which` is a name of
-// export_model_names() or "all" (every model the case has). Throws InputError on --model when the
-// case lacks the model asked for.
-std::vector<ExportModel> export_models(const Analysis& an, std::string_view which);
+// export_model_names() or "all" (every model the case has). Throws InputError on --model, naming
+// the case by `case_label`, when the case lacks the model asked for.
+std::vector<ExportModel> export_models(const Analysis& an, std::string_view which,
+                                       std::string_view case_label = "the case");
 
 // What a writer prints above the models: the case's name and the command that made it.
 struct ExportHeader {
