@@ -453,7 +453,10 @@ TEST(ExportScripts, OctaveScriptsRunAndTheirEigenvaluesAreAnalyzesRoots) {
             driver += "if exist('A_" + model + "', 'var'), e = eig(A_" + model + "); for k = 1:numel(e), printf('" + name +
                       " " + model + " %.17g %.17g\\n', real(e(k)), imag(e(k))); end; " +
                       "assert(isequal(size(sys_" + model + ".a), size(A_" + model + "))); end\n";
-        driver += "clear A_full A_cg A_etkin;\n";
+        // Octave's own dcgain of each zpk beside the exported DC gain
+        driver += "names = who('G_*'); for k = 1:numel(names), n = names{k}(3:end); d = eval(['dcgain_' n]); "
+                  "if ~isnan(d), printf('dc %s %.17g %.17g\\n', n, dcgain(eval(names{k})), d); end; end\n";
+        driver += "clear A_full A_cg A_etkin G_* dcgain_*;\n";
     }
     write_text(dir / "driver.m", driver);
     const std::string out = read_command("cd '" + dir.string() + "' && octave --no-gui -q driver.m 2>&1; echo exit=$?");
@@ -465,6 +468,19 @@ TEST(ExportScripts, OctaveScriptsRunAndTheirEigenvaluesAreAnalyzesRoots) {
         for (const io::ExportModel& m : io::export_models(an, "all"))
             expect_printed_eigenvalues_are_the_roots(out, name, m.model, m.poles);
     }
+    // zpk(zeros, poles, gain)'s DC gain, by Octave, is the exported one (to 1e-8: the zpk product of
+    // the factors against the LU solve)
+    std::istringstream lines(out);
+    int dc = 0;
+    for (std::string line; std::getline(lines, line);) {
+        std::istringstream in(line);
+        std::string tag, variable;
+        double octave = 0, exported = 0;
+        if (!(in >> tag >> variable >> octave >> exported) || tag != "dc") continue;
+        EXPECT_NEAR(octave, exported, 1e-8 * std::abs(exported) + 1e-12) << variable;
+        ++dc;
+    }
+    EXPECT_EQ(dc, 2 * 18 + 6);  // navion and airbus: 12 + 6 each; mirage: 6 (none undefined, ISA)
 }
 
 // A stand-in for python-control (not in Debian 12): ss() keeps its matrices and names, tf() its
@@ -499,40 +515,50 @@ TEST(ExportScripts, PythonScriptsRunWithAStubControlModule) {
     if (python.empty()) GTEST_SKIP() << "no python3 with numpy (Debian: python3-numpy)";
     const auto dir = test::empty_test_scratch_dir();
     write_text(dir / "control.py", control_stub);
+    // One process for every case (each start of python with numpy costs about 0.1 s): each module
+    // imported with its output captured (it must print nothing), its poles printed back, the count
+    // of ss and tf calls, then run as __main__ (its damp tables).
+    std::string driver = "import contextlib, io, runpy, control\n";
     for (const std::string& name : script_cases) {
-        SCOPED_TRACE(name);
         const test::Result r = run({"export", "python", config(name + ".yaml")});
         ASSERT_EQ(r.code, 0) << r.err;
-        write_text(dir / "model.py", r.out);
-        const std::string cd = "cd '" + dir.string() + "' && ";
-        // imported as a module it prints nothing
-        EXPECT_EQ(read_command(cd + python + " -c 'import model' 2>&1; echo exit=$?"), "exit=0\n");
-        std::string out = read_command(cd + python + " model.py 2>&1; echo exit=$?");
-        ASSERT_NE(out.find("exit=0"), std::string::npos) << out;
-        // the exported poles and DC gains read back exactly
-        const std::string check = read_command(
-            cd + python +
-            " -c 'import model, control\n"
-            "for m in (\"full\", \"cg\", \"etkin\"):\n"
-            "    if hasattr(model, \"poles_\" + m):\n"
-            "        for p in getattr(model, \"poles_\" + m): print(\"poles\", m, repr(p.real), repr(p.imag))\n"
-            "print(\"calls\", len(control.calls))' 2>&1");
-        const Analysis an = analyze_config(name + ".yaml");
+        std::string module = "m_" + name;
+        std::replace(module.begin(), module.end(), '-', '_');
+        write_text(dir / (module + ".py"), r.out);
+        driver += "control.calls.clear()\nbuffer = io.StringIO()\nwith contextlib.redirect_stdout(buffer):\n    import " +
+                  module + "\nprint(\"" + name + " import-output\", repr(buffer.getvalue()))\n" +
+                  "for m in (\"full\", \"cg\", \"etkin\"):\n    if hasattr(" + module + ", \"poles_\" + m):\n" +
+                  "        for p in getattr(" + module + ", \"poles_\" + m): print(\"poles-" + name +
+                  "\", m, repr(p.real), repr(p.imag))\n" + "print(\"" + name + " calls\", len(control.calls))\n" +
+                  "print(\"run " + name + "\")\nrunpy.run_path(\"" + module + ".py\", run_name=\"__main__\")\n";
+    }
+    write_text(dir / "driver.py", driver);
+    const std::string out = read_command("cd '" + dir.string() + "' && " + python + " driver.py 2>&1; echo exit=$?");
+    ASSERT_NE(out.find("exit=0"), std::string::npos) << out;
+    for (const std::string& name : script_cases) {
+        SCOPED_TRACE(name);
+        EXPECT_NE(out.find(name + " import-output ''\n"), std::string::npos) << out;
+        // the damp lines of this case: those after its "run" line
+        const std::size_t from = out.find("run " + name + "\n");
+        ASSERT_NE(from, std::string::npos);
+        const std::size_t to = out.find("\nrun ", from + 1);
+        const std::string damp = out.substr(from, to == std::string::npos ? std::string::npos : to - from);
         std::size_t calls = 0;
-        for (const io::ExportModel& m : io::export_models(an, "all")) {
-            expect_printed_eigenvalues_are_the_roots(out, "damp", m.model, m.poles);
+        for (const io::ExportModel& m : io::export_models(analyze_config(name + ".yaml"), "all")) {
+            expect_printed_eigenvalues_are_the_roots(damp, "damp", m.model, m.poles);  // numpy's eig(A)
             calls += 1 + m.transfer_functions.size();
-            std::istringstream lines(check);
+            // the exported poles read back exactly
+            std::istringstream lines(out);
             std::vector<C> read;
             for (std::string line; std::getline(lines, line);) {
                 std::istringstream in(line);
                 std::string tag, model;
                 double re = 0, im = 0;
-                if (in >> tag >> model >> re >> im && tag == "poles" && model == m.model) read.emplace_back(re, im);
+                if (in >> tag >> model >> re >> im && tag == "poles-" + name && model == m.model) read.emplace_back(re, im);
             }
-            EXPECT_EQ(read, m.poles) << check;
+            EXPECT_EQ(read, m.poles);
         }
-        EXPECT_NE(check.find("calls " + std::to_string(calls)), std::string::npos) << check;
+        EXPECT_NE(out.find(name + " calls " + std::to_string(calls) + "\n"), std::string::npos) << out;
     }
     // a DC gain that does not exist is nan
     const test::Result cd =
