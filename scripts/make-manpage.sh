@@ -147,13 +147,16 @@ cat <<'ROFF'
 bash and zsh completion of the commands, options, case-file keys and option values
 .TP
 .I share/doc/phugoid/
-README.md (the manual, with worked examples), model.md (the equations and the reference values) and LICENSE
+README.md (the manual, with worked examples), model.md (the equations and the reference values),
+export.md (what \fBphugoid export\fR writes) and LICENSE
 .SH EXAMPLES
 .nf
 phugoid analyze share/phugoid/configs/mirage-iii.yaml
 phugoid analyze mirage.yaml \-\-set condition.altitude="30000 ft" \-\-format json
 phugoid sweep mirage.yaml \-\-vary condition.speed=100:300:10 \-\-output sweep.csv
+phugoid export octave navion.yaml \-\-output navion.m && octave \-\-no\-gui \-q navion.m
 .fi
 .SH SEE ALSO
-.BR gnuplot (1)
+.BR gnuplot (1),
+.BR octave (1)
 ROFF
