@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -116,9 +117,12 @@ void expect_poles_are_eigenvalues(const io::ExportModel& m) {
     std::vector<bool> used(m.poles.size(), false);
     for (Eigen::Index i = 0; i < eig.size(); ++i) {
         std::size_t best = 0;
-        double distance = INFINITY;
+        double distance = std::numeric_limits<double>::infinity();
         for (std::size_t j = 0; j < m.poles.size(); ++j)
-            if (!used[j] && std::abs(m.poles[j] - eig(i)) < distance) distance = std::abs(m.poles[j] - eig(i)), best = j;
+            if (!used[j] && std::abs(m.poles[j] - eig(i)) < distance) {
+                distance = std::abs(m.poles[j] - eig(i));
+                best = j;
+            }
         used[best] = true;
         EXPECT_LE(distance, 1e-9 * std::abs(eig(i)) + 1e-12 * m.A.norm()) << m.model << " eigenvalue " << eig(i);
     }
@@ -251,6 +255,22 @@ TEST(TransferFunction, HandMadeSecondOrder) {
     EXPECT_NEAR(*tf.dc_gain, 3.0 / 2.0 + 0.5, 1e-15);  // G(0) = 3/2 + d
 }
 
+// An input that reaches no output (the elevator's column of B without Cm_delta and CL_delta): G = 0.
+TEST(TransferFunction, IdenticallyZero) {
+    Eigen::MatrixXd A(2, 2);
+    A << 0, 1, -2, -3;
+    const std::vector<double> characteristic{3.0, 2.0};
+    const std::vector<C> poles{C(-1, 0), C(-2, 0)};
+    const TransferFunction tf =
+        transfer_function(A, Eigen::Vector2d::Zero(), Eigen::RowVector2d(3, 1), 0.0, characteristic, poles);
+    EXPECT_EQ(tf.num, std::vector<double>{0.0});
+    EXPECT_EQ(tf.gain, 0.0);
+    EXPECT_TRUE(tf.zeros.empty());
+    ASSERT_TRUE(tf.dc_gain);
+    EXPECT_EQ(*tf.dc_gain, 0.0);
+    EXPECT_EQ(tf.den, (std::vector<double>{1.0, 3.0, 2.0}));
+}
+
 TEST(TransferFunction, RootsKeepPairsTogetherPositiveImaginaryFirst) {
     // (s^2 + 2 s + 5)(s + 3) s = s^4 + 5 s^3 + 11 s^2 + 15 s
     const std::vector<C> r = polynomial_roots(std::vector<double>{1, 5, 11, 15, 0});
@@ -358,6 +378,17 @@ TEST(ExportCommand, OutputFile) {
     EXPECT_NE(text.str().find("\ndcgain_full_q_de = 0;\n"), std::string::npos);
 }
 
+// analyze's warnings, on standard error, and the export still written (a divergent real root is a pole).
+TEST(ExportCommand, WarnsAsAnalyzeDoes) {
+    const test::Result r = run({"export", "json", config("navion.yaml"), "--set", "aircraft.Cm_alpha=0.2"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err.rfind("phugoid: warning: statically unstable: C_malpha = 0.2 > 0", 0), 0u) << r.err;
+    const json& full = model_json(json::parse(r.out), "full");
+    bool divergent = false;
+    for (const json& p : full["poles"]) divergent = divergent || (p[0].get<double>() > 0.0 && p[1].get<double>() == 0.0);
+    EXPECT_TRUE(divergent) << full["poles"];
+}
+
 struct ExportError {
     std::vector<std::string> args;
     int code;
@@ -429,7 +460,7 @@ void expect_printed_eigenvalues_are_the_roots(const std::string& printed, const 
     double radius = 0.0;
     for (const C& p : poles) radius = std::max(radius, std::abs(p));
     for (const C& p : poles) {
-        double best = INFINITY;
+        double best = std::numeric_limits<double>::infinity();
         for (const C& e : eig) best = std::min(best, std::abs(e - p));
         EXPECT_LE(best, 1e-9 * std::abs(p) + 1e-15 * radius) << case_name << " " << model << " pole " << p;
     }

@@ -11,6 +11,7 @@
 #include "io/case_loader.hpp"
 #include "io/export_model.hpp"
 #include "io/input_error.hpp"
+#include "io/render_full_report.hpp"
 #include "io/trim_warnings.hpp"
 
 namespace phugoid::cli {
@@ -85,6 +86,7 @@ int run_export(const ExportOptions& o, Streams s) {
                           options);
     }
     write_output(text, o.output, s.out);
+    for (const std::string& w : io::analysis_warnings(loaded.c, loaded.analysis)) s.err << "phugoid: warning: " << w << '\n';
     return exit_ok;
 }
 
