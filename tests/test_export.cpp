@@ -383,7 +383,8 @@ TEST(ExportCommand, WarnsAsAnalyzeDoes) {
     const test::Result r = run({"export", "json", config("navion.yaml"), "--set", "aircraft.Cm_alpha=0.2"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err.rfind("phugoid: warning: statically unstable: C_malpha = 0.2 > 0", 0), 0u) << r.err;
-    const json& full = model_json(json::parse(r.out), "full");
+    const json e = json::parse(r.out);
+    const json& full = model_json(e, "full");
     bool divergent = false;
     for (const json& p : full["poles"]) divergent = divergent || (p[0].get<double>() > 0.0 && p[1].get<double>() == 0.0);
     EXPECT_TRUE(divergent) << full["poles"];
