@@ -92,6 +92,19 @@ TEST(ExportNavion, DcGainsOfTheSpec) {
     EXPECT_EQ(tf_named(full, "V/dT").unit, "m/s per 1");
 }
 
+// h/dT's leading coefficient is genuine, not noise: this trim's alpha of 5e-9 rad leaves a 2e-12 in
+// the gamma row of B's dT column; it gives a zero near -4e9.
+TEST(ExportNavion, HeightToThrustKeepsItsTinyLeadingCoefficient) {
+    const io::ExportModel full = model_named(io::export_models(analyze_config("navion.yaml"), "full"), "full");
+    const TransferFunction& tf = tf_named(full, "h/dT").tf;
+    ASSERT_EQ(tf.num.size(), 4u);
+    EXPECT_PRINTED(tf.num[0], 1.1e-10);
+    ASSERT_EQ(tf.zeros.size(), 3u);
+    EXPECT_GT(std::abs(tf.zeros[2]), 3e9);
+    EXPECT_LT(std::abs(tf.zeros[2]), 5e9);
+    EXPECT_EQ(tf.zeros[2].imag(), 0.0);
+}
+
 TEST(ExportNavion, PolesInAnalyzesOrder) {
     const Analysis an = analyze_config("navion.yaml");
     const io::ExportModel full = model_named(io::export_models(an, "all"), "full");

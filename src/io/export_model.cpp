@@ -17,20 +17,24 @@ struct OutputDef {
     bool times_speed = false;
 };
 
-// One model as export describes it: written once here, so that a model is one more entry.
-struct ModelLayout {
-    std::string_view model;
-    std::vector<Signal> states, inputs;
-    std::vector<OutputDef> outputs;
-    std::vector<Eigen::Index> transfer_outputs;  // the outputs of the transfer functions, in their order
-};
-
 // What a model takes from the analysis: exactly analyze's matrices and roots.
 struct ModelNumbers {
     Eigen::MatrixXd A, B;
     std::vector<double> characteristic;
     std::vector<std::complex<double>> poles;
     double speed_mps = 0.0;
+};
+
+// The model's numbers when the case has it; else none, and `why` says what the case lacks.
+using ModelReader = std::optional<ModelNumbers> (*)(const Analysis& an, std::string& why);
+
+// One model as export describes it: written once here, so that a model is one more entry.
+struct ModelLayout {
+    std::string_view model;
+    std::vector<Signal> states, inputs;
+    std::vector<OutputDef> outputs;
+    std::vector<Eigen::Index> transfer_outputs;  // the outputs of the transfer functions, in their order
+    ModelReader numbers;
 };
 
 const Signal V_hat{"V_hat", "1", "dV/V_e", "V"}, H_m{"H_m", "m", "dH", "h"},
@@ -40,6 +44,54 @@ const Signal V_hat{"V_hat", "1", "dV/V_e", "V"}, H_m{"H_m", "m", "dH", "h"},
     V_mps{"V_mps", "m/s", "dV", "V"}, delta_e_rad{"delta_e_rad", "rad", "elevator", "de"},
     F_hat{"F_hat", "1", "dF/F_e", "dT"}, alpha_input{"alpha_rad", "rad", "dalpha (imposed)", "alpha"},
     u_mps{"u_mps", "m/s", "du", "u"}, w_mps{"w_mps", "m/s", "dw", "w"};
+
+// Element by element: GCC 12's -Wnull-dereference flags the range constructor's copy here.
+template <class Roots>
+std::vector<std::complex<double>> to_vector(const Roots& roots) {
+    std::vector<std::complex<double>> v(roots.size());
+    for (std::size_t i = 0; i < roots.size(); ++i) v[i] = roots[i];
+    return v;
+}
+
+std::optional<ModelNumbers> cg_numbers(const Analysis& an, std::string& why) {
+    if (!an.ok()) {
+        why = "a case of stability_derivatives has Etkin & Reid's form alone (--model etkin)";
+        return std::nullopt;
+    }
+    const LinearModel& m = *an.model;
+    const auto B = m.B();
+    return ModelNumbers{m.A(), B ? Eigen::MatrixXd(*B) : Eigen::MatrixXd(3, 0),
+                        {an.characteristic.A1, an.characteristic.A2, an.characteristic.A3},
+                        to_vector(an.roots.eigenvalues()), m.speed_mps};
+}
+
+std::optional<ModelNumbers> full_numbers(const Analysis& an, std::string& why) {
+    if (!an.full) {
+        why = "it needs the pitch data aircraft.chord, aircraft.pitch_inertia, aircraft.Cm_alpha and aircraft.Cm_q";
+        return std::nullopt;
+    }
+    if (!an.full->ok() || !an.full->linearization.model) {
+        why = full_model_failure_text(an.full->linearization, false);
+        return std::nullopt;
+    }
+    const FullModel& m = *an.full->linearization.model;
+    return ModelNumbers{m.A(), m.B(), {an.full->characteristic.c.begin(), an.full->characteristic.c.end()},
+                        to_vector(an.full->eigenvalues), m.speed_mps};
+}
+
+std::optional<ModelNumbers> etkin_numbers(const Analysis& an, std::string& why) {
+    if (!an.etkin) {
+        why = "Etkin & Reid's form is the model of a case of stability_derivatives";
+        return std::nullopt;
+    }
+    if (!an.etkin->ok()) {
+        why = etkin_failure_text(*an.etkin, false);
+        return std::nullopt;
+    }
+    const EtkinAnalysis& e = *an.etkin;
+    return ModelNumbers{e.A, Eigen::MatrixXd(4, 0), {e.characteristic.begin(), e.characteristic.end()},
+                        to_vector(e.eigenvalues), e.speed_mps};
+}
 
 const std::vector<ModelLayout>& layouts() {
     static const std::vector<ModelLayout> table{
@@ -52,66 +104,22 @@ const std::vector<ModelLayout>& layouts() {
           {alpha_rad, {{3, 1.0}}},
           {q_rad_s, {{4, 1.0}}},
           {theta_rad, {{2, 1.0}, {3, 1.0}}}},
-         {4, 5, 0, 1, 3, 2}},
+         {4, 5, 0, 1, 3, 2},
+         &full_numbers},
         {"cg",
          {V_hat, H_m, gamma_rad},
          {alpha_input, F_hat},
          {{V_mps, {{0, 1.0}}, true}, {H_m, {{1, 1.0}}}, {gamma_rad, {{2, 1.0}}}},
-         {0, 1, 2}},
+         {0, 1, 2},
+         &cg_numbers},
         {"etkin",
          {u_mps, w_mps, q_rad_s, theta_rad},
          {},
          {{u_mps, {{0, 1.0}}}, {w_mps, {{1, 1.0}}}, {q_rad_s, {{2, 1.0}}}, {theta_rad, {{3, 1.0}}}},
-         {}},
+         {},
+         &etkin_numbers},
     };
     return table;
-}
-
-// Element by element: GCC 12's -Wnull-dereference flags the range constructor's copy here.
-template <class Roots>
-std::vector<std::complex<double>> to_vector(const Roots& roots) {
-    std::vector<std::complex<double>> v(roots.size());
-    for (std::size_t i = 0; i < roots.size(); ++i) v[i] = roots[i];
-    return v;
-}
-
-// The model's numbers when the case has it, else why not.
-std::optional<ModelNumbers> numbers_of(const Analysis& an, std::string_view model, std::string& why) {
-    if (model == "cg") {
-        if (!an.ok()) {
-            why = "a case of stability_derivatives has Etkin & Reid's form alone (--model etkin)";
-            return std::nullopt;
-        }
-        const LinearModel& m = *an.model;
-        const auto B = m.B();
-        return ModelNumbers{m.A(), B ? Eigen::MatrixXd(*B) : Eigen::MatrixXd(3, 0),
-                            {an.characteristic.A1, an.characteristic.A2, an.characteristic.A3},
-                            to_vector(an.roots.eigenvalues()), m.speed_mps};
-    }
-    if (model == "full") {
-        if (!an.full) {
-            why = "it needs the pitch data aircraft.chord, aircraft.pitch_inertia, aircraft.Cm_alpha and aircraft.Cm_q";
-            return std::nullopt;
-        }
-        if (!an.full->ok() || !an.full->linearization.model) {
-            why = full_model_failure_text(an.full->linearization, false);
-            return std::nullopt;
-        }
-        const FullModel& m = *an.full->linearization.model;
-        return ModelNumbers{m.A(), m.B(), {an.full->characteristic.c.begin(), an.full->characteristic.c.end()},
-                            to_vector(an.full->eigenvalues), m.speed_mps};
-    }
-    if (!an.etkin) {
-        why = "Etkin & Reid's form is the model of a case of stability_derivatives";
-        return std::nullopt;
-    }
-    if (!an.etkin->ok()) {
-        why = etkin_failure_text(*an.etkin, false);
-        return std::nullopt;
-    }
-    const EtkinAnalysis& e = *an.etkin;
-    return ModelNumbers{e.A, Eigen::MatrixXd(4, 0), {e.characteristic.begin(), e.characteristic.end()},
-                        to_vector(e.eigenvalues), e.speed_mps};
 }
 
 ExportModel build(const ModelLayout& layout, const ModelNumbers& n) {
@@ -159,7 +167,7 @@ std::vector<ExportModel> export_models(const Analysis& an, std::string_view whic
     for (const ModelLayout& layout : layouts()) {
         if (which != "all" && which != layout.model) continue;
         std::string why;
-        const std::optional<ModelNumbers> n = numbers_of(an, layout.model, why);
+        const std::optional<ModelNumbers> n = layout.numbers(an, why);
         if (n) {
             models.push_back(build(layout, *n));
         } else if (which != "all") {
