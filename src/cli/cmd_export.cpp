@@ -8,7 +8,6 @@
 
 #include "cli/commands.hpp"
 #include "cli/loaded_case.hpp"
-#include "io/case_loader.hpp"
 #include "io/export_model.hpp"
 #include "io/input_error.hpp"
 #include "io/render_full_report.hpp"
@@ -22,11 +21,9 @@ void setup_export(CLI::App& cmd, ExportOptions& o) {
                    "System Toolbox), python (python-control), json or csv")
         ->required()
         ->transform(one_of({"octave", "matlab", "python", "json", "csv"}));
-    cmd.add_option("files", o.files,
-                   "case files (YAML), merged in order as analyze merges them; - reads standard input")
-        ->required();
-    cmd.add_option("--set", o.overrides, "override a key after the files are merged, as for analyze (repeatable)")
-        ->allow_extra_args(false);
+    add_case_arguments(cmd, o.files, o.overrides,
+                       "case files (YAML), merged in order as analyze merges them; - reads standard input",
+                       "override a key after the files are merged, as for analyze (repeatable)");
     std::vector<std::string> models{"all"};
     for (std::string_view m : io::export_model_names()) models.emplace_back(m);
     cmd.add_option("--model", o.model,
@@ -56,11 +53,7 @@ int run_export(const ExportOptions& o, Streams s) {
         throw io::InputError({"--table", 0, 0}, "", "applies to export csv only: the other formats hold every table");
     if (o.output.decimal_comma && !csv)
         throw io::InputError({"--decimal-comma", 0, 0}, "", "applies to export csv only");
-    std::vector<io::CaseSource> sources;
-    for (const std::string& f : o.files) sources.push_back({f});
-    std::vector<io::Override> overrides;
-    for (const std::string& a : o.overrides) overrides.push_back({a});
-    LoadedCase loaded{io::load_case(sources, overrides), {}};
+    LoadedCase loaded{case_of(o.files, o.overrides), {}};
     loaded.analysis = analyze(loaded.c);
     if (loaded.analysis.trim) io::warn_of_trim(loaded.c, *loaded.analysis.trim, {files_label(o.files), 0, 0});
     if (loaded.analysis.status != AnalysisStatus::ok) return report_no_trim(loaded, o.files, s);
