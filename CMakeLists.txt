@@ -91,6 +91,7 @@ add_library(phugoid_core STATIC
   src/core/flying_qualities.cpp
   src/core/full_analysis.cpp
   src/core/etkin.cpp
+  src/core/transfer_function.cpp
   src/core/full_simulate.cpp
   src/core/full_history.cpp
   src/core/etkin_history.cpp
@@ -174,6 +175,17 @@ target_include_directories(phugoid_flight_test PUBLIC src)
 target_link_libraries(phugoid_flight_test PUBLIC phugoid_io PRIVATE phugoid_warnings)
 target_compile_options(phugoid_flight_test PRIVATE -fno-math-errno)  # as the core's (no result changes)
 
+# phugoid export: the models as state space and transfer functions for Octave/MATLAB, python-control,
+# JSON and CSV. A library of its own, like the flight tests: the fuzz target does not build it.
+add_library(phugoid_export STATIC
+  src/io/export_model.cpp
+  src/io/export_octave.cpp
+  src/io/export_python.cpp
+  src/io/export_json.cpp
+  src/io/export_csv.cpp)
+target_include_directories(phugoid_export PUBLIC src)
+target_link_libraries(phugoid_export PUBLIC phugoid_io PRIVATE phugoid_warnings)
+
 # The command layer, runnable in-process (tests call it without a shell).
 add_library(phugoid_cli STATIC
   src/cli/app.cpp
@@ -190,6 +202,7 @@ add_library(phugoid_cli STATIC
   src/cli/cmd_keys.cpp
   src/cli/cmd_units.cpp
   src/cli/cmd_init.cpp
+  src/cli/cmd_export.cpp
   src/cli/cmd_identify.cpp
   src/cli/cmd_simulate_flight_test.cpp)
 target_include_directories(phugoid_cli PUBLIC src)
@@ -199,7 +212,7 @@ file(READ ${PROJECT_SOURCE_DIR}/scripts/plot-identify.gp PHUGOID_PLOT_IDENTIFY_G
 configure_file(src/cli/plot_identify_script.hpp.in ${PROJECT_BINARY_DIR}/generated/cli/plot_identify_script.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/plot-identify.gp)
 target_include_directories(phugoid_cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(phugoid_cli PUBLIC phugoid_io phugoid_flight_test CLI11::CLI11 PRIVATE phugoid_warnings)
+target_link_libraries(phugoid_cli PUBLIC phugoid_io phugoid_flight_test phugoid_export CLI11::CLI11 PRIVATE phugoid_warnings)
 # One translation unit (a unity build): CLI11 2.1 is header-only, and its inline code was compiled
 # again in each of these files (125 s of CPU at -O3 for the fourteen, against 22 s as one file).
 set_target_properties(phugoid_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
