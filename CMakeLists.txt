@@ -89,6 +89,7 @@ add_library(phugoid_core STATIC
   src/core/full_modes.cpp
   src/core/reduced_phugoid.cpp
   src/core/flying_qualities.cpp
+  src/core/flying_qualities_model.cpp
   src/core/full_analysis.cpp
   src/core/etkin.cpp
   src/core/full_simulate.cpp
@@ -129,6 +130,7 @@ add_library(phugoid_io STATIC
   src/io/i18n.cpp
   src/io/render_analysis.cpp
   src/io/render_report.cpp
+  src/io/render_flying_qualities.cpp
   src/io/render_full_report.cpp
   src/io/render_damp.cpp
   src/io/render_atmosphere.cpp

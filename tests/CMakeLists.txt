@@ -70,6 +70,7 @@ add_executable(phugoid_tests
   test_published_configs.cpp
   test_full_response.cpp
   test_full_output.cpp
+  test_flying_qualities.cpp
   test_full_parts.cpp
   test_airbus_configs.cpp
   test_layer_crossing.cpp

@@ -50,6 +50,7 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
         an.shapes = {};
     an.responses.clear();
     an.full_model_case = c.stability_derivatives.has_value() || (c.aircraft && c.aircraft->pitch);
+    an.flying_qualities.reset();
     if (!c.stability_derivatives) an.etkin.reset();
     if (c.linear_model || c.stability_derivatives) an.full.reset();
     if (c.stability_derivatives) {
@@ -62,6 +63,9 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
         an.modes = {};
         an.approximations = {};
         an.etkin = etkin_analysis(*c.stability_derivatives);
+        if (an.etkin->ok() && (full_parts & full_part_longitudinal_fq))
+            an.flying_qualities = longitudinal_flying_qualities(
+                etkin_quantities(*an.etkin, c.stability_derivatives->gravity_mps2), c.flying_qualities);
         return;
     }
     if (c.linear_model) {
@@ -108,6 +112,13 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
     }
     if (!an.full) an.full.emplace();
     full_analysis(ac, *ac.pitch, cond, *an.atmosphere, *an.trim, *an.full, full_parts);
+    const FullAnalysis& f = *an.full;
+    if (f.ok() && (full_parts & full_part_longitudinal_fq)) {
+        const std::optional<Mode> qs = f.quasi_static ? std::optional<Mode>(f.quasi_static->model.phugoid) : std::nullopt;
+        an.flying_qualities = longitudinal_flying_qualities(
+            full_model_quantities(*f.linearization.model, f.modes, qs, ac.pitch->Cm_delta.has_value()),
+            c.flying_qualities, cond.altitude_m);
+    }
 }
 
 Analysis analyze(const Case& c) {

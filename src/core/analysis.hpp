@@ -11,6 +11,7 @@
 #include "core/atmosphere.hpp"
 #include "core/case.hpp"
 #include "core/etkin.hpp"
+#include "core/flying_qualities_model.hpp"
 #include "core/full_analysis.hpp"
 #include "core/linear_model.hpp"
 #include "core/modes.hpp"
@@ -49,6 +50,9 @@ struct Analysis {
     // Etkin & Reid's stability-axis form, for a case given as stability derivatives (no trim, no CG
     // model: `model` is absent).
     std::optional<EtkinAnalysis> etkin;
+    // MIL-F-8785C's longitudinal criteria of the full model or the Etkin form (absent for CG-only
+    // forms, a failed model, or a sweep whose columns do not read them).
+    std::optional<LongitudinalFlyingQualities> flying_qualities;
     // The case has pitch data or stability derivatives: the full-model output columns apply to it.
     bool full_model_case = false;
 

@@ -54,6 +54,16 @@ struct Perturbation {
     double gamma_rad = 0.0;
 };
 
+// MIL-F-8785C §1.3-1.5: the Flight Phase Category of the trim point and the airplane Class, which
+// choose the limits of the flying-qualities criteria (core/flying_qualities.hpp).
+enum class FlightPhaseCategory : unsigned char { A, B, C };
+enum class AirplaneClass : unsigned char { I, II, II_L, II_C, III, IV };
+struct FlyingQualitiesInput {
+    FlightPhaseCategory category = FlightPhaseCategory::B;
+    bool category_given = false;  // false: B by default
+    std::optional<AirplaneClass> airplane_class;
+};
+
 struct Case {
     std::string name;
     // Either aircraft + condition, or linear_model.
@@ -63,6 +73,7 @@ struct Case {
     // Or Etkin & Reid's nondimensional stability derivatives (no altitude state, no CG model).
     std::optional<StabilityDerivatives> stability_derivatives;
     std::vector<Perturbation> perturbations;
+    FlyingQualitiesInput flying_qualities;
 };
 
 }  // namespace phugoid

@@ -31,7 +31,8 @@ enum FullPart : unsigned {
     full_part_comparison = 1u << 5,        // all the rows: implies every part above
     full_part_flying_qualities = 1u << 6,  // of the full model's phugoid
     full_part_cg_flying_qualities = 1u << 7,
-    full_part_all = (1u << 8) - 1,
+    full_part_longitudinal_fq = 1u << 8,   // Analysis::flying_qualities (all the criteria)
+    full_part_all = (1u << 9) - 1,
 };
 using FullParts = unsigned;
 

@@ -162,6 +162,15 @@ CaseKey compile_key(const Case& base, std::string_view key_path, const Location&
         key.dimension_ = stability_derivative_fields()[*index].dimension;
         key.range_check_ = stability_derivative_fields()[*index].check;
         key.plausible_ = &stability_derivative_fields()[*index].plausible;
+    } else if (top == keys::flying_qualities) {
+        const std::vector<std::string_view> keys{keys::category, keys::airplane_class};
+        expect_mapping(0, keys);
+        const std::string_view name = parts[1].first;
+        if (name == keys::category) key.target_ = CaseKey::Target::category;
+        else if (name == keys::airplane_class) key.target_ = CaseKey::Target::airplane_class;
+        else unknown(1, keys);
+        expect_value(1);
+        key.base_fq_ = base.flying_qualities;
     } else if (top == keys::perturbations) {
         fail(at(0), path_to(0), "cannot be varied: a sweep's columns do not depend on the free response");
     } else {
@@ -175,6 +184,8 @@ CaseKey::Kind CaseKey::kind() const {
         case Target::name: return Kind::name;
         case Target::engine: return Kind::engine;
         case Target::atmosphere: return Kind::atmosphere;
+        case Target::category: return Kind::category;
+        case Target::airplane_class: return Kind::airplane_class;
         case Target::aircraft:
         case Target::engine_exponent:
         case Target::condition:
@@ -189,6 +200,8 @@ std::string_view CaseKey::example_list() const {
     switch (kind()) {
         case Kind::engine: return "rocket,ramjet,subsonic_jet";
         case Kind::atmosphere: return "isa,constant_density";
+        case Kind::category: return "A,B,C";
+        case Kind::airplane_class: return "I,II-L,III";
         case Kind::name: return "\"A\",\"B\"";
         case Kind::quantity: break;  // a quantity takes a range
     }
@@ -205,6 +218,15 @@ CaseValue CaseKey::parse(std::string_view yaml_text, const Location& where) cons
         case Target::name: value.text = read_string(node, path_, name_description); break;
         case Target::engine: value.engine = read_engine(node, path_); break;
         case Target::atmosphere: value.atmosphere = read_atmosphere(node, path_); break;
+        case Target::category:
+        case Target::airplane_class: {
+            FlyingQualitiesInput fq = base_fq_;
+            if (target_ == Target::category) fq.category = value.category = read_category(node, path_);
+            else fq.airplane_class = value.airplane_class = read_airplane_class(node, path_);
+            if (const std::string_view why = category_class_conflict(fq.category, fq.airplane_class); !why.empty())
+                fail(node.where, path_, std::string(why));
+            break;
+        }
         case Target::aircraft:
         case Target::engine_exponent:
         case Target::condition:
@@ -235,6 +257,11 @@ void CaseKey::set(Case& c, const CaseValue& value) const {
         case Target::name: c.name = value.text; return;
         case Target::engine: c.aircraft->engine = value.engine; return;
         case Target::atmosphere: c.condition->atmosphere = value.atmosphere; return;
+        case Target::category:
+            c.flying_qualities.category = value.category;
+            c.flying_qualities.category_given = true;
+            return;
+        case Target::airplane_class: c.flying_qualities.airplane_class = value.airplane_class; return;
         case Target::aircraft:
         case Target::engine_exponent:
         case Target::condition:
@@ -259,7 +286,9 @@ void CaseKey::set(Case& c, double value_si) const {
             return;
         case Target::name:
         case Target::engine:
-        case Target::atmosphere: return;
+        case Target::atmosphere:
+        case Target::category:
+        case Target::airplane_class: return;
     }
 }
 

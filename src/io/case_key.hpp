@@ -22,6 +22,8 @@ struct CaseValue {
     double number = 0.0;
     Engine engine;
     AtmosphereModel atmosphere = AtmosphereModel::isa;
+    FlightPhaseCategory category = FlightPhaseCategory::B;
+    AirplaneClass airplane_class = AirplaneClass::I;
     std::string text;
 };
 
@@ -30,7 +32,7 @@ struct CaseValue {
 class CaseKey {
 public:
     // What a value of the key is: a quantity (with a dimension), or one of the other values.
-    enum class Kind { quantity, name, engine, atmosphere };
+    enum class Kind { quantity, name, engine, atmosphere, category, airplane_class };
 
     const std::string& path() const { return path_; }
     Kind kind() const;
@@ -70,7 +72,9 @@ private:
         atmosphere,
         linear_model,
         pitch,
-        stability_derivatives
+        stability_derivatives,
+        category,
+        airplane_class
     };
     std::string path_;
     Target target_ = Target::name;
@@ -80,6 +84,7 @@ private:
     std::optional<Dimension> dimension_;
     std::string_view (*range_check_)(double) = nullptr;  // the schema's check: why a value is out of range
     const Plausible* plausible_ = nullptr;               // the schema's, for a quantity key
+    FlyingQualitiesInput base_fq_;                       // the base case's, for category_class_conflict
 };
 
 // Compiles a dotted key such as "condition.altitude" for `base` (a case from load_case). Throws

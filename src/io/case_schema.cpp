@@ -358,6 +358,11 @@ constexpr OtherKeyDoc name_doc{keys::name, "text", "no", "the first file's name"
 constexpr OtherKeyDoc engine_doc{"aircraft.engine", "engine", "yes", "",
                                  "the thrust law F/F_e = (V/V_e)^n_V (rho/rho_e)^n_rho: a preset (rocket, ramjet, "
                                  "supersonic_jet, subsonic_jet, turbofan, turboprop, piston) or {n_V, n_rho}"};
+constexpr OtherKeyDoc category_doc{"flying_qualities.category", "category", "no", "B",
+                                   "MIL-F-8785C Flight Phase Category of the trim point: A, B or C"};
+constexpr OtherKeyDoc class_doc{"flying_qualities.class", "class", "no", "none",
+                                "MIL-F-8785C airplane Class: I, II (not in Category C), II-L, II-C, III or IV; none: "
+                                "Category C's stricter limits"};
 constexpr OtherKeyDoc atmosphere_doc{"condition.atmosphere", "atmosphere", "no", "isa",
                                      "isa, or constant_density: ISA values with rho_H = 0 (notes App. 2)"};
 
@@ -390,7 +395,7 @@ std::span<const Field<StabilityDerivatives>> stability_derivative_fields() {
 
 std::vector<std::string_view> top_level_keys() {
     return {keys::name,         keys::aircraft,    keys::condition, keys::perturbations, keys::linear_model,
-            keys::stability_derivatives, keys::flight_test, keys::simulate};
+            keys::stability_derivatives, keys::flying_qualities, keys::flight_test, keys::simulate};
 }
 std::vector<std::string_view> aircraft_keys() {
     std::vector<std::string_view> keys = keys_of(aircraft_table, {keys::engine});
@@ -471,6 +476,66 @@ AtmosphereModel read_atmosphere(const Node& node, const std::string& path) {
 }
 
 namespace {
+
+constexpr std::array<std::pair<std::string_view, FlightPhaseCategory>, 3> category_names{
+    {{"A", FlightPhaseCategory::A}, {"B", FlightPhaseCategory::B}, {"C", FlightPhaseCategory::C}}};
+constexpr std::array<std::pair<std::string_view, AirplaneClass>, 6> class_names{
+    {{"I", AirplaneClass::I}, {"II", AirplaneClass::II}, {"II-L", AirplaneClass::II_L}, {"II-C", AirplaneClass::II_C},
+     {"III", AirplaneClass::III}, {"IV", AirplaneClass::IV}}};
+
+template <class T, std::size_t N>
+T read_name(const Node& node, const std::string& path, const std::array<std::pair<std::string_view, T>, N>& names,
+            std::string_view what) {
+    std::vector<std::string_view> valid;
+    for (const auto& [name, value] : names) valid.push_back(name);
+    const std::string expected = fmt::format("{} ({})", what, list(valid));
+    const std::string text = read_string(node, path, expected);
+    for (const auto& [name, value] : names)
+        if (text == name) return value;
+    fail(node.where, path, fmt::format("expected {}, got {}", expected, in_quotes(text)));
+}
+
+template <class T, std::size_t N>
+std::string_view name_of(T value, const std::array<std::pair<std::string_view, T>, N>& names) {
+    for (const auto& [name, v] : names)
+        if (v == value) return name;
+    return {};
+}
+
+}  // namespace
+
+FlightPhaseCategory read_category(const Node& node, const std::string& path) {
+    return read_name(node, path, category_names, "a MIL-F-8785C Flight Phase Category");
+}
+AirplaneClass read_airplane_class(const Node& node, const std::string& path) {
+    return read_name(node, path, class_names, "a MIL-F-8785C airplane Class");
+}
+std::string_view category_name(FlightPhaseCategory c) { return name_of(c, category_names); }
+std::string_view airplane_class_name(AirplaneClass c) { return name_of(c, class_names); }
+
+std::string_view category_class_conflict(FlightPhaseCategory category, std::optional<AirplaneClass> airplane_class) {
+    if (category == FlightPhaseCategory::C && airplane_class == AirplaneClass::II)
+        return "class II in Category C: give II-L (land-based) or II-C (carrier-based), which Figure 3 of MIL-F-8785C "
+               "treats differently";
+    return {};
+}
+
+namespace {
+
+FlyingQualitiesInput read_flying_qualities(const Node& node, const std::string& path) {
+    const MapView map(node, path, {keys::category, keys::airplane_class});
+    FlyingQualitiesInput in;
+    if (const Node* category = map.find(keys::category)) {
+        in.category = read_category(*category, map.path_of(keys::category));
+        in.category_given = true;
+    }
+    if (const Node* airplane_class = map.find(keys::airplane_class)) {
+        in.airplane_class = read_airplane_class(*airplane_class, map.path_of(keys::airplane_class));
+        if (const std::string_view why = category_class_conflict(in.category, in.airplane_class); !why.empty())
+            fail(airplane_class->where, map.path_of(keys::airplane_class), std::string(why));
+    }
+    return in;
+}
 
 // "mass, wing_area, CL_alpha, CD0, k, engine", for the message when the aircraft is missing.
 std::string required_aircraft_keys() {
@@ -643,6 +708,9 @@ Case to_case(const Node& root, std::string default_name, ModelRequirement requir
     if (const Node* perturbations = top.find(keys::perturbations)) {
         result.perturbations = read_perturbations(*perturbations, "perturbations");
     }
+    if (const Node* fq = top.find(keys::flying_qualities)) {
+        result.flying_qualities = read_flying_qualities(*fq, std::string(keys::flying_qualities));
+    }
     return result;
 }
 
@@ -680,6 +748,8 @@ std::vector<KeyDoc> key_docs() {
     add_docs(docs, "perturbations[].", std::span<const Field<Perturbation>>(perturbation_table), false);
     add_docs(docs, "linear_model.", linear_model_fields());
     add_docs(docs, "stability_derivatives.", stability_derivative_fields());
+    docs.push_back(other_doc(category_doc));
+    docs.push_back(other_doc(class_doc));
     return docs;
 }
 

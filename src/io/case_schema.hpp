@@ -53,6 +53,9 @@ inline constexpr std::string_view condition = "condition";
 inline constexpr std::string_view perturbations = "perturbations";
 inline constexpr std::string_view linear_model = "linear_model";
 inline constexpr std::string_view stability_derivatives = "stability_derivatives";
+inline constexpr std::string_view flying_qualities = "flying_qualities";  // category, class (MIL-F-8785C)
+inline constexpr std::string_view category = "category";      // in flying_qualities
+inline constexpr std::string_view airplane_class = "class";   // in flying_qualities
 inline constexpr std::string_view engine = "engine";          // in aircraft
 inline constexpr std::string_view atmosphere = "atmosphere";  // in condition
 // Read by phugoid identify and simulate-flight-test (io/flight_test.hpp); every other command ignores them.
@@ -139,6 +142,14 @@ double read_quantity(const Node& node, const std::string& path, Dimension dimens
 std::string read_string(const Node& node, const std::string& path, std::string_view expected);
 Engine read_engine(const Node& node, const std::string& path);
 AtmosphereModel read_atmosphere(const Node& node, const std::string& path);
+// flying_qualities.category (A, B, C) and flying_qualities.class (I, II, II-L, II-C, III, IV).
+FlightPhaseCategory read_category(const Node& node, const std::string& path);
+AirplaneClass read_airplane_class(const Node& node, const std::string& path);
+std::string_view category_name(FlightPhaseCategory category);
+std::string_view airplane_class_name(AirplaneClass airplane_class);
+// Why a category and class do not go together (class II in Category C, whose Figure 3 tells II-L
+// from II-C); empty when they do.
+std::string_view category_class_conflict(FlightPhaseCategory category, std::optional<AirplaneClass> airplane_class);
 
 // The case the merged tree of all sources describes, every key validated; named `default_name`
 // when it gives no name. Throws InputError.

@@ -10,6 +10,7 @@
 #include "io/json_values.hpp"
 #include "io/number_format.hpp"
 #include "io/outcome_text.hpp"
+#include "io/render_flying_qualities.hpp"
 
 namespace phugoid::io {
 namespace {
@@ -490,14 +491,20 @@ std::string level_text(FlyingQualitiesLevel level) {
 }
 
 std::string full_model_text(const Analysis& an) {
-    if (an.full) return full_text(*an.full);
-    if (an.etkin) return etkin_text(*an.etkin);
-    return {};
+    std::string out;
+    if (an.full) out = full_text(*an.full);
+    else if (an.etkin) out = etkin_text(*an.etkin);
+    if (an.flying_qualities) out += (an.etkin ? "\n\n" : "\n") + flying_qualities_text(*an.flying_qualities);
+    return out;
 }
 
 void add_full_model_json(json& j, const Analysis& an) {
     if (an.full) add_full_json(j, *an.full);
     else if (an.etkin) add_etkin_json(j, *an.etkin);
+    if (an.flying_qualities) {
+        const Mode* cg = an.full && an.full->ok() ? &an.full->cg.phugoid : nullptr;
+        j["flying_qualities"] = flying_qualities_json(*an.flying_qualities, cg);
+    }
 }
 
 std::vector<std::string> analysis_warnings(const Case& c, const Analysis& an) {

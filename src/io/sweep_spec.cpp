@@ -321,6 +321,8 @@ bool same_value(CaseKey::Kind kind, const CaseValue& a, const CaseValue& b) {
             return a.engine.n_V == b.engine.n_V && a.engine.n_rho == b.engine.n_rho &&
                    a.engine.preset == b.engine.preset;
         case CaseKey::Kind::atmosphere: return a.atmosphere == b.atmosphere;
+        case CaseKey::Kind::category: return a.category == b.category;
+        case CaseKey::Kind::airplane_class: return a.airplane_class == b.airplane_class;
     }
     return false;
 }
@@ -390,7 +392,9 @@ void parse_list(SweepAxis& axis, Piece spec, const std::string& key, Implausible
             case CaseKey::Kind::engine:  // a preset's name, or the {n_V: ..., n_rho: ...} as written
                 axis.shown.emplace_back(value.engine.preset.empty() ? text : value.engine.preset);
                 break;
-            case CaseKey::Kind::atmosphere: axis.shown.emplace_back(text); break;
+            case CaseKey::Kind::atmosphere:
+            case CaseKey::Kind::category:
+            case CaseKey::Kind::airplane_class: axis.shown.emplace_back(text); break;
         }
         axis.values.push_back(std::move(value));
     }
