@@ -88,6 +88,7 @@ add_library(phugoid_core STATIC
   src/core/full_nonlinear.cpp
   src/core/full_modes.cpp
   src/core/reduced_phugoid.cpp
+  src/core/dimensional.cpp
   src/core/flying_qualities.cpp
   src/core/flying_qualities_model.cpp
   src/core/full_analysis.cpp

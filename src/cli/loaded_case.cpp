@@ -28,6 +28,11 @@ LoadedCase load_and_analyze(const std::vector<std::string>& files, const std::ve
                              "the case is Etkin & Reid's stability-axis form: phugoid response and step take it "
                              "with --model etkin (the CG and full models need aircraft and condition)");
     }
+    if (loaded.c.dimensional_derivatives) {
+        throw io::InputError({files_label(files), 0, 0}, "dimensional_derivatives",
+                             "the case is given by its dimensional derivatives: phugoid analyze and sweep take it; "
+                             "response and step do not yet");
+    }
     if (!loaded.c.stability_derivatives && model == "etkin") {
         throw io::InputError({"--model", 0, 0}, "",
                              fmt::format("--model etkin needs a case given by its stability_derivatives, which {} is "

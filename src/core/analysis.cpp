@@ -49,10 +49,27 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
         an.shapes.aperiodic.V_over_gamma)
         an.shapes = {};
     an.responses.clear();
-    an.full_model_case = c.stability_derivatives.has_value() || (c.aircraft && c.aircraft->pitch);
+    an.full_model_case = c.stability_derivatives.has_value() || c.dimensional_derivatives.has_value() ||
+                         (c.aircraft && c.aircraft->pitch);
     an.flying_qualities.reset();
     if (!c.stability_derivatives) an.etkin.reset();
-    if (c.linear_model || c.stability_derivatives) an.full.reset();
+    if (!c.dimensional_derivatives) an.dimensional.reset();
+    if (c.linear_model || c.stability_derivatives || c.dimensional_derivatives) an.full.reset();
+    if (c.dimensional_derivatives) {
+        an.atmosphere.reset();
+        an.trim.reset();
+        an.engine.reset();
+        an.model.reset();
+        an.characteristic = {};
+        an.roots = {};
+        an.modes = {};
+        an.approximations = {};
+        an.dimensional = dimensional_analysis(*c.dimensional_derivatives);
+        if (an.dimensional->ok() && (full_parts & full_part_longitudinal_fq))
+            an.flying_qualities = longitudinal_flying_qualities(
+                dimensional_quantities(*an.dimensional, *c.dimensional_derivatives), c.flying_qualities);
+        return;
+    }
     if (c.stability_derivatives) {
         an.atmosphere.reset();
         an.trim.reset();

@@ -10,6 +10,7 @@
 #include "core/approximations.hpp"
 #include "core/atmosphere.hpp"
 #include "core/case.hpp"
+#include "core/dimensional.hpp"
 #include "core/etkin.hpp"
 #include "core/flying_qualities_model.hpp"
 #include "core/full_analysis.hpp"
@@ -50,6 +51,8 @@ struct Analysis {
     // Etkin & Reid's stability-axis form, for a case given as stability derivatives (no trim, no CG
     // model: `model` is absent).
     std::optional<EtkinAnalysis> etkin;
+    // The 4-state model of a case given as dimensional derivatives (no trim, no CG model either).
+    std::optional<DimensionalAnalysis> dimensional;
     // MIL-F-8785C's longitudinal criteria of the full model or the Etkin form (absent for CG-only
     // forms, a failed model, or a sweep whose columns do not read them).
     std::optional<LongitudinalFlyingQualities> flying_qualities;
@@ -60,7 +63,9 @@ struct Analysis {
     // The CG model's part, for histories and steps. Precondition: ok().
     CgLinear cg() const { return {*model, roots, trim ? &*trim : nullptr}; }
     // The full model or the Etkin form was computed and succeeded.
-    bool full_ok() const { return (full && full->ok()) || (etkin && etkin->ok()); }
+    bool full_ok() const {
+        return (full && full->ok()) || (etkin && etkin->ok()) || (dimensional && dimensional->ok());
+    }
 };
 
 Analysis analyze(const Case& c);

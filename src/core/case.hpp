@@ -72,6 +72,8 @@ struct Case {
     std::optional<LinearModelInput> linear_model;
     // Or Etkin & Reid's nondimensional stability derivatives (no altitude state, no CG model).
     std::optional<StabilityDerivatives> stability_derivatives;
+    // Or dimensional derivatives per unit mass and inertia (CR-2144's form; no trim, no CG model).
+    std::optional<DimensionalDerivatives> dimensional_derivatives;
     std::vector<Perturbation> perturbations;
     FlyingQualitiesInput flying_qualities;
 };

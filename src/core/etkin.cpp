@@ -66,7 +66,10 @@ std::optional<EtkinReduced> etkin_reduced(const Eigen::Matrix4d& A, double u0, i
     P(2, 3) = 1.0;
     P(3, 1) = 1.0;
     P(3, 2) = 1.0 / u0;
-    const Eigen::Matrix4d Ay = P.inverse() * A * P;
+    return slow_fast_reduced(P.inverse() * A * P, order);
+}
+
+std::optional<EtkinReduced> slow_fast_reduced(const Eigen::Matrix4d& Ay, int order) {
     const Eigen::Matrix2d ss = Ay.topLeftCorner<2, 2>(), sf = Ay.topRightCorner<2, 2>();
     const Eigen::Matrix2d fs = Ay.bottomLeftCorner<2, 2>(), ff = Ay.bottomRightCorner<2, 2>();
     if (ff.determinant() == 0.0) return std::nullopt;

@@ -91,5 +91,7 @@ EtkinAnalysis etkin_analysis(const StabilityDerivatives& d);
 // The slow-fast reduction of the Etkin A: y = (du, dgamma, dw, q), dtheta = dgamma + dw/u0, slow
 // (du, dgamma); `order` 0: the quasi-static A_ss - A_sf A_ff^-1 A_fs, 1: one slow-manifold step.
 std::optional<EtkinReduced> etkin_reduced(const Eigen::Matrix4d& A, double speed_mps, int order);
+// The same of any 4-state A already in variables y whose first two are the slow ones.
+std::optional<EtkinReduced> slow_fast_reduced(const Eigen::Matrix4d& Ay, int order);
 
 }  // namespace phugoid

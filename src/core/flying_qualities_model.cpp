@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 
 #include "core/constants.hpp"
+#include "core/dimensional.hpp"
 #include "core/etkin.hpp"
 
 namespace phugoid {
@@ -84,6 +85,45 @@ LongitudinalQuantities etkin_quantities(const EtkinAnalysis& e, double g) {
     // The two force rows with q = 0: [A12 A14; A22 A24] (dw, dtheta) = -(A11, A21) du, du = dV.
     if (const auto x = solve2(A(0, 1), A(0, 3), A(1, 1), A(1, 3), Eigen::Vector2d(-A(0, 0), -A(1, 0))))
         q.flight_path_slope_rad_per_mps = (*x)[1] - (*x)[0] / u0;
+    return q;
+}
+
+LongitudinalQuantities dimensional_quantities(const DimensionalAnalysis& a, const DimensionalDerivatives& d) {
+    LongitudinalQuantities q;
+    q.short_period = a.modes.short_period;
+    q.phugoid = a.modes.phugoid;
+    if (a.quasi_static) q.quasi_static_phugoid = a.quasi_static->phugoid;
+    q.n_alpha_axes = a.body_axes ? NAlphaAxes::body : NAlphaAxes::stability;
+    const double U0 = a.U0_mps, W0 = a.W0_mps, V = a.V_mps, g = a.gravity_mps2;
+    const Eigen::Matrix4d& A = a.A;
+    const Eigen::Vector4d& B = a.B;
+    // The constant-speed steady pull-up (spec §4.4): [A22 A23; A32 A33](dw, q) = -(B2, B3) delta.
+    if (a.has_elevator) {
+        if (const auto x = solve2(A(1, 1), A(1, 2), A(2, 1), A(2, 2), Eigen::Vector2d(-B[1], -B[2]));
+            x && (*x)[0] != 0.0 && (*x)[1] != 0.0) {
+            const double dn = U0 * (*x)[1] / g;
+            q.n_alpha_g_per_rad = (U0 * U0 / g) * (*x)[1] / (*x)[0];
+            q.cap_response_per_g_s2 = B[2] / dn;
+            q.elevator_per_g_rad = 1.0 / dn;
+        }
+        q.n_alpha_elevator_lift = d.Z_de.value_or(0.0) != 0.0;
+        q.flight_path_elevator_forces = d.Z_de.value_or(0.0) != 0.0 || d.X_de.value_or(0.0) != 0.0;
+    } else if (U0 + d.Z_q != 0.0) {
+        q.n_alpha_g_per_rad = (U0 * U0 / g) * (-d.Z_w) / (U0 + d.Z_q);
+    }
+    // The fixed-throttle steady state (spec §4.5): A x = -B delta, or the force rows with q = 0.
+    std::optional<Eigen::Vector4d> x;
+    if (a.has_elevator) {
+        const Eigen::FullPivLU<Eigen::Matrix4d> lu(A);
+        if (lu.isInvertible()) x = lu.solve(-B);
+    } else if (const auto r = solve2(A(0, 1), A(0, 3), A(1, 1), A(1, 3), Eigen::Vector2d(-A(0, 0), -A(1, 0)))) {
+        x = Eigen::Vector4d(1.0, (*r)[0], 0.0, (*r)[1]);
+    }
+    if (x) {
+        const double dV = (U0 * (*x)[0] + W0 * (*x)[1]) / V;
+        const double dalpha = (U0 * (*x)[1] - W0 * (*x)[0]) / (V * V);
+        if (dV != 0.0) q.flight_path_slope_rad_per_mps = ((*x)[3] - dalpha) / dV;
+    }
     return q;
 }
 

@@ -14,6 +14,7 @@
 namespace phugoid {
 
 struct EtkinAnalysis;
+struct DimensionalAnalysis;
 
 enum class NAlphaAxes : unsigned char { body, stability, wind };
 
@@ -37,6 +38,8 @@ LongitudinalQuantities full_model_quantities(const FullModel& model, const FullM
                                              const std::optional<Mode>& quasi_static_phugoid, bool has_elevator);
 // Etkin & Reid's form (stability axes, no elevator for the criteria: n/alpha from Z_w, Z_q).
 LongitudinalQuantities etkin_quantities(const EtkinAnalysis& etkin, double gravity_mps2);
+// The dimensional-derivative form (the axes of the input; the elevator column with M_de).
+LongitudinalQuantities dimensional_quantities(const DimensionalAnalysis& analysis, const DimensionalDerivatives& d);
 
 // The paragraphs of the criteria, as bits of `deciding`.
 enum FqParagraph : unsigned {

@@ -48,4 +48,23 @@ struct StabilityDerivatives {
     std::optional<double> Cx_delta_p, Cz_delta_p, Cm_delta_p;
 };
 
+// Dimensional derivatives per unit mass and per unit pitch inertia as handling-qualities data
+// publish them (NASA CR-2144, Nelson, Roskam): X = dF_x/m, M = dM_y/I_y, in body axes (x along the
+// fuselage reference line, W0 = V sin alpha0) or stability axes (x along the trim velocity, W0 = 0).
+// SI: 1/s, 1/(m s), m/rad, 1/m, m/s^2 and 1/s^2 per rad of elevator (trailing edge down > 0).
+struct DimensionalDerivatives {
+    bool body_axes = true;
+    double U0_mps = 0.0, W0_mps = 0.0;  // the trim velocity's components in the axes
+    double theta0_rad = 0.0;            // the trim pitch attitude of the x axis
+    double gravity_mps2 = constants::g0_mps2;
+    double X_u = 0.0, X_w = 0.0, Z_u = 0.0, Z_w = 0.0;  // 1/s
+    double M_u = 0.0, M_w = 0.0;                          // 1/(m s)
+    double M_q = 0.0;                                     // 1/s
+    double X_wdot = 0.0, Z_wdot = 0.0;                    // dimensionless
+    double M_wdot = 0.0;                                  // 1/m
+    double X_q = 0.0, Z_q = 0.0;                          // m/s per rad/s
+    // The elevator column: absent without M_de (X_de, Z_de only with it).
+    std::optional<double> X_de, Z_de, M_de;
+};
+
 }  // namespace phugoid

@@ -71,6 +71,9 @@ CaseKey compile_key(const Case& base, std::string_view key_path, const Location&
         if (base.stability_derivatives) {
             fail(at(0), path_to(0), "the case is given as stability_derivatives: vary one of its keys");
         }
+        if (base.dimensional_derivatives) {
+            fail(at(0), path_to(0), "the case is given as dimensional_derivatives: vary one of its keys");
+        }
         if (aircraft ? !base.aircraft : !base.condition) {
             fail(at(0), path_to(0), fmt::format("the case is given as a linear_model ({})", either_form));
         }
@@ -162,6 +165,24 @@ CaseKey compile_key(const Case& base, std::string_view key_path, const Location&
         key.dimension_ = stability_derivative_fields()[*index].dimension;
         key.range_check_ = stability_derivative_fields()[*index].check;
         key.plausible_ = &stability_derivative_fields()[*index].plausible;
+    } else if (top == keys::dimensional_derivatives) {
+        const std::vector<std::string_view> keys = dimensional_derivative_keys();
+        expect_mapping(0, keys);
+        if (!base.dimensional_derivatives) {
+            fail(at(0), path_to(0), "the case is not given as dimensional_derivatives");
+        }
+        const std::optional<std::size_t> index = field_index(dimensional_derivative_fields(), parts[1].first);
+        if (!index) {
+            if (std::find(keys.begin(), keys.end(), parts[1].first) != keys.end())
+                fail(at(1), path_to(1), "cannot be varied: vary one of the derivatives (the trim is the table's own)");
+            unknown(1, keys);
+        }
+        expect_value(1);
+        key.target_ = CaseKey::Target::dimensional_derivatives;
+        key.field_ = *index;
+        key.dimension_ = dimensional_derivative_fields()[*index].dimension;
+        key.range_check_ = dimensional_derivative_fields()[*index].check;
+        key.plausible_ = &dimensional_derivative_fields()[*index].plausible;
     } else if (top == keys::flying_qualities) {
         const std::vector<std::string_view> keys{keys::category, keys::airplane_class};
         expect_mapping(0, keys);
@@ -191,7 +212,8 @@ CaseKey::Kind CaseKey::kind() const {
         case Target::condition:
         case Target::linear_model:
         case Target::pitch:
-        case Target::stability_derivatives: return Kind::quantity;
+        case Target::stability_derivatives:
+        case Target::dimensional_derivatives: return Kind::quantity;
     }
     return Kind::quantity;
 }
@@ -232,7 +254,10 @@ CaseValue CaseKey::parse(std::string_view yaml_text, const Location& where) cons
         case Target::condition:
         case Target::linear_model:
         case Target::pitch:
-        case Target::stability_derivatives: value.number = read_quantity(node, path_, *dimension_, range_check_); break;
+        case Target::stability_derivatives:
+        case Target::dimensional_derivatives:
+            value.number = read_quantity(node, path_, *dimension_, range_check_);
+            break;
     }
     return value;
 }
@@ -267,7 +292,8 @@ void CaseKey::set(Case& c, const CaseValue& value) const {
         case Target::condition:
         case Target::linear_model:
         case Target::pitch:
-        case Target::stability_derivatives: set(c, value.number); return;
+        case Target::stability_derivatives:
+        case Target::dimensional_derivatives: set(c, value.number); return;
     }
 }
 
@@ -283,6 +309,9 @@ void CaseKey::set(Case& c, double value_si) const {
         case Target::pitch: set_field(pitch_fields(), field_, *c.aircraft->pitch, value_si); return;
         case Target::stability_derivatives:
             set_field(stability_derivative_fields(), field_, *c.stability_derivatives, value_si);
+            return;
+        case Target::dimensional_derivatives:
+            set_field(dimensional_derivative_fields(), field_, *c.dimensional_derivatives, value_si);
             return;
         case Target::name:
         case Target::engine:

@@ -73,6 +73,7 @@ private:
         linear_model,
         pitch,
         stability_derivatives,
+        dimensional_derivatives,
         category,
         airplane_class
     };

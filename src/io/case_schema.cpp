@@ -11,6 +11,7 @@
 #include "core/atmosphere.hpp"
 #include "core/constants.hpp"
 #include "core/engine.hpp"
+#include "core/dimensional.hpp"
 #include "core/etkin.hpp"
 #include "core/full_model.hpp"
 #include "io/input_warning.hpp"
@@ -334,6 +335,47 @@ const std::array stability_derivative_table{
               "dC_m/ddelta_p (B; 0 for thrust through the CG)"},
 };
 
+// CR-2144's dimensional derivatives per unit mass and inertia (docs/flying-qualities.md §5).
+using DD = DimensionalDerivatives;
+const std::array dimensional_derivative_table{
+    Field<DD>{"X_u", D::per_time, P::required, any_value, &DD::X_u, "", "dX/du per unit mass"},
+    Field<DD>{"X_w", D::per_time, P::required, any_value, &DD::X_w, "", "dX/dw per unit mass"},
+    Field<DD>{"Z_u", D::per_time, P::required, any_value, &DD::Z_u, "", "dZ/du per unit mass"},
+    Field<DD>{"Z_w", D::per_time, P::required, any_value, &DD::Z_w, "", "dZ/dw per unit mass"},
+    Field<DD>{"M_u", D::per_length_time, P::required, any_value, &DD::M_u, "", "dM/du per unit I_y"},
+    Field<DD>{"M_w", D::per_length_time, P::required, any_value, &DD::M_w, "", "dM/dw per unit I_y"},
+    Field<DD>{"M_q", D::per_time, P::required, any_value, &DD::M_q, "", "dM/dq per unit I_y"},
+    Field<DD>{"X_wdot", D::dimensionless, P::optional, any_value, &DD::X_wdot, "0", "dX/dw_dot per unit mass"},
+    Field<DD>{"Z_wdot", D::dimensionless, P::optional, any_value, &DD::Z_wdot, "0",
+              "dZ/dw_dot per unit mass (1 - Z_wdot must not vanish)"},
+    Field<DD>{"M_wdot", D::per_length, P::optional, any_value, &DD::M_wdot, "0", "dM/dw_dot per unit I_y"},
+    Field<DD>{"X_q", D::length_per_angle, P::optional, any_value, &DD::X_q, "0", "dX/dq per unit mass"},
+    Field<DD>{"Z_q", D::length_per_angle, P::optional, any_value, &DD::Z_q, "0", "dZ/dq per unit mass"},
+    Field<DD>{"X_de", D::acceleration_per_angle, P::optional, any_value, &DD::X_de, "0 (needs M_de)",
+              "dX/ddelta_e per unit mass, trailing edge down > 0"},
+    Field<DD>{"Z_de", D::acceleration_per_angle, P::optional, any_value, &DD::Z_de, "0 (needs M_de)",
+              "dZ/ddelta_e per unit mass"},
+    Field<DD>{"M_de", D::per_time2_per_angle, P::optional, nonzero, &DD::M_de, "none",
+              "dM/ddelta_e per unit I_y; absent: no elevator column"},
+};
+
+// The trim of dimensional_derivatives, read before it gives U0, W0 and theta0.
+struct DimensionalTrim {
+    std::optional<double> speed, alpha0, U0, W0, theta0;
+};
+const std::array dimensional_trim_table{
+    Field<DimensionalTrim>{"speed", D::speed, P::optional, positive, &DimensionalTrim::speed, "",
+                           "V_T0, the trim true airspeed (or give U0)"},
+    Field<DimensionalTrim>{"alpha0", D::angle, P::optional, within_right_angle, &DimensionalTrim::alpha0, "0",
+                           "trim angle of attack of the x axis (body axes)", small_angle},
+    Field<DimensionalTrim>{"U0", D::speed, P::optional, positive, &DimensionalTrim::U0, "",
+                           "trim velocity along x (instead of speed, alpha0)"},
+    Field<DimensionalTrim>{"W0", D::speed, P::optional, any_value, &DimensionalTrim::W0, "0",
+                           "trim velocity along z (body axes)"},
+    Field<DimensionalTrim>{"theta0", D::angle, P::optional, within_right_angle, &DimensionalTrim::theta0,
+                           "alpha0 (body), 0 (stability)", "trim pitch attitude of the x axis", small_angle},
+};
+
 const std::array perturbation_table{
     Field<Perturbation>{"dV", D::speed, P::optional, any_value, &Perturbation::dV_mps, "0 m/s",
                         "the initial speed perturbation dV (or give dV_hat)"},
@@ -358,6 +400,9 @@ constexpr OtherKeyDoc name_doc{keys::name, "text", "no", "the first file's name"
 constexpr OtherKeyDoc engine_doc{"aircraft.engine", "engine", "yes", "",
                                  "the thrust law F/F_e = (V/V_e)^n_V (rho/rho_e)^n_rho: a preset (rocket, ramjet, "
                                  "supersonic_jet, subsonic_jet, turbofan, turboprop, piston) or {n_V, n_rho}"};
+constexpr OtherKeyDoc axes_doc{"dimensional_derivatives.axes", "axes", "yes", "",
+                               "body (x along the fuselage reference line, CR-2144) or stability (x along the trim "
+                               "velocity, W0 = 0)"};
 constexpr OtherKeyDoc category_doc{"flying_qualities.category", "category", "no", "B",
                                    "MIL-F-8785C Flight Phase Category of the trim point: A, B or C"};
 constexpr OtherKeyDoc class_doc{"flying_qualities.class", "class", "no", "none",
@@ -395,7 +440,8 @@ std::span<const Field<StabilityDerivatives>> stability_derivative_fields() {
 
 std::vector<std::string_view> top_level_keys() {
     return {keys::name,         keys::aircraft,    keys::condition, keys::perturbations, keys::linear_model,
-            keys::stability_derivatives, keys::flying_qualities, keys::flight_test, keys::simulate};
+            keys::stability_derivatives, keys::dimensional_derivatives, keys::flying_qualities, keys::flight_test,
+            keys::simulate};
 }
 std::vector<std::string_view> aircraft_keys() {
     std::vector<std::string_view> keys = keys_of(aircraft_table, {keys::engine});
@@ -413,6 +459,15 @@ std::vector<std::string_view> linear_model_keys() {
 }
 std::vector<std::string_view> stability_derivative_keys() {
     return keys_of(stability_derivative_table);
+}
+std::span<const Field<DimensionalDerivatives>> dimensional_derivative_fields() {
+    return dimensional_derivative_table;
+}
+std::vector<std::string_view> dimensional_derivative_keys() {
+    std::vector<std::string_view> keys{"axes"};
+    for (const auto& f : dimensional_trim_table) keys.push_back(f.key);
+    for (const auto& f : dimensional_derivative_table) keys.push_back(f.key);
+    return keys;
 }
 
 std::optional<std::string_view> alternative_to(std::string_view key) {
@@ -647,6 +702,68 @@ StabilityDerivatives read_stability_derivatives(const Node& node, const Node* co
     return d;
 }
 
+// The gravity of `condition`, its only key allowed beside a model given by its derivatives.
+double read_gravity_only(const Node* condition, std::string_view form, double gravity) {
+    if (condition == nullptr) return gravity;
+    const MapView gravity_only(*condition, "condition", condition_keys());
+    for (const Entry& e : condition->entries) {
+        if (e.key == "gravity") continue;
+        fail(e.key_where, gravity_only.path_of(e.key),
+             fmt::format("not with {}, which give the reference condition; only condition.gravity may be given", form));
+    }
+    if (const Node* g = gravity_only.find("gravity")) return read_quantity(*g, "condition.gravity", D::acceleration, positive);
+    return gravity;
+}
+
+DimensionalDerivatives read_dimensional_derivatives(const Node& node, const Node* condition) {
+    const MapView map(node, std::string(keys::dimensional_derivatives), dimensional_derivative_keys());
+    DimensionalDerivatives d;
+    const Node* axes = map.find("axes");
+    if (axes == nullptr) map.missing("axes", "body or stability");
+    const std::string axes_name = read_string(*axes, map.path_of("axes"), "the axes, body or stability");
+    if (axes_name != "body" && axes_name != "stability")
+        fail(axes->where, map.path_of("axes"),
+             fmt::format("expected the axes, body or stability, got {}", in_quotes(axes_name)));
+    d.body_axes = axes_name == "body";
+    map.check_exclusive("speed", "U0");
+    map.check_exclusive("alpha0", "U0");
+    map.check_exclusive("alpha0", "W0");
+    map.check_exclusive("speed", "W0");
+    DimensionalTrim trim;
+    read_fields(map, dimensional_trim_table, trim);
+    if (!trim.speed && !trim.U0)
+        fail(map.where(), std::string(keys::dimensional_derivatives),
+             "missing required key \"speed\" or \"U0\" (the trim true airspeed, or its x component)");
+    if (!d.body_axes) {
+        for (const std::string_view key : {"alpha0", "W0"}) {
+            const Entry* e = map.entry(key);
+            const std::optional<double> v = key == "alpha0" ? trim.alpha0 : trim.W0;
+            if (e != nullptr && v && *v != 0.0)
+                fail(e->value.where, map.path_of(key),
+                     fmt::format("must be 0 in stability axes (x along the trim velocity); use axes: body for a "
+                                 "nonzero {}",
+                                 key));
+        }
+    }
+    const double alpha0 = trim.alpha0.value_or(0.0);
+    d.U0_mps = trim.speed ? *trim.speed * std::cos(alpha0) : *trim.U0;
+    d.W0_mps = trim.speed ? *trim.speed * std::sin(alpha0) : trim.W0.value_or(0.0);
+    d.theta0_rad = trim.theta0.value_or(d.body_axes ? (trim.speed ? alpha0 : std::atan2(d.W0_mps, d.U0_mps)) : 0.0);
+    read_fields(map, dimensional_derivative_table, d);
+    if (!d.M_de) {
+        for (const std::string_view key : {"X_de", "Z_de"})
+            if (const Entry* e = map.entry(key))
+                fail(e->key_where, map.path_of(key), "needs \"M_de\": without it the model has no elevator column");
+    }
+    if (dimensional_singular(d))
+        fail(map.entry("Z_wdot")->value.where, map.path_of("Z_wdot"),
+             fmt::format("Z_wdot = {:.6g}: 1 - Z_wdot = 0 makes the descriptor matrix E singular (the equations do "
+                         "not determine w_dot)",
+                         d.Z_wdot));
+    d.gravity_mps2 = read_gravity_only(condition, keys::dimensional_derivatives, d.gravity_mps2);
+    return d;
+}
+
 std::vector<Perturbation> read_perturbations(const Node& node, const std::string& path) {
     if (node.kind != Node::Kind::sequence) {
         fail(node.where, path,
@@ -676,7 +793,16 @@ Case to_case(const Node& root, std::string default_name, ModelRequirement requir
     const Node* aircraft = top.find(keys::aircraft);
     const Node* condition = top.find(keys::condition);
     const Node* linear_model = top.find(keys::linear_model);
-    if (const Entry* derivatives = top.entry(keys::stability_derivatives)) {
+    if (const Entry* dimensional = top.entry(keys::dimensional_derivatives)) {
+        for (const std::string_view other : {keys::aircraft, keys::linear_model, keys::stability_derivatives}) {
+            const Entry* e = top.entry(other);
+            if (e == nullptr) continue;
+            fail(dimensional->key_where, std::string(keys::dimensional_derivatives),
+                 fmt::format("give either `dimensional_derivatives` or `{}`, not both (`{}` is given at {})", other,
+                             other, describe_location(e->key_where, dimensional->key_where)));
+        }
+        result.dimensional_derivatives = read_dimensional_derivatives(dimensional->value, condition);
+    } else if (const Entry* derivatives = top.entry(keys::stability_derivatives)) {
         for (const std::string_view other : {keys::aircraft, keys::linear_model}) {
             const Entry* e = top.entry(other);
             if (e == nullptr) continue;
@@ -748,6 +874,9 @@ std::vector<KeyDoc> key_docs() {
     add_docs(docs, "perturbations[].", std::span<const Field<Perturbation>>(perturbation_table), false);
     add_docs(docs, "linear_model.", linear_model_fields());
     add_docs(docs, "stability_derivatives.", stability_derivative_fields());
+    docs.push_back(other_doc(axes_doc));
+    add_docs(docs, "dimensional_derivatives.", std::span<const Field<DimensionalTrim>>(dimensional_trim_table));
+    add_docs(docs, "dimensional_derivatives.", dimensional_derivative_fields());
     docs.push_back(other_doc(category_doc));
     docs.push_back(other_doc(class_doc));
     return docs;

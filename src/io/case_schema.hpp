@@ -53,6 +53,7 @@ inline constexpr std::string_view condition = "condition";
 inline constexpr std::string_view perturbations = "perturbations";
 inline constexpr std::string_view linear_model = "linear_model";
 inline constexpr std::string_view stability_derivatives = "stability_derivatives";
+inline constexpr std::string_view dimensional_derivatives = "dimensional_derivatives";
 inline constexpr std::string_view flying_qualities = "flying_qualities";  // category, class (MIL-F-8785C)
 inline constexpr std::string_view category = "category";      // in flying_qualities
 inline constexpr std::string_view airplane_class = "class";   // in flying_qualities
@@ -71,6 +72,8 @@ std::span<const Field<LinearModelInput>> linear_model_fields();
 // The pitch keys of `aircraft` (the full model), and Etkin & Reid's stability derivatives.
 std::span<const Field<PitchData>> pitch_fields();
 std::span<const Field<StabilityDerivatives>> stability_derivative_fields();
+// The derivative keys of dimensional_derivatives (axes, speed, alpha0, U0, W0, theta0 aside).
+std::span<const Field<DimensionalDerivatives>> dimensional_derivative_fields();
 
 // Every valid key of each mapping, in the order messages list them.
 std::vector<std::string_view> top_level_keys();
@@ -79,6 +82,7 @@ std::vector<std::string_view> engine_keys();
 std::vector<std::string_view> condition_keys();
 std::vector<std::string_view> linear_model_keys();
 std::vector<std::string_view> stability_derivative_keys();
+std::vector<std::string_view> dimensional_derivative_keys();
 
 template <class T>
 std::optional<std::size_t> field_index(std::span<const Field<T>> fields, std::string_view key) {

@@ -29,6 +29,7 @@ bool pair(const Analysis& a) { return a.ok() && a.roots.kind == RootsKind::oscil
 const FullModes* full_modes(const Analysis& a) {
     if (a.full && a.full->ok()) return &a.full->modes;
     if (a.etkin && a.etkin->ok()) return &a.etkin->modes;
+    if (a.dimensional && a.dimensional->ok()) return &a.dimensional->modes;
     return nullptr;
 }
 const Mode* full_phugoid(const Analysis& a) {
@@ -46,6 +47,8 @@ const Mode* short_period(const Analysis& a) {
 const Mode* quasi_static_phugoid(const Analysis& a) {
     if (a.full && a.full->ok()) return a.full->quasi_static ? &a.full->quasi_static->model.phugoid : nullptr;
     if (a.etkin && a.etkin->ok()) return a.etkin->quasi_static ? &a.etkin->quasi_static->phugoid : nullptr;
+    if (a.dimensional && a.dimensional->ok())
+        return a.dimensional->quasi_static ? &a.dimensional->quasi_static->phugoid : nullptr;
     return nullptr;
 }
 const ComparisonRow* cg_row(const Analysis& a) { return a.full && a.full->ok() ? &a.full->comparison.cg : nullptr; }
@@ -79,6 +82,7 @@ constexpr auto registry = std::to_array<Column>({
      [](const Analysis& a, double& v) {
          if (a.trim) return put(v, a.trim->speed_mps);
          if (a.etkin) return put(v, a.etkin->speed_mps);  // u0 of stability derivatives
+         if (a.dimensional) return put(v, a.dimensional->V_mps);
          return a.model && put(v, a.model->speed_mps);
      }},
     {"mach", "1", "Mach number V_e/a", [](const Analysis& a, double& v) { return a.trim && put(v, a.trim->mach); }},
@@ -242,6 +246,7 @@ constexpr auto registry = std::to_array<Column>({
      [](const Analysis& a, std::string&) -> std::string_view {
          if (a.full && a.full->ok()) return level_name(a.full->flying_qualities.level);
          if (a.etkin && a.etkin->ok()) return level_name(a.etkin->flying_qualities.level);
+         if (a.dimensional && a.dimensional->ok()) return level_name(a.dimensional->flying_qualities.level);
          return {};
      },
      true, full_part_flying_qualities, true},

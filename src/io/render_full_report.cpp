@@ -273,6 +273,44 @@ std::string etkin_text(const EtkinAnalysis& e) {
     return out;
 }
 
+std::string dimensional_text(const DimensionalAnalysis& d) {
+    if (!d.ok()) {
+        Table t{tr("Dimensional-derivative model"), {}, {}, {}};
+        t.note = "  " + std::string(tr("NOT COMPUTED: 1 - Z_wdot = 0 (singular descriptor)"));
+        return section(t);
+    }
+    Table t{d.body_axes ? tr("Dimensional-derivative model (body axes)  dx/dt = A x + B δ_e,  x = (Δu, Δw, q, Δθ)")
+                        : tr("Dimensional-derivative model (stability axes)  dx/dt = A x + B δ_e,  x = (Δu, Δw, q, Δθ)"),
+            {"", "Δu [m/s]", "Δw [m/s]", "q [rad/s]", "Δθ [rad]", "δ_e [rad]"},
+            {},
+            {}};
+    const char* rows[4] = {"dΔu/dt [m/s²]", "dΔw/dt [m/s²]", "dq/dt [rad/s²]", "dΔθ/dt [rad/s]"};
+    for (int i = 0; i < 4; ++i) {
+        Row row{std::string(rows[i])};
+        for (int j = 0; j < 4; ++j) row.emplace_back(d.A(i, j) == 0.0 ? 0.0 : d.A(i, j));
+        if (d.has_elevator) row.emplace_back(d.B[i] == 0.0 ? 0.0 : d.B[i]);
+        else row.emplace_back(std::string("—"));
+        t.rows.push_back(std::move(row));
+    }
+    t.note = fmt::format("  U0 = {} m/s, W0 = {} m/s, V = {} m/s, θ0 = {} deg", number(d.U0_mps), number(d.W0_mps),
+                         number(d.V_mps), number(d.theta0_rad * constants::rad_deg));
+    std::string out = section(t);
+    Table ce{tr("Characteristic equation  s⁴ + c1 s³ + c2 s² + c3 s + c4 = 0"), {}, {}, {}};
+    const char* units[4] = {"1/s", "1/s²", "1/s³", "1/s⁴"};
+    for (std::size_t i = 0; i < 4; ++i) ce.rows.push_back(quantity(fmt::format("c{}", i + 1), d.characteristic[i], units[i]));
+    out += section(ce) + section(modes_table(d.modes));
+    Table c =
+        comparison_header(tr("How good is the phugoid approximation? (relative errors against the 4-state model)"));
+    c.rows.push_back(comparison_cells(tr("dimensional-derivative model (4 states)"), d.comparison.full, true));
+    c.rows.push_back(comparison_cells(tr("quasi-static"), d.comparison.quasi_static, false));
+    c.rows.push_back(comparison_cells(tr("quasi-static, 1st order"), d.comparison.quasi_static_1, false));
+    c.rows.push_back(comparison_cells("Lanchester", d.comparison.lanchester, false));
+    c.note = "  " + std::string(tr("CG model and Phillips: need the drag polar and the mass data, which dimensional "
+                                   "derivatives do not carry"));
+    c.note += "\n  " + trf("MIL-F-8785C 3.2.1.2 phugoid: {}", level_reason(d.flying_qualities, d.modes.phugoid));
+    return out + section(c);
+}
+
 // The divergent real root of a statically unstable airplane (the largest real root > 0).
 std::optional<double> divergent_root(std::span<const Complex> roots) {
     std::optional<double> s;
@@ -478,6 +516,47 @@ void add_etkin_json(json& j, const EtkinAnalysis& e) {
     j["flying_qualities"] = {{"phugoid", fq_json(e.flying_qualities)}, {"cg_phugoid", nullptr}};
 }
 
+void add_dimensional_json(json& j, const DimensionalAnalysis& d) {
+    if (!d.ok()) {
+        j["dimensional_model"] = {{"status", "singular_descriptor"},
+                                  {"message", "1 - Z_wdot = 0: the descriptor matrix E is singular"}};
+        for (const char* k : {"quasi_static", "quasi_static_1", "comparison", "phillips", "flying_qualities"}) j[k] = nullptr;
+        return;
+    }
+    json c = json::array();
+    for (double x : d.characteristic) c.push_back(x);
+    const auto column = [](const Eigen::Vector4d& v) {
+        json rows = json::array();
+        for (int i = 0; i < 4; ++i) rows.push_back(json::array({v[i]}));
+        return rows;
+    };
+    j["dimensional_model"] = {{"axes", d.body_axes ? "body" : "stability"},
+                              {"states", {"u_mps", "w_mps", "q_rad_s", "theta_rad"}},
+                              {"controls", d.has_elevator ? json::array({"delta_e_rad"}) : json::array()},
+                              {"U0_mps", d.U0_mps},
+                              {"W0_mps", d.W0_mps},
+                              {"V_mps", d.V_mps},
+                              {"theta0_rad", d.theta0_rad},
+                              {"E", matrix_json(d.E)},
+                              {"A_prime", matrix_json(d.A_prime)},
+                              {"B_prime", d.has_elevator ? column(d.B_prime) : json(nullptr)},
+                              {"A", matrix_json(d.A)},
+                              {"B", d.has_elevator ? column(d.B) : json(nullptr)},
+                              {"characteristic", c},
+                              {"eigenvalues", eigenvalues_json(d.eigenvalues)},
+                              {"modes", modes_json(d.modes)}};
+    j["quasi_static"] = etkin_reduced_json(d.quasi_static);
+    j["quasi_static_1"] = etkin_reduced_json(d.quasi_static_1);
+    j["comparison"] = {{"full", row_json(d.comparison.full)},
+                       {"quasi_static", row_json(d.comparison.quasi_static)},
+                       {"quasi_static_1", row_json(d.comparison.quasi_static_1)},
+                       {"cg", nullptr},
+                       {"lanchester", row_json(d.comparison.lanchester)},
+                       {"phillips", nullptr}};
+    j["phillips"] = nullptr;
+    j["flying_qualities"] = {{"phugoid", fq_json(d.flying_qualities)}, {"cg_phugoid", nullptr}};
+}
+
 }  // namespace
 
 std::string level_text(FlyingQualitiesLevel level) {
@@ -494,6 +573,7 @@ std::string full_model_text(const Analysis& an) {
     std::string out;
     if (an.full) out = full_text(*an.full);
     else if (an.etkin) out = etkin_text(*an.etkin);
+    else if (an.dimensional) out = dimensional_text(*an.dimensional);
     if (an.flying_qualities) out += (an.etkin ? "\n\n" : "\n") + flying_qualities_text(*an.flying_qualities);
     return out;
 }
@@ -501,6 +581,7 @@ std::string full_model_text(const Analysis& an) {
 void add_full_model_json(json& j, const Analysis& an) {
     if (an.full) add_full_json(j, *an.full);
     else if (an.etkin) add_etkin_json(j, *an.etkin);
+    else if (an.dimensional) add_dimensional_json(j, *an.dimensional);
     if (an.flying_qualities) {
         const Mode* cg = an.full && an.full->ok() ? &an.full->cg.phugoid : nullptr;
         j["flying_qualities"] = flying_qualities_json(*an.flying_qualities, cg);

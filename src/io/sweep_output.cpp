@@ -32,7 +32,9 @@ void TextBuffer::grow(std::size_t n) {
     capacity_ = capacity;
 }
 
-bool full_model_case(const Case& c) { return c.stability_derivatives || (c.aircraft && c.aircraft->pitch); }
+bool full_model_case(const Case& c) {
+    return c.stability_derivatives || c.dimensional_derivatives || (c.aircraft && c.aircraft->pitch);
+}
 
 std::vector<SweepColumn> sweep_columns(const std::vector<SweepAxis>& axes, const std::vector<std::string>& selection,
                                        bool full_model) {

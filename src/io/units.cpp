@@ -98,6 +98,27 @@ constexpr std::array units{
     Unit{"slug ft^2", "slug_ft2", Dimension::moment_of_inertia, slug_kg * ft2_m2, true},
     Unit{"kg/m^3", "kg_m3", Dimension::density, 1.0, true},
     Unit{"slug/ft^3", "slug_ft3", Dimension::density, slug_kg / (ft2_m2 * c::ft_m), true},
+    // Dimensional derivatives (CR-2144's units): per foot of w, per rad of q and of elevator.
+    Unit{"1/(ft s)", "per_ft_s", Dimension::per_length_time, 1.0 / c::ft_m, true},
+    Unit{"/(ft s)", "per_ft_s", Dimension::per_length_time, 1.0 / c::ft_m, false},
+    Unit{"1/(ft*s)", "per_ft_s", Dimension::per_length_time, 1.0 / c::ft_m, false},
+    Unit{"1/m", "per_m", Dimension::per_length, 1.0, true},
+    Unit{"1/ft", "per_ft", Dimension::per_length, 1.0 / c::ft_m, true},
+    Unit{"/m", "per_m", Dimension::per_length, 1.0, false},
+    Unit{"/ft", "per_ft", Dimension::per_length, 1.0 / c::ft_m, false},
+    Unit{"m/rad", "m_per_rad", Dimension::length_per_angle, 1.0, true},
+    Unit{"ft/rad", "ft_per_rad", Dimension::length_per_angle, c::ft_m, true},
+    Unit{"m", "m_per_rad", Dimension::length_per_angle, 1.0, false},
+    Unit{"ft", "ft_per_rad", Dimension::length_per_angle, c::ft_m, false},
+    Unit{"m/s^2", "mps2_per_rad", Dimension::acceleration_per_angle, 1.0, true},
+    Unit{"ft/s^2", "fps2_per_rad", Dimension::acceleration_per_angle, c::ft_m, true},
+    Unit{"m/s^2/rad", "mps2_per_rad", Dimension::acceleration_per_angle, 1.0, false},
+    Unit{"ft/s^2/rad", "fps2_per_rad", Dimension::acceleration_per_angle, c::ft_m, false},
+    Unit{"m/s^2/deg", "mps2_per_deg", Dimension::acceleration_per_angle, 1.0 / c::deg_rad, true},
+    Unit{"ft/s^2/deg", "fps2_per_deg", Dimension::acceleration_per_angle, c::ft_m / c::deg_rad, true},
+    Unit{"1/s^2", "per_s2_per_rad", Dimension::per_time2_per_angle, 1.0, true},
+    Unit{"1/s^2/rad", "per_s2_per_rad", Dimension::per_time2_per_angle, 1.0, false},
+    Unit{"1/s^2/deg", "per_s2_per_deg", Dimension::per_time2_per_angle, 1.0 / c::deg_rad, true},
 };
 
 const Unit* find_unit(std::string_view symbol) {
@@ -105,6 +126,14 @@ const Unit* find_unit(std::string_view symbol) {
         if (u.symbol == symbol) return &u;
     }
     return nullptr;
+}
+// A symbol of two dimensions ("ft/s^2" an acceleration, and per rad of elevator for X_de): the
+// one of `d` first.
+const Unit* find_unit(std::string_view symbol, Dimension d) {
+    for (const Unit& u : units) {
+        if (u.symbol == symbol && u.dimension == d) return &u;
+    }
+    return find_unit(symbol);
 }
 
 // The names of a dimension in messages: "m/s is a speed unit", "expected a speed such as ...".
@@ -132,6 +161,12 @@ constexpr std::array dimension_texts{
     DimensionText{Dimension::moment_of_inertia, "moment-of-inertia", "kg m^2",
                   "a moment of inertia such as \"9.72e6 kg m^2\" or \"3000 slug ft^2\""},
     DimensionText{Dimension::density, "density", "kg/m^3", "a density such as \"1.225 kg/m^3\""},
+    DimensionText{Dimension::per_length, "per-length", "1/m", "a number such as \"-0.00016 1/ft\""},
+    DimensionText{Dimension::length_per_angle, "length-per-angle", "m/rad", "a number such as \"-6.71 ft/rad\""},
+    DimensionText{Dimension::acceleration_per_angle, "acceleration-per-angle", "m/s^2/rad",
+                  "an acceleration per radian of elevator such as \"-18.6 ft/s^2\""},
+    DimensionText{Dimension::per_time2_per_angle, "per-time-squared-per-angle", "1/s^2/rad",
+                  "a pitch acceleration per radian of elevator such as \"-1.22 1/s^2\""},
     DimensionText{Dimension::dimensionless, "number", "", "a number"},
 };
 
@@ -139,7 +174,8 @@ constexpr std::array all_dimensions{
     Dimension::length, Dimension::speed,   Dimension::mass,     Dimension::area,
     Dimension::force,  Dimension::angle,   Dimension::temperature, Dimension::per_angle,
     Dimension::acceleration, Dimension::time, Dimension::per_time, Dimension::per_length_time,
-    Dimension::moment_of_inertia, Dimension::density, Dimension::dimensionless,
+    Dimension::moment_of_inertia, Dimension::density, Dimension::per_length, Dimension::length_per_angle,
+    Dimension::acceleration_per_angle, Dimension::per_time2_per_angle, Dimension::dimensionless,
 };
 
 const DimensionText& text_of(Dimension d) {
@@ -245,7 +281,7 @@ QuantityResult parse_quantity(std::string_view text, Dimension d) {
         return failure(text, d, "a Mach number is not a speed: give it as condition.mach, e.g. \"mach: 0.6\"");
     }
 
-    const Unit* unit = find_unit(symbol);
+    const Unit* unit = find_unit(symbol, d);
     if (unit == nullptr) {
         if (d == Dimension::dimensionless) return failure(text, d, "a number takes no unit");
         return failure(text, d, "unknown unit " + in_quotes(symbol) + "; use " + accepted_units(d));

@@ -23,6 +23,12 @@ enum class Dimension {
     per_length_time,  // 1/(m s): a linear model's U_H and Gamma_H
     moment_of_inertia,  // kg m^2, slug ft^2
     density,            // kg/m^3, slug/ft^3
+    // Dimensional derivatives per unit mass and inertia (CR-2144): M_wdot, Z_q and X_q, X_de and
+    // Z_de, M_de (the last two per radian of elevator).
+    per_length,              // 1/m, 1/ft
+    length_per_angle,        // m/rad, ft/rad
+    acceleration_per_angle,  // m/s^2 (per rad), ft/s^2, m/s^2/deg ...
+    per_time2_per_angle,     // 1/s^2 (per rad), 1/s^2/deg
     dimensionless,
 };
 
