@@ -70,6 +70,7 @@ add_executable(phugoid_tests
   test_published_configs.cpp
   test_full_response.cpp
   test_full_output.cpp
+  test_dimensional.cpp
   test_flying_qualities.cpp
   test_full_parts.cpp
   test_airbus_configs.cpp
@@ -148,6 +149,7 @@ include(bad_input.cmake)
 include(cli/response.cmake)
 include(cli/plausibility.cmake)
 include(cli/identify.cmake)
+include(cli/flying_qualities.cmake)
 
 # Standard input as a case file, through a real pipe.
 add_test(NAME cli.stdin

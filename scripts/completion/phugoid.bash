@@ -1,11 +1,15 @@
 # bash completion for phugoid. The commands, options and case-file keys are asked of phugoid itself
 # (`phugoid --help`, `phugoid COMMAND --help`, `phugoid keys`), so they always match the binary.
 # The values of the two keys that take names, after `--set KEY=` or `--vary KEY=` (a --vary list
-# after its last comma): aircraft.engine's presets and condition.atmosphere's models.
+# after its last comma): aircraft.engine's presets, condition.atmosphere's models, the MIL-F-8785C
+# category and class, and the axes of dimensional derivatives.
 _phugoid_key_values() {
     case $1 in
         aircraft.engine) echo "rocket ramjet supersonic_jet subsonic_jet turbofan turboprop piston" ;;
         condition.atmosphere) echo "isa constant_density" ;;
+        flying_qualities.category) echo "A B C" ;;
+        flying_qualities.class) echo "I II II-L II-C III IV" ;;
+        dimensional_derivatives.axes) echo "body stability" ;;
     esac
 }
 _phugoid() {
