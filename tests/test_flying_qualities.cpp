@@ -131,8 +131,8 @@ TEST(FlyingQualitiesFrequency, Figure3StricterRow) {
         EXPECT_EQ(frequency(2.0, n_alpha_for(2.0, 0.16 * (1 - eps)), C::C, k), L::level_2);
         EXPECT_EQ(frequency(2.0, n_alpha_for(2.0, 0.096), C::C, k), L::level_2);  // 0.096, not 0.05 or 0.036
         EXPECT_EQ(frequency(2.0, n_alpha_for(2.0, 0.096 * (1 - eps)), C::C, k), L::below_level_3);
-        EXPECT_EQ(frequency(2.0, n_alpha_for(2.0, 3.6), C::C, k), L::level_1);
-        EXPECT_EQ(frequency(2.0, n_alpha_for(2.0, 3.6 * (1 + eps)), C::C, k), L::level_2);
+        EXPECT_EQ(frequency(5.0, n_alpha_for(5.0, 3.6), C::C, k), L::level_1);
+        EXPECT_EQ(frequency(5.0, n_alpha_for(5.0, 3.6 * (1 + eps)), C::C, k), L::level_2);
     }
     // Spec §10.4, class IV, omega exactly 0.6.
     EXPECT_EQ(frequency(0.6, 5.0, C::C, AirplaneClass::IV), L::below_level_3);  // CAP 0.072 < 0.096
@@ -274,7 +274,7 @@ TEST(FlyingQualitiesSummary, DivergentShortPeriodIsBelowLevel3) {
 
 // The shipped 747 in approach, as spec §10.3 takes it: no Cm_delta, C_Ldelta = 0.
 Case approach_without_elevator() {
-    Case c = io::load_case({test::config("boeing-747-approach.yaml")});
+    Case c = io::load_case({io::CaseSource{test::config("boeing-747-approach.yaml")}}, {});
     c.aircraft->pitch->Cm_delta.reset();
     c.aircraft->pitch->CL_delta = 0.0;
     return c;
@@ -322,7 +322,7 @@ TEST(FlyingQualitiesPitchData, Boeing747ApproachReferenceValues) {
 
 TEST(FlyingQualitiesPitchData, NAlphaCapAndSlopeAgainstTheirClosedForms) {
     // With the elevator (the shipped file): spec §4.2's closed form from the descriptor entries.
-    const Case c = io::load_case({test::config("boeing-747-approach.yaml")});
+    const Case c = io::load_case({io::CaseSource{test::config("boeing-747-approach.yaml")}}, {});
     const Analysis an = analyze(c);
     ASSERT_TRUE(an.full && an.full->ok() && an.flying_qualities);
     const FullModel& f = *an.full->linearization.model;
@@ -360,6 +360,7 @@ TEST(FlyingQualitiesPitchData, DampingFootnoteAboveTwentyThousandFeet) {
     c.aircraft->pitch->Cm_alpha_dot = 0.0;
     c.aircraft->pitch->CL_alpha_dot = 0.0;
     c.aircraft->pitch->CL_q = 0.0;
+    c.aircraft->pitch->Cm_alpha = -10.0;  // zeta_sp 0.097 at 30 000 ft
     c.condition->altitude_m = 30000.0 * 0.3048;
     const LongitudinalFlyingQualities high = *analyze(c).flying_qualities;
     ASSERT_EQ(high.sp_damping->level, L::below_level_3);
@@ -394,13 +395,13 @@ TEST(FlyingQualitiesInput, DefaultsAndValues) {
 
 TEST(FlyingQualitiesInput, Errors) {
     EXPECT_EQ(ErrorOf(kPitchCase + "flying_qualities:\n  category: D\n"),
-              "mirage.yaml:15:13: flying_qualities.category: expected a MIL-F-8785C Flight Phase Category (A, B, C), "
+              "mirage.yaml:18:13: flying_qualities.category: expected a MIL-F-8785C Flight Phase Category (A, B, C), "
               "got \"D\"");
     EXPECT_EQ(ErrorOf(kPitchCase + "flying_qualities:\n  class: V\n"),
-              "mirage.yaml:15:10: flying_qualities.class: expected a MIL-F-8785C airplane Class (I, II, II-L, II-C, "
+              "mirage.yaml:18:10: flying_qualities.class: expected a MIL-F-8785C airplane Class (I, II, II-L, II-C, "
               "III, IV), got \"V\"");
     EXPECT_EQ(ErrorOf(kPitchCase + "flying_qualities:\n  category: C\n  class: II\n"),
-              "mirage.yaml:16:10: flying_qualities.class: class II in Category C: give II-L (land-based) or II-C "
+              "mirage.yaml:19:10: flying_qualities.class: class II in Category C: give II-L (land-based) or II-C "
               "(carrier-based), which Figure 3 of MIL-F-8785C treats differently");
     EXPECT_NE(ErrorOf(kPitchCase + "flying_qualities:\n  categry: C\n").find("unknown key; did you mean \"category\"?"),
               std::string::npos);
