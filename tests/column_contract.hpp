@@ -35,7 +35,13 @@ inline const std::vector<std::pair<std::string, std::string>> full_model_columns
     {"natural_frequency_full_rad_s", "rad/s"}, {"damping_ratio_full", "1"}, {"period_full_s", "s"},
     {"sp_natural_frequency_rad_s", "rad/s"}, {"sp_damping_ratio", "1"}, {"period_qs_s", "s"},
     {"damping_ratio_qs", "1"}, {"period_error_cg", "1"}, {"damping_ratio_error_cg", "1"}, {"phugoid_level", ""},
-    {"phugoid_level_cg", ""}};
+    {"phugoid_level_cg", ""},
+    // MIL-F-8785C's longitudinal criteria (docs/flying-qualities.md).
+    {"fq_category", ""}, {"fq_class", ""}, {"n_alpha_g_per_rad", "g/rad"}, {"cap_per_g_s2", "1/(s^2 g)"},
+    {"cap_response_per_g_s2", "1/(s^2 g)"}, {"elevator_per_g_deg", "deg/g"},
+    {"flight_path_slope_deg_per_kt", "deg/kt"}, {"sp_damping_level", ""}, {"sp_frequency_level", ""},
+    {"sp_level", ""}, {"speed_stability_level", ""}, {"tuck_time_to_double_s", "s"}, {"flight_path_level", ""},
+    {"fq_level", ""}};
 
 // The names of `columns`, in order.
 inline std::vector<std::string> column_names(const std::vector<std::pair<std::string, std::string>>& columns) {

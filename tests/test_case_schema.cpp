@@ -179,7 +179,7 @@ TEST(CaseLoaderErrors, UnknownKeyFarFromAnyHasNoSuggestion) {
 TEST(CaseLoaderErrors, UnknownTopLevelKey) {
     EXPECT_EQ(ErrorOf(kMirage + Replace(kCondition, "condition:", "conditon:")),
               "mirage.yaml:10:1: conditon: unknown key; did you mean \"condition\"? "
-              "(valid keys: name, aircraft, condition, perturbations, linear_model, stability_derivatives, flight_test, simulate)");
+              "(valid keys: name, aircraft, condition, perturbations, linear_model, stability_derivatives, dimensional_derivatives, flying_qualities, flight_test, simulate)");
 }
 
 TEST(CaseLoaderErrors, MissingKeyPointsAtTheEnclosingMap) {
@@ -666,7 +666,8 @@ TEST(CaseSchemaDocs, EveryKeyOfEveryMappingIsDocumented) {
         // flight_test and simulate are maps their commands read (io/flight_test.hpp), documented in
         // docs/identify.md rather than key by key.
         if (k != "aircraft" && k != "condition" && k != "perturbations" && k != "linear_model" &&
-            k != "stability_derivatives" && k != "flight_test" && k != "simulate") {
+            k != "stability_derivatives" && k != "dimensional_derivatives" && k != "flying_qualities" &&
+            k != "flight_test" && k != "simulate") {
             EXPECT_TRUE(documented(std::string(k))) << k;
         }
     }
@@ -679,9 +680,14 @@ TEST(CaseSchemaDocs, EveryKeyOfEveryMappingIsDocumented) {
     for (const char* k : {"dV", "dV_hat", "dH", "gamma"}) EXPECT_TRUE(documented(std::string("perturbations[].") + k));
     for (const auto& f : phugoid::io::stability_derivative_fields())
         EXPECT_TRUE(documented("stability_derivatives." + std::string(f.key))) << f.key;
+    for (const auto k : phugoid::io::dimensional_derivative_keys())
+        EXPECT_TRUE(documented("dimensional_derivatives." + std::string(k))) << k;
+    EXPECT_TRUE(documented("flying_qualities.category"));
+    EXPECT_TRUE(documented("flying_qualities.class"));
     // name, aircraft (9 + engine 2 + pitch 13), condition 6, perturbations 4, linear_model 11,
-    // stability_derivatives 17 + the 6 control derivatives.
-    EXPECT_EQ(docs.size(), 1 + 9 + 2 + 13 + 6 + 4 + 11 + 17 + 6u);
+    // stability_derivatives 17 + the 6 control derivatives, dimensional_derivatives (axes, 5 trim
+    // keys, 15 derivatives), flying_qualities 2.
+    EXPECT_EQ(docs.size(), 1 + 9 + 2 + 13 + 6 + 4 + 11 + 17 + 6 + 1 + 5 + 15 + 2u);
 }
 
 // Defect: the output prints U_V in 1/s and Gamma_H in 1/(m s), but a case file could not say so.

@@ -128,7 +128,8 @@ TEST(ColumnRegistry, BatchReaderAgreesWithTheReaderOfEachValue) {
              {}, {"aircraft.alpha_max=2 deg"}, {"aircraft.thrust_angle=89 deg", "condition.speed=250"},
              {"aircraft.CD0=1e-310", "aircraft.k=0"}, {"aircraft.mass=1e-300 kg"}})
         analyses.push_back(mirage_with(overrides));
-    for (const char* file : {"boeing-747-approach.yaml", "boeing-747-etkin.yaml", "airbus-linear.yaml", "navion.yaml"})
+    for (const char* file : {"boeing-747-approach.yaml", "boeing-747-etkin.yaml", "airbus-linear.yaml", "navion.yaml",
+                             "boeing-747-fc10-dimensional.yaml"})
         analyses.push_back(analyze(io::load_case({{config(file)}}, {})));
     std::size_t numbers = 0;
     for (const io::Column& c : io::columns(true)) {
@@ -148,8 +149,9 @@ TEST(ColumnRegistry, BatchReaderAgreesWithTheReaderOfEachValue) {
             }
         }
     }
-    // All but the 5 text columns (name, status, stability, phugoid_level, phugoid_level_cg).
-    EXPECT_EQ(numbers, summary_columns.size() + full_model_columns.size() - 5);
+    // All but the 13 text columns (name, status, stability, phugoid_level, phugoid_level_cg, and
+    // fq_category, fq_class and the six flying-qualities levels).
+    EXPECT_EQ(numbers, summary_columns.size() + full_model_columns.size() - 13);
 }
 
 TEST(ColumnRegistry, SweepColumnsSelectionIsValidatedWithASuggestion) {

@@ -73,6 +73,7 @@ TEST(KeysCommand, NamesAreTheKeysSetAndVaryTake) {
     const phugoid::Case airbus = phugoid::io::load_case({{config("airbus-linear.yaml")}}, {});
     const phugoid::Case navion = phugoid::io::load_case({{config("navion.yaml")}}, {});
     const phugoid::Case etkin = phugoid::io::load_case({{config("boeing-747-etkin.yaml")}}, {});
+    const phugoid::Case dimensional = phugoid::io::load_case({{config("boeing-747-fc10-dimensional.yaml")}}, {});
     const auto is_pitch_key = [](const std::string& name) {
         for (const auto& f : phugoid::io::pitch_fields())
             if (name == "aircraft." + std::string(f.key)) return true;
@@ -81,6 +82,7 @@ TEST(KeysCommand, NamesAreTheKeysSetAndVaryTake) {
     for (const std::string& name : names) {
         const phugoid::Case& base = name.rfind("linear_model.", 0) == 0            ? airbus
                                     : name.rfind("stability_derivatives.", 0) == 0 ? etkin
+                                    : name.rfind("dimensional_derivatives.", 0) == 0 ? dimensional
                                     : is_pitch_key(name)                           ? navion
                                                                                    : mirage;
         EXPECT_NO_THROW(phugoid::io::compile_key(base, name, {"--vary", 1, 1})) << name;
@@ -89,8 +91,9 @@ TEST(KeysCommand, NamesAreTheKeysSetAndVaryTake) {
     EXPECT_NE(std::find(names.begin(), names.end(), "condition.atmosphere"), names.end());
     EXPECT_EQ(std::find(names.begin(), names.end(), "perturbations[].dV"), names.end());
     // 33 keys less the 4 of a perturbation, 13 pitch keys, 17 stability derivatives and their 6
-    // control derivatives.
-    EXPECT_EQ(names.size(), 29u + 13u + 17u + 6u);
+    // control derivatives, the 15 dimensional derivatives (their trim is not varied) and the 2
+    // flying-qualities keys.
+    EXPECT_EQ(names.size(), 29u + 13u + 17u + 6u + 15u + 2u);
 }
 
 TEST(KeysCommand, CsvListsEveryKeyWithKindUnitDefaultAndMeaning) {
@@ -112,7 +115,12 @@ TEST(KeysCommand, JsonMarksTheListItemsNotSettable) {
     ASSERT_EQ(keys.size(), phugoid::io::key_docs().size());
     for (const auto& k : keys) {
         const std::string path = k.at("key");
-        EXPECT_EQ(k.at("settable").get<bool>(), path.rfind("perturbations", 0) != 0) << path;
+        // The items of a list, and the trim of a dimensional-derivative table (its derivatives belong
+        // to it: set, not varied), are not --vary keys.
+        const bool trim_of_table =
+            path.rfind("dimensional_derivatives.", 0) == 0 &&
+            !phugoid::io::field_index(phugoid::io::dimensional_derivative_fields(), path.substr(path.find('.') + 1));
+        EXPECT_EQ(k.at("settable").get<bool>(), path.rfind("perturbations", 0) != 0 && !trim_of_table) << path;
         EXPECT_FALSE(k.at("meaning").get<std::string>().empty()) << path;
     }
 }

@@ -109,9 +109,9 @@ TEST(CaseLoaderErrors, StrayCommaIsAnErrorNotAHang) {
 
 TEST(CaseLoader, DocumentsOfOneFileMergeWithTheirOwnLineNumbers) {
     EXPECT_EQ(ErrorOf("name: x\n---\n# second document\nfoo: 1\n"),
-              "mirage.yaml:4:1: foo: unknown key (valid keys: name, aircraft, condition, perturbations, linear_model, stability_derivatives, flight_test, simulate)");
+              "mirage.yaml:4:1: foo: unknown key (valid keys: name, aircraft, condition, perturbations, linear_model, stability_derivatives, dimensional_derivatives, flying_qualities, flight_test, simulate)");
     EXPECT_EQ(ErrorOf("name: x\n...\n--- {bar: 2}\n"),
-              "mirage.yaml:3:6: bar: unknown key (valid keys: name, aircraft, condition, perturbations, linear_model, stability_derivatives, flight_test, simulate)");
+              "mirage.yaml:3:6: bar: unknown key (valid keys: name, aircraft, condition, perturbations, linear_model, stability_derivatives, dimensional_derivatives, flying_qualities, flight_test, simulate)");
 }
 
 // Names are echoed in JSON and on terminals, so a case file must be UTF-8; found by the fuzzer.

@@ -88,7 +88,9 @@ std::string template_text() {
         const std::string head = dot == std::string::npos ? std::string() : k.path.substr(0, dot);
         const std::string key = dot == std::string::npos ? k.path : k.path.substr(k.path.rfind('.') + 1);
         const bool derivatives = head == "stability_derivatives";
-        const bool linear = head == io::keys::linear_model || derivatives;
+        const bool dimensional = head == io::keys::dimensional_derivatives;
+        const bool fq = head == io::keys::flying_qualities;
+        const bool linear = head == io::keys::linear_model || derivatives || dimensional || fq;
         if (head != section) {
             section = head;
             if (derivatives) {
@@ -96,6 +98,15 @@ std::string template_text() {
                     "# Or, instead of all the above, Etkin & Reid's nondimensional stability derivatives (the full\n"
                     "# model's 4-state form; condition.gravity is the only other key it takes):\n"
                     "# stability_derivatives:\n";
+            } else if (dimensional) {
+                text +=
+                    "# Or NASA CR-2144's dimensional derivatives per unit mass and pitch inertia (a 4-state model;\n"
+                    "# condition.gravity is the only other key it takes):\n"
+                    "# dimensional_derivatives:\n";
+            } else if (fq) {
+                text +=
+                    "# The MIL-F-8785C Flight Phase Category and airplane Class of the flying-qualities levels:\n"
+                    "# flying_qualities:\n";
             } else if (linear) {
                 text +=
                     "# Instead of aircraft and condition, a case may give its linear model (the A matrix) directly:\n"

@@ -364,11 +364,11 @@ struct DimensionalTrim {
     std::optional<double> speed, alpha0, U0, W0, theta0;
 };
 const std::array dimensional_trim_table{
-    Field<DimensionalTrim>{"speed", D::speed, P::optional, positive, &DimensionalTrim::speed, "",
+    Field<DimensionalTrim>{"speed", D::speed, P::optional, positive, &DimensionalTrim::speed, "none (give U0)",
                            "V_T0, the trim true airspeed (or give U0)"},
     Field<DimensionalTrim>{"alpha0", D::angle, P::optional, within_right_angle, &DimensionalTrim::alpha0, "0",
                            "trim angle of attack of the x axis (body axes)", small_angle},
-    Field<DimensionalTrim>{"U0", D::speed, P::optional, positive, &DimensionalTrim::U0, "",
+    Field<DimensionalTrim>{"U0", D::speed, P::optional, positive, &DimensionalTrim::U0, "none (give speed)",
                            "trim velocity along x (instead of speed, alpha0)"},
     Field<DimensionalTrim>{"W0", D::speed, P::optional, any_value, &DimensionalTrim::W0, "0",
                            "trim velocity along z (body axes)"},
@@ -874,8 +874,11 @@ std::vector<KeyDoc> key_docs() {
     add_docs(docs, "perturbations[].", std::span<const Field<Perturbation>>(perturbation_table), false);
     add_docs(docs, "linear_model.", linear_model_fields());
     add_docs(docs, "stability_derivatives.", stability_derivative_fields());
+    // The trim of the table (axes, speed, alpha0, U0, W0, theta0) is --set but not varied: U0, W0 and
+    // theta0 follow from it once, as the table's derivatives belong to that trim.
     docs.push_back(other_doc(axes_doc));
-    add_docs(docs, "dimensional_derivatives.", std::span<const Field<DimensionalTrim>>(dimensional_trim_table));
+    docs.back().settable = false;
+    add_docs(docs, "dimensional_derivatives.", std::span<const Field<DimensionalTrim>>(dimensional_trim_table), false);
     add_docs(docs, "dimensional_derivatives.", dimensional_derivative_fields());
     docs.push_back(other_doc(category_doc));
     docs.push_back(other_doc(class_doc));

@@ -255,7 +255,7 @@ constexpr auto registry = std::to_array<Column>({
          return a.full && a.full->ok() ? level_name(a.full->cg_flying_qualities.level) : std::string_view();
      },
      true, full_part_cg_flying_qualities, true},
-    {"fq_category", "", "MIL-F-8785C Flight Phase Category used (A, B, C)", nullptr,
+    {"fq_category", "", "full model: MIL-F-8785C Flight Phase Category used (A, B, C)", nullptr,
      [](const Analysis& a, std::string&) -> std::string_view {
          if (!fq(a)) return {};
          switch (fq(a)->input.category) {
@@ -266,7 +266,7 @@ constexpr auto registry = std::to_array<Column>({
          return "C";
      },
      true, full_part_longitudinal_fq},
-    {"fq_class", "", "MIL-F-8785C airplane Class given (empty if none)", nullptr,
+    {"fq_class", "", "full model: MIL-F-8785C airplane Class given (empty if none)", nullptr,
      [](const Analysis& a, std::string&) -> std::string_view {
          if (!fq(a) || !fq(a)->input.airplane_class) return {};
          switch (*fq(a)->input.airplane_class) {
@@ -280,45 +280,45 @@ constexpr auto registry = std::to_array<Column>({
          return "IV";
      },
      true, full_part_longitudinal_fq},
-    {"n_alpha_g_per_rad", "g/rad", "n/alpha: steady normal load factor per rad of alpha at constant speed",
+    {"n_alpha_g_per_rad", "g/rad", "full model: n/alpha: steady normal load factor per rad of alpha at constant speed",
      [](const Analysis& a, double& v) { return fq(a) && put(v, fq(a)->quantities.n_alpha_g_per_rad); },
      nullptr, true, full_part_longitudinal_fq},
-    {"cap_per_g_s2", "1/(s^2 g)", "CAP = omega_sp^2/(n/alpha), the criterion's",
+    {"cap_per_g_s2", "1/(s^2 g)", "full model: CAP = omega_sp^2/(n/alpha), the criterion's",
      [](const Analysis& a, double& v) { return fq(a) && put(v, fq(a)->cap_per_g_s2); },
      nullptr, true, full_part_longitudinal_fq},
-    {"cap_response_per_g_s2", "1/(s^2 g)", "CAP of an elevator step: q_dot(0+)/dn_ss",
+    {"cap_response_per_g_s2", "1/(s^2 g)", "full model: CAP of an elevator step: q_dot(0+)/dn_ss",
      [](const Analysis& a, double& v) { return fq(a) && put(v, fq(a)->quantities.cap_response_per_g_s2); },
      nullptr, true, full_part_longitudinal_fq},
-    {"elevator_per_g_deg", "deg/g", "elevator per g of steady load factor at constant speed",
+    {"elevator_per_g_deg", "deg/g", "full model: elevator per g of steady load factor at constant speed",
      [](const Analysis& a, double& v) {
          return fq(a) && fq(a)->quantities.elevator_per_g_rad &&
                 put(v, *fq(a)->quantities.elevator_per_g_rad * constants::rad_deg);
      },
      nullptr, true, full_part_longitudinal_fq},
-    {"flight_path_slope_deg_per_kt", "deg/kt", "dgamma/dV at fixed throttle, the speed changed by the elevator",
+    {"flight_path_slope_deg_per_kt", "deg/kt", "full model: dgamma/dV at fixed throttle, the speed changed by the elevator",
      [](const Analysis& a, double& v) { return fq(a) && put(v, fq(a)->flight_path_slope_deg_per_kt); },
      nullptr, true, full_part_longitudinal_fq},
-    {"sp_damping_level", "", "MIL-F-8785C 3.2.2.1.2 short-period damping level", nullptr,
+    {"sp_damping_level", "", "full model: MIL-F-8785C 3.2.2.1.2 short-period damping level", nullptr,
      [](const Analysis& a, std::string&) -> std::string_view { return fq(a) ? level_name(fq(a)->sp_damping) : ""; },
      true, full_part_longitudinal_fq, true},
-    {"sp_frequency_level", "", "MIL-F-8785C 3.2.2.1.1 short-period frequency (CAP) level", nullptr,
+    {"sp_frequency_level", "", "full model: MIL-F-8785C 3.2.2.1.1 short-period frequency (CAP) level", nullptr,
      [](const Analysis& a, std::string&) -> std::string_view { return fq(a) ? level_name(fq(a)->sp_frequency) : ""; },
      true, full_part_longitudinal_fq, true},
-    {"sp_level", "", "the worse of the two short-period levels", nullptr,
+    {"sp_level", "", "full model: the worse of the two short-period levels", nullptr,
      [](const Analysis& a, std::string&) -> std::string_view { return fq(a) ? level_name(fq(a)->sp_level()) : ""; },
      true, full_part_longitudinal_fq, true},
-    {"speed_stability_level", "", "MIL-F-8785C 3.2.1.1 speed stability (tuck) level", nullptr,
+    {"speed_stability_level", "", "full model: MIL-F-8785C 3.2.1.1 speed stability (tuck) level", nullptr,
      [](const Analysis& a, std::string&) -> std::string_view {
          return fq(a) ? level_name(fq(a)->speed_stability.verdict.level) : "";
      },
      true, full_part_longitudinal_fq, true},
-    {"tuck_time_to_double_s", "s", "time to double of the tuck (empty without one)",
+    {"tuck_time_to_double_s", "s", "full model: time to double of the tuck (empty without one)",
      [](const Analysis& a, double& v) { return fq(a) && put(v, fq(a)->speed_stability.time_to_double_s); },
      nullptr, true, full_part_longitudinal_fq},
-    {"flight_path_level", "", "MIL-F-8785C 3.2.1.3 flight-path stability level (empty unless category C)", nullptr,
+    {"flight_path_level", "", "full model: MIL-F-8785C 3.2.1.3 flight-path stability level (empty unless category C)", nullptr,
      [](const Analysis& a, std::string&) -> std::string_view { return fq(a) ? level_name(fq(a)->flight_path) : ""; },
      true, full_part_longitudinal_fq, true},
-    {"fq_level", "", "MIL-F-8785C longitudinal level: the worst of the criteria", nullptr,
+    {"fq_level", "", "full model: MIL-F-8785C longitudinal level: the worst of the criteria", nullptr,
      [](const Analysis& a, std::string&) -> std::string_view { return fq(a) ? level_name(fq(a)->level) : ""; },
      true, full_part_longitudinal_fq, true},
 });

@@ -31,11 +31,12 @@ std::string_view op(const FqMiss& m) {
 
 std::string miss_text(const FqMiss& m) {
     switch (m.quantity) {
-        case FqQuantity::zeta_sp: return fmt::format("zeta_sp {} {} {}", sig(m.value, 3), op(m), limit_text(m.limit));
+        case FqQuantity::zeta_sp: return fmt::format("{} {} {} {}", tr("zeta_sp"), sig(m.value, 3), op(m), limit_text(m.limit));
         case FqQuantity::cap: return fmt::format("CAP {} {} {}", sig(m.value, 3), op(m), limit_text(m.limit));
-        case FqQuantity::omega_sp: return fmt::format("omega_sp {} {} {}", sig(m.value, 3), op(m), limit_text(m.limit));
+        case FqQuantity::omega_sp:
+            return fmt::format("{} {} {} {}", tr("omega_sp"), sig(m.value, 3), op(m), limit_text(m.limit));
         case FqQuantity::n_alpha: return fmt::format("n/alpha {} {} {}", sig(m.value, 3), op(m), limit_text(m.limit));
-        case FqQuantity::zeta_p: return fmt::format("zeta {} {} {:g}", sig(m.value, 3), op(m), m.limit);
+        case FqQuantity::zeta_p: return fmt::format("{} {} {} {:g}", tr("zeta"), sig(m.value, 3), op(m), m.limit);
         case FqQuantity::phugoid_T2:
         case FqQuantity::tuck_T2: return fmt::format("T2 {} s {} {:g} s", sig(m.value, 3), op(m), m.limit);
         case FqQuantity::flight_path_slope:
@@ -54,8 +55,10 @@ std::string verdict_text(const FqVerdict& v) {
         parts.push_back(miss_text(v.missed[i]));
         (v.missed[i].maximum ? maximum : minimum) = true;
     }
-    const char* which = minimum && maximum ? tr("limits") : maximum ? tr("maximum") : tr("minimum");
-    return fmt::format("{} ", fmt::join(parts, "; ")) + trf("(Level {} {})", v.missed_level, which);
+    const std::string which = minimum && maximum ? trf("(Level {} limits)", v.missed_level)
+                              : maximum          ? trf("(Level {} maximum)", v.missed_level)
+                                                 : trf("(Level {} minimum)", v.missed_level);
+    return fmt::format("{} {}", fmt::join(parts, "; "), which);
 }
 
 std::string append(std::string a, const std::string& b) {
@@ -191,16 +194,17 @@ std::string flying_qualities_text(const LongitudinalFlyingQualities& fq) {
     const std::optional<Mode>& sp = fq.quantities.short_period;
     if (sp) {
         row("3.2.2.1.2", tr("short-period damping"),
-            sp->damping_ratio ? fmt::format("zeta_sp {}", sig(*sp->damping_ratio, 3)) : std::string("—"),
+            sp->damping_ratio ? fmt::format("{} {}", tr("zeta_sp"), sig(*sp->damping_ratio, 3)) : std::string("—"),
             level_cell(fq.sp_damping), sp_damping_reason(fq, true));
-        std::string value = sp->natural_frequency_rad_s ? fmt::format("omega_sp {} rad/s", sig(*sp->natural_frequency_rad_s, 4))
+        std::string value = sp->natural_frequency_rad_s
+                                ? fmt::format("{} {} rad/s", tr("omega_sp"), sig(*sp->natural_frequency_rad_s, 4))
                                                         : std::string("—");
         if (fq.cap_per_g_s2) value += fmt::format(", CAP {} 1/(s² g)", sig(*fq.cap_per_g_s2, 3));
         row("3.2.2.1.1", tr("short-period frequency"), value, level_cell(fq.sp_frequency), sp_frequency_reason(fq, true));
     }
     const Mode& ph = fq.quantities.phugoid;
     row("3.2.1.2", tr("phugoid"),
-        ph.kind == ModeKind::oscillatory && ph.damping_ratio ? fmt::format("zeta {}", sig(*ph.damping_ratio, 3))
+        ph.kind == ModeKind::oscillatory && ph.damping_ratio ? fmt::format("{} {}", tr("zeta"), sig(*ph.damping_ratio, 3))
                                                              : std::string(tr("real roots")),
         level_cell(fq.phugoid), phugoid_reason(fq, true));
     const SpeedStability& s = fq.speed_stability;

@@ -106,14 +106,11 @@ constexpr std::array units{
     Unit{"1/ft", "per_ft", Dimension::per_length, 1.0 / c::ft_m, true},
     Unit{"/m", "per_m", Dimension::per_length, 1.0, false},
     Unit{"/ft", "per_ft", Dimension::per_length, 1.0 / c::ft_m, false},
+    // A length or an acceleration unit alone is per radian here (find_unit: per_radian_of).
     Unit{"m/rad", "m_per_rad", Dimension::length_per_angle, 1.0, true},
     Unit{"ft/rad", "ft_per_rad", Dimension::length_per_angle, c::ft_m, true},
-    Unit{"m", "m_per_rad", Dimension::length_per_angle, 1.0, false},
-    Unit{"ft", "ft_per_rad", Dimension::length_per_angle, c::ft_m, false},
-    Unit{"m/s^2", "mps2_per_rad", Dimension::acceleration_per_angle, 1.0, true},
-    Unit{"ft/s^2", "fps2_per_rad", Dimension::acceleration_per_angle, c::ft_m, true},
-    Unit{"m/s^2/rad", "mps2_per_rad", Dimension::acceleration_per_angle, 1.0, false},
-    Unit{"ft/s^2/rad", "fps2_per_rad", Dimension::acceleration_per_angle, c::ft_m, false},
+    Unit{"m/s^2/rad", "mps2_per_rad", Dimension::acceleration_per_angle, 1.0, true},
+    Unit{"ft/s^2/rad", "fps2_per_rad", Dimension::acceleration_per_angle, c::ft_m, true},
     Unit{"m/s^2/deg", "mps2_per_deg", Dimension::acceleration_per_angle, 1.0 / c::deg_rad, true},
     Unit{"ft/s^2/deg", "fps2_per_deg", Dimension::acceleration_per_angle, c::ft_m / c::deg_rad, true},
     Unit{"1/s^2", "per_s2_per_rad", Dimension::per_time2_per_angle, 1.0, true},
@@ -127,13 +124,12 @@ const Unit* find_unit(std::string_view symbol) {
     }
     return nullptr;
 }
-// A symbol of two dimensions ("ft/s^2" an acceleration, and per rad of elevator for X_de): the
-// one of `d` first.
-const Unit* find_unit(std::string_view symbol, Dimension d) {
-    for (const Unit& u : units) {
-        if (u.symbol == symbol && u.dimension == d) return &u;
-    }
-    return find_unit(symbol);
+// The dimension whose units a per-radian dimension takes as per radian: CR-2144 writes Z_q in ft
+// and X_de in ft/s^2, per radian of q and of elevator.
+std::optional<Dimension> per_radian_of(Dimension d) {
+    if (d == Dimension::length_per_angle) return Dimension::length;
+    if (d == Dimension::acceleration_per_angle) return Dimension::acceleration;
+    return std::nullopt;
 }
 
 // The names of a dimension in messages: "m/s is a speed unit", "expected a speed such as ...".
@@ -281,12 +277,12 @@ QuantityResult parse_quantity(std::string_view text, Dimension d) {
         return failure(text, d, "a Mach number is not a speed: give it as condition.mach, e.g. \"mach: 0.6\"");
     }
 
-    const Unit* unit = find_unit(symbol, d);
+    const Unit* unit = find_unit(symbol);
     if (unit == nullptr) {
         if (d == Dimension::dimensionless) return failure(text, d, "a number takes no unit");
         return failure(text, d, "unknown unit " + in_quotes(symbol) + "; use " + accepted_units(d));
     }
-    if (unit->dimension != d) {
+    if (unit->dimension != d && unit->dimension != per_radian_of(d)) {
         const std::string reason = std::string(symbol) + " is " + with_article(text_of(unit->dimension).noun) + " unit";
         return failure(text, d, d == Dimension::dimensionless ? reason + "; a number takes no unit" : reason);
     }

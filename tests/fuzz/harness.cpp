@@ -26,9 +26,9 @@ bool finite(double x) { return std::isfinite(x); }
 // What the loader promises about a case it accepted (the ranges documented in the README).
 void check_case(const Case& c) {
     check(int{c.linear_model.has_value()} + int{c.aircraft.has_value() && c.condition.has_value()} +
-                  int{c.stability_derivatives.has_value()} ==
+                  int{c.stability_derivatives.has_value()} + int{c.dimensional_derivatives.has_value()} ==
               1,
-          "exactly one of linear_model, aircraft+condition and stability_derivatives");
+          "exactly one of linear_model, aircraft+condition, stability_derivatives and dimensional_derivatives");
     if (c.aircraft) {
         const Aircraft& a = *c.aircraft;
         check(finite(a.mass_kg) && a.mass_kg > 0.0, "mass > 0");
@@ -52,6 +52,12 @@ void check_analysis(const Analysis& an) {
     if (an.etkin) {  // Etkin & Reid's derivatives: no trim and no CG model, the 4-state model only
         if (an.etkin->ok())
             for (const auto& s : an.etkin->eigenvalues) check(finite(s.real()) && finite(s.imag()), "finite roots");
+        (void)io::analysis_json(an).dump();
+        return;
+    }
+    if (an.dimensional) {  // dimensional derivatives: the 4-state model only, as Etkin's form
+        if (an.dimensional->ok())
+            for (const auto& s : an.dimensional->eigenvalues) check(finite(s.real()) && finite(s.imag()), "finite roots");
         (void)io::analysis_json(an).dump();
         return;
     }
