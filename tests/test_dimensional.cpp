@@ -387,6 +387,10 @@ TEST(DimensionalInput, Errors) {
               "mirage.yaml:5:11: dimensional_derivatives.alpha0: must be 0 in stability axes (x along the trim "
               "velocity); use axes: body for a nonzero alpha0");
     EXPECT_NE(error(case_text::Replace(kFc10, "speed: 871 ft/s", "speed: 0 ft/s")).find("must be > 0"), std::string::npos);
+    // Values that would overflow the quartic are refused, located.
+    EXPECT_EQ(error(case_text::Replace(kFc10, "M_q: -0.401 1/s", "M_q: -1e300")),
+              "mirage.yaml:15:8: dimensional_derivatives.M_q: expected a number, got \"-1e300\" (must be within +-1e6 "
+              "(SI units))");
     EXPECT_EQ(error(case_text::Replace(kFc10, "  M_de: -1.22 1/s^2\n", "")),
               "mirage.yaml:16:3: dimensional_derivatives.X_de: needs \"M_de\": without it the model has no elevator "
               "column");

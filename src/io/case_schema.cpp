@@ -335,25 +335,34 @@ const std::array stability_derivative_table{
               "dC_m/ddelta_p (B; 0 for thrust through the CG)"},
 };
 
-// CR-2144's dimensional derivatives per unit mass and inertia (docs/flying-qualities.md §5).
+// A dimensional derivative: real ones are within +-1e3 in SI; the bound keeps the quartic's
+// coefficients and roots far from overflow.
+std::string_view plausible_derivative(double v) {
+    return std::abs(v) <= 1e6 ? "" : "must be within +-1e6 (SI units)";
+}
+std::string_view plausible_trim_velocity(double v) {
+    return std::abs(v) <= 1e5 ? "" : "must be within +-1e5 m/s";
+}
+
+// CR-2144's dimensional derivatives per unit mass and inertia (docs/flying-qualities.md).
 using DD = DimensionalDerivatives;
 const std::array dimensional_derivative_table{
-    Field<DD>{"X_u", D::per_time, P::required, any_value, &DD::X_u, "", "dX/du per unit mass"},
-    Field<DD>{"X_w", D::per_time, P::required, any_value, &DD::X_w, "", "dX/dw per unit mass"},
-    Field<DD>{"Z_u", D::per_time, P::required, any_value, &DD::Z_u, "", "dZ/du per unit mass"},
-    Field<DD>{"Z_w", D::per_time, P::required, any_value, &DD::Z_w, "", "dZ/dw per unit mass"},
-    Field<DD>{"M_u", D::per_length_time, P::required, any_value, &DD::M_u, "", "dM/du per unit I_y"},
-    Field<DD>{"M_w", D::per_length_time, P::required, any_value, &DD::M_w, "", "dM/dw per unit I_y"},
-    Field<DD>{"M_q", D::per_time, P::required, any_value, &DD::M_q, "", "dM/dq per unit I_y"},
-    Field<DD>{"X_wdot", D::dimensionless, P::optional, any_value, &DD::X_wdot, "0", "dX/dw_dot per unit mass"},
-    Field<DD>{"Z_wdot", D::dimensionless, P::optional, any_value, &DD::Z_wdot, "0",
+    Field<DD>{"X_u", D::per_time, P::required, plausible_derivative, &DD::X_u, "", "dX/du per unit mass"},
+    Field<DD>{"X_w", D::per_time, P::required, plausible_derivative, &DD::X_w, "", "dX/dw per unit mass"},
+    Field<DD>{"Z_u", D::per_time, P::required, plausible_derivative, &DD::Z_u, "", "dZ/du per unit mass"},
+    Field<DD>{"Z_w", D::per_time, P::required, plausible_derivative, &DD::Z_w, "", "dZ/dw per unit mass"},
+    Field<DD>{"M_u", D::per_length_time, P::required, plausible_derivative, &DD::M_u, "", "dM/du per unit I_y"},
+    Field<DD>{"M_w", D::per_length_time, P::required, plausible_derivative, &DD::M_w, "", "dM/dw per unit I_y"},
+    Field<DD>{"M_q", D::per_time, P::required, plausible_derivative, &DD::M_q, "", "dM/dq per unit I_y"},
+    Field<DD>{"X_wdot", D::dimensionless, P::optional, plausible_derivative, &DD::X_wdot, "0", "dX/dw_dot per unit mass"},
+    Field<DD>{"Z_wdot", D::dimensionless, P::optional, plausible_derivative, &DD::Z_wdot, "0",
               "dZ/dw_dot per unit mass (1 - Z_wdot must not vanish)"},
-    Field<DD>{"M_wdot", D::per_length, P::optional, any_value, &DD::M_wdot, "0", "dM/dw_dot per unit I_y"},
-    Field<DD>{"X_q", D::length_per_angle, P::optional, any_value, &DD::X_q, "0", "dX/dq per unit mass"},
-    Field<DD>{"Z_q", D::length_per_angle, P::optional, any_value, &DD::Z_q, "0", "dZ/dq per unit mass"},
-    Field<DD>{"X_de", D::acceleration_per_angle, P::optional, any_value, &DD::X_de, "0 (needs M_de)",
+    Field<DD>{"M_wdot", D::per_length, P::optional, plausible_derivative, &DD::M_wdot, "0", "dM/dw_dot per unit I_y"},
+    Field<DD>{"X_q", D::length_per_angle, P::optional, plausible_derivative, &DD::X_q, "0", "dX/dq per unit mass"},
+    Field<DD>{"Z_q", D::length_per_angle, P::optional, plausible_derivative, &DD::Z_q, "0", "dZ/dq per unit mass"},
+    Field<DD>{"X_de", D::acceleration_per_angle, P::optional, plausible_derivative, &DD::X_de, "0 (needs M_de)",
               "dX/ddelta_e per unit mass, trailing edge down > 0"},
-    Field<DD>{"Z_de", D::acceleration_per_angle, P::optional, any_value, &DD::Z_de, "0 (needs M_de)",
+    Field<DD>{"Z_de", D::acceleration_per_angle, P::optional, plausible_derivative, &DD::Z_de, "0 (needs M_de)",
               "dZ/ddelta_e per unit mass"},
     Field<DD>{"M_de", D::per_time2_per_angle, P::optional, nonzero, &DD::M_de, "none",
               "dM/ddelta_e per unit I_y; absent: no elevator column"},
@@ -364,13 +373,13 @@ struct DimensionalTrim {
     std::optional<double> speed, alpha0, U0, W0, theta0;
 };
 const std::array dimensional_trim_table{
-    Field<DimensionalTrim>{"speed", D::speed, P::optional, positive, &DimensionalTrim::speed, "none (give U0)",
+    Field<DimensionalTrim>{"speed", D::speed, P::optional, plausible_model_speed, &DimensionalTrim::speed, "none (give U0)",
                            "V_T0, the trim true airspeed (or give U0)"},
     Field<DimensionalTrim>{"alpha0", D::angle, P::optional, within_right_angle, &DimensionalTrim::alpha0, "0",
                            "trim angle of attack of the x axis (body axes)", small_angle},
-    Field<DimensionalTrim>{"U0", D::speed, P::optional, positive, &DimensionalTrim::U0, "none (give speed)",
+    Field<DimensionalTrim>{"U0", D::speed, P::optional, plausible_model_speed, &DimensionalTrim::U0, "none (give speed)",
                            "trim velocity along x (instead of speed, alpha0)"},
-    Field<DimensionalTrim>{"W0", D::speed, P::optional, any_value, &DimensionalTrim::W0, "0",
+    Field<DimensionalTrim>{"W0", D::speed, P::optional, plausible_trim_velocity, &DimensionalTrim::W0, "0",
                            "trim velocity along z (body axes)"},
     Field<DimensionalTrim>{"theta0", D::angle, P::optional, within_right_angle, &DimensionalTrim::theta0,
                            "alpha0 (body), 0 (stability)", "trim pitch attitude of the x axis", small_angle},
