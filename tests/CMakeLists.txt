@@ -70,6 +70,8 @@ add_executable(phugoid_tests
   test_published_configs.cpp
   test_full_response.cpp
   test_full_output.cpp
+  test_dimensional.cpp
+  test_flying_qualities.cpp
   test_full_parts.cpp
   test_airbus_configs.cpp
   test_layer_crossing.cpp
@@ -149,6 +151,7 @@ include(cli/response.cmake)
 include(cli/plausibility.cmake)
 include(cli/identify.cmake)
 include(cli/export.cmake)
+include(cli/flying_qualities.cmake)
 
 # Standard input as a case file, through a real pipe.
 add_test(NAME cli.stdin

@@ -71,6 +71,9 @@ CaseKey compile_key(const Case& base, std::string_view key_path, const Location&
         if (base.stability_derivatives) {
             fail(at(0), path_to(0), "the case is given as stability_derivatives: vary one of its keys");
         }
+        if (base.dimensional_derivatives) {
+            fail(at(0), path_to(0), "the case is given as dimensional_derivatives: vary one of its keys");
+        }
         if (aircraft ? !base.aircraft : !base.condition) {
             fail(at(0), path_to(0), fmt::format("the case is given as a linear_model ({})", either_form));
         }
@@ -162,6 +165,33 @@ CaseKey compile_key(const Case& base, std::string_view key_path, const Location&
         key.dimension_ = stability_derivative_fields()[*index].dimension;
         key.range_check_ = stability_derivative_fields()[*index].check;
         key.plausible_ = &stability_derivative_fields()[*index].plausible;
+    } else if (top == keys::dimensional_derivatives) {
+        const std::vector<std::string_view> keys = dimensional_derivative_keys();
+        expect_mapping(0, keys);
+        if (!base.dimensional_derivatives) {
+            fail(at(0), path_to(0), "the case is not given as dimensional_derivatives");
+        }
+        const std::optional<std::size_t> index = field_index(dimensional_derivative_fields(), parts[1].first);
+        if (!index) {
+            if (std::find(keys.begin(), keys.end(), parts[1].first) != keys.end())
+                fail(at(1), path_to(1), "cannot be varied: vary one of the derivatives (the trim is the table's own)");
+            unknown(1, keys);
+        }
+        expect_value(1);
+        key.target_ = CaseKey::Target::dimensional_derivatives;
+        key.field_ = *index;
+        key.dimension_ = dimensional_derivative_fields()[*index].dimension;
+        key.range_check_ = dimensional_derivative_fields()[*index].check;
+        key.plausible_ = &dimensional_derivative_fields()[*index].plausible;
+    } else if (top == keys::flying_qualities) {
+        const std::vector<std::string_view> keys{keys::category, keys::airplane_class};
+        expect_mapping(0, keys);
+        const std::string_view name = parts[1].first;
+        if (name == keys::category) key.target_ = CaseKey::Target::category;
+        else if (name == keys::airplane_class) key.target_ = CaseKey::Target::airplane_class;
+        else unknown(1, keys);
+        expect_value(1);
+        key.base_fq_ = base.flying_qualities;
     } else if (top == keys::perturbations) {
         fail(at(0), path_to(0), "cannot be varied: a sweep's columns do not depend on the free response");
     } else {
@@ -175,12 +205,15 @@ CaseKey::Kind CaseKey::kind() const {
         case Target::name: return Kind::name;
         case Target::engine: return Kind::engine;
         case Target::atmosphere: return Kind::atmosphere;
+        case Target::category: return Kind::category;
+        case Target::airplane_class: return Kind::airplane_class;
         case Target::aircraft:
         case Target::engine_exponent:
         case Target::condition:
         case Target::linear_model:
         case Target::pitch:
-        case Target::stability_derivatives: return Kind::quantity;
+        case Target::stability_derivatives:
+        case Target::dimensional_derivatives: return Kind::quantity;
     }
     return Kind::quantity;
 }
@@ -189,6 +222,8 @@ std::string_view CaseKey::example_list() const {
     switch (kind()) {
         case Kind::engine: return "rocket,ramjet,subsonic_jet";
         case Kind::atmosphere: return "isa,constant_density";
+        case Kind::category: return "A,B,C";
+        case Kind::airplane_class: return "I,II-L,III";
         case Kind::name: return "\"A\",\"B\"";
         case Kind::quantity: break;  // a quantity takes a range
     }
@@ -205,12 +240,24 @@ CaseValue CaseKey::parse(std::string_view yaml_text, const Location& where) cons
         case Target::name: value.text = read_string(node, path_, name_description); break;
         case Target::engine: value.engine = read_engine(node, path_); break;
         case Target::atmosphere: value.atmosphere = read_atmosphere(node, path_); break;
+        case Target::category:
+        case Target::airplane_class: {
+            FlyingQualitiesInput fq = base_fq_;
+            if (target_ == Target::category) fq.category = value.category = read_category(node, path_);
+            else fq.airplane_class = value.airplane_class = read_airplane_class(node, path_);
+            if (const std::string_view why = category_class_conflict(fq.category, fq.airplane_class); !why.empty())
+                fail(node.where, path_, std::string(why));
+            break;
+        }
         case Target::aircraft:
         case Target::engine_exponent:
         case Target::condition:
         case Target::linear_model:
         case Target::pitch:
-        case Target::stability_derivatives: value.number = read_quantity(node, path_, *dimension_, range_check_); break;
+        case Target::stability_derivatives:
+        case Target::dimensional_derivatives:
+            value.number = read_quantity(node, path_, *dimension_, range_check_);
+            break;
     }
     return value;
 }
@@ -235,12 +282,18 @@ void CaseKey::set(Case& c, const CaseValue& value) const {
         case Target::name: c.name = value.text; return;
         case Target::engine: c.aircraft->engine = value.engine; return;
         case Target::atmosphere: c.condition->atmosphere = value.atmosphere; return;
+        case Target::category:
+            c.flying_qualities.category = value.category;
+            c.flying_qualities.category_given = true;
+            return;
+        case Target::airplane_class: c.flying_qualities.airplane_class = value.airplane_class; return;
         case Target::aircraft:
         case Target::engine_exponent:
         case Target::condition:
         case Target::linear_model:
         case Target::pitch:
-        case Target::stability_derivatives: set(c, value.number); return;
+        case Target::stability_derivatives:
+        case Target::dimensional_derivatives: set(c, value.number); return;
     }
 }
 
@@ -257,9 +310,14 @@ void CaseKey::set(Case& c, double value_si) const {
         case Target::stability_derivatives:
             set_field(stability_derivative_fields(), field_, *c.stability_derivatives, value_si);
             return;
+        case Target::dimensional_derivatives:
+            set_field(dimensional_derivative_fields(), field_, *c.dimensional_derivatives, value_si);
+            return;
         case Target::name:
         case Target::engine:
-        case Target::atmosphere: return;
+        case Target::atmosphere:
+        case Target::category:
+        case Target::airplane_class: return;
     }
 }
 

@@ -29,6 +29,7 @@ bool pair(const Analysis& a) { return a.ok() && a.roots.kind == RootsKind::oscil
 const FullModes* full_modes(const Analysis& a) {
     if (a.full && a.full->ok()) return &a.full->modes;
     if (a.etkin && a.etkin->ok()) return &a.etkin->modes;
+    if (a.dimensional && a.dimensional->ok()) return &a.dimensional->modes;
     return nullptr;
 }
 const Mode* full_phugoid(const Analysis& a) {
@@ -46,6 +47,8 @@ const Mode* short_period(const Analysis& a) {
 const Mode* quasi_static_phugoid(const Analysis& a) {
     if (a.full && a.full->ok()) return a.full->quasi_static ? &a.full->quasi_static->model.phugoid : nullptr;
     if (a.etkin && a.etkin->ok()) return a.etkin->quasi_static ? &a.etkin->quasi_static->phugoid : nullptr;
+    if (a.dimensional && a.dimensional->ok())
+        return a.dimensional->quasi_static ? &a.dimensional->quasi_static->phugoid : nullptr;
     return nullptr;
 }
 const ComparisonRow* cg_row(const Analysis& a) { return a.full && a.full->ok() ? &a.full->comparison.cg : nullptr; }
@@ -60,6 +63,16 @@ std::string_view level_name(FlyingQualitiesLevel level) {
     return "below level 3";
 }
 
+const LongitudinalFlyingQualities* fq(const Analysis& a) {
+    return a.flying_qualities ? &*a.flying_qualities : nullptr;
+}
+std::string_view level_name(const std::optional<FlyingQualitiesLevel>& level) {
+    return level ? level_name(*level) : std::string_view();
+}
+std::string_view level_name(const std::optional<FqVerdict>& v) {
+    return v ? level_name(v->level) : std::string_view();
+}
+
 constexpr auto registry = std::to_array<Column>({
     {"name", "", "the case's name", nullptr,
      [](const Analysis& a, std::string&) -> std::string_view { return a.name; }},
@@ -69,6 +82,7 @@ constexpr auto registry = std::to_array<Column>({
      [](const Analysis& a, double& v) {
          if (a.trim) return put(v, a.trim->speed_mps);
          if (a.etkin) return put(v, a.etkin->speed_mps);  // u0 of stability derivatives
+         if (a.dimensional) return put(v, a.dimensional->V_mps);
          return a.model && put(v, a.model->speed_mps);
      }},
     {"mach", "1", "Mach number V_e/a", [](const Analysis& a, double& v) { return a.trim && put(v, a.trim->mach); }},
@@ -232,6 +246,7 @@ constexpr auto registry = std::to_array<Column>({
      [](const Analysis& a, std::string&) -> std::string_view {
          if (a.full && a.full->ok()) return level_name(a.full->flying_qualities.level);
          if (a.etkin && a.etkin->ok()) return level_name(a.etkin->flying_qualities.level);
+         if (a.dimensional && a.dimensional->ok()) return level_name(a.dimensional->flying_qualities.level);
          return {};
      },
      true, full_part_flying_qualities, true},
@@ -240,6 +255,72 @@ constexpr auto registry = std::to_array<Column>({
          return a.full && a.full->ok() ? level_name(a.full->cg_flying_qualities.level) : std::string_view();
      },
      true, full_part_cg_flying_qualities, true},
+    {"fq_category", "", "full model: MIL-F-8785C Flight Phase Category used (A, B, C)", nullptr,
+     [](const Analysis& a, std::string&) -> std::string_view {
+         if (!fq(a)) return {};
+         switch (fq(a)->input.category) {
+             case FlightPhaseCategory::A: return "A";
+             case FlightPhaseCategory::B: return "B";
+             case FlightPhaseCategory::C: break;
+         }
+         return "C";
+     },
+     true, full_part_longitudinal_fq},
+    {"fq_class", "", "full model: MIL-F-8785C airplane Class given (empty if none)", nullptr,
+     [](const Analysis& a, std::string&) -> std::string_view {
+         if (!fq(a) || !fq(a)->input.airplane_class) return {};
+         switch (*fq(a)->input.airplane_class) {
+             case AirplaneClass::I: return "I";
+             case AirplaneClass::II: return "II";
+             case AirplaneClass::II_L: return "II-L";
+             case AirplaneClass::II_C: return "II-C";
+             case AirplaneClass::III: return "III";
+             case AirplaneClass::IV: break;
+         }
+         return "IV";
+     },
+     true, full_part_longitudinal_fq},
+    {"n_alpha_g_per_rad", "g/rad", "full model: n/alpha: steady normal load factor per rad of alpha at constant speed",
+     [](const Analysis& a, double& v) { return fq(a) && put(v, fq(a)->quantities.n_alpha_g_per_rad); },
+     nullptr, true, full_part_longitudinal_fq},
+    {"cap_per_g_s2", "1/(s^2 g)", "full model: CAP = omega_sp^2/(n/alpha), the criterion's",
+     [](const Analysis& a, double& v) { return fq(a) && put(v, fq(a)->cap_per_g_s2); },
+     nullptr, true, full_part_longitudinal_fq},
+    {"cap_response_per_g_s2", "1/(s^2 g)", "full model: CAP of an elevator step: q_dot(0+)/dn_ss",
+     [](const Analysis& a, double& v) { return fq(a) && put(v, fq(a)->quantities.cap_response_per_g_s2); },
+     nullptr, true, full_part_longitudinal_fq},
+    {"elevator_per_g_deg", "deg/g", "full model: elevator per g of steady load factor at constant speed",
+     [](const Analysis& a, double& v) {
+         return fq(a) && fq(a)->quantities.elevator_per_g_rad &&
+                put(v, *fq(a)->quantities.elevator_per_g_rad * constants::rad_deg);
+     },
+     nullptr, true, full_part_longitudinal_fq},
+    {"flight_path_slope_deg_per_kt", "deg/kt", "full model: dgamma/dV at fixed throttle, the speed changed by the elevator",
+     [](const Analysis& a, double& v) { return fq(a) && put(v, fq(a)->flight_path_slope_deg_per_kt); },
+     nullptr, true, full_part_longitudinal_fq},
+    {"sp_damping_level", "", "full model: MIL-F-8785C 3.2.2.1.2 short-period damping level", nullptr,
+     [](const Analysis& a, std::string&) -> std::string_view { return fq(a) ? level_name(fq(a)->sp_damping) : ""; },
+     true, full_part_longitudinal_fq, true},
+    {"sp_frequency_level", "", "full model: MIL-F-8785C 3.2.2.1.1 short-period frequency (CAP) level", nullptr,
+     [](const Analysis& a, std::string&) -> std::string_view { return fq(a) ? level_name(fq(a)->sp_frequency) : ""; },
+     true, full_part_longitudinal_fq, true},
+    {"sp_level", "", "full model: the worse of the two short-period levels", nullptr,
+     [](const Analysis& a, std::string&) -> std::string_view { return fq(a) ? level_name(fq(a)->sp_level()) : ""; },
+     true, full_part_longitudinal_fq, true},
+    {"speed_stability_level", "", "full model: MIL-F-8785C 3.2.1.1 speed stability (tuck) level", nullptr,
+     [](const Analysis& a, std::string&) -> std::string_view {
+         return fq(a) ? level_name(fq(a)->speed_stability.verdict.level) : "";
+     },
+     true, full_part_longitudinal_fq, true},
+    {"tuck_time_to_double_s", "s", "full model: time to double of the tuck (empty without one)",
+     [](const Analysis& a, double& v) { return fq(a) && put(v, fq(a)->speed_stability.time_to_double_s); },
+     nullptr, true, full_part_longitudinal_fq},
+    {"flight_path_level", "", "full model: MIL-F-8785C 3.2.1.3 flight-path stability level (empty unless category C)", nullptr,
+     [](const Analysis& a, std::string&) -> std::string_view { return fq(a) ? level_name(fq(a)->flight_path) : ""; },
+     true, full_part_longitudinal_fq, true},
+    {"fq_level", "", "full model: MIL-F-8785C longitudinal level: the worst of the criteria", nullptr,
+     [](const Analysis& a, std::string&) -> std::string_view { return fq(a) ? level_name(fq(a)->level) : ""; },
+     true, full_part_longitudinal_fq, true},
 });
 
 // The columns before the first full-model column.

@@ -98,6 +98,24 @@ constexpr std::array units{
     Unit{"slug ft^2", "slug_ft2", Dimension::moment_of_inertia, slug_kg * ft2_m2, true},
     Unit{"kg/m^3", "kg_m3", Dimension::density, 1.0, true},
     Unit{"slug/ft^3", "slug_ft3", Dimension::density, slug_kg / (ft2_m2 * c::ft_m), true},
+    // Dimensional derivatives (CR-2144's units): per foot of w, per rad of q and of elevator.
+    Unit{"1/(ft s)", "per_ft_s", Dimension::per_length_time, 1.0 / c::ft_m, true},
+    Unit{"/(ft s)", "per_ft_s", Dimension::per_length_time, 1.0 / c::ft_m, false},
+    Unit{"1/(ft*s)", "per_ft_s", Dimension::per_length_time, 1.0 / c::ft_m, false},
+    Unit{"1/m", "per_m", Dimension::per_length, 1.0, true},
+    Unit{"1/ft", "per_ft", Dimension::per_length, 1.0 / c::ft_m, true},
+    Unit{"/m", "per_m", Dimension::per_length, 1.0, false},
+    Unit{"/ft", "per_ft", Dimension::per_length, 1.0 / c::ft_m, false},
+    // A length or an acceleration unit alone is per radian here (find_unit: per_radian_of).
+    Unit{"m/rad", "m_per_rad", Dimension::length_per_angle, 1.0, true},
+    Unit{"ft/rad", "ft_per_rad", Dimension::length_per_angle, c::ft_m, true},
+    Unit{"m/s^2/rad", "mps2_per_rad", Dimension::acceleration_per_angle, 1.0, true},
+    Unit{"ft/s^2/rad", "fps2_per_rad", Dimension::acceleration_per_angle, c::ft_m, true},
+    Unit{"m/s^2/deg", "mps2_per_deg", Dimension::acceleration_per_angle, 1.0 / c::deg_rad, true},
+    Unit{"ft/s^2/deg", "fps2_per_deg", Dimension::acceleration_per_angle, c::ft_m / c::deg_rad, true},
+    Unit{"1/s^2", "per_s2_per_rad", Dimension::per_time2_per_angle, 1.0, true},
+    Unit{"1/s^2/rad", "per_s2_per_rad", Dimension::per_time2_per_angle, 1.0, false},
+    Unit{"1/s^2/deg", "per_s2_per_deg", Dimension::per_time2_per_angle, 1.0 / c::deg_rad, true},
 };
 
 const Unit* find_unit(std::string_view symbol) {
@@ -105,6 +123,13 @@ const Unit* find_unit(std::string_view symbol) {
         if (u.symbol == symbol) return &u;
     }
     return nullptr;
+}
+// The dimension whose units a per-radian dimension takes as per radian: CR-2144 writes Z_q in ft
+// and X_de in ft/s^2, per radian of q and of elevator.
+std::optional<Dimension> per_radian_of(Dimension d) {
+    if (d == Dimension::length_per_angle) return Dimension::length;
+    if (d == Dimension::acceleration_per_angle) return Dimension::acceleration;
+    return std::nullopt;
 }
 
 // The names of a dimension in messages: "m/s is a speed unit", "expected a speed such as ...".
@@ -132,6 +157,12 @@ constexpr std::array dimension_texts{
     DimensionText{Dimension::moment_of_inertia, "moment-of-inertia", "kg m^2",
                   "a moment of inertia such as \"9.72e6 kg m^2\" or \"3000 slug ft^2\""},
     DimensionText{Dimension::density, "density", "kg/m^3", "a density such as \"1.225 kg/m^3\""},
+    DimensionText{Dimension::per_length, "per-length", "1/m", "a number such as \"-0.00016 1/ft\""},
+    DimensionText{Dimension::length_per_angle, "length-per-angle", "m/rad", "a number such as \"-6.71 ft/rad\""},
+    DimensionText{Dimension::acceleration_per_angle, "acceleration-per-angle", "m/s^2/rad",
+                  "an acceleration per radian of elevator such as \"-18.6 ft/s^2\""},
+    DimensionText{Dimension::per_time2_per_angle, "per-time-squared-per-angle", "1/s^2/rad",
+                  "a pitch acceleration per radian of elevator such as \"-1.22 1/s^2\""},
     DimensionText{Dimension::dimensionless, "number", "", "a number"},
 };
 
@@ -139,7 +170,8 @@ constexpr std::array all_dimensions{
     Dimension::length, Dimension::speed,   Dimension::mass,     Dimension::area,
     Dimension::force,  Dimension::angle,   Dimension::temperature, Dimension::per_angle,
     Dimension::acceleration, Dimension::time, Dimension::per_time, Dimension::per_length_time,
-    Dimension::moment_of_inertia, Dimension::density, Dimension::dimensionless,
+    Dimension::moment_of_inertia, Dimension::density, Dimension::per_length, Dimension::length_per_angle,
+    Dimension::acceleration_per_angle, Dimension::per_time2_per_angle, Dimension::dimensionless,
 };
 
 const DimensionText& text_of(Dimension d) {
@@ -250,7 +282,7 @@ QuantityResult parse_quantity(std::string_view text, Dimension d) {
         if (d == Dimension::dimensionless) return failure(text, d, "a number takes no unit");
         return failure(text, d, "unknown unit " + in_quotes(symbol) + "; use " + accepted_units(d));
     }
-    if (unit->dimension != d) {
+    if (unit->dimension != d && unit->dimension != per_radian_of(d)) {
         const std::string reason = std::string(symbol) + " is " + with_article(text_of(unit->dimension).noun) + " unit";
         return failure(text, d, d == Dimension::dimensionless ? reason + "; a number takes no unit" : reason);
     }
