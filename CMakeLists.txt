@@ -139,7 +139,9 @@ add_library(phugoid_io STATIC
   src/io/columns.cpp
   src/io/sweep_output.cpp
   src/io/flight_test.cpp
-  src/io/render_identify.cpp)
+  src/io/render_identify.cpp
+  src/io/import/import_text.cpp src/io/import/avl_st.cpp src/io/import/avl_run_mass.cpp
+  src/io/import/import_case.cpp src/io/import/case_writer.cpp)
 target_sources(phugoid_io PRIVATE src/io/atomic_file.cpp src/io/sweep_sink.cpp)
 target_include_directories(phugoid_io PUBLIC src)
 target_link_libraries(phugoid_io PUBLIC phugoid_core phugoid_fast_number fmt::fmt nlohmann_json::nlohmann_json
@@ -177,7 +179,8 @@ add_library(phugoid_cli STATIC
   src/cli/cmd_units.cpp
   src/cli/cmd_init.cpp
   src/cli/cmd_identify.cpp
-  src/cli/cmd_simulate_flight_test.cpp)
+  src/cli/cmd_simulate_flight_test.cpp
+  src/cli/cmd_import.cpp)
 target_include_directories(phugoid_cli PUBLIC src)
 # scripts/plot-identify.gp compiled into the binary for `phugoid identify --plot` (the same script ships
 # for a saved --table fit CSV): a header generated at configure time, regenerated when the script changes.

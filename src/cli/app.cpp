@@ -36,7 +36,7 @@ namespace {
 constexpr std::array command_table{
     &analyze_command, &atmosphere_command, &response_command, &step_command, &sweep_command,
     &columns_command, &keys_command,       &units_command,    &init_command,
-    &identify_command, &simulate_flight_test_command,
+    &identify_command, &simulate_flight_test_command, &import_command,
 };
 
 // The subcommand being parsed when CLI11 threw, else the app itself.

@@ -29,6 +29,7 @@ Command units_command();
 Command init_command();
 Command identify_command();
 Command simulate_flight_test_command();
+Command import_command();
 
 struct AnalyzeOptions {
     std::vector<std::string> files;
@@ -105,5 +106,19 @@ struct SimulateFlightTestOptions {
 };
 void setup_simulate_flight_test(CLI::App& cmd, SimulateFlightTestOptions& options);
 int run_simulate_flight_test(const SimulateFlightTestOptions& options, Streams streams);
+
+// phugoid import avl FILE.st [FILE.run] [FILE.mass]: a commented case file (docs/import.md).
+struct ImportOptions {
+    std::string format;              // avl
+    std::vector<std::string> files;  // by extension: .st, .run, .mass
+    std::string run, mass;           // --run, --mass: any extension
+    int run_case = 0;                // 0: the one that matches the .st's title
+    std::string length_unit, mass_unit, elevator, x_cg, atmosphere, name;
+    std::vector<std::string> overrides;  // --set KEY=VALUE
+    bool partial = false;
+    std::string output;
+};
+void setup_import(CLI::App& cmd, ImportOptions& options);
+int run_import(const ImportOptions& options, Streams streams);
 
 }  // namespace phugoid::cli
