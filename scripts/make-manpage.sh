@@ -153,6 +153,7 @@ README.md (the manual, with worked examples), model.md (the equations and the re
 phugoid analyze share/phugoid/configs/mirage-iii.yaml
 phugoid analyze mirage.yaml \-\-set condition.altitude="30000 ft" \-\-format json
 phugoid sweep mirage.yaml \-\-vary condition.speed=100:300:10 \-\-output sweep.csv
+phugoid import avl plane.st \-\-run plane.run \-\-mass plane.mass > plane.yaml
 .fi
 .SH SEE ALSO
 .BR gnuplot (1)

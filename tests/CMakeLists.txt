@@ -83,6 +83,7 @@ add_executable(phugoid_tests
   test_identify.cpp
   test_identify_monte_carlo.cpp
   test_identify_io.cpp
+  test_import.cpp
   fuzz/harness.cpp)
 target_include_directories(phugoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phugoid_tests PRIVATE phugoid_cli GTest::gtest GTest::gtest_main phugoid_warnings)

@@ -201,7 +201,7 @@ TEST(CliMessages, EveryCommandLineErrorHasThePrefixAndExitsTwo) {
 // command of the table is listed by --help, has its own help, and runs through the real entry point.
 TEST(CliCommands, EveryCommandOfTheTableIsListedAndRuns) {
     const std::vector<std::string> names = phugoid::cli::command_names();
-    ASSERT_EQ(names.size(), 11u);
+    ASSERT_EQ(names.size(), 12u);
     const Result top = run({"--help"});
     std::istringstream listed(top.out.substr(top.out.find("Subcommands:")));
     std::vector<std::string> subcommands;
@@ -222,6 +222,9 @@ TEST(CliCommands, EveryCommandOfTheTableIsListedAndRuns) {
         {"init", {}},
         {"identify", {config("lab-airplane-flight.yaml"), "--format", "csv"}},
         {"simulate-flight-test", {config("lab-airplane.yaml")}},
+        {"import", {"avl", std::string(PHUGOID_SOURCE_DIR) + "/tests/import/pelican.st", "--run",
+                    std::string(PHUGOID_SOURCE_DIR) + "/tests/import/pelican.run", "--mass",
+                    std::string(PHUGOID_SOURCE_DIR) + "/tests/import/pelican.mass"}},
     };
     for (const std::string& name : names) {
         const Result help = run({name, "--help"});
@@ -363,7 +366,7 @@ TEST(CliMessages, EveryNumericOptionOfEveryCommandIsChecked) {
             ++checked;
         }
     }
-    EXPECT_EQ(checked, 11);  // the --precision of 6 commands, --perturbation and --tolerance of 2, --threads
+    EXPECT_EQ(checked, 13);  // the --precision of 6 commands, --perturbation and --tolerance of 2, --threads, import's --run-case and --mach
 }
 
 // Guards against `--format CSV` refused while `--output o.CSV` is CSV: a name chosen from a list is

@@ -33,7 +33,7 @@ void run_file(const fs::path& p) {
 
 TEST(FuzzRegressions, EveryCorpusFileLoadsOrFailsCleanly) {
     std::size_t count = 0;
-    for (const char* dir : {"tests/fuzz/corpus", "tests/fuzz/regressions", "tests/bad-input", "configs"}) {
+    for (const char* dir : {"tests/fuzz/corpus", "tests/fuzz/regressions", "tests/bad-input", "configs", "tests/import"}) {
         for (const fs::path& p : files_in(dir)) {
             SCOPED_TRACE(p.string());
             run_file(p);

@@ -45,7 +45,14 @@ _phugoid() {
         done
         return
     fi
+    # import: the source's program, then its files (AVL's .st, .run, .mass).
+    if [[ $cmd == import && $prev == import ]]; then
+        mapfile -t COMPREPLY < <(compgen -W "avl" -- "$cur")
+        return
+    fi
     case $prev in
+        --atmosphere) mapfile -t COMPREPLY < <(compgen -W "isa constant_density" -- "$cur"); return ;;
+        --run | --mass) compopt -o filenames 2>/dev/null; mapfile -t COMPREPLY < <(compgen -f -- "$cur"); return ;;
         --format) mapfile -t COMPREPLY < <(compgen -W "table csv tsv json" -- "$cur"); return ;;
         --model) mapfile -t COMPREPLY < <(compgen -W "cg full etkin" -- "$cur"); return ;;
         --table) mapfile -t COMPREPLY < <(compgen -W "summary responses" -- "$cur"); return ;;
@@ -64,6 +71,8 @@ _phugoid() {
         return
     fi
     compopt -o filenames 2>/dev/null
-    mapfile -t COMPREPLY < <(compgen -f -X '!*.@(yaml|yml)' -- "$cur"; compgen -d -- "$cur")
+    local files='!*.@(yaml|yml)'
+    [[ $cmd == import ]] && files='!*.@(st|run|mass|ST|RUN|MASS)'
+    mapfile -t COMPREPLY < <(compgen -f -X "$files" -- "$cur"; compgen -d -- "$cur")
 }
 complete -F _phugoid phugoid

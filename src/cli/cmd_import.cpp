@@ -21,18 +21,25 @@
 namespace phugoid::cli {
 
 void setup_import(CLI::App& cmd, ImportOptions& o) {
-    cmd.add_option("format", o.format, "the source's program: avl")->required()->transform(one_of({"avl"}));
+    cmd.add_option("format", o.format, "the source's program: avl or vspaero")->required();
     cmd.add_option("files", o.files,
-                   "the source files: AVL's .st (required), .run and .mass (told apart by their extension)");
+                   "the source files: AVL's .st (required), .run and .mass (told apart by their extension); "
+                   "VSPAERO's .stab");
     cmd.add_option("--run", o.run, "AVL's .run file (mass, inertia, flight condition), whatever its extension");
     cmd.add_option("--mass", o.mass, "AVL's .mass file (the units Lunit, Munit), whatever its extension");
     cmd.add_option("--run-case", o.run_case, "which run case of a .run holding several")
         ->transform(whole_number(1, 100000, "a run case's number"));
     cmd.add_option("--length-unit", o.length_unit,
-                   "one length unit of the source: m, ft, in, cm, mm, km or \"0.0254 m\" (AVL without a .mass)");
+                   "one length unit of the source: m, ft, in, cm, mm, km or \"0.0254 m\" (VSPAERO always; AVL without "
+                   "a .mass)");
     cmd.add_option("--mass-unit", o.mass_unit, "one mass unit of the source: kg, g, lb, slug or \"0.001 kg\"");
     cmd.add_option("--elevator", o.elevator,
-                   "the pitch control (AVL control name, or d3/d03); default: the one control named like \"elev\"");
+                   "the pitch control (AVL control name or d3/d03; VSPAERO control group or ConGrp_2); default: the "
+                   "one control named like \"elev\"");
+    cmd.add_option("--alpha", o.alpha,
+                   "VSPAERO: the block of this angle of attack (an angle, bare = rad: 4deg), to 1e-6 deg");
+    cmd.add_option("--mach", o.mach, "VSPAERO: the block of this Mach number")
+        ->transform(number_between(0.0, 10.0, "a Mach number"));
     cmd.add_option("--set", o.overrides, "KEY=VALUE: a case key (phugoid keys --names) that wins over the source");
     cmd.add_option("--x-cg", o.x_cg,
                    "the CG's x in the source's geometry axes (a length, bare = m), overriding the .run's X_cg");
@@ -50,8 +57,10 @@ void setup_import(CLI::App& cmd, ImportOptions& o) {
         "(its short period is slower), linearizes at the run's elevation angle without thrust (the phugoid's "
         "damping differs), and its force derivatives have no thrust law (engine: subsonic_jet is assumed). The "
         "phugoid's frequency agrees to about 0.1 %.\n"
-        "Example:\n  phugoid import avl plane.st --run plane.run --mass plane.mass > plane.yaml\n"
-        "  phugoid analyze plane.yaml");
+        "Examples:\n  phugoid import avl plane.st --run plane.run --mass plane.mass > plane.yaml\n"
+        "  phugoid analyze plane.yaml\n"
+        "  phugoid import vspaero plane.stab --length-unit m --alpha 3deg --set aircraft.mass=\"8.1 kg\" \\\n"
+        "    --set aircraft.pitch_inertia=\"1.9 kg m^2\" --set aircraft.engine=turboprop > plane.yaml");
 }
 
 namespace {
@@ -105,6 +114,12 @@ std::string import_command_line(const std::vector<std::string>& args) {
 
 int run_import(const ImportOptions& o, Streams s) {
     namespace imp = io::import;
+    const std::string format = imp::lowercase(o.format);
+    if (format != "avl" && format != "vspaero")
+        throw io::InputError({}, "",
+                             fmt::format("phugoid import: expected the source's program, avl or vspaero, got {}{}",
+                                         io::in_quotes(o.format),
+                                         io::did_you_mean(o.format, std::vector<std::string_view>{"avl", "vspaero"})));
     imp::ImportOptions options;
     if (!o.length_unit.empty()) {
         options.length_unit_m = imp::length_unit(o.length_unit);
@@ -131,28 +146,57 @@ int run_import(const ImportOptions& o, Streams s) {
     options.atmosphere = o.atmosphere;
     options.elevator = o.elevator;
     if (o.run_case > 0) options.run_case = o.run_case;
-
-    // The files by role.
-    std::string st_path, run_path = o.run, mass_path = o.mass;
-    for (const std::string& f : o.files) {
-        const std::string e = import_extension(f);
-        std::string* role = e == ".st" ? &st_path : e == ".run" ? &run_path : e == ".mass" ? &mass_path : nullptr;
-        if (role == nullptr)
-            throw io::InputError({}, "", fmt::format("cannot tell what {} is: give it with --run or --mass",
-                                                     io::in_quotes(f)));
-        if (!role->empty())
-            throw io::InputError({}, "", fmt::format("two {} files: {} and {}", e, io::in_quotes(*role),
-                                                     io::in_quotes(f)));
-        *role = f;
+    if (!o.alpha.empty()) {
+        options.alpha_rad = option_quantity("--alpha", o.alpha, io::Dimension::angle);
+        options.alpha_text = o.alpha;
     }
-    if (st_path.empty()) throw io::InputError({}, "", "no .st file (AVL's ST output) given");
+    if (o.mach >= 0.0) options.mach = o.mach;
+    for (const std::string& a : o.overrides) {  // what the mapper's checks need of --set (the last one wins)
+        const std::size_t eq = a.find('=');
+        if (eq == std::string::npos) continue;
+        const std::string key(imp::trim(std::string_view(a).substr(0, eq)));
+        const bool is_mass = key == "aircraft.mass", is_gravity = key == "condition.gravity";
+        if (!is_mass && !is_gravity) continue;
+        std::string value(imp::trim(std::string_view(a).substr(eq + 1)));
+        if (value.size() >= 2 && (value.front() == '"' || value.front() == '\'') && value.back() == value.front())
+            value = value.substr(1, value.size() - 2);
+        const io::QuantityResult q = io::parse_quantity(value, is_mass ? io::Dimension::mass : io::Dimension::acceleration);
+        if (q.quantity) (is_mass ? options.mass_kg : options.gravity_mps2) = q.quantity->value_si;
+    }
+    if (format != "avl")
+        for (const auto& [name, given] : {std::pair{"--run", !o.run.empty()}, std::pair{"--mass", !o.mass.empty()},
+                                          std::pair{"--run-case", o.run_case > 0}, std::pair{"--mass-unit", !o.mass_unit.empty()}})
+            if (given) throw io::InputError({name, 0, 0}, "", "only for phugoid import avl");
+    if (format == "avl" && (!o.alpha.empty() || o.mach >= 0.0))
+        throw io::InputError({!o.alpha.empty() ? "--alpha" : "--mach", 0, 0}, "",
+                             "only for phugoid import vspaero (an AVL .st holds one run)");
 
-    const imp::AvlSt st = imp::read_avl_st(imp::base_name(st_path), import_read_file(st_path));
-    std::optional<imp::AvlRun> run;
-    std::optional<imp::AvlMass> mass;
-    if (!run_path.empty()) run = imp::read_avl_run(imp::base_name(run_path), import_read_file(run_path));
-    if (!mass_path.empty()) mass = imp::read_avl_mass(imp::base_name(mass_path), import_read_file(mass_path));
-    const imp::ImportedCase c = imp::map_avl(st, run ? &*run : nullptr, mass ? &*mass : nullptr, options);
+    imp::ImportedCase c;
+    if (format == "vspaero") {
+        if (o.files.size() != 1)
+            throw io::InputError({}, "", fmt::format("phugoid import vspaero takes one .stab file, got {}", o.files.size()));
+        const imp::VspStab stab = imp::read_vspaero_stab(imp::base_name(o.files[0]), import_read_file(o.files[0]));
+        c = imp::map_vspaero(stab, options);
+    } else {
+        // The files by role.
+        std::string st_path, run_path = o.run, mass_path = o.mass;
+        for (const std::string& f : o.files) {
+            const std::string e = import_extension(f);
+            std::string* role = e == ".st" ? &st_path : e == ".run" ? &run_path : e == ".mass" ? &mass_path : nullptr;
+            if (role == nullptr)
+                throw io::InputError({}, "", fmt::format("cannot tell what {} is: give it with --run or --mass", io::in_quotes(f)));
+            if (!role->empty())
+                throw io::InputError({}, "", fmt::format("two {} files: {} and {}", e, io::in_quotes(*role), io::in_quotes(f)));
+            *role = f;
+        }
+        if (st_path.empty()) throw io::InputError({}, "", "no .st file (AVL's ST output) given");
+        const imp::AvlSt st = imp::read_avl_st(imp::base_name(st_path), import_read_file(st_path));
+        std::optional<imp::AvlRun> run;
+        std::optional<imp::AvlMass> mass;
+        if (!run_path.empty()) run = imp::read_avl_run(imp::base_name(run_path), import_read_file(run_path));
+        if (!mass_path.empty()) mass = imp::read_avl_mass(imp::base_name(mass_path), import_read_file(mass_path));
+        c = imp::map_avl(st, run ? &*run : nullptr, mass ? &*mass : nullptr, options);
+    }
 
     imp::WriteOptions w;
     {
@@ -170,6 +214,8 @@ int run_import(const ImportOptions& o, Streams s) {
         add("--length-unit", o.length_unit);
         add("--mass-unit", o.mass_unit);
         add("--elevator", o.elevator);
+        add("--alpha", o.alpha);
+        if (o.mach >= 0.0) add("--mach", fmt::format("{}", o.mach));
         for (const std::string& a : o.overrides) add("--set", a);
         add("--x-cg", o.x_cg);
         add("--atmosphere", o.atmosphere);
@@ -213,7 +259,8 @@ int run_import(const ImportOptions& o, Streams s) {
 Command import_command() {
     return make_command<ImportOptions>(
         "import",
-        "A case file from a stability-derivative program's output (AVL's .st with its .run and .mass): every "
+        "A case file from a stability-derivative program's output (AVL's .st with its .run and .mass, VSPAERO's "
+        ".stab): every "
         "number with the source line it came from, every key the source lacks written as a comment.",
         setup_import, run_import);
 }

@@ -45,6 +45,8 @@ expect_bash "phugoid analyze x.yaml --set aircraft.engine=turbo" "turbofan turbo
 expect_bash "phugoid sweep x.yaml --vary condition.atmosphere=" "$models"
 expect_bash "phugoid sweep x.yaml --vary aircraft.engine=rocket,su" "rocket,supersonic_jet rocket,subsonic_jet"
 expect_bash "phugoid analyze x.yaml --set condition.atm" "condition.atmosphere="
+expect_bash "phugoid import a" "avl"
+expect_bash "phugoid import avl x.st --atmosphere c" "constant_density"
 echo "bash completion checked"
 
 if ! command -v zsh >/dev/null; then
@@ -79,4 +81,6 @@ expect_zsh "phugoid --strict analyze x.yaml --for" "--format"
 expect_zsh "phugoid analyze x.yaml --set aircraft.engine=" "$presets"
 expect_zsh "phugoid sweep x.yaml --vary condition.atmosphere=con" "constant_density"
 expect_zsh "phugoid sweep x.yaml --vary aircraft.engine=rocket,turbo" "turbofan turboprop"
+expect_zsh "phugoid import a" "avl"
+expect_zsh "phugoid import avl x.st --atmosphere i" "isa"
 echo "zsh completion checked"

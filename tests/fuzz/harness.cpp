@@ -9,6 +9,8 @@
 
 #include "core/analysis.hpp"
 #include "io/case_loader.hpp"
+#include "io/import/avl.hpp"
+#include "io/import/import_case.hpp"
 #include "io/render.hpp"
 #include "io/units.hpp"
 
@@ -34,7 +36,7 @@ void check_case(const Case& c) {
         check(finite(a.mass_kg) && a.mass_kg > 0.0, "mass > 0");
         check(finite(a.wing_area_m2) && a.wing_area_m2 > 0.0, "wing area > 0");
         check(finite(a.CL_alpha_per_rad) && a.CL_alpha_per_rad > 0.0, "CL_alpha > 0");
-        check(finite(a.CD0) && a.CD0 > 0.0 && finite(a.k) && a.k >= 0.0, "drag polar");
+        check(finite(a.CD0) && a.CD0 >= 0.0 && finite(a.k) && a.k >= 0.0, "drag polar");
         check(finite(a.CL0) && std::abs(a.thrust_angle_rad) < 1.5707963267948966, "CL0, thrust angle");
         check(finite(a.engine.n_V) && finite(a.engine.n_rho), "engine exponents");
         const Condition& k = *c.condition;
@@ -84,6 +86,38 @@ void load_and_analyze(const std::string& text, const std::vector<io::Override>& 
     }
 }
 
+// An AVL .st through the mapper and the writer: a written case loads, or is refused cleanly.
+void import_st(const std::string& text) {
+    io::import::ImportOptions options;
+    options.length_unit_m = 1.0;
+    const io::import::AvlSt st = io::import::read_avl_st("fuzz.st", text);
+    const io::import::ImportedCase c = io::import::map_avl(st, nullptr, nullptr, options);
+    const io::import::WrittenCase w = io::import::write_case(c, {}, true);
+    try {
+        (void)io::load_case_from_strings({"imported.yaml"}, {w.text});
+    } catch (const io::InputError&) {
+    }
+}
+
+// The import readers: the whole input as an AVL .st, then the rest after a format byte as the file
+// that byte chooses (.st, .run, .mass).
+void import_readers(const std::string& text) {
+    try {
+        import_st(text);
+    } catch (const io::InputError&) {
+    }
+    if (text.empty()) return;
+    const std::string body = text.substr(1);
+    try {
+        switch (static_cast<unsigned char>(text[0]) % 3) {
+            case 0: import_st(body); break;
+            case 1: (void)io::import::read_avl_run("fuzz.run", body); break;
+            default: (void)io::import::read_avl_mass("fuzz.mass", body); break;
+        }
+    } catch (const io::InputError&) {
+    }
+}
+
 }  // namespace
 
 void run_one_input(const std::uint8_t* data, std::size_t size) {
@@ -100,6 +134,8 @@ void run_one_input(const std::uint8_t* data, std::size_t size) {
         if (q.quantity) check(finite(q.quantity->value_si), "finite quantity");
     }
     if (first_line.find('=') != std::string::npos) load_and_analyze(std::string(base_yaml), {{first_line}});
+
+    import_readers(text);
 }
 
 }  // namespace phugoid::fuzz

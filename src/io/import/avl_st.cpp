@@ -314,6 +314,12 @@ AvlSt read_avl_st(const std::string& file, std::string_view text) {
         if (src.lines[i].find("Geometry-axis derivatives") != std::string::npos)
             fail_at(src.file, static_cast<int>(i) + 1, 0, "", "body-axis derivatives (AVL SB): use the ST output");
     }
+    // AVL's header without its derivatives: a file cut before them.
+    for (std::size_t i = 0; i < src.lines.size() && i < 5; ++i)
+        if (src.lines[i].find("Vortex Lattice Output") != std::string::npos) {
+            const std::size_t end = src.lines.size();
+            return read_classic(std::move(src), end);
+        }
     fail_at(src.file, 1, 0, "",
             "not an AVL stability-derivative file (no \"Stability-axis derivatives...\" line, no \"DERMATS\")");
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/import/avl.hpp"
+#include "io/import/vspaero.hpp"
 #include "io/import/import_text.hpp"
 
 namespace phugoid::io::import {
@@ -29,6 +30,8 @@ struct ImportOptions {
     std::optional<double> alpha_rad;  // --alpha
     std::string alpha_text;
     std::optional<double> mach;  // --mach
+    // The --set values the checks need (VSPAERO has no mass): aircraft.mass, condition.gravity in SI.
+    std::optional<double> mass_kg, gravity_mps2;
 };
 
 // One key of the case's layout: a value with its comment, or a commented line in its place.
@@ -61,6 +64,9 @@ struct ImportedCase {
 
 // The mapping of AVL's files (the .run and .mass are optional).
 ImportedCase map_avl(const AvlSt& st, const AvlRun* run, const AvlMass* mass, const ImportOptions& options);
+
+// The mapping of a VSPAERO .stab: the block at --alpha (and --mach) among those at beta 0.
+ImportedCase map_vspaero(const VspStab& stab, const ImportOptions& options);
 
 // How the case is written: the header's command line, the --set values (KEY=VALUE, in order;
 // already checked against the schema), --name and --partial.
