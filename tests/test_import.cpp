@@ -558,6 +558,120 @@ TEST(ImportAvl, FilesAndTheirRoles) {
     EXPECT_TRUE(positional.out.starts_with("# phugoid import avl pelican.st pelican.run pelican.mass\n"));
 }
 
+Result import_kestrel(const std::string& file, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args{"import", "vspaero", file, "--length-unit", "m", "--set", "aircraft.mass=8.1 kg",
+                                  "--set", "aircraft.pitch_inertia=1.9 kg m^2", "--set", "aircraft.engine=turboprop"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run(args);
+}
+
+// spec §4.3: kestrel.stab's values, each to the last bit (the formulas on the printed numbers).
+TEST(ImportVspaero, KestrelGivesTheSpecValues) {
+    const Result r = import_kestrel(example("kestrel.stab"), {"--alpha", "3deg"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto v = values_of(r.out);
+    EXPECT_EQ(v.at("aircraft.CL_alpha"), 5.71);
+    EXPECT_EQ(v.at("aircraft.CL0"), 0.32412509913337134);
+    EXPECT_EQ(v.at("aircraft.k"), 0.028808924138136505);
+    EXPECT_EQ(v.at("aircraft.CD0"), 0.019014831203152366);
+    EXPECT_EQ(v.at("aircraft.Cm_alpha"), -0.6199976);
+    EXPECT_EQ(v.at("aircraft.Cm0"), 0.033662998423388386);
+    EXPECT_EQ(v.at("aircraft.Cm_q"), -10.8699992);
+    EXPECT_EQ(v.at("aircraft.CL_q"), 6.9199996);
+    EXPECT_EQ(v.at("aircraft.CL_M"), 0.15);
+    EXPECT_EQ(v.at("aircraft.CD_M"), 0.004);
+    EXPECT_EQ(v.at("aircraft.Cm_M"), -0.011);
+    EXPECT_EQ(v.at("aircraft.CL_delta"), 0.4099971);
+    EXPECT_EQ(v.at("aircraft.Cm_delta"), -1.2100009);
+    EXPECT_EQ(v.at("condition.speed"), 13.5);
+    EXPECT_EQ(v.at("condition.altitude"), 0.00015411353178233886);
+    EXPECT_EQ(v.at("aircraft.mass"), 8.1);
+    EXPECT_NE(r.out.find("(per rad; ConGrp_1 \"HTail_Elevator\", kestrel.stab:29)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("  atmosphere: constant_density"), std::string::npos);
+    EXPECT_NE(r.out.find("  # gravity: not provided by VSPAERO (the default 9.80665 m/s^2 applies)\n"), std::string::npos);
+    EXPECT_NE(r.out.find("  # Cm_alpha_dot: not provided by VSPAERO (steady vortex lattice)\n"), std::string::npos);
+    // A single block needs no --alpha; the case analyzes under --strict.
+    const std::string single = import_kestrel(example("kestrel.stab")).out;
+    EXPECT_EQ(single.substr(single.find('\n')), r.out.substr(r.out.find('\n')));
+    const Result strict = run({"--strict", "analyze", write_scratch("kestrel.yaml", r.out), "--format", "csv"});
+    EXPECT_EQ(strict.code, 0) << strict.err;
+    EXPECT_EQ(strict.err, "");
+    // Without the keys VSPAERO lacks: all named at once.
+    EXPECT_EQ(refusal(run({"import", "vspaero", example("kestrel.stab"), "--length-unit", "m"})),
+              "phugoid: error: kestrel.stab: the case needs aircraft.mass, aircraft.pitch_inertia, aircraft.engine, "
+              "which VSPAERO does not provide: give them with --set KEY=VALUE (or --partial)\n");
+    EXPECT_EQ(refusal(run({"import", "vspaero", example("kestrel.stab")})),
+              "phugoid: error: kestrel.stab: --length-unit is required: a .stab file never says its length unit (give "
+              "--length-unit m)\n");
+}
+
+// spec §4.2: the block of --alpha among several (tests/import/kestrel-alpha.stab: AoA 2, 3, 4 deg);
+// none chosen or none at that angle: exit 2 with the angles present.
+TEST(ImportVspaero, TheBlockOfTheAngleAsked) {
+    const std::string three = example("kestrel-alpha.stab");
+    const Result at3 = import_kestrel(three, {"--alpha", "3 deg"});
+    ASSERT_EQ(at3.code, 0) << at3.err;
+    EXPECT_EQ(values_of(at3.out).at("aircraft.CL0"), 0.32412509913337134);
+    EXPECT_NE(at3.out.find("kestrel-alpha.stab:102"), std::string::npos);  // the second block's CL row
+    const Result at4 = import_kestrel(three, {"--alpha", fmt::format("{:.17g}", 4.0 * std::numbers::pi / 180.0)});
+    ASSERT_EQ(at4.code, 0) << at4.err;
+    EXPECT_EQ(values_of(at4.out).at("aircraft.CL0"), 0.7227583 - 5.71 * (4.0 * std::numbers::pi / 180.0));
+    EXPECT_EQ(refusal(import_kestrel(three)),
+              "phugoid: error: kestrel-alpha.stab: 3 blocks at beta 0 (AoA 2, 3, 4 deg, Mach 0.04): choose one with "
+              "--alpha\n");
+    EXPECT_EQ(refusal(import_kestrel(three, {"--alpha", "5deg"})),
+              "phugoid: error: kestrel-alpha.stab:11: --alpha 5deg: no block at that angle of attack (AoA 2, 3, 4 deg)\n");
+    EXPECT_EQ(refusal(import_kestrel(three, {"--alpha", "3deg", "--mach", "0.3"})),
+              "phugoid: error: kestrel-alpha.stab:11: --alpha 3deg: no block at that angle of attack and Mach 0.3 (AoA "
+              "2, 3, 4 deg)\n");
+    // At CL near 0 the polar is the chord of the neighbouring blocks.
+    const std::string flat = variant("kestrel-alpha.stab", "flat.stab", [](std::string t) {
+        return replaced(t, "CL        0.6231000", "CL        0.0300000");
+    });
+    const Result chord = import_kestrel(flat, {"--alpha", "3deg"});
+    ASSERT_EQ(chord.code, 0) << chord.err;
+    const double k = (0.0340640 - 0.0269082) / (0.7227583 * 0.7227583 - 0.5234417 * 0.5234417);
+    EXPECT_EQ(values_of(chord.out).at("aircraft.k"), k);
+    EXPECT_EQ(values_of(chord.out).at("aircraft.CD0"), 0.0302 - k * 0.03 * 0.03);
+    EXPECT_NE(chord.err.find("the chord of the blocks at AoA 2 and 4 deg is used"), std::string::npos) << chord.err;
+    const std::string lone = variant("kestrel.stab", "lone.stab", [](std::string t) {
+        return replaced(t, "CL        0.6231000", "CL        0.0300000");
+    });
+    EXPECT_EQ(refusal(import_kestrel(lone)),
+              "phugoid: error: lone.stab:45: k: cannot fit the drag polar at CL ≈ 0: give --set aircraft.k=… and "
+              "aircraft.CD0=…\n");
+}
+
+TEST(ImportVspaero, CorruptedFilesAreRefusedWithTheirLine) {
+    const std::string nan_text = replaced(slurp(example("kestrel.stab")), "CMm       0.0012000   -0.6199976",
+                                          "CMm       0.0012000          nan");
+    const std::string nan = refusal(import_kestrel(write_scratch("nan.stab", nan_text)));
+    EXPECT_EQ(nan, "phugoid: error: nan.stab:48:30: CMm[Alpha]: not a number (\"nan\")\n");
+    const Result lateral = import_kestrel(variant("kestrel.stab", "lat.stab", [](std::string t) {
+        return replaced(t, "CMl       0.0000000    0.0000000   -0.0809990", "CMl       0.0000000    0.0000000   *********");
+    }));
+    EXPECT_EQ(lateral.code, 0) << lateral.err;
+    EXPECT_NE(lateral.err.find("lat.stab:47: CMl[Beta] = ********* could not be printed by VSPAERO (not used)"),
+              std::string::npos)
+        << lateral.err;
+    const std::string text = slurp(example("kestrel.stab"));
+    EXPECT_EQ(refusal(import_kestrel(write_scratch("cut.stab", first_lines(text, 30)))),
+              "phugoid: error: cut.stab: no derivative table (\"Coef Total Alpha …\") in the block at line 1\n");
+    EXPECT_EQ(refusal(import_kestrel(write_scratch("cut2.stab", first_lines(text, 46)))),
+              "phugoid: error: cut2.stab:46: end of file before the CMm row of the derivative table (the file seems "
+              "truncated)\n");
+    EXPECT_EQ(refusal(import_kestrel(write_scratch("row.stab", replaced(text, "0.0060000    0.4099971", "0.0060000")))),
+              "phugoid: error: row.stab:44: CL: 8 values for the 9 columns of the table at line 34\n");
+    EXPECT_EQ(refusal(import_kestrel(write_scratch("avl.stab", slurp(example("pelican.st"))))),
+              "phugoid: error: avl.stab:1: not a VSPAERO stability file (no block starting with a line of '*')\n");
+    EXPECT_EQ(refusal(run({"import", "vspaero", example("kestrel.stab"), "--length-unit", "m", "--run", "x.run"})),
+              "phugoid: error: --run: only for phugoid import avl\n");
+    EXPECT_EQ(refusal(run({"import", "avl", example("pelican.st"), "--alpha", "3deg"})),
+              "phugoid: error: --alpha: only for phugoid import vspaero (an AVL .st holds one run)\n");
+    EXPECT_EQ(refusal(run({"import", "datcom", example("pelican.st")})),
+              "phugoid: error: phugoid import: expected the source's program, avl or vspaero, got \"datcom\"\n");
+}
+
 // The readers' grammar, on strings.
 TEST(ImportText, NumbersAndUnits) {
     using namespace io::import;
