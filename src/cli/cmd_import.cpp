@@ -21,10 +21,10 @@
 namespace phugoid::cli {
 
 void setup_import(CLI::App& cmd, ImportOptions& o) {
-    cmd.add_option("format", o.format, "the source's program: avl or vspaero")->required();
+    cmd.add_option("format", o.format, "the source's program: avl, vspaero or datcom")->required();
     cmd.add_option("files", o.files,
                    "the source files: AVL's .st (required), .run and .mass (told apart by their extension); "
-                   "VSPAERO's .stab");
+                   "VSPAERO's .stab; DATCOM's for006.dat");
     cmd.add_option("--run", o.run, "AVL's .run file (mass, inertia, flight condition), whatever its extension");
     cmd.add_option("--mass", o.mass, "AVL's .mass file (the units Lunit, Munit), whatever its extension");
     cmd.add_option("--run-case", o.run_case, "which run case of a .run holding several")
@@ -37,9 +37,13 @@ void setup_import(CLI::App& cmd, ImportOptions& o) {
                    "the pitch control (AVL control name or d3/d03; VSPAERO control group or ConGrp_2); default: the "
                    "one control named like \"elev\"");
     cmd.add_option("--alpha", o.alpha,
-                   "VSPAERO: the block of this angle of attack (an angle, bare = rad: 4deg), to 1e-6 deg");
-    cmd.add_option("--mach", o.mach, "VSPAERO: the block of this Mach number")
+                   "VSPAERO, DATCOM: the block (row) of this angle of attack (an angle, bare = rad: 4deg), to 1e-6 deg");
+    cmd.add_option("--mach", o.mach, "VSPAERO, DATCOM: the block (page) of this Mach number")
         ->transform(number_between(0.0, 10.0, "a Mach number"));
+    cmd.add_option("--altitude", o.altitude, "DATCOM: the page of this altitude (a length, bare = m)");
+    cmd.add_option("--case", o.case_text, "DATCOM: the page whose case id (CASEID) contains TEXT");
+    cmd.add_option("--configuration", o.configuration,
+                   "DATCOM: the configuration whose line contains TEXT (default: the one with the most components)");
     cmd.add_option("--set", o.overrides, "KEY=VALUE: a case key (phugoid keys --names) that wins over the source");
     cmd.add_option("--x-cg", o.x_cg,
                    "the CG's x in the source's geometry axes (a length, bare = m), overriding the .run's X_cg");
@@ -115,11 +119,11 @@ std::string import_command_line(const std::vector<std::string>& args) {
 int run_import(const ImportOptions& o, Streams s) {
     namespace imp = io::import;
     const std::string format = imp::lowercase(o.format);
-    if (format != "avl" && format != "vspaero")
+    if (format != "avl" && format != "vspaero" && format != "datcom")
         throw io::InputError({}, "",
-                             fmt::format("phugoid import: expected the source's program, avl or vspaero, got {}{}",
+                             fmt::format("phugoid import: expected the source's program, avl, vspaero or datcom, got {}{}",
                                          io::in_quotes(o.format),
-                                         io::did_you_mean(o.format, std::vector<std::string_view>{"avl", "vspaero"})));
+                                         io::did_you_mean(o.format, std::vector<std::string_view>{"avl", "vspaero", "datcom"})));
     imp::ImportOptions options;
     if (!o.length_unit.empty()) {
         options.length_unit_m = imp::length_unit(o.length_unit);
@@ -167,12 +171,29 @@ int run_import(const ImportOptions& o, Streams s) {
         for (const auto& [name, given] : {std::pair{"--run", !o.run.empty()}, std::pair{"--mass", !o.mass.empty()},
                                           std::pair{"--run-case", o.run_case > 0}, std::pair{"--mass-unit", !o.mass_unit.empty()}})
             if (given) throw io::InputError({name, 0, 0}, "", "only for phugoid import avl");
+    if (!o.altitude.empty()) {
+        options.altitude_m = option_quantity("--altitude", o.altitude, io::Dimension::length);
+        options.altitude_text = o.altitude;
+    }
+    options.case_text = o.case_text;
+    options.configuration = o.configuration;
+    if (format != "datcom")
+        for (const auto& [name, given] : {std::pair{"--altitude", !o.altitude.empty()}, std::pair{"--case", !o.case_text.empty()},
+                                          std::pair{"--configuration", !o.configuration.empty()}})
+            if (given) throw io::InputError({name, 0, 0}, "", "only for phugoid import datcom");
+    if (format == "datcom" && !o.length_unit.empty())
+        throw io::InputError({"--length-unit", 0, 0}, "", "not for phugoid import datcom (its DIM card sets the unit)");
     if (format == "avl" && (!o.alpha.empty() || o.mach >= 0.0))
         throw io::InputError({!o.alpha.empty() ? "--alpha" : "--mach", 0, 0}, "",
                              "only for phugoid import vspaero (an AVL .st holds one run)");
 
     imp::ImportedCase c;
-    if (format == "vspaero") {
+    if (format == "datcom") {
+        if (o.files.size() != 1)
+            throw io::InputError({}, "", fmt::format("phugoid import datcom takes one file (for006.dat), got {}", o.files.size()));
+        const imp::DatcomOutput out = imp::read_datcom_output(imp::base_name(o.files[0]), import_read_file(o.files[0]));
+        c = imp::map_datcom(out, options);
+    } else if (format == "vspaero") {
         if (o.files.size() != 1)
             throw io::InputError({}, "", fmt::format("phugoid import vspaero takes one .stab file, got {}", o.files.size()));
         const imp::VspStab stab = imp::read_vspaero_stab(imp::base_name(o.files[0]), import_read_file(o.files[0]));
@@ -216,6 +237,9 @@ int run_import(const ImportOptions& o, Streams s) {
         add("--elevator", o.elevator);
         add("--alpha", o.alpha);
         if (o.mach >= 0.0) add("--mach", fmt::format("{}", o.mach));
+        add("--altitude", o.altitude);
+        add("--case", o.case_text);
+        add("--configuration", o.configuration);
         for (const std::string& a : o.overrides) add("--set", a);
         add("--x-cg", o.x_cg);
         add("--atmosphere", o.atmosphere);
@@ -260,7 +284,7 @@ Command import_command() {
     return make_command<ImportOptions>(
         "import",
         "A case file from a stability-derivative program's output (AVL's .st with its .run and .mass, VSPAERO's "
-        ".stab): every "
+        ".stab, DATCOM's for006.dat): every "
         "number with the source line it came from, every key the source lacks written as a comment.",
         setup_import, run_import);
 }

@@ -110,13 +110,14 @@ int run_simulate_flight_test(const SimulateFlightTestOptions& options, Streams s
 // phugoid import avl FILE.st [FILE.run] [FILE.mass], phugoid import vspaero FILE.stab: a commented case
 // file (docs/import.md).
 struct ImportOptions {
-    std::string format;              // avl, vspaero
+    std::string format;              // avl, vspaero, datcom
     std::vector<std::string> files;  // AVL: by extension (.st, .run, .mass); VSPAERO: the .stab
     std::string run, mass;           // --run, --mass: any extension
     int run_case = 0;                // 0: the one that matches the .st's title
     std::string length_unit, mass_unit, elevator, x_cg, atmosphere, name;
     std::string alpha;               // --alpha: the block of this angle of attack (VSPAERO)
     double mach = -1.0;              // --mach; < 0: not given
+    std::string altitude, case_text, configuration;  // --altitude, --case, --configuration (DATCOM)
     std::vector<std::string> overrides;  // --set KEY=VALUE
     bool partial = false;
     std::string output;

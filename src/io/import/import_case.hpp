@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/import/avl.hpp"
+#include "io/import/datcom.hpp"
 #include "io/import/vspaero.hpp"
 #include "io/import/import_text.hpp"
 
@@ -30,6 +31,10 @@ struct ImportOptions {
     std::optional<double> alpha_rad;  // --alpha
     std::string alpha_text;
     std::optional<double> mach;  // --mach
+    std::optional<double> altitude_m;  // --altitude (DATCOM)
+    std::string altitude_text;
+    std::string case_text;      // --case (DATCOM): a substring of the case id
+    std::string configuration;  // --configuration (DATCOM): a substring of the configuration line
     // The --set values the checks need (VSPAERO has no mass): aircraft.mass, condition.gravity in SI.
     std::optional<double> mass_kg, gravity_mps2;
 };
@@ -67,6 +72,14 @@ ImportedCase map_avl(const AvlSt& st, const AvlRun* run, const AvlMass* mass, co
 
 // The mapping of a VSPAERO .stab: the block at --alpha (and --mach) among those at beta 0.
 ImportedCase map_vspaero(const VspStab& stab, const ImportOptions& options);
+
+// The mapping of Digital DATCOM's for006.dat: the static page of the configuration with the most
+// components, its row at --alpha, the dynamic and control pages of the same flight condition.
+ImportedCase map_datcom(const DatcomOutput& out, const ImportOptions& options);
+
+// A length in source units times the unit in metres, exact for the decimal units (ft: v*3048/10000,
+// so 3000 ft is 914.4 m and not 914.4000000000001); `power` 2 for an area.
+double scaled_length(double v, double unit_m, int power = 1);
 
 // How the case is written: the header's command line, the --set values (KEY=VALUE, in order;
 // already checked against the schema), --name and --partial.
