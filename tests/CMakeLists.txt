@@ -148,6 +148,7 @@ include(bad_input.cmake)
 include(cli/response.cmake)
 include(cli/plausibility.cmake)
 include(cli/identify.cmake)
+include(cli/import.cmake)
 
 # Standard input as a case file, through a real pipe.
 add_test(NAME cli.stdin

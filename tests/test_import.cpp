@@ -668,8 +668,122 @@ TEST(ImportVspaero, CorruptedFilesAreRefusedWithTheirLine) {
               "phugoid: error: --run: only for phugoid import avl\n");
     EXPECT_EQ(refusal(run({"import", "avl", example("pelican.st"), "--alpha", "3deg"})),
               "phugoid: error: --alpha: only for phugoid import vspaero (an AVL .st holds one run)\n");
-    EXPECT_EQ(refusal(run({"import", "datcom", example("pelican.st")})),
-              "phugoid: error: phugoid import: expected the source's program, avl or vspaero, got \"datcom\"\n");
+    EXPECT_EQ(refusal(run({"import", "vspero", example("pelican.st")})),
+              "phugoid: error: phugoid import: expected the source's program, avl, vspaero or datcom, got \"vspero\"; "
+              "did you mean \"vspaero\"?\n");
+}
+
+Result import_wren(const std::string& file, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args{"import", "datcom", file, "--set", "aircraft.mass=1100 kg", "--set",
+                                  "aircraft.pitch_inertia=1800 kg m^2", "--set", "aircraft.engine=piston"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run(args);
+}
+
+// spec §5.2: wren-for006.dat at --alpha 2deg, each value to the last bit.
+TEST(ImportDatcom, WrenGivesTheSpecValues) {
+    const Result r = import_wren(example("wren-for006.dat"), {"--alpha", "2deg"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto v = values_of(r.out);
+    EXPECT_EQ(v.at("aircraft.CL_alpha"), 4.912);
+    EXPECT_EQ(v.at("aircraft.CL0"), 0.2625388542840771);
+    EXPECT_EQ(v.at("aircraft.k"), 0.03714058047350865);
+    EXPECT_EQ(v.at("aircraft.CD0"), 0.02800434882433181);
+    EXPECT_EQ(v.at("aircraft.Cm_alpha"), -0.6031);
+    EXPECT_EQ(v.at("aircraft.Cm0"), 0.04105216143755561);
+    EXPECT_EQ(v.at("aircraft.Cm_q"), -16.1);
+    EXPECT_EQ(v.at("aircraft.CL_q"), 7.43);
+    EXPECT_EQ(v.at("aircraft.Cm_alpha_dot"), -7.15);
+    EXPECT_EQ(v.at("aircraft.CL_alpha_dot"), 2.86);
+    EXPECT_EQ(v.at("aircraft.CL_delta"), 0.29793805346802804);
+    EXPECT_EQ(v.at("aircraft.Cm_delta"), -0.7511476694165092);
+    EXPECT_EQ(v.at("condition.altitude"), 914.4);
+    EXPECT_EQ(v.at("condition.speed"), 50.480976);
+    EXPECT_EQ(v.at("aircraft.wing_area"), 14.8644864);
+    EXPECT_EQ(v.at("aircraft.chord"), 1.524);
+    EXPECT_NE(r.out.find("  atmosphere: isa"), std::string::npos);
+    EXPECT_NE(r.out.find("name: \"WREN TRAINER, CRUISE\"\n"), std::string::npos);
+    EXPECT_NE(r.out.find("  # CL_M: not provided by DATCOM (one Mach number per page)\n"), std::string::npos);
+    const Result strict = run({"--strict", "analyze", write_scratch("wren.yaml", r.out), "--format", "csv"});
+    EXPECT_EQ(strict.code, 0) << strict.err;
+    EXPECT_EQ(strict.err, "");
+    // The row at 0 deg is a table end: the polar is the chord of it and its neighbour.
+    const auto v0 = values_of(import_wren(example("wren-for006.dat"), {"--alpha", "0"}).out);
+    EXPECT_EQ(v0.at("aircraft.k"), (0.035 - 0.031) / (0.434 * 0.434 - 0.262 * 0.262));
+    EXPECT_EQ(v0.at("aircraft.Cm_alpha_dot"), -7.02);
+    EXPECT_EQ(refusal(run({"import", "datcom", example("wren-for006.dat"), "--alpha", "2deg"})),
+              "phugoid: error: wren-for006.dat: the case needs aircraft.mass, aircraft.pitch_inertia, aircraft.engine, "
+              "which DATCOM does not provide: give them with --set KEY=VALUE (or --partial)\n");
+}
+
+// A per-degree output (DERIV DEG): every derivative but the rates' is converted, the angles stay degrees.
+TEST(ImportDatcom, PerDegreeOutputIsConverted) {
+    std::string t = slurp(example("wren-for006.dat"));
+    for (int i = 0; i < 2; ++i) t = replaced(t, " DERIV RAD", " DERIV DEG");
+    t = replaced(t, "DERIVATIVE (PER RADIAN)", "DERIVATIVE (PER DEGREE)");
+    t = replaced(t, "DYNAMIC DERIVATIVES (PER RADIAN)", "DYNAMIC DERIVATIVES (PER DEGREE)");
+    t = replaced(t, "4.912E+00   -6.031E-01", "8.573E-02   -1.053E-02");
+    const Result r = import_wren(write_scratch("deg.dat", t), {"--alpha", "2deg"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto v = values_of(r.out);
+    EXPECT_EQ(v.at("aircraft.CL_alpha"), 180.0 / std::numbers::pi * 8.573e-2);
+    EXPECT_EQ(v.at("aircraft.Cm_alpha"), 180.0 / std::numbers::pi * -1.053e-2);
+    EXPECT_EQ(v.at("aircraft.Cm_q"), -1.61e1 * (180.0 / std::numbers::pi));
+    // The page says one unit, the card the other: refused.
+    const std::string mixed = replaced(slurp(example("wren-for006.dat")), " DERIV RAD", " DERIV DEG");
+    EXPECT_EQ(refusal(import_wren(write_scratch("mixed.dat", mixed), {"--alpha", "2deg"})),
+              "phugoid: error: mixed.dat: derivative unit: the page at line 43 says PER RADIAN, the DERIV card says DEG\n");
+}
+
+TEST(ImportDatcom, WithoutDampOrControlPages) {
+    const std::string t = slurp(example("wren-for006.dat"));
+    // No DAMP card: no dynamic page; the pitch keys are comments, the case has the CG model only.
+    std::vector<std::string> l = lines_of(t);
+    l.erase(l.begin() + 51, l.begin() + 70);  // lines 52-70: the dynamic page
+    const Result r = run({"import", "datcom", write_scratch("nodamp.dat", join_lines(l)), "--alpha", "2deg", "--set",
+                          "aircraft.mass=1100 kg", "--set", "aircraft.engine=piston"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("  # Cm_q: not written: no pitch-damping derivative"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("  # chord: not written"), std::string::npos);
+    EXPECT_NE(r.err.find("the case has the CG model only"), std::string::npos) << r.err;
+    const auto row = analyze_row(write_scratch("nodamp.yaml", r.out));
+    EXPECT_TRUE(!row.contains("natural_frequency_full_rad_s") || row.at("natural_frequency_full_rad_s").empty());
+    ASSERT_TRUE(row.contains("natural_frequency_rad_s"));
+    EXPECT_NE(row.at("natural_frequency_rad_s"), "");
+    // No control page: no elevator.
+    std::vector<std::string> m = lines_of(t);
+    m.erase(m.begin() + 70, m.begin() + 87);  // lines 71-87: the control page
+    const Result noelev = import_wren(write_scratch("noelev.dat", join_lines(m)), {"--alpha", "2deg"});
+    ASSERT_EQ(noelev.code, 0) << noelev.err;
+    EXPECT_NE(noelev.out.find("  # Cm_delta: not provided by DATCOM (no tail control-device page)"), std::string::npos);
+}
+
+TEST(ImportDatcom, CorruptedFilesAreRefusedWithTheirLine) {
+    const std::string t = slurp(example("wren-for006.dat"));
+    EXPECT_EQ(refusal(import_wren(example("wren-for006.dat"))),
+              "phugoid: error: wren-for006.dat:44: 5 angles of attack (0, 2, 4, 6, 8 deg): choose one with --alpha\n");
+    EXPECT_EQ(refusal(import_wren(example("wren-for006.dat"), {"--alpha", "5deg"})),
+              "phugoid: error: wren-for006.dat:44: --alpha 5deg: no row at that angle of attack (ALPHA 0, 2, 4, 6, 8 deg)\n");
+    EXPECT_EQ(refusal(import_wren(write_scratch("cut.dat", first_lines(t, 48)), {"--alpha", "2deg"})),
+              "phugoid: error: cut.dat:48: end of file inside the static table (no \"END OF JOB.\"): the file seems "
+              "truncated\n");
+    const Result no_end = import_wren(write_scratch("noend.dat", first_lines(t, 87)), {"--alpha", "2deg"});
+    EXPECT_EQ(no_end.code, 0) << no_end.err;
+    EXPECT_NE(no_end.err.find("noend.dat: no \"END OF JOB.\" at the end"), std::string::npos) << no_end.err;
+    EXPECT_EQ(refusal(import_wren(write_scratch("na.dat", replaced(t, "4.912E+00   -6.031E-01", "      NA     -6.031E-01")),
+                                  {"--alpha", "2deg"})),
+              "phugoid: error: na.dat:47:72: CLA: CLA at ALPHA = 2.0: NA (DATCOM gives no value; the case needs it)\n");
+    EXPECT_EQ(refusal(import_wren(write_scratch("fields.dat", replaced(t, "     .435     .020     .046", "")),
+                                  {"--alpha", "2deg"})),
+              "phugoid: error: fields.dat:47: expected 12, 10 or 9 fields in a row of the static table (ALPHA CD CL CM CN "
+              "CA XCP CLA CMA ...), got 7\n");
+    EXPECT_EQ(refusal(import_wren(write_scratch("fc.dat", replaced(t, "  .150    3000.00     165.62", "  .150    3000.00")),
+                                  {"--alpha", "2deg"})),
+              "phugoid: error: fc.dat:42: expected the 11 numbers of the flight conditions (MACH ... VERT), got 10 fields\n");
+    EXPECT_EQ(refusal(import_wren(write_scratch("missile.dat", replaced(t, "USAF STABILITY AND CONTROL  DIGITAL DATCOM", "MISSILE DATCOM")))),
+              "phugoid: error: missile.dat:2: Missile DATCOM output (a different program): phugoid reads Digital DATCOM's\n");
+    EXPECT_EQ(refusal(import_wren(example("kestrel.stab"))),
+              "phugoid: error: kestrel.stab: no \"CHARACTERISTICS AT ANGLE OF ATTACK\" page: is this Digital DATCOM output?\n");
 }
 
 // The readers' grammar, on strings.

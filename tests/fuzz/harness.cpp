@@ -99,20 +99,45 @@ void import_st(const std::string& text) {
     }
 }
 
-// The import readers: the whole input as an AVL .st, then the rest after a format byte as the file
-// that byte chooses (.st, .run, .mass).
-void import_readers(const std::string& text) {
+// A VSPAERO .stab and a DATCOM output through their mappers (with the units and angle they need).
+void import_other(const std::string& text, bool vspaero) {
+    io::import::ImportOptions options;
+    options.length_unit_m = 1.0;
+    options.alpha_rad = 0.0523598775598298873;  // 3 deg
+    const io::import::ImportedCase c =
+        vspaero ? io::import::map_vspaero(io::import::read_vspaero_stab("fuzz.stab", text), options)
+                : io::import::map_datcom(io::import::read_datcom_output("fuzz.dat", text),
+                                         [] {
+                                             io::import::ImportOptions d;
+                                             d.alpha_rad = 0.0349065850398865915;  // 2 deg
+                                             return d;
+                                         }());
+    const io::import::WrittenCase w = io::import::write_case(c, {}, true);
     try {
-        import_st(text);
+        (void)io::load_case_from_strings({"imported.yaml"}, {w.text});
     } catch (const io::InputError&) {
+    }
+}
+
+// The import readers: the whole input as an AVL .st, then the rest after a format byte as the file
+// that byte chooses (.st, .run, .mass, .stab, for006.dat).
+void import_readers(const std::string& text) {
+    for (int format = 0; format < 3; ++format) {  // the whole input as each of the three formats
+        try {
+            if (format == 0) import_st(text);
+            else import_other(text, format == 1);
+        } catch (const io::InputError&) {
+        }
     }
     if (text.empty()) return;
     const std::string body = text.substr(1);
     try {
-        switch (static_cast<unsigned char>(text[0]) % 3) {
+        switch (static_cast<unsigned char>(text[0]) % 5) {
             case 0: import_st(body); break;
             case 1: (void)io::import::read_avl_run("fuzz.run", body); break;
-            default: (void)io::import::read_avl_mass("fuzz.mass", body); break;
+            case 2: (void)io::import::read_avl_mass("fuzz.mass", body); break;
+            case 3: import_other(body, true); break;
+            default: import_other(body, false); break;
         }
     } catch (const io::InputError&) {
     }
