@@ -5,7 +5,8 @@ add_test(NAME cli.import_and_analyze
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/import.sh $<TARGET_FILE:phugoid> ${PHUGOID_IMPORT_DIR})
 add_test(NAME cli.import_wrong_format
          COMMAND bash ${PHUGOID_EXPECT} $<TARGET_FILE:phugoid> 2
-                 "kestrel.stab:1: not an AVL stability-derivative file" import avl ${PHUGOID_IMPORT_DIR}/kestrel.stab)
+                 "pelican.st:1: not a VSPAERO stability file" import vspaero ${PHUGOID_IMPORT_DIR}/pelican.st
+                 --length-unit m)
 add_test(NAME cli.import_missing_file
          COMMAND bash ${PHUGOID_EXPECT} $<TARGET_FILE:phugoid> 1
                  "nope.run: No such file or directory" import avl ${PHUGOID_IMPORT_DIR}/pelican.st --run nope.run)
