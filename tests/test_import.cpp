@@ -278,6 +278,19 @@ std::string without_comments(const std::string& yaml) {
     return join_lines(out);
 }
 
+// spec §6.1: a title that is not UTF-8 (an ISO-8859-1 "Avião") is escaped, in the name and in the
+// comments, so that the case still reads back.
+TEST(ImportAvl, TitlesThatAreNotUtf8AreEscaped) {
+    const std::string st = variant("pelican.st", "latin1.st", [](std::string t) {
+        return replaced(t, "Configuration: Pelican UAV", "Configuration: Avi\xE3o: #1");
+    });
+    const Result r = import_pelican(st);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("name: \"Avi\\xE3o: #1\"\n"), std::string::npos) << r.out.substr(0, 400);
+    EXPECT_NE(r.out.find("configuration \"Avi\\xE3o: #1\""), std::string::npos);
+    EXPECT_EQ(io::load_case_from_strings({"x.yaml"}, {r.out}).name, "Avi\u00E3o: #1");
+}
+
 // spec §8.3 and §1: d1/d01 labels (AVL 3.2x-3.4x vs 3.5x) and elevator names give the same case.
 TEST(ImportAvl, ControlLabelVariantsGiveTheSameCase) {
     const std::string reference = without_comments(import_pelican().out);

@@ -268,7 +268,7 @@ int run_import(const ImportOptions& o, Streams s) {
         imp::WriteOptions unset = w;
         unset.sets.clear();
         const imp::WrittenCase base = imp::write_case(c, unset, true);
-        io::load_case_from_strings({c.file}, {base.text}, overrides);
+        io::load_case_from_strings({"the imported case"}, {base.text}, overrides);
     }
     const imp::WrittenCase written = imp::write_case(c, w);
     const bool missing_remain = written.text.find(": REQUIRED, not provided") != std::string::npos;

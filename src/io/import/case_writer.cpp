@@ -37,6 +37,42 @@ std::string yaml_name(std::string_view name) {
     return out + "\"";
 }
 
+// The length of the well-formed UTF-8 sequence at s[i], or 0.
+std::size_t utf8_length(std::string_view s, std::size_t i) {
+    const auto at = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
+    const unsigned char lead = at(0);
+    if (lead < 0x80) return 1;
+    std::size_t n = 0;
+    unsigned char lo = 0x80, hi = 0xBF;
+    if (lead >= 0xC2 && lead <= 0xDF) n = 2;
+    else if (lead >= 0xE0 && lead <= 0xEF) n = 3, lo = lead == 0xE0 ? 0xA0 : 0x80, hi = lead == 0xED ? 0x9F : 0xBF;
+    else if (lead >= 0xF0 && lead <= 0xF4) n = 4, lo = lead == 0xF0 ? 0x90 : 0x80, hi = lead == 0xF4 ? 0x8F : 0xBF;
+    else return 0;
+    if (i + n > s.size() || at(1) < lo || at(1) > hi) return 0;
+    for (std::size_t k = 2; k < n; ++k)
+        if ((at(k) & 0xC0) != 0x80) return 0;
+    return n;
+}
+
+// Text from a source made safe for the case file (which must be UTF-8) and a terminal: control
+// characters and bytes that are not UTF-8 as \xNN; newlines kept.
+std::string safe(std::string_view s) {
+    std::string out;
+    out.reserve(s.size());
+    for (std::size_t i = 0; i < s.size();) {
+        const std::size_t n = utf8_length(s, i);
+        const auto u = static_cast<unsigned char>(s[i]);
+        if (n == 0 || (n == 1 && ((u < 0x20 && s[i] != '\n') || u == 0x7f))) {
+            out += fmt::format("\\x{:02X}", u);
+            ++i;
+            continue;
+        }
+        out.append(s.substr(i, n));
+        i += n;
+    }
+    return out;
+}
+
 std::string padded(std::string line, std::string_view comment) {
     if (line.size() < 38) line.resize(40, ' ');
     else line += "  ";
@@ -94,7 +130,7 @@ WrittenCase write_case(const ImportedCase& c, const WriteOptions& o, bool placeh
         }
         if (!w.keys.empty() && keys.empty()) continue;
         std::string text = w.keys.empty() ? w.text : fmt::format("{}{}", fmt::join(keys, ", "), w.text);
-        out.warnings.push_back(text);
+        out.warnings.push_back(safe(text));
     }
     if (!missing.empty() && o.partial)
         out.warnings.push_back(fmt::format("the case is partial: {} not provided by {} (give --set KEY=VALUE; analyze "
@@ -176,6 +212,7 @@ WrittenCase write_case(const ImportedCase& c, const WriteOptions& o, bool placeh
         t += "# not used by phugoid's model (kept for reference):\n";
         for (const std::string& l : c.not_used) t += "#   " + l + "\n";
     }
+    t = safe(t);
     return out;
 }
 

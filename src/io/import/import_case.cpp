@@ -270,7 +270,13 @@ ImportedCase map_avl(const AvlSt& st, const AvlRun* run, const AvlMass* mass, co
     if (run != nullptr) {
         auto listing = [&] {
             std::vector<std::string> items;
-            for (const AvlRunCase& k : run->cases) items.push_back(fmt::format("{}: {}", k.number, k.title));
+            for (const AvlRunCase& k : run->cases) {
+                if (items.size() == 20) {
+                    items.emplace_back("…");
+                    break;
+                }
+                items.push_back(fmt::format("{}: {}", k.number, printable(k.title)));
+            }
             return fmt::format("{}", fmt::join(items, ", "));
         };
         if (o.run_case) {
@@ -598,9 +604,18 @@ ImportedCase map_avl(const AvlSt& st, const AvlRun* run, const AvlMass* mass, co
 
 namespace {
 
+// "2, 3, 4": the distinct values in order, at most 20 of them shown (a file may hold a million blocks).
 std::string angles_list(const std::vector<double>& degrees) {
     std::vector<std::string> t;
-    for (const double a : degrees) t.push_back(fmt::format("{:g}", a));
+    for (const double a : degrees) {
+        const std::string text = fmt::format("{:g}", a);
+        if (std::find(t.begin(), t.end(), text) != t.end()) continue;
+        if (t.size() == 20) {
+            t.emplace_back("…");
+            break;
+        }
+        t.push_back(text);
+    }
     return fmt::format("{}", fmt::join(t, ", "));
 }
 
@@ -1017,7 +1032,10 @@ ImportedCase map_datcom(const DatcomOutput& out, const ImportOptions& o) {
     auto conditions = [&] {
         std::vector<std::string> items;
         for (const DatcomPage* p : statics)
-            if (p->configuration == configuration && p->condition.size() == 11)
+            if (items.size() == 20) {
+                items.emplace_back("…");
+                break;
+            } else if (p->configuration == configuration && p->condition.size() == 11)
                 items.push_back(fmt::format("Mach {}, altitude {} {}{}", p->condition[0].text, p->condition[1].text,
                                             lowercase(p->length_unit), p->case_id.empty() ? "" : ", " + p->case_id));
         return fmt::format("{}", fmt::join(items, "; "));
