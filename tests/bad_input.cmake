@@ -76,6 +76,7 @@ phugoid_cli_test(bad.pitch_missing_keys 2 "pitch-missing-keys.yaml:11:3: aircraf
 phugoid_cli_test(bad.cm0_without_cm_delta 2 "cm0-without-cm-delta.yaml:14:3: aircraft.Cm0: needs \"Cm_delta\"" analyze ${B}/cm0-without-cm-delta.yaml)
 phugoid_cli_test(bad.cm_delta_zero 2 "cm-delta-zero.yaml:14:13: aircraft.Cm_delta: expected a lift-curve slope such as \"0.0384615 /deg\" or \"2.20368 /rad\", got \"0 /rad\" (must be nonzero" analyze ${B}/cm-delta-zero.yaml)
 phugoid_cli_test(bad.chord_negative 2 "chord-negative.yaml:10:10: aircraft.chord: expected a length such as \"12000 m\", got \"-5 m\" (must be > 0)" analyze ${B}/chord-negative.yaml)
+phugoid_cli_test(bad.cd0_negative 2 "cd0-negative.yaml:7:8: aircraft.CD0: expected a number, got \"-0.01\" (must be >= 0)" analyze ${B}/cd0-negative.yaml)
 phugoid_cli_test(bad.pitch_inertia_zero 2 "pitch-inertia-zero.yaml:11:18: aircraft.pitch_inertia: expected a moment of inertia" analyze ${B}/pitch-inertia-zero.yaml)
 phugoid_cli_test(bad.singular_descriptor 2 "singular-descriptor.yaml:16:17: aircraft.CL_alpha_dot: CL_alpha_dot = -134.24 equals -2mu = -4m/(rho S c) = -134.24" analyze ${B}/singular-descriptor.yaml)
 phugoid_cli_test(bad.stability_derivatives_and_aircraft 2 "stability-derivatives-and-aircraft.yaml:10:1: stability_derivatives: give either `stability_derivatives` or `aircraft`, not both (`aircraft` is given at line 3, column 1)" analyze ${B}/stability-derivatives-and-aircraft.yaml)
