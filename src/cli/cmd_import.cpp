@@ -48,7 +48,8 @@ void setup_import(CLI::App& cmd, ImportOptions& o) {
     cmd.add_option("--x-cg", o.x_cg,
                    "the CG's x in the source's geometry axes (a length, bare = m), overriding the .run's X_cg");
     cmd.add_option("--atmosphere", o.atmosphere,
-                   "isa or constant_density (default: constant_density for a density from the source)")
+                   "isa or constant_density (default: constant_density for AVL's and VSPAERO's density, isa for DATCOM's "
+                   "altitude)")
         ->transform(one_of({"isa", "constant_density"}));
     cmd.add_option("--name", o.name, "the case's name (default: the source's title)");
     cmd.add_flag("--partial", o.partial,
@@ -64,7 +65,9 @@ void setup_import(CLI::App& cmd, ImportOptions& o) {
         "Examples:\n  phugoid import avl plane.st --run plane.run --mass plane.mass > plane.yaml\n"
         "  phugoid analyze plane.yaml\n"
         "  phugoid import vspaero plane.stab --length-unit m --alpha 3deg --set aircraft.mass=\"8.1 kg\" \\\n"
-        "    --set aircraft.pitch_inertia=\"1.9 kg m^2\" --set aircraft.engine=turboprop > plane.yaml");
+        "    --set aircraft.pitch_inertia=\"1.9 kg m^2\" --set aircraft.engine=turboprop > plane.yaml\n"
+        "  phugoid import datcom for006.dat --alpha 2deg --set aircraft.mass=\"1100 kg\" \\\n"
+        "    --set aircraft.pitch_inertia=\"1800 kg m^2\" --set aircraft.engine=piston > plane.yaml");
 }
 
 namespace {

@@ -775,7 +775,11 @@ ImportedCase map_vspaero(const VspStab& stab, const ImportOptions& o) {
             fail_at(file, CD.line, 0, "k",
                     "cannot fit the drag polar at CL ≈ 0: give --set aircraft.k=… and aircraft.CD0=…");
         auto total = [&](const VspBlock& other, const std::string& row) {
-            const RawValue& v = other.rows.at(row)[*column_of("Total")];
+            std::size_t k2 = 0;  // the other block's own Total column
+            while (k2 < other.columns.size() && other.columns[k2] != "Total") ++k2;
+            if (k2 == other.columns.size())
+                fail_at(file, other.coef_line, 0, "", "the derivative table has no Total column");
+            const RawValue& v = other.rows.at(row)[k2];
             return read_value(file, v.line, v.column, row + "[Total]", v.text, "VSPAERO");
         };
         const Sourced CLm = total(*below, "CL"), CLp = total(*above, "CL"), CDm = total(*below, "CD"),
