@@ -556,6 +556,36 @@ TEST(ImportAvl, CorruptedRunFilesAreRefusedWithTheirLine) {
     EXPECT_EQ(other.out.find("the .run is not the run of the .st"), std::string::npos);
 }
 
+// spec §3.3-3.5: the cross-checks that only warn, each on a copy that breaks it.
+TEST(ImportAvl, CrossChecksWarn) {
+    auto with = [&](const std::string& name, const std::string& from, const std::string& to) {
+        const std::string run_file = name.ends_with(".run") ? variant("pelican.run", name, [&](std::string t) { return replaced(t, from, to); })
+                                                            : example("pelican.run");
+        const std::string mass_file = name.ends_with(".mass") ? variant("pelican.mass", name, [&](std::string t) { return replaced(t, from, to); })
+                                                              : example("pelican.mass");
+        const std::string st = name.ends_with(".st") ? variant("pelican.st", name, [&](std::string t) { return replaced(t, from, to); })
+                                                     : example("pelican.st");
+        const Result r = run({"import", "avl", st, "--run", run_file, "--mass", mass_file});
+        EXPECT_EQ(r.code, 0) << r.err;
+        return r.err;
+    };
+    EXPECT_NE(with("xnp.st", "Xnp =   0.332974", "Xnp =   0.352974").find("xnp.st:65: the file is inconsistent"), std::string::npos);
+    EXPECT_NE(with("mach.run", "Mach      =    0.053000", "Mach      =    0.300000")
+                  .find("mach.run:17: Mach = 0.300000 differs from V/a = 0.0530"),
+              std::string::npos);
+    EXPECT_NE(with("cdo.run", "CDo       =     0.01100", "CDo       =     0.02000").find("cdo.run:13: CDo = 0.02000 exceeds"),
+              std::string::npos);
+    EXPECT_NE(with("visc.run", "visc CL_a =   0.00000", "visc CL_a =   0.10000")
+                  .find("visc.run:33: visc CL_a = 0.10000: AVL's extra eigenmode derivatives are not imported"),
+              std::string::npos);
+    EXPECT_NE(with("items.mass", "   5.2    0.300", "   6.2    0.300").find("items.mass: the items' mass 6.2 kg differs"),
+              std::string::npos);
+    // An untrimmed run (elevator at 0 while the trim needs it): the elevator lift is more than 2 %.
+    EXPECT_NE(with("untrimmed.st", "   elevator        =  -2.11873", "   elevator        =  25.00000")
+                  .find("the trim's elevator lift C_Ldelta*delta_e"),
+              std::string::npos);
+}
+
 TEST(ImportAvl, FilesAndTheirRoles) {
     EXPECT_EQ(refusal(run({"import", "avl", example("pelican.st"), "x.txt"})),
               "phugoid: error: cannot tell what \"x.txt\" is: give it with --run or --mass\n");
@@ -769,6 +799,43 @@ TEST(ImportDatcom, WithoutDampOrControlPages) {
     const Result noelev = import_wren(write_scratch("noelev.dat", join_lines(m)), {"--alpha", "2deg"});
     ASSERT_EQ(noelev.code, 0) << noelev.err;
     EXPECT_NE(noelev.out.find("  # Cm_delta: not provided by DATCOM (no tail control-device page)"), std::string::npos);
+}
+
+// spec §5.1 rule 7: the configuration with the most components (a partial one of the PART card is
+// never used), and a tie or several flight conditions chosen by the options.
+TEST(ImportDatcom, TheConfigurationAndFlightCondition) {
+    const std::string t = slurp(example("wren-for006.dat"));
+    std::vector<std::string> l = lines_of(t);
+    // A partial configuration's static page (the PART card), printed before the whole one.
+    std::vector<std::string> part(l.begin() + 32, l.begin() + 51);
+    part[2] = replaced(part[2], "WING-BODY-HORIZONTAL TAIL CONFIGURATION", "WING-BODY CONFIGURATION");
+    part[14] = replaced(part[14], "4.912E+00", "9.999E+00");
+    std::vector<std::string> with_part(l.begin(), l.begin() + 32);
+    with_part.insert(with_part.end(), part.begin(), part.end());
+    with_part.insert(with_part.end(), l.begin() + 32, l.end());
+    const Result r = import_wren(write_scratch("part.dat", join_lines(with_part)), {"--alpha", "2deg"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(values_of(r.out).at("aircraft.CL_alpha"), 4.912);
+    // (the partial configuration has no dynamic page: the CG model only, so no pitch_inertia)
+    const Result body = run({"import", "datcom", write_scratch("part.dat", join_lines(with_part)), "--alpha", "2deg",
+                             "--configuration", "WING-BODY CONFIGURATION", "--set", "aircraft.mass=1100 kg", "--set",
+                             "aircraft.engine=piston"});
+    ASSERT_EQ(body.code, 0) << body.err;
+    EXPECT_EQ(values_of(body.out).at("aircraft.CL_alpha"), 9.999);
+    // Two flight conditions of the whole configuration: --mach chooses.
+    std::vector<std::string> second(l.begin() + 32, l.begin() + 51);
+    second[9] = replaced(second[9], "  .150    3000.00", "  .200    3000.00");
+    std::vector<std::string> two(l.begin(), l.begin() + 51);
+    two.insert(two.end(), second.begin(), second.end());
+    two.insert(two.end(), l.begin() + 51, l.end());
+    const std::string path = write_scratch("two.dat", join_lines(two));
+    EXPECT_EQ(refusal(import_wren(path, {"--alpha", "2deg"})),
+              "phugoid: error: two.dat: 2 static pages of WING-BODY-HORIZONTAL TAIL CONFIGURATION (Mach .150, altitude "
+              "3000.00 ft, WREN TRAINER, CRUISE; Mach .200, altitude 3000.00 ft, WREN TRAINER, CRUISE): choose one with "
+              "--mach, --altitude or --case\n");
+    const Result chosen = import_wren(path, {"--alpha", "2deg", "--mach", "0.15"});
+    ASSERT_EQ(chosen.code, 0) << chosen.err;
+    EXPECT_EQ(without_comments(chosen.out), without_comments(import_wren(example("wren-for006.dat"), {"--alpha", "2deg"}).out));
 }
 
 TEST(ImportDatcom, CorruptedFilesAreRefusedWithTheirLine) {
