@@ -399,6 +399,33 @@ TEST(ImportAvl, CgTransferMatchesALiftingPointDifferentiatedAboutTheCg) {
         << r.err;
 }
 
+// spec §2.2, §3.4: an AVL model in inches (Lunit = 0.0254 m): the geometry and the .run's Lunit values
+// scaled, the same case as the model in metres (DERMATS, so no printed digit is lost).
+TEST(ImportAvl, GeometryInInchesGivesTheSameCase) {
+    const double in = 0.0254;
+    std::vector<std::string> l = lines_of(slurp(example("pelican-mrf.st")));
+    auto set = [&](int line, std::vector<double> v) {
+        std::string& at = l[static_cast<std::size_t>(line - 1)];
+        std::string rec;
+        for (double x : v) rec += fmt::format(" {:.17E}", x);
+        at = rec + "  " + at.substr(at.find('|'));
+    };
+    set(8, {0.72 / (in * in), 0.3 / in, 2.4 / in});
+    set(9, {0.28 / in, 0.0, 0.0});
+    set(54, {3.329735657036585E-01 / in});
+    const std::string st = write_scratch("inch.st", join_lines(l));
+    const std::string mass = variant("pelican.mass", "inch.mass", [](std::string t) { return replaced(t, "Lunit = 1.0 m", "Lunit = 0.0254 m"); });
+    const std::string run_file = variant("pelican.run", "inch.run", [&](std::string t) {
+        return replaced(t, "X_cg      =      0.3000", fmt::format("X_cg      =      {:.12f}", 0.3 / in));
+    });
+    const Result r = run({"import", "avl", st, "--run", run_file, "--mass", mass});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("Lunit = 0.0254 m (inch.mass:2)"), std::string::npos) << r.out;
+    const auto metres = values_of(import_pelican(example("pelican-mrf.st")).out), inches = values_of(r.out);
+    ASSERT_EQ(metres.size(), inches.size());
+    for (const auto& [key, v] : metres) EXPECT_REL(inches.at(key), v, 1e-12) << key;
+}
+
 // spec §2.6: X_cg equal to Xref within the printed digits is no transfer (d = 0 exactly).
 TEST(ImportAvl, CoincidentCgAndReferenceIsNoTransfer) {
     const std::string run_file = variant("pelican.run", "same.run", [](std::string t) {
