@@ -154,6 +154,7 @@ export.md (what \fBphugoid export\fR writes) and LICENSE
 phugoid analyze share/phugoid/configs/mirage-iii.yaml
 phugoid analyze mirage.yaml \-\-set condition.altitude="30000 ft" \-\-format json
 phugoid sweep mirage.yaml \-\-vary condition.speed=100:300:10 \-\-output sweep.csv
+phugoid import avl plane.st \-\-run plane.run \-\-mass plane.mass > plane.yaml
 phugoid export octave navion.yaml \-\-output navion.m && octave \-\-no\-gui \-q navion.m
 .fi
 .SH SEE ALSO

@@ -85,6 +85,7 @@ add_executable(phugoid_tests
   test_identify.cpp
   test_identify_monte_carlo.cpp
   test_identify_io.cpp
+  test_import.cpp
   test_export.cpp
   fuzz/harness.cpp)
 target_include_directories(phugoid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -150,6 +151,7 @@ include(bad_input.cmake)
 include(cli/response.cmake)
 include(cli/plausibility.cmake)
 include(cli/identify.cmake)
+include(cli/import.cmake)
 include(cli/export.cmake)
 include(cli/flying_qualities.cmake)
 
