@@ -11,6 +11,7 @@ packages=(
   clang libclang-rt-14-dev
   gnuplot-nox hyperfine man-db
   gettext gettext-base
+  octave octave-control python3-numpy  # the export tests run the Octave and Python scripts
 )
 
 missing=()
