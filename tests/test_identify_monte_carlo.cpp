@@ -78,6 +78,19 @@ double sd(const std::vector<double>& v) {
 
 constexpr int seeds = 200;
 
+// The spec's record: the linear model's pure phugoid of 5 m/s, 200 s at 10 Hz, with the case's noise.
+SyntheticSettings settings_of(const NoiseCase& nc, int seed) {
+    SyntheticSettings s;
+    s.model = SyntheticModel::linear;
+    s.amplitude_mps = 5.0;
+    s.duration_s = 200.0;
+    s.white = nc.white;
+    s.coloured = nc.coloured;
+    s.gust_mps = nc.gust_mps;
+    s.seed = static_cast<std::uint64_t>(seed);
+    return s;
+}
+
 TEST(IdentifyMonteCarlo, BiasSpreadAndCoverageWithinTheSpecsBands) {
     const Case c = test::lab_airplane();
     const Analysis an = analyze(c);
@@ -87,15 +100,7 @@ TEST(IdentifyMonteCarlo, BiasSpreadAndCoverageWithinTheSpecsBands) {
     for (const NoiseCase& nc : cases()) {
         auto run = [&](int first, int step, Tally& speed, Tally& joint) {
             for (int seed = first; seed <= seeds; seed += step) {
-                SyntheticSettings s;
-                s.model = SyntheticModel::linear;
-                s.amplitude_mps = 5.0;
-                s.duration_s = 200.0;
-                s.white = nc.white;
-                s.coloured = nc.coloured;
-                s.gust_mps = nc.gust_mps;
-                s.seed = static_cast<std::uint64_t>(seed);
-                const SyntheticRecord r = synthetic_flight(c, an.cg(), s);
+                const SyntheticRecord r = synthetic_flight(c, an.cg(), settings_of(nc, seed));
                 const Record all = test::record_of(r, true, true, true);
                 std::vector<Fit> single;
                 for (const Eigen::VectorXd& y : all.channels) single.push_back(fit({all.times_s, {y}}, Drift::linear, {1.0}));
@@ -176,14 +181,7 @@ TEST(IdentifyMonteCarlo, EquationErrorIntervalsMeasured) {
         std::vector<double> wn, zeta;
         int cover_wn = 0, cover_zeta = 0;
         for (int seed = 1; seed <= seeds; ++seed) {
-            SyntheticSettings s;
-            s.model = SyntheticModel::linear;
-            s.amplitude_mps = 5.0;
-            s.duration_s = 200.0;
-            s.white = nc.white;
-            s.coloured = nc.coloured;
-            s.seed = static_cast<std::uint64_t>(seed);
-            const SyntheticRecord r = synthetic_flight(c, an.cg(), s);
+            const SyntheticRecord r = synthetic_flight(c, an.cg(), settings_of(nc, seed));
             RunInput in;
             in.times_s = r.times_s;
             auto samples = [](const std::vector<double>& v) {

@@ -55,7 +55,8 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
     if (!c.stability_derivatives) an.etkin.reset();
     if (!c.dimensional_derivatives) an.dimensional.reset();
     if (c.linear_model || c.stability_derivatives || c.dimensional_derivatives) an.full.reset();
-    if (c.dimensional_derivatives) {
+    // The derivative forms have no trim and no CG model: none of the CG chain's parts.
+    const auto clear_cg_chain = [&an] {
         an.atmosphere.reset();
         an.trim.reset();
         an.engine.reset();
@@ -64,6 +65,9 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
         an.roots = {};
         an.modes = {};
         an.approximations = {};
+    };
+    if (c.dimensional_derivatives) {
+        clear_cg_chain();
         an.dimensional = dimensional_analysis(*c.dimensional_derivatives);
         if (an.dimensional->ok() && (full_parts & full_part_longitudinal_fq))
             an.flying_qualities = longitudinal_flying_qualities(
@@ -71,14 +75,7 @@ void analyze_summary(const Case& c, Analysis& an, const AtmosphereState* atmosph
         return;
     }
     if (c.stability_derivatives) {
-        an.atmosphere.reset();
-        an.trim.reset();
-        an.engine.reset();
-        an.model.reset();
-        an.characteristic = {};
-        an.roots = {};
-        an.modes = {};
-        an.approximations = {};
+        clear_cg_chain();
         an.etkin = etkin_analysis(*c.stability_derivatives);
         if (an.etkin->ok() && (full_parts & full_part_longitudinal_fq))
             an.flying_qualities = longitudinal_flying_qualities(

@@ -13,16 +13,6 @@
 
 namespace phugoid::io {
 
-using identify::Channel;
-using identify::Fit;
-using identify::FitStatus;
-using identify::q_damping_ratio;
-using identify::q_natural_frequency;
-using identify::q_omega_d;
-using identify::q_period;
-using identify::q_sigma;
-using identify::q_time_to_half;
-using nlohmann::json;
 using namespace identify_parts;
 
 namespace {

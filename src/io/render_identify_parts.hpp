@@ -12,6 +12,17 @@
 
 namespace phugoid::io::identify_parts {
 
+using identify::Channel;
+using identify::Fit;
+using identify::FitStatus;
+using identify::q_damping_ratio;
+using identify::q_natural_frequency;
+using identify::q_omega_d;
+using identify::q_period;
+using identify::q_sigma;
+using identify::q_time_to_half;
+using nlohmann::json;
+
 // x to `digits` significant digits.
 std::string num(double x, int digits = 6);
 std::string_view drift_name(identify::Drift d);

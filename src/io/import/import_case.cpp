@@ -161,6 +161,15 @@ struct RunValue {
 };
 
 
+// The atmosphere of a source that gives a density (AVL, VSPAERO): constant density unless --atmosphere
+// isa asks for the ISA's gradient.
+void atmosphere_of_density(Builder& b, const ImportOptions& o) {
+    const bool isa_asked = o.atmosphere == "isa";
+    b.value("atmosphere", isa_asked ? "isa" : "constant_density",
+            isa_asked ? "--atmosphere isa: the ISA's density gradient added (it raises the phugoid's frequency)"
+                      : "assumed (see warnings)");
+}
+
 // The elevator lift of the level-flight trim, C_Ldelta*delta_e, which a lift curve at another elevator
 // setting leaves out: a warning beyond 2 % of the weight's C_L (the 2x2 linear trim of lift and moment).
 void warn_elevator_lift(Builder& b, double CL0, double CLa, double CLd, double Cm0, double Cma, double Cmd, double CLw,
@@ -490,10 +499,8 @@ ImportedCase map_avl(const AvlSt& st, const AvlRun* run, const AvlMass* mass, co
     } else {
         b.required("altitude");
     }
+    atmosphere_of_density(b, o);
     const bool isa_asked = o.atmosphere == "isa";
-    b.value("atmosphere", isa_asked ? "isa" : "constant_density",
-            isa_asked ? "--atmosphere isa: the ISA's density gradient added (it raises the phugoid's frequency)"
-                      : "assumed (see warnings)");
     if (velocity) {
         if (!(velocity->si > 0.0))
             fail_at(run->file, velocity->s.line, velocity->s.column, "velocity",
@@ -914,10 +921,8 @@ ImportedCase map_vspaero(const VspStab& stab, const ImportOptions& o) {
     } else {
         b.required("altitude");
     }
+    atmosphere_of_density(b, o);
     const bool isa_asked = o.atmosphere == "isa";
-    b.value("atmosphere", isa_asked ? "isa" : "constant_density",
-            isa_asked ? "--atmosphere isa: the ISA's density gradient added (it raises the phugoid's frequency)"
-                      : "assumed (see warnings)");
     if (Vinf) {
         if (!(Vinf->value > 0.0))
             fail_at(file, Vinf->line, Vinf->column, "Vinf_", fmt::format("expected a speed > 0, got {}", Vinf->text));
