@@ -222,6 +222,26 @@ TEST(ExportIdentities, EtkinFormOfThe747HasNoInputs) {
     expect_poles_are_eigenvalues(models[0]);
 }
 
+// CR-2144's 747 at FC10 as dimensional derivatives: its 4 states, the elevator as its input, q, theta,
+// u, w for delta_e, and the identities at its two pairs' frequencies.
+TEST(ExportIdentities, DimensionalModelOfThe747Fc10) {
+    const Analysis an = analyze_config("boeing-747-fc10-dimensional.yaml");
+    ASSERT_TRUE(an.dimensional && an.dimensional->ok());
+    const std::vector<io::ExportModel> models = io::export_models(an, "all");
+    ASSERT_EQ(models.size(), 1u);
+    const io::ExportModel& m = models[0];
+    EXPECT_EQ(m.model, "dimensional");
+    EXPECT_EQ(m.B.cols(), 1);
+    EXPECT_TRUE(m.C.isIdentity(0.0));
+    std::vector<std::string> names;
+    for (const io::ExportTransferFunction& t : m.transfer_functions) names.push_back(t.variable);
+    EXPECT_EQ(names, (std::vector<std::string>{"dimensional_q_de", "dimensional_theta_de", "dimensional_u_de",
+                                               "dimensional_w_de"}));
+    expect_identities(m, {pair_frequency(an.dimensional->modes.phugoid), pair_frequency(an.dimensional->modes.short_period)});
+    // q/de's numerator has its zero at the origin (a constant pitch rate needs a growing attitude).
+    EXPECT_EQ(m.transfer_functions[0].tf.num.back(), 0.0);
+}
+
 // A linear_model case without B's entries: B of 0 columns, no inputs, no transfer functions.
 TEST(ExportIdentities, LinearModelWithoutBHasNoInputs) {
     const Analysis an = analyze_config("airbus-linear.yaml");
@@ -332,6 +352,10 @@ TEST(ExportCommand, JsonMatricesAreAnalyzesForTheFourConfigs) {
     ASSERT_EQ(e["models"].size(), 1u);
     EXPECT_EQ(model_json(e, "etkin")["A"], a["stability_model"]["A"]);
     EXPECT_EQ(model_json(e, "etkin")["B"], json::array({json::array(), json::array(), json::array(), json::array()}));
+    const json ed = export_json_of("boeing-747-fc10-dimensional.yaml"), ad = analyze_json_of("boeing-747-fc10-dimensional.yaml");
+    ASSERT_EQ(ed["models"].size(), 1u);
+    EXPECT_EQ(model_json(ed, "dimensional")["A"], ad["dimensional_model"]["A"]);
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(model_json(ed, "dimensional")["B"][i][0], ad["dimensional_model"]["B"][i][0]) << i;
 }
 
 TEST(ExportCommand, JsonLayout) {
@@ -480,7 +504,8 @@ void expect_printed_eigenvalues_are_the_roots(const std::string& printed, const 
     }
 }
 
-const std::vector<std::string> script_cases{"navion", "airbus", "mirage-iii", "boeing-747-etkin", "airbus-linear"};
+const std::vector<std::string> script_cases{"navion",        "airbus", "mirage-iii", "boeing-747-etkin",
+                                             "airbus-linear", "boeing-747-fc10-dimensional"};
 
 TEST(ExportScripts, OctaveScriptsRunAndTheirEigenvaluesAreAnalyzesRoots) {
     if (std::system("octave --no-gui -q --eval \"pkg load control\" >/dev/null 2>&1") != 0)
@@ -494,14 +519,14 @@ TEST(ExportScripts, OctaveScriptsRunAndTheirEigenvaluesAreAnalyzesRoots) {
         std::replace(file.begin(), file.end(), '-', '_');
         write_text(dir / (file + ".m"), r.out);
         driver += file + ";\n";
-        for (const std::string model : {"full", "cg", "etkin"})
+        for (const std::string model : {"full", "cg", "etkin", "dimensional"})
             driver += "if exist('A_" + model + "', 'var'), e = eig(A_" + model + "); for k = 1:numel(e), printf('" + name +
                       " " + model + " %.17g %.17g\\n', real(e(k)), imag(e(k))); end; " +
                       "assert(isequal(size(sys_" + model + ".a), size(A_" + model + "))); end\n";
         // Octave's own dcgain of each zpk beside the exported DC gain
         driver += "names = who('G_*'); for k = 1:numel(names), n = names{k}(3:end); d = eval(['dcgain_' n]); "
                   "if ~isnan(d), printf('dc %s %.17g %.17g\\n', n, dcgain(eval(names{k})), d); end; end\n";
-        driver += "clear A_full A_cg A_etkin G_* dcgain_*;\n";
+        driver += "clear A_full A_cg A_etkin A_dimensional G_* dcgain_*;\n";
     }
     write_text(dir / "driver.m", driver);
     const std::string out = read_command("cd '" + dir.string() + "' && octave --no-gui -q driver.m 2>&1; echo exit=$?");
@@ -525,7 +550,7 @@ TEST(ExportScripts, OctaveScriptsRunAndTheirEigenvaluesAreAnalyzesRoots) {
         EXPECT_NEAR(octave, exported, 1e-8 * std::abs(exported) + 1e-12) << variable;
         ++dc;
     }
-    EXPECT_EQ(dc, 2 * 18 + 6);  // navion and airbus: 12 + 6 each; mirage: 6 (none undefined, ISA)
+    EXPECT_EQ(dc, 2 * 18 + 6 + 4);  // navion and airbus: 12 + 6 each; mirage: 6 (none undefined, ISA); FC10: 4
 }
 
 // A stand-in for python-control (not in Debian 12): ss() keeps its matrices and names, tf() its
@@ -572,7 +597,7 @@ TEST(ExportScripts, PythonScriptsRunWithAStubControlModule) {
         write_text(dir / (module + ".py"), r.out);
         driver += "control.calls.clear()\nbuffer = io.StringIO()\nwith contextlib.redirect_stdout(buffer):\n    import " +
                   module + "\nprint(\"" + name + " import-output\", repr(buffer.getvalue()))\n" +
-                  "for m in (\"full\", \"cg\", \"etkin\"):\n    if hasattr(" + module + ", \"poles_\" + m):\n" +
+                  "for m in (\"full\", \"cg\", \"etkin\", \"dimensional\"):\n    if hasattr(" + module + ", \"poles_\" + m):\n" +
                   "        for p in getattr(" + module + ", \"poles_\" + m): print(\"poles-" + name +
                   "\", m, repr(p.real), repr(p.imag))\n" + "print(\"" + name + " calls\", len(control.calls))\n" +
                   "print(\"run " + name + "\")\nrunpy.run_path(\"" + module + ".py\", run_name=\"__main__\")\n";

@@ -60,7 +60,7 @@ _phugoid() {
         --format) mapfile -t COMPREPLY < <(compgen -W "table csv tsv json" -- "$cur"); return ;;
         --model)
             local models="cg full etkin"
-            [[ $cmd == export ]] && models="all full cg etkin"
+            [[ $cmd == export ]] && models="all full cg etkin dimensional"
             mapfile -t COMPREPLY < <(compgen -W "$models" -- "$cur"); return ;;
         --table)
             local tables="summary responses"

@@ -28,7 +28,8 @@ void setup_export(CLI::App& cmd, ExportOptions& o) {
     for (std::string_view m : io::export_model_names()) models.emplace_back(m);
     cmd.add_option("--model", o.model,
                    "the model to write: full (5 states, with pitch data), cg (the notes' 3 states), etkin (Etkin & "
-                   "Reid's 4 states, a case of stability_derivatives) or all (default: every model the case has)")
+                   "Reid's 4 states, a case of stability_derivatives), dimensional (the 4 states of a case of "
+                   "dimensional_derivatives) or all (default: every model the case has)")
         ->transform(one_of(models));
     cmd.add_option("--table", o.table,
                    "CSV only: matrices (default; one line per entry of A, B, C, D) or transfer_functions (one line "

@@ -93,6 +93,21 @@ std::optional<ModelNumbers> etkin_numbers(const Analysis& an, std::string& why) 
                         to_vector(e.eigenvalues), e.speed_mps};
 }
 
+std::optional<ModelNumbers> dimensional_numbers(const Analysis& an, std::string& why) {
+    if (!an.dimensional) {
+        why = "the dimensional model is the model of a case of dimensional_derivatives";
+        return std::nullopt;
+    }
+    if (!an.dimensional->ok()) {
+        why = "its descriptor is singular (1 - Z_wdot = 0: w_dot is undetermined)";
+        return std::nullopt;
+    }
+    const DimensionalAnalysis& d = *an.dimensional;
+    // The elevator column when the case gives its derivatives (Z_de, M_de), else no input.
+    const Eigen::MatrixXd B = d.has_elevator ? Eigen::MatrixXd(d.B) : Eigen::MatrixXd(4, 0);
+    return ModelNumbers{d.A, B, {d.characteristic.begin(), d.characteristic.end()}, to_vector(d.eigenvalues), d.V_mps};
+}
+
 const std::vector<ModelLayout>& layouts() {
     static const std::vector<ModelLayout> table{
         {"full",
@@ -118,6 +133,12 @@ const std::vector<ModelLayout>& layouts() {
          {{u_mps, {{0, 1.0}}}, {w_mps, {{1, 1.0}}}, {q_rad_s, {{2, 1.0}}}, {theta_rad, {{3, 1.0}}}},
          {},
          &etkin_numbers},
+        {"dimensional",
+         {u_mps, w_mps, q_rad_s, theta_rad},
+         {delta_e_rad},
+         {{u_mps, {{0, 1.0}}}, {w_mps, {{1, 1.0}}}, {q_rad_s, {{2, 1.0}}}, {theta_rad, {{3, 1.0}}}},
+         {2, 3, 0, 1},
+         &dimensional_numbers},
     };
     return table;
 }
