@@ -139,7 +139,9 @@ add_library(phugoid_io STATIC
   src/io/columns.cpp
   src/io/sweep_output.cpp
   src/io/import/import_text.cpp src/io/import/avl_st.cpp src/io/import/avl_run_mass.cpp
-  src/io/import/vspaero_stab.cpp src/io/import/datcom_out.cpp src/io/import/import_case.cpp src/io/import/case_writer.cpp)
+  src/io/import/vspaero_stab.cpp src/io/import/datcom_out.cpp src/io/import/import_case.cpp
+  src/io/import/import_avl_case.cpp src/io/import/import_vspaero_case.cpp src/io/import/import_datcom_case.cpp
+  src/io/import/case_writer.cpp)
 target_sources(phugoid_io PRIVATE src/io/atomic_file.cpp src/io/sweep_sink.cpp)
 target_include_directories(phugoid_io PUBLIC src)
 target_link_libraries(phugoid_io PUBLIC phugoid_core phugoid_fast_number fmt::fmt nlohmann_json::nlohmann_json
