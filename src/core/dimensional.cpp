@@ -70,12 +70,8 @@ DimensionalAnalysis dimensional_analysis(const DimensionalDerivatives& d) {
     out.quasi_static_1 = slow_fast_reduced(Ay, 1);
     out.lanchester = lanchester(V, g, std::nullopt, std::nullopt);
 
-    auto& cmp = out.comparison;
-    cmp.full = comparison_row(out.modes.phugoid, std::nullopt);
-    if (out.quasi_static) cmp.quasi_static = comparison_row(out.quasi_static->phugoid, std::nullopt);
-    if (out.quasi_static_1) cmp.quasi_static_1 = comparison_row(out.quasi_static_1->phugoid, std::nullopt);
-    cmp.lanchester = comparison_row(out.lanchester);
-    for (ComparisonRow* row : {&cmp.quasi_static, &cmp.quasi_static_1, &cmp.lanchester}) compare_with(*row, cmp.full);
+    out.comparison =
+        four_state_comparison(out.modes.phugoid, out.quasi_static, out.quasi_static_1, out.lanchester, std::nullopt);
     out.flying_qualities = phugoid_flying_qualities(out.modes.phugoid);
     return out;
 }

@@ -41,9 +41,7 @@ struct DimensionalAnalysis {
     FullModes modes;  // no height mode
     std::optional<EtkinReduced> quasi_static, quasi_static_1;  // in (dV [m/s], dgamma [rad])
     Lanchester lanchester;                                      // omega_n and period only
-    struct {
-        ComparisonRow full, quasi_static, quasi_static_1, lanchester;
-    } comparison;
+    FourStateComparison comparison;  // no Phillips row: the form lacks the polar and the mass data
     PhugoidFlyingQualities flying_qualities;
 
     bool ok() const { return status == DimensionalStatus::ok; }

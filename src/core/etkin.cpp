@@ -151,16 +151,24 @@ EtkinAnalysis etkin_analysis(const StabilityDerivatives& d) {
                                  -4.0 * R_gx * R_s / R_zmu - (r + R_D) * (r + R_D));
     out.lanchester = lanchester(u0, g, std::nullopt, std::nullopt);
 
-    auto& cmp = out.comparison;
-    cmp.full = comparison_row(out.modes.phugoid, std::nullopt);
-    if (out.quasi_static) cmp.quasi_static = comparison_row(out.quasi_static->phugoid, std::nullopt);
-    if (out.quasi_static_1) cmp.quasi_static_1 = comparison_row(out.quasi_static_1->phugoid, std::nullopt);
-    cmp.lanchester = comparison_row(out.lanchester);
-    cmp.phillips = comparison_row(out.phillips);
-    for (ComparisonRow* row : {&cmp.quasi_static, &cmp.quasi_static_1, &cmp.lanchester, &cmp.phillips})
-        compare_with(*row, cmp.full);
+    out.comparison = four_state_comparison(out.modes.phugoid, out.quasi_static, out.quasi_static_1, out.lanchester,
+                                           out.phillips);
     out.flying_qualities = phugoid_flying_qualities(out.modes.phugoid);
     return out;
+}
+
+FourStateComparison four_state_comparison(const Mode& phugoid, const std::optional<EtkinReduced>& quasi_static,
+                                          const std::optional<EtkinReduced>& quasi_static_1, const Lanchester& lanchester,
+                                          const std::optional<Phillips>& phillips) {
+    FourStateComparison cmp;
+    cmp.full = comparison_row(phugoid, std::nullopt);
+    if (quasi_static) cmp.quasi_static = comparison_row(quasi_static->phugoid, std::nullopt);
+    if (quasi_static_1) cmp.quasi_static_1 = comparison_row(quasi_static_1->phugoid, std::nullopt);
+    cmp.lanchester = comparison_row(lanchester);
+    if (phillips) cmp.phillips = comparison_row(*phillips);
+    for (ComparisonRow* row : {&cmp.quasi_static, &cmp.quasi_static_1, &cmp.lanchester, &cmp.phillips})
+        compare_with(*row, cmp.full);
+    return cmp;
 }
 
 }  // namespace phugoid

@@ -51,6 +51,16 @@ struct EtkinReduced {
     Mode phugoid;
 };
 
+// The phugoid of a 4-state form (Etkin & Reid's, the dimensional derivatives') against its reductions:
+// each row's relative errors against `full`, the form's own phugoid. Phillips's row exists only
+// where the form carries the data it needs (Etkin's), else it stays empty.
+struct FourStateComparison {
+    ComparisonRow full, quasi_static, quasi_static_1, lanchester, phillips;
+};
+FourStateComparison four_state_comparison(const Mode& phugoid, const std::optional<EtkinReduced>& quasi_static,
+                                          const std::optional<EtkinReduced>& quasi_static_1, const Lanchester& lanchester,
+                                          const std::optional<Phillips>& phillips);
+
 enum class EtkinStatus {
     ok,
     singular_descriptor,  // m' = 0: Cz_alpha_dot = 2mu
@@ -73,9 +83,7 @@ struct EtkinAnalysis {
     std::optional<EtkinReduced> quasi_static, quasi_static_1;
     Phillips phillips;
     Lanchester lanchester;  // omega_n and period only
-    struct {
-        ComparisonRow full, quasi_static, quasi_static_1, lanchester, phillips;
-    } comparison;
+    FourStateComparison comparison;
     PhugoidFlyingQualities flying_qualities;
 
     bool ok() const { return status == EtkinStatus::ok; }
