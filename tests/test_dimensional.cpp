@@ -406,7 +406,9 @@ TEST(DimensionalInput, Errors) {
               std::string::npos);
     EXPECT_NE(error(kFc10 + case_text::Replace(case_text::kMirage, "name: Mirage III\n", "")).find("give either `dimensional_derivatives` or `aircraft`, not both"),
               std::string::npos);
-    EXPECT_NE(error(case_text::Replace(kFc10, "  gravity: 32.174 ft/s^2", "  altitude: 0 m")).find("only condition.gravity"),
+    EXPECT_NE(error(case_text::Replace(kFc10, "  gravity: 32.174 ft/s^2", "  altitude: 0 m"))
+                  .find("condition.altitude: not with dimensional_derivatives, which give the reference condition; "
+                        "only condition.gravity may be given"),
               std::string::npos);
 }
 

@@ -685,22 +685,26 @@ LinearModelInput read_linear_model(const Node& node, const std::string& path) {
 }
 
 // Etkin & Reid's derivatives, with the gravity of `condition` (its only key allowed beside them).
+// The gravity of `condition`, its only key allowed beside a model given by its derivatives; `form`
+// names the form and what it gives instead, for the message.
+double read_gravity_only(const Node* condition, std::string_view form, double gravity) {
+    if (condition == nullptr) return gravity;
+    const MapView gravity_only(*condition, "condition", condition_keys());
+    for (const Entry& e : condition->entries) {
+        if (e.key == "gravity") continue;
+        fail(e.key_where, gravity_only.path_of(e.key),
+             fmt::format("not with {}; only condition.gravity may be given", form));
+    }
+    if (const Node* g = gravity_only.find("gravity")) return read_quantity(*g, "condition.gravity", D::acceleration, positive);
+    return gravity;
+}
+
 StabilityDerivatives read_stability_derivatives(const Node& node, const Node* condition) {
     const MapView map(node, std::string(keys::stability_derivatives), stability_derivative_keys());
     StabilityDerivatives d;
     read_fields(map, stability_derivative_table, d);
-    if (condition != nullptr) {
-        const MapView gravity_only(*condition, "condition", condition_keys());
-        for (const Entry& e : condition->entries) {
-            if (e.key == "gravity") continue;
-            fail(e.key_where, gravity_only.path_of(e.key),
-                 "not with stability_derivatives, which give the reference condition (speed, density); only "
-                 "condition.gravity may be given");
-        }
-        if (const Node* g = gravity_only.find("gravity")) {
-            d.gravity_mps2 = read_quantity(*g, "condition.gravity", D::acceleration, positive);
-        }
-    }
+    d.gravity_mps2 = read_gravity_only(
+        condition, "stability_derivatives, which give the reference condition (speed, density)", d.gravity_mps2);
     const EtkinDimensional e = etkin_dimensional(d);
     if (etkin_singular(e, d.mass_kg)) {
         fail(map.entry("Cz_alpha_dot")->value.where, map.path_of("Cz_alpha_dot"),
@@ -709,19 +713,6 @@ StabilityDerivatives read_stability_derivatives(const Node& node, const Node* co
                          d.Cz_alpha_dot, 2.0 * e.mu));
     }
     return d;
-}
-
-// The gravity of `condition`, its only key allowed beside a model given by its derivatives.
-double read_gravity_only(const Node* condition, std::string_view form, double gravity) {
-    if (condition == nullptr) return gravity;
-    const MapView gravity_only(*condition, "condition", condition_keys());
-    for (const Entry& e : condition->entries) {
-        if (e.key == "gravity") continue;
-        fail(e.key_where, gravity_only.path_of(e.key),
-             fmt::format("not with {}, which give the reference condition; only condition.gravity may be given", form));
-    }
-    if (const Node* g = gravity_only.find("gravity")) return read_quantity(*g, "condition.gravity", D::acceleration, positive);
-    return gravity;
 }
 
 DimensionalDerivatives read_dimensional_derivatives(const Node& node, const Node* condition) {
@@ -769,7 +760,8 @@ DimensionalDerivatives read_dimensional_derivatives(const Node& node, const Node
              fmt::format("Z_wdot = {:.6g}: 1 - Z_wdot = 0 makes the descriptor matrix E singular (the equations do "
                          "not determine w_dot)",
                          d.Z_wdot));
-    d.gravity_mps2 = read_gravity_only(condition, keys::dimensional_derivatives, d.gravity_mps2);
+    d.gravity_mps2 =
+        read_gravity_only(condition, "dimensional_derivatives, which give the reference condition", d.gravity_mps2);
     return d;
 }
 
