@@ -218,33 +218,28 @@ std::string warning_text(const identify::Warning& w, const identify::Run& run, b
 }
 
 std::string level_statement(const identify::LevelEstimate& L, bool translate) {
-    // Named tr so that extract.sh finds the literals; the table translates, JSON does not.
-    const auto tr = [translate](const char* text) { return translate ? io::tr(text) : text; };
     const auto hi = L.ends[0].level, lo = L.ends[1].level;
     const std::string ci = fmt::format("[{}, {}]", num(L.damping_ratio_ci[0], 3), num(L.damping_ratio_ci[1], 3));
-    const auto name = [&](FlyingQualitiesLevel l) {
-        return std::string(l == FlyingQualitiesLevel::level_3 ? tr("Level 3") : tr("below Level 3"));
-    };
     if (hi == lo) {
         switch (hi) {
             case FlyingQualitiesLevel::level_1:
                 // xgettext:no-c-format
-                return fmt::vformat(tr("Level 1: the whole 95 % interval of zeta {} lies above 0.04"), fmt::make_format_args(ci));
+                return tr_if(translate, "Level 1: the whole 95 % interval of zeta {} lies above 0.04", ci);
             case FlyingQualitiesLevel::level_2:
                 // xgettext:no-c-format
-                return fmt::vformat(tr("Level 2: the whole 95 % interval of zeta {} lies below 0.04 (and above 0)"),
-                                    fmt::make_format_args(ci));
+                return tr_if(translate, "Level 2: the whole 95 % interval of zeta {} lies below 0.04 (and above 0)", ci);
             default: {
-                const std::string n = name(hi);
+                const std::string n =
+                    hi == FlyingQualitiesLevel::level_3 ? tr_if(translate, "Level 3") : tr_if(translate, "below Level 3");
                 // xgettext:no-c-format
-                return fmt::vformat(tr("{}: the whole 95 % interval of zeta {} lies below 0"), fmt::make_format_args(n, ci));
+                return tr_if(translate, "{}: the whole 95 % interval of zeta {} lies below 0", n, ci);
             }
         }
     }
     const int a = level_number(hi), b = level_number(lo);
-    const std::string boundary = hi == FlyingQualitiesLevel::level_1 ? "0.04" : tr("a boundary");
+    const std::string boundary = hi == FlyingQualitiesLevel::level_1 ? "0.04" : tr_if(translate, "a boundary");
     // xgettext:no-c-format
-    return fmt::vformat(tr("Level {} or {}: the 95 % interval of zeta {} straddles {}"), fmt::make_format_args(a, b, ci, boundary));
+    return tr_if(translate, "Level {} or {}: the 95 % interval of zeta {} straddles {}", a, b, ci, boundary);
 }
 
 HeadlineEstimate headline_of(const identify::Run& run, Headline method, const std::vector<Channel>& joint) {
