@@ -96,8 +96,8 @@ add_library(phugoid_core STATIC
   src/core/transfer_function.cpp
   src/core/full_simulate.cpp
   src/core/full_history.cpp
-  src/core/etkin_history.cpp
-  src/core/etkin_step.cpp
+  src/core/four_state_history.cpp
+  src/core/four_state_step.cpp
   src/core/full_step.cpp
   src/core/full_retrim.cpp)
 target_include_directories(phugoid_core PUBLIC src)

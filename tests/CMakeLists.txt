@@ -48,6 +48,7 @@ add_executable(phugoid_tests
   test_linear_system.cpp
   test_etkin_history.cpp
   test_etkin_step.cpp
+  test_four_state.cpp
   test_step_cmd.cpp
   test_settling.cpp
   test_retrim.cpp

@@ -393,7 +393,7 @@ TEST(CliMessages, ChoicesAreReadInAnyCase) {
                                       "did you mean \"json\"?\n"))
         << typo.err;
     const Result model = run({"step", mirage, "--dthrust", "0.1", "--model", "point"});
-    EXPECT_TRUE(starts_with(model.err, "phugoid: error: --model: expected cg, full or etkin, got \"point\"")) << model.err;
+    EXPECT_TRUE(starts_with(model.err, "phugoid: error: --model: expected cg, full, etkin or dimensional, got \"point\"")) << model.err;
 }
 
 // Guards against "swep" suggesting "step": both are one edit away, but "sweep" has every letter typed.

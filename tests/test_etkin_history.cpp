@@ -1,4 +1,4 @@
-// The free response of Etkin & Reid's form (phugoid response --model etkin, core/etkin_history.cpp)
+// The free response of Etkin & Reid's form (phugoid response --model etkin, core/four_state_history.cpp)
 // against an independent oracle: the matrix exponential of the A that Etkin & Reid print for their
 // 747 at 40 000 ft (English units, x = (u [ft/s], w [ft/s], q, theta)), which differs from the one
 // their Table 6.1 derivatives give by up to 8.1e-4 in one entry.

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/etkin.hpp"
-#include "core/etkin_step.hpp"
+#include "core/four_state_step.hpp"
 #include "core/full_step.hpp"
 #include "linear_algebra.hpp"
 #include "test_full_model_cases.hpp"
@@ -111,8 +111,8 @@ TEST_P(EtkinControlMatrix, IsTheFullModelsBInTheFormsStates) {
             const double size = expected.col(j).cwiseAbs().maxCoeff();
             EXPECT_NEAR(e.B_alpha(i, j), expected(i, j), 1e-12 * size) << i << "," << j;
         }
-    EXPECT_NE(e.B_alpha(es_q, ec_elevator), 0.0);
-    EXPECT_NE(e.B_alpha(es_u, ec_throttle), 0.0);
+    EXPECT_NE(e.B_alpha(s4_q, u4_elevator), 0.0);
+    EXPECT_NE(e.B_alpha(s4_speed, u4_throttle), 0.0);
 }
 
 TEST_P(EtkinControlMatrix, StepSettlesWhereTheFullModelsDoes) {
@@ -127,14 +127,14 @@ TEST_P(EtkinControlMatrix, StepSettlesWhereTheFullModelsDoes) {
                                                   Vector5d::Zero(), u);
     ASSERT_TRUE(f.singular);
     ASSERT_FALSE(f.settles[fs_H]);
-    const EtkinStepResponse k = etkin_step_response(d, e, Vector4d::Zero(), u);
+    const FourStateStep k = four_state_step(etkin_form(d, e), Vector4d::Zero(), u);
     ASSERT_FALSE(k.singular);
     const double u0 = s.trim.speed_mps;
-    EXPECT_REL(k.steady_state(es_u), u0 * f.steady_state(fs_V), 1e-9);
-    EXPECT_REL(k.steady_state(es_alpha), f.steady_state(fs_alpha), 1e-9);
-    EXPECT_REL(k.steady_state(es_theta) - k.steady_state(es_alpha), f.steady_state(fs_gamma), 1e-9);
-    EXPECT_EQ(k.steady_state(es_q), 0.0);
-    EXPECT_REL(u0 * (k.steady_state(es_theta) - k.steady_state(es_alpha)), f.rates(fs_H), 1e-9);
+    EXPECT_REL(k.steady_state(s4_speed), u0 * f.steady_state(fs_V), 1e-9);
+    EXPECT_REL(k.steady_state(s4_alpha), f.steady_state(fs_alpha), 1e-9);
+    EXPECT_REL(k.steady_state(s4_theta) - k.steady_state(s4_alpha), f.steady_state(fs_gamma), 1e-9);
+    EXPECT_EQ(k.steady_state(s4_q), 0.0);
+    EXPECT_REL(u0 * (k.steady_state(s4_theta) - k.steady_state(s4_alpha)), f.rates(fs_H), 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, EtkinControlMatrix, testing::ValuesIn(same_airplanes()),
@@ -157,21 +157,21 @@ TEST(EtkinControlMatrix, Boeing747ElevatorColumnAsPublished) {
     const EtkinAnalysis e = etkin_analysis(etkin_747_with_controls());
     ASSERT_TRUE(e.ok());
     const double crad = 0.01;
-    EXPECT_NEAR(e.B(1, ec_elevator) / ft * crad, -0.18, 0.005);  // ft/s^2 per crad
-    EXPECT_NEAR(e.B(2, ec_elevator), -1.16, 0.005);              // crad/s^2 per crad = rad/s^2 per rad
-    EXPECT_EQ(e.B(3, ec_elevator), 0.0);
+    EXPECT_NEAR(e.B(1, u4_elevator) / ft * crad, -0.18, 0.005);  // ft/s^2 per crad
+    EXPECT_NEAR(e.B(2, u4_elevator), -1.16, 0.005);              // crad/s^2 per crad = rad/s^2 per rad
+    EXPECT_EQ(e.B(3, u4_elevator), 0.0);
     // And exactly Z_delta_e/m' = C_Zdelta_e q S/(m - rho S c Cz_alpha_dot/4), in Etkin's units.
     const double qS = 0.5 * 0.0005909 * 774.0 * 774.0 * 5500.0;  // lbf
     const double m = 636636.0 / 32.2, m_prime = m - 0.25 * 0.0005909 * 27.31 * 5500.0 * 5.896;  // slug
-    EXPECT_REL(e.B(1, ec_elevator) / ft, -0.3648 * qS / m_prime, 1e-12);
-    EXPECT_REL(e.B(0, ec_throttle) / ft, 0.043 * qS / m, 1e-12);
+    EXPECT_REL(e.B(1, u4_elevator) / ft, -0.3648 * qS / m_prime, 1e-12);
+    EXPECT_REL(e.B(0, u4_throttle) / ft, 0.043 * qS / m, 1e-12);
 }
 
 TEST(EtkinStep, SteadyStateIsMinusAInverseBU) {
     const StabilityDerivatives d = etkin_747_with_controls();
     const EtkinAnalysis e = etkin_analysis(d);
     const Eigen::Vector2d u(-1.0 * deg, 0.05);
-    const EtkinStepResponse s = etkin_step_response(d, e, Vector4d::Zero(), u);
+    const FourStateStep s = four_state_step(etkin_form(d, e), Vector4d::Zero(), u);
     const Vector4d x = solve_linear(e.A_alpha, -e.B_alpha * u);
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(s.steady_state(i), x(i), 1e-12 * x.cwiseAbs().maxCoeff()) << i;
 }
@@ -206,14 +206,14 @@ TEST(EtkinStep, SteadyStateSolvesTheNondimensionalStaticEquations) {
         const EtkinAnalysis e = etkin_analysis(d);
         for (const Eigen::Vector2d& u : {Eigen::Vector2d(-1.0 * deg, 0.0), Eigen::Vector2d(0.0, 0.1),
                                          Eigen::Vector2d(0.5 * deg, -0.2)}) {
-            const EtkinStepResponse s = etkin_step_response(d, e, Vector4d::Zero(), u);
+            const FourStateStep s = four_state_step(etkin_form(d, e), Vector4d::Zero(), u);
             const Eigen::Vector3d x = static_solution(d, u);
-            EXPECT_REL(s.steady_state(es_u) / d.speed_mps, x(0), 1e-10) << u.transpose();
-            EXPECT_REL(s.steady_state(es_alpha), x(1), 1e-10) << u.transpose();
-            EXPECT_REL(s.steady_state(es_theta), x(2), 1e-10) << u.transpose();
-            EXPECT_EQ(s.steady_state(es_q), 0.0);
+            EXPECT_REL(s.steady_state(s4_speed) / d.speed_mps, x(0), 1e-10) << u.transpose();
+            EXPECT_REL(s.steady_state(s4_alpha), x(1), 1e-10) << u.transpose();
+            EXPECT_REL(s.steady_state(s4_theta), x(2), 1e-10) << u.transpose();
+            EXPECT_EQ(s.steady_state(s4_q), 0.0);
             // Not level: the new flight-path angle is a tenth of a degree or more for these steps.
-            EXPECT_GT(std::abs(s.steady_state(es_theta) - s.steady_state(es_alpha)), 1e-3 * deg) << u.transpose();
+            EXPECT_GT(std::abs(s.steady_state(s4_theta) - s.steady_state(s4_alpha)), 1e-3 * deg) << u.transpose();
         }
     }
 }
@@ -223,12 +223,12 @@ TEST(EtkinStep, Boeing747ElevatorStep) {
     // -Cm_delta_e ddelta_e - Cm_u u_hat gives the new angle of attack; the speed and attitude follow.
     const StabilityDerivatives d = etkin_747_with_controls();
     const EtkinAnalysis e = etkin_analysis(d);
-    EtkinStepRequest request;
+    FourStateStepRequest request;
     request.control = {-1.0 * deg, 0.0};
-    const EtkinStepRun run = etkin_step_run(d, e, request);
+    const FourStateStepRun run = four_state_step_run(etkin_form(d, e), request);
     const Vector4d& x = run.response.steady_state;
-    EXPECT_GT(x(es_alpha), 0.0);  // Cm_delta_e < 0: trailing edge up raises the nose
-    EXPECT_NEAR(x(es_alpha) * d.Cm_alpha + x(es_u) / d.speed_mps * d.Cm_u, -1.444 * 1.0 * deg, 1e-15);
+    EXPECT_GT(x(s4_alpha), 0.0);  // Cm_delta_e < 0: trailing edge up raises the nose
+    EXPECT_NEAR(x(s4_alpha) * d.Cm_alpha + x(s4_speed) / d.speed_mps * d.Cm_u, -1.444 * 1.0 * deg, 1e-15);
     ASSERT_TRUE(run.settling_time_s);
     EXPECT_GT(*run.settling_time_s, 100.0);  // the phugoid's, at zeta 0.049 and T 93 s
     ASSERT_EQ(run.history.size(), run.times.size());

@@ -8,7 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/loaded_case.hpp"
 #include "cli/time_grid_options.hpp"
-#include "core/etkin_history.hpp"
+#include "core/four_state_history.hpp"
 #include "core/full_history.hpp"
 #include "core/history.hpp"
 #include "io/input_error.hpp"
@@ -34,27 +34,27 @@ int run_response_full(const ResponseOptions& o, const LoadedCase& l, Streams s) 
     return exit_ok;
 }
 
-// Etkin & Reid's form: the linear history of its 4 states, no trim, no nonlinear equations.
-int run_response_etkin(const ResponseOptions& o, const LoadedCase& l, Streams s) {
+// A 4-state form (Etkin & Reid's, the dimensional derivatives'): the linear history of its states, no
+// trim, no nonlinear equations.
+int run_response_four_state(const ResponseOptions& o, const LoadedCase& l, Streams s) {
+    const std::string form = model_words(o.model);
     if (o.nonlinear)
         throw io::InputError({"--nonlinear", 0, 0}, "",
-                             "Etkin & Reid's form has no nonlinear equations (its derivatives are all it gives): "
-                             "drop --nonlinear, or give the airplane as aircraft and condition");
-    const StabilityDerivatives& d = *l.c.stability_derivatives;
-    const EtkinAnalysis& an = *l.analysis.etkin;
-    if (!an.ok())
-        throw io::InputError({files_label(o.files), 0, 0}, "stability_derivatives", io::etkin_failure_text(an, false));
-    const Perturbation& p = l.c.perturbations[o.perturbation - 1];
-    const std::optional<Vector4d> x0 = etkin_perturbation_state(p, d.speed_mps);
+                             fmt::format("{} has no nonlinear equations (its derivatives are all it gives): drop "
+                                         "--nonlinear, or give the airplane as aircraft and condition",
+                                         form));
+    const FourStateCase f = four_state_of(l, o.model, o.files);
+    const std::optional<Vector4d> x0 = four_state_perturbation(l.c.perturbations[o.perturbation - 1], f.view.form.speed_mps);
     if (!x0)
         throw io::InputError({files_label(o.files), 0, 0}, fmt::format("perturbations[{}].dH", o.perturbation - 1),
-                             "Etkin & Reid's form has no altitude state: its perturbation is a speed dV and a "
-                             "flight-path angle gamma (dH must be 0)");
-    const EtkinResponseRun run =
-        etkin_response_run(d, an, *x0, grid_from_options(o.t_end, o.dt, full_grid_roots(an.modes)));
-    write_rendered({[&] { return io::etkin_response_text(l.analysis, d, run, o.perturbation); },
-                    [&] { return io::etkin_response_table(d, run); },
-                    [&] { return io::etkin_response_json(l.analysis, d, run, o.perturbation); }},
+                             fmt::format("{} has no altitude state: its perturbation is a speed dV and a flight-path "
+                                         "angle gamma (dH must be 0)",
+                                         form));
+    const FourStateResponseRun run =
+        four_state_response_run(f.view.form, *x0, grid_from_options(o.t_end, o.dt, full_grid_roots(f.view.form.modes)));
+    write_rendered({[&] { return io::four_state_response_text(l.analysis, f.view, run, o.perturbation); },
+                    [&] { return io::four_state_response_table(f.view, run); },
+                    [&] { return io::four_state_response_json(l.analysis, f.view, run, o.perturbation); }},
                    o.precision, o.output, s);
     return exit_ok;
 }
@@ -78,7 +78,7 @@ void setup_response(CLI::App& cmd, ResponseOptions& o) {
                    "below 1e-8 of the motion's size")
         ->capture_default_str()
         ->transform(number_between(1e-14, 1e-3));
-    add_model_option(cmd, o.model, true);
+    add_model_option(cmd, o.model);
     add_precision_option(cmd, o.precision);
     add_output_options(cmd, o.output);
     add_decimal_comma_option(cmd, o.output);
@@ -91,6 +91,9 @@ void setup_response(CLI::App& cmd, ResponseOptions& o) {
         "perturbation's dV and gamma (du = dV, dtheta = gamma, dalpha = q = 0; dH must be 0), the grid from "
         "its phugoid, CSV columns t_s,du_mps,dV_hat,dalpha_rad,dalpha_deg,q_rad_s,q_deg_s,dtheta_rad,"
         "dtheta_deg; linear only."
+        "\n\nWith --model dimensional (a case given by its dimensional_derivatives): the model's 4 states as "
+        "(dV, dalpha, q, dtheta) in any axes of the input, from the perturbation's dV and gamma as for etkin, CSV "
+        "columns t_s,dV_mps,dV_hat,dalpha_rad,dalpha_deg,q_rad_s,q_deg_s,dtheta_rad,dtheta_deg; linear only."
         "\n\nCSV columns: t_s,dV_hat,dV_mps,dH_m,gamma_rad,gamma_deg, then each one's _aperiodic and _oscillatory "
         "parts, then with --nonlinear dV_hat_nonlinear,dV_mps_nonlinear,dH_m_nonlinear,gamma_rad_nonlinear,"
         "gamma_deg_nonlinear.\n"
@@ -112,7 +115,7 @@ int run_response(const ResponseOptions& o, Streams s) {
         throw io::InputError({"--perturbation", 0, 0}, "",
                              fmt::format("expected 1 to {} (the case has {} perturbation{}), got {}", count, count,
                                          count == 1 ? "" : "s", o.perturbation));
-    if (o.model == "etkin") return run_response_etkin(o, l, s);
+    if (is_four_state_model(o.model)) return run_response_four_state(o, l, s);
     if (o.nonlinear && !l.c.aircraft)
         throw io::InputError({"--nonlinear", 0, 0}, "",
                              "the case is given as a linear_model (an A matrix): the nonlinear equations need an "

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <optional>
 #include <ostream>
-#include <string_view>
-#include <tuple>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -13,7 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/loaded_case.hpp"
 #include "cli/time_grid_options.hpp"
-#include "core/etkin_step.hpp"
+#include "core/four_state_step.hpp"
 #include "core/full_step.hpp"
 #include "core/step.hpp"
 #include "io/input_error.hpp"
@@ -56,47 +54,45 @@ int run_step_full(const StepOptions& o, const LoadedCase& l, double delevator, d
     return exit_ok;
 }
 
-// Etkin & Reid's form: U = (delta_e, delta_p = dF/F_e) through B from its control derivatives; linear only.
-int run_step_etkin(const StepOptions& o, const LoadedCase& l, double delevator, double dthrust, Streams s) {
+// A 4-state form (Etkin & Reid's, the dimensional derivatives'): U = (delta_e, delta_p = dF/F_e)
+// through B from the case's control derivatives; linear only.
+int run_step_four_state(const StepOptions& o, const LoadedCase& l, double delevator, double dthrust, Streams s) {
+    const std::string form = model_words(o.model);
     if (o.nonlinear)
         throw io::InputError({"--nonlinear", 0, 0}, "",
-                             "Etkin & Reid's form has no nonlinear equations (its derivatives are all it gives): "
-                             "drop --nonlinear, or give the airplane as aircraft and condition");
+                             fmt::format("{} has no nonlinear equations (its derivatives are all it gives): drop "
+                                         "--nonlinear, or give the airplane as aircraft and condition",
+                                         form));
+    const FourStateCase f = four_state_of(l, o.model, o.files);
     if (delevator == 0.0 && dthrust == 0.0)
         throw io::InputError({"step", 0, 0}, "",
-                             "a step is needed: --delevator (an angle such as \"-1 deg\") and/or --dthrust (dF/F_e, "
-                             "such as 0.1)");
-    const StabilityDerivatives& d = *l.c.stability_derivatives;
-    for (const auto& [control, value, option] : {std::tuple{ec_elevator, delevator, "--delevator"},
-                                                 std::tuple{ec_throttle, dthrust, "--dthrust"}}) {
-        const std::vector<std::string_view> missing = etkin_missing_control_derivatives(d, control);
-        if (value == 0.0 || missing.empty()) continue;
-        throw io::InputError({files_label(o.files), 0, 0}, "stability_derivatives",
-                             fmt::format("a step of {} needs the {} control derivatives {} (B), which the case does "
-                                         "not give: missing {}",
-                                         option, control == ec_elevator ? "elevator's" : "throttle's (per dF/F_e)",
-                                         control == ec_elevator ? "Cx_delta_e, Cz_delta_e and Cm_delta_e"
-                                                                : "Cx_delta_p, Cz_delta_p and Cm_delta_p",
-                                         fmt::join(missing, ", ")));
+                             f.view.names.throttle
+                                 ? "a step is needed: --delevator (an angle such as \"-1 deg\") and/or --dthrust "
+                                   "(dF/F_e, such as 0.1)"
+                                 : "a step is needed: --delevator (an angle such as \"-1 deg\")");
+    for (const FourStateControl u : {u4_elevator, u4_throttle}) {
+        const std::string& missing = f.control_missing[static_cast<std::size_t>(u)];
+        if ((u == u4_elevator ? delevator : dthrust) != 0.0 && !missing.empty())
+            throw io::InputError({files_label(o.files), 0, 0}, f.section, missing);
     }
-    const EtkinAnalysis& an = *l.analysis.etkin;
-    if (!an.ok()) throw io::InputError({files_label(o.files), 0, 0}, "stability_derivatives", io::etkin_failure_text(an, false));
     check_perturbation(o, l);
-    EtkinStepRequest request;
+    FourStateStepRequest request;
     request.control = {delevator, dthrust};
     if (o.perturbation > 0) {
-        const std::optional<Vector4d> x0 = etkin_perturbation_state(l.c.perturbations[o.perturbation - 1], d.speed_mps);
+        const std::optional<Vector4d> x0 =
+            four_state_perturbation(l.c.perturbations[o.perturbation - 1], f.view.form.speed_mps);
         if (!x0)
             throw io::InputError({files_label(o.files), 0, 0}, fmt::format("perturbations[{}].dH", o.perturbation - 1),
-                                 "Etkin & Reid's form has no altitude state: its perturbation is a speed dV and a "
-                                 "flight-path angle gamma (dH must be 0)");
+                                 fmt::format("{} has no altitude state: its perturbation is a speed dV and a "
+                                             "flight-path angle gamma (dH must be 0)",
+                                             form));
         request.x0 = *x0;
     }
-    request.grid = grid_from_options(o.t_end, o.dt, full_grid_roots(an.modes));
-    const EtkinStepRun run = etkin_step_run(d, an, request);
-    write_rendered({[&] { return io::etkin_step_text(l.analysis, d, run); },
-                    [&] { return io::etkin_step_table(d, run); },
-                    [&] { return io::etkin_step_json(l.analysis, d, run); }},
+    request.grid = grid_from_options(o.t_end, o.dt, full_grid_roots(f.view.form.modes));
+    const FourStateStepRun run = four_state_step_run(f.view.form, request);
+    write_rendered({[&] { return io::four_state_step_text(l.analysis, f.view, run); },
+                    [&] { return io::four_state_step_table(f.view, run); },
+                    [&] { return io::four_state_step_json(l.analysis, f.view, run); }},
                    o.precision, o.output, s);
     return exit_ok;
 }
@@ -113,8 +109,8 @@ void setup_step(CLI::App& cmd, StepOptions& o) {
         ->capture_default_str();
     cmd.add_option("--dthrust", o.dthrust, "step in thrust, dF/F_e (0.1 is +10 %)")->capture_default_str();
     cmd.add_option("--delevator", o.delevator,
-                   "with --model full or etkin: step in elevator, an angle such as \"1 deg\" (trailing edge down > 0; "
-                   "needs Cm_delta, or the form's Cx, Cz and Cm_delta_e)")
+                   "with --model full, etkin or dimensional: step in elevator, an angle such as \"1 deg\" (trailing edge "
+                   "down > 0; needs Cm_delta, the form's Cx, Cz and Cm_delta_e, or M_de)")
         ->capture_default_str();
     cmd.add_option("--perturbation", o.perturbation,
                    "start from this perturbation of the case file (1-based) instead of from trim")
@@ -127,7 +123,7 @@ void setup_step(CLI::App& cmd, StepOptions& o) {
     cmd.add_option("--tolerance", o.tolerance, "the integrator's relative tolerance")
         ->capture_default_str()
         ->transform(number_between(1e-14, 1e-3));
-    add_model_option(cmd, o.model, true);
+    add_model_option(cmd, o.model);
     add_precision_option(cmd, o.precision);
     add_output_options(cmd, o.output);
     add_decimal_comma_option(cmd, o.output);
@@ -142,12 +138,16 @@ void setup_step(CLI::App& cmd, StepOptions& o) {
                "With --model etkin (a case given by its stability_derivatives): U = (delevator, dthrust) through B from "
                "the control derivatives Cx, Cz, Cm_delta_e and _delta_p (dthrust is delta_p = dF/F_e), the 4 states "
                "(du, dalpha, q, dtheta), the columns of phugoid response --model etkin; linear only.\n"
+               "With --model dimensional (a case given by its dimensional_derivatives): U = (delevator) through the "
+               "elevator's derivatives X_de, Z_de and M_de (no thrust control), the 4 states (dV, dalpha, q, dtheta), "
+               "the columns of phugoid response --model dimensional; linear only.\n"
                "Examples:\n"
                "  phugoid step configs/mirage-iii.yaml --dthrust 0.1\n"
                "  phugoid step configs/mirage-iii.yaml --dalpha \"1 deg\" --dthrust 0.1 --nonlinear\n"
                "  phugoid step configs/mirage-iii.yaml --dalpha \"0.5 deg\" --format csv > step.csv\n"
                "  phugoid step case.yaml --model full --delevator \"-1 deg\" --nonlinear\n"
                "  phugoid step configs/boeing-747-etkin.yaml --model etkin --delevator \"-1 deg\"\n"
+               "  phugoid step configs/boeing-747-fc10-dimensional.yaml --model dimensional --delevator \"-1 deg\"\n"
                "Exit status: 0 ok, 1 I/O error, 2 bad input, 3 no trim.");
 }
 
@@ -163,19 +163,19 @@ int run_step(const StepOptions& o, Streams s) {
     const double delevator = option_quantity("--delevator", o.delevator, io::Dimension::angle);
     if (o.model == "cg" && delevator != 0.0)
         throw io::InputError({"--delevator", 0, 0}, "",
-                             "the elevator is a control of the full model and Etkin & Reid's form: add --model full "
-                             "(or etkin; the CG model's control is --dalpha)");
+                             "the elevator is a control of the full model and the 4-state forms: add --model full "
+                             "(or etkin, dimensional; the CG model's control is --dalpha)");
     if (o.model != "cg" && dalpha != 0.0)
         throw io::InputError({"--dalpha", 0, 0}, "",
                              fmt::format("alpha is a state of {}, not a control: step the elevator with --delevator",
-                                         o.model == "full" ? "the full model" : "Etkin & Reid's form"));
+                                         model_words(o.model)));
     if (!(std::abs(delevator) <= 0.5))
         throw io::InputError({"--delevator", 0, 0}, "",
                              fmt::format("expected a step within ±0.5 rad (28.6 deg), got \"{}\"", o.delevator));
 
     const LoadedCase l = load_and_analyze(o.files, o.overrides, o.model);
     if (l.analysis.status != AnalysisStatus::ok) return report_no_trim(l, o.files, s);
-    if (o.model == "etkin") return run_step_etkin(o, l, delevator, dthrust, s);
+    if (is_four_state_model(o.model)) return run_step_four_state(o, l, delevator, dthrust, s);
     if (o.model == "full") return run_step_full(o, l, delevator, dthrust, s);
     if (!l.analysis.model->B())
         throw io::InputError({files_label(o.files), 0, 0}, "linear_model",

@@ -1,6 +1,8 @@
 #include "cli/loaded_case.hpp"
 
 #include <ostream>
+#include <string_view>
+#include <tuple>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -50,17 +52,18 @@ LoadedCase load_and_analyze(const std::vector<std::string>& files, const std::ve
                              "the case is Etkin & Reid's stability-axis form: phugoid response and step take it "
                              "with --model etkin (the CG and full models need aircraft and condition)");
     }
-    if (loaded.c.dimensional_derivatives) {
+    if (loaded.c.dimensional_derivatives && model != "dimensional") {
         throw io::InputError({files_label(files), 0, 0}, "dimensional_derivatives",
-                             "the case is given by its dimensional derivatives: phugoid analyze and sweep take it; "
-                             "response and step do not yet");
+                             "the case is given by its dimensional derivatives: phugoid response and step take it "
+                             "with --model dimensional (the CG and full models need aircraft and condition)");
     }
-    if (!loaded.c.stability_derivatives && model == "etkin") {
-        throw io::InputError({"--model", 0, 0}, "",
-                             fmt::format("--model etkin needs a case given by its stability_derivatives, which {} is "
-                                         "not",
-                                         files_label(files)));
-    }
+    for (const auto& [form, section, given] :
+         {std::tuple{"etkin", "stability_derivatives", loaded.c.stability_derivatives.has_value()},
+          std::tuple{"dimensional", "dimensional_derivatives", loaded.c.dimensional_derivatives.has_value()}})
+        if (model == form && !given)
+            throw io::InputError({"--model", 0, 0}, "",
+                                 fmt::format("--model {} needs a case given by its {}, which {} is not", form, section,
+                                             files_label(files)));
     loaded.analysis = analyze(loaded.c);
     // Before any output: under --strict a trim outside the models' range is an error (exit 2).
     if (loaded.analysis.trim) io::warn_of_trim(loaded.c, *loaded.analysis.trim, {files_label(files), 0, 0});
@@ -88,19 +91,60 @@ FullAnalysis full_model_of(const LoadedCase& l, const std::vector<std::string>& 
     return full;
 }
 
-void add_model_option(CLI::App& cmd, std::string& model, bool etkin) {
-    const std::string models =
-        "cg: the notes' point-mass model (3 states); full: the rigid-body longitudinal model (5 states, needs the "
-        "aircraft's pitch data; docs/model.md)";
-    if (!etkin) {
-        cmd.add_option("--model", model, models)->capture_default_str()->transform(one_of({"cg", "full"}));
-        return;
-    }
+void add_model_option(CLI::App& cmd, std::string& model) {
     cmd.add_option("--model", model,
-                   models + "; etkin: Etkin & Reid's stability-axis form (4 states, a case given by its "
-                            "stability_derivatives; linear only)")
+                   "cg: the notes' point-mass model (3 states); full: the rigid-body longitudinal model (5 states, "
+                   "needs the aircraft's pitch data; docs/model.md); etkin: Etkin & Reid's stability-axis form (4 "
+                   "states, a case given by its stability_derivatives; linear only); dimensional: the 4-state model "
+                   "of a case given by its dimensional_derivatives (linear only)")
         ->capture_default_str()
-        ->transform(one_of({"cg", "full", "etkin"}));
+        ->transform(one_of({"cg", "full", "etkin", "dimensional"}));
+}
+
+std::string model_words(const std::string& model) {
+    if (model == "full") return "the full model";
+    if (model == "etkin") return "Etkin & Reid's form";
+    if (model == "dimensional") return "the dimensional-derivative model";
+    return "the CG model";
+}
+
+bool is_four_state_model(const std::string& model) { return model == "etkin" || model == "dimensional"; }
+
+FourStateCase four_state_of(const LoadedCase& l, const std::string& model, const std::vector<std::string>& files) {
+    FourStateCase f;
+    if (model == "etkin") {
+        const StabilityDerivatives& d = *l.c.stability_derivatives;
+        const EtkinAnalysis& an = *l.analysis.etkin;
+        if (!an.ok()) throw io::InputError({files_label(files), 0, 0}, "stability_derivatives", io::etkin_failure_text(an, false));
+        f.view = {etkin_form(d, an), io::history::etkin_names(d.speed_mps)};
+        f.section = "stability_derivatives";
+        for (const FourStateControl u : {u4_elevator, u4_throttle}) {
+            const std::vector<std::string_view> missing = etkin_missing_control_derivatives(d, u);
+            if (missing.empty()) continue;
+            const bool elevator = u == u4_elevator;
+            f.control_missing[static_cast<std::size_t>(u)] = fmt::format(
+                "a step of {} needs the {} control derivatives {} (B), which the case does not give: missing {}",
+                elevator ? "--delevator" : "--dthrust", elevator ? "elevator's" : "throttle's (per dF/F_e)",
+                elevator ? "Cx_delta_e, Cz_delta_e and Cm_delta_e" : "Cx_delta_p, Cz_delta_p and Cm_delta_p",
+                fmt::join(missing, ", "));
+        }
+        return f;
+    }
+    const DimensionalAnalysis& an = *l.analysis.dimensional;
+    // The schema refuses 1 - Z_wdot = 0, the one way the analysis fails: never reached from a case file.
+    if (!an.ok())
+        throw io::InputError({files_label(files), 0, 0}, "dimensional_derivatives.Z_wdot",
+                             "1 - Z_wdot = 0: the descriptor E is singular");
+    f.view = {dimensional_form(an), io::history::dimensional_names(an.V_mps)};
+    f.section = "dimensional_derivatives";
+    if (!an.has_elevator)
+        f.control_missing[u4_elevator] =
+            "a step of --delevator needs the elevator's derivative M_de (with X_de and Z_de, 0 when absent), which "
+            "the case does not give";
+    f.control_missing[u4_throttle] =
+        "dimensional derivatives carry no thrust control (X_dT, Z_dT, M_dT): a step of --dthrust is not possible; "
+        "step the elevator with --delevator";
+    return f;
 }
 
 }  // namespace phugoid::cli

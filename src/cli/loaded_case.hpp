@@ -3,6 +3,7 @@
 // and the full model of it.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "core/case.hpp"
 #include "core/full_analysis.hpp"
 #include "io/case_loader.hpp"
+#include "io/render_response.hpp"
 
 namespace CLI {
 class App;
@@ -31,7 +33,8 @@ struct LoadedCase {
     Case c;
     Analysis analysis;
 };
-// `model` is --model's value: a stability_derivatives case needs "etkin" (and "etkin" needs one).
+// `model` is --model's value: a stability_derivatives case needs "etkin", a dimensional_derivatives
+// case "dimensional" (and each of them needs its case).
 LoadedCase load_and_analyze(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
                             const std::string& model);
 int report_no_trim(const LoadedCase& loaded, const std::vector<std::string>& files, Streams streams);
@@ -40,8 +43,23 @@ int report_no_trim(const LoadedCase& loaded, const std::vector<std::string>& fil
 // aircraft has no pitch data or the full model is singular.
 FullAnalysis full_model_of(const LoadedCase& loaded, const std::vector<std::string>& files);
 
-// The --model option of response and step; `etkin`: the command takes Etkin & Reid's form too.
-void add_model_option(CLI::App& cmd, std::string& model, bool etkin);
+// The --model option of response and step: cg, full, etkin or dimensional.
+void add_model_option(CLI::App& cmd, std::string& model);
+
+// The model in a message's words: "the full model", "Etkin & Reid's form", ...
+std::string model_words(const std::string& model);
+
+// A 4-state form of a loaded case (--model etkin or dimensional; core/four_state.hpp): the form with
+// its states' names, the case's section that gives it, and why the case cannot step each control
+// (empty: it can), for the messages of response and step.
+struct FourStateCase {
+    io::FourStateView view;
+    std::string section;  // stability_derivatives, dimensional_derivatives
+    std::array<std::string, 2> control_missing;
+};
+bool is_four_state_model(const std::string& model);
+// Precondition: load_and_analyze(..., model) with is_four_state_model(model).
+FourStateCase four_state_of(const LoadedCase& loaded, const std::string& model, const std::vector<std::string>& files);
 
 // The source label of an input error about the case as a whole: the files joined with " + ".
 std::string files_label(const std::vector<std::string>& files);

@@ -84,4 +84,24 @@ LinearSystem<4, 1> dimensional_system(const DimensionalAnalysis& a) {
     return s;
 }
 
+FourStateForm dimensional_form(const DimensionalAnalysis& a) {
+    const double U0 = a.U0_mps, W0 = a.W0_mps, V = a.V_mps;
+    // T and its inverse by hand: the speed and angle-of-attack rows are a rotation by alpha0 with the
+    // angle's row divided by V, so T^-1 is the transposed rotation with that column times V.
+    Eigen::Matrix4d T = Eigen::Matrix4d::Identity(), T_inv = Eigen::Matrix4d::Identity();
+    T.topLeftCorner<2, 2>() << U0 / V, W0 / V, -W0 / (V * V), U0 / (V * V);
+    T_inv.topLeftCorner<2, 2>() << U0 / V, -W0, W0 / V, U0;
+    FourStateForm f;
+    f.system.A = T * a.A * T_inv;
+    f.system.B.col(u4_elevator) = T * a.B;
+    f.system.scale = Vector4d(1.0 / V, 1.0, 1.0, 1.0);
+    f.control_given[u4_elevator] = a.has_elevator;
+    f.control_given[u4_throttle] = false;
+    f.eigenvalues = a.eigenvalues;
+    f.characteristic = a.characteristic;
+    f.modes = a.modes;
+    f.speed_mps = V;
+    return f;
+}
+
 }  // namespace phugoid

@@ -13,6 +13,7 @@
 
 #include "core/etkin.hpp"
 #include "core/flying_qualities.hpp"
+#include "core/four_state.hpp"
 #include "core/full_modes.hpp"
 #include "core/linear_system.hpp"
 #include "core/pitch.hpp"
@@ -52,5 +53,10 @@ DimensionalAnalysis dimensional_analysis(const DimensionalDerivatives& d);
 // The model as the one linear-system core takes it: x = (du, dw, q, dtheta), U = (delta_e), scales
 // (1/V, 1/V, 1, 1)... of one size as the Etkin form's. Precondition: analysis.ok().
 LinearSystem<4, 1> dimensional_system(const DimensionalAnalysis& analysis);
+// The model as the 4-state histories and steps take it (four_state.hpp): x = (dV, dalpha, q,
+// dtheta) = T (du, dw, q, dtheta) with T's first rows those of P (§6.3 of docs/flying-qualities.md),
+// A = T A T^-1, B's elevator column T B (zero without M_de) and no throttle column (the derivatives
+// carry no thrust control), scales (1/V, 1, 1, 1). Precondition: analysis.ok().
+FourStateForm dimensional_form(const DimensionalAnalysis& analysis);
 
 }  // namespace phugoid

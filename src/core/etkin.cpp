@@ -41,7 +41,7 @@ EtkinControlDimensional etkin_control_dimensional(const StabilityDerivatives& d)
     return u;
 }
 
-std::vector<std::string_view> etkin_missing_control_derivatives(const StabilityDerivatives& d, EtkinControl control) {
+std::vector<std::string_view> etkin_missing_control_derivatives(const StabilityDerivatives& d, FourStateControl control) {
     using Member = std::optional<double> StabilityDerivatives::*;
     struct Key {
         std::string_view name;
@@ -54,7 +54,7 @@ std::vector<std::string_view> etkin_missing_control_derivatives(const StabilityD
                                                   {"Cz_delta_p", &StabilityDerivatives::Cz_delta_p},
                                                   {"Cm_delta_p", &StabilityDerivatives::Cm_delta_p}}};
     std::vector<std::string_view> missing;
-    for (const Key& k : control == ec_elevator ? elevator : throttle)
+    for (const Key& k : control == u4_elevator ? elevator : throttle)
         if (!(d.*k.member)) missing.push_back(k.name);
     return missing;
 }
@@ -155,6 +155,20 @@ EtkinAnalysis etkin_analysis(const StabilityDerivatives& d) {
                                            out.phillips);
     out.flying_qualities = phugoid_flying_qualities(out.modes.phugoid);
     return out;
+}
+
+FourStateForm etkin_form(const StabilityDerivatives& d, const EtkinAnalysis& an) {
+    FourStateForm f;
+    f.system.A = an.A_alpha;
+    f.system.B = an.B_alpha;
+    f.system.scale = Vector4d(1.0 / d.speed_mps, 1.0, d.chord_m / (2.0 * d.speed_mps), 1.0);
+    for (const FourStateControl u : {u4_elevator, u4_throttle})
+        f.control_given[static_cast<std::size_t>(u)] = etkin_missing_control_derivatives(d, u).empty();
+    f.eigenvalues = an.eigenvalues;
+    f.characteristic = an.characteristic;
+    f.modes = an.modes;
+    f.speed_mps = d.speed_mps;
+    return f;
 }
 
 FourStateComparison four_state_comparison(const Mode& phugoid, const std::optional<EtkinReduced>& quasi_static,

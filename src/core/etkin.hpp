@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "core/flying_qualities.hpp"
+#include "core/four_state.hpp"
 #include "core/full_modes.hpp"
 #include "core/pitch.hpp"
 #include "core/reduced_phugoid.hpp"
@@ -29,9 +30,6 @@ struct EtkinDimensional {
     double m_prime = 0.0;  // m - Z_wdot [kg]
 };
 
-// The controls of the form: U = (delta_e [rad], delta_p = dF/F_e).
-enum EtkinControl { ec_elevator = 0, ec_throttle = 1 };
-
 // The dimensional control derivatives X_delta = C_Xdelta q S, Z_delta = C_Zdelta q S,
 // M_delta = C_mdelta q S c (q = rho u0^2/2) [N per rad or per dF/F_e, N m ...]; an absent
 // nondimensional derivative counts as 0 here (the step checks that its control's are given).
@@ -42,7 +40,7 @@ struct EtkinControlDimensional {
 EtkinControlDimensional etkin_control_dimensional(const StabilityDerivatives& d);
 // The derivatives of `control` (Cx, Cz, Cm_delta_e or _delta_p) the case does not give, by their
 // keys; empty when B's column of the control is the case's own.
-std::vector<std::string_view> etkin_missing_control_derivatives(const StabilityDerivatives& d, EtkinControl control);
+std::vector<std::string_view> etkin_missing_control_derivatives(const StabilityDerivatives& d, FourStateControl control);
 
 // A reduced phugoid in (du [m/s], dgamma [rad]).
 struct EtkinReduced {
@@ -95,6 +93,9 @@ EtkinDimensional etkin_dimensional(const StabilityDerivatives& d);
 // = 0 (Cz_alpha_dot = 2mu) leaves w_dot undetermined.
 bool etkin_singular(const EtkinDimensional& e, double mass_kg);
 EtkinAnalysis etkin_analysis(const StabilityDerivatives& d);
+// The form as the 4-state histories and steps take it (four_state.hpp): A = A_alpha, B = B_alpha,
+// scales (1/u0, 1, c/(2 u0), 1). Precondition: analysis.ok().
+FourStateForm etkin_form(const StabilityDerivatives& d, const EtkinAnalysis& analysis);
 
 // The slow-fast reduction of the Etkin A: y = (du, dgamma, dw, q), dtheta = dgamma + dw/u0, slow
 // (du, dgamma); `order` 0: the quasi-static A_ss - A_sf A_ff^-1 A_fs, 1: one slow-manifold step.

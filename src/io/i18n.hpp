@@ -51,6 +51,10 @@ Language current_language();
 // printf format passed through tr() is checked against its arguments as the literal msgid.
 [[gnu::format_arg(1)]] const char* tr(const char* msgid);
 
+// `msgid` as it is, marked for the catalogue (src/i18n/extract.sh's keywords): a label kept in a table
+// of names and translated by tr() where it is shown.
+constexpr const char* tr_later(const char* msgid) { return msgid; }
+
 // A translated fmt format string, formatted: trf("Roots ({})", tr("stable")).
 template <typename... Args>
 std::string trf(const char* format, const Args&... args) {

@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "core/etkin_history.hpp"
+#include "core/four_state.hpp"
 #include "core/full_nonlinear.hpp"
 #include "core/full_simulate.hpp"
 #include "core/simulate.hpp"
@@ -42,13 +42,26 @@ struct Form {
 };
 std::vector<Form> forms(double speed_mps);
 std::vector<Form> full_forms(double speed_mps);  // the CG ones, then dalpha and q
-// Etkin & Reid's states (du, dalpha, q, dtheta): du_mps, dV_hat = du/u0, dalpha_*, q_*, dtheta_*.
-std::vector<Form> etkin_forms(double u0_mps);
+
+// A 4-state form's states (four_state.hpp) as its outputs name them: the one place where the forms
+// differ in the histories and steps they share.
+struct FourStateNames {
+    const char* model;  // the JSON's "model" (--model)
+    const char* title;  // the form in the report's words (a msgid: tr() it)
+    const char* speed;  // the speed state's symbol in the report
+    const char* reference_speed;  // the symbol of form.speed_mps
+    bool throttle;      // the form has a thrust control
+    std::vector<Form> forms;
+    std::array<const char*, 4> state_keys, rate_keys;  // the JSON's, in state order
+};
+// Etkin & Reid's (du, dalpha, q, dtheta): du_mps, dV_hat = du/u0, dalpha_*, q_*, dtheta_*.
+FourStateNames etkin_names(double u0_mps);
+// The dimensional derivatives' (dV, dalpha, q, dtheta): dV_mps, dV_hat = dV/V, dalpha_*, q_*, dtheta_*.
+FourStateNames dimensional_names(double V_mps);
 
 // The state keys of the JSON objects, in state order.
 inline constexpr std::array<const char*, 3> state_keys{"V_hat", "H_m", "gamma_rad"};
 inline constexpr std::array<const char*, 5> full_state_keys{"V_hat", "H_m", "gamma_rad", "dalpha_rad", "q_rad_s"};
-inline constexpr std::array<const char*, 4> etkin_state_keys{"u_mps", "dalpha_rad", "q_rad_s", "dtheta_rad"};
 
 // A column of a history table: its name and its cell at sample k.
 struct SeriesColumn {
@@ -91,9 +104,17 @@ std::string percent(double share);  // "0.271 %", "1897 %"
 nlohmann::json optional_json(const std::optional<double>& x);
 // A table's columns as arrays, keyed by the header: the JSON series.
 nlohmann::json columns_json(const Table& t);
+// {key: x_i}: a state with its JSON keys, in state order.
+template <int N>
+nlohmann::json keyed_state_json(const Eigen::Matrix<double, N, 1>& x,
+                                const std::array<const char*, static_cast<std::size_t>(N)>& keys) {
+    nlohmann::json j = nlohmann::json::object();
+    for (std::size_t i = 0; i < keys.size(); ++i) j[keys[i]] = x(static_cast<Eigen::Index>(i));
+    return j;
+}
 nlohmann::json state_json(const Eigen::Vector3d& x);
 nlohmann::json state_json(const Vector5d& x);
-nlohmann::json state_json(const Vector4d& x);  // Etkin & Reid's states, etkin_state_keys
+nlohmann::json state_json(const Vector4d& x, const FourStateNames& names);  // a 4-state form's
 
 nlohmann::json grid_json(const HistoryGrid& h);
 std::string grid_text(const HistoryGrid& h);
@@ -104,7 +125,7 @@ std::string integrator_text(const FullSimulation& sim, double tolerance);
 
 std::string initial_text(const Eigen::Vector3d& x0, double V);
 std::string initial_text(const Vector5d& x0, double V);
-std::string initial_text(const Vector4d& x0);  // Etkin & Reid's states
+std::string initial_text(const Vector4d& x0, const FourStateNames& names);  // a 4-state form's
 
 // The history a person reads (t and the forms marked `read`, about 20 rows) of the full table `all`,
 // titled "History (n of the N samples; --format csv for all of them<more>)".

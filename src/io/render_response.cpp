@@ -28,16 +28,36 @@ std::vector<Form> forms(double speed_mps) {
             {"gamma_deg", 2, rad_deg, "γ [deg]", true, true}};
 }
 
-// Etkin & Reid's states (du, dalpha, q, dtheta); dV_hat = du/u0.
-std::vector<Form> etkin_forms(double u0_mps) {
-    return {{"du_mps", es_u, 1.0, "Δu [m/s]", true, true},
-            {"dV_hat", es_u, 1.0 / u0_mps, "Δu/u₀", false, true},
-            {"dalpha_rad", es_alpha, 1.0, "Δα [rad]", false, false},
-            {"dalpha_deg", es_alpha, rad_deg, "Δα [deg]", true, true},
-            {"q_rad_s", es_q, 1.0, "q [rad/s]", false, false},
-            {"q_deg_s", es_q, rad_deg, "q [deg/s]", true, true},
-            {"dtheta_rad", es_theta, 1.0, "Δθ [rad]", false, false},
-            {"dtheta_deg", es_theta, rad_deg, "Δθ [deg]", true, true}};
+namespace {
+// dalpha, q and dtheta, the states every 4-state form shares.
+void add_four_state_angles(std::vector<Form>& fs) {
+    fs.insert(fs.end(), {{"dalpha_rad", s4_alpha, 1.0, "Δα [rad]", false, false},
+                         {"dalpha_deg", s4_alpha, rad_deg, "Δα [deg]", true, true},
+                         {"q_rad_s", s4_q, 1.0, "q [rad/s]", false, false},
+                         {"q_deg_s", s4_q, rad_deg, "q [deg/s]", true, true},
+                         {"dtheta_rad", s4_theta, 1.0, "Δθ [rad]", false, false},
+                         {"dtheta_deg", s4_theta, rad_deg, "Δθ [deg]", true, true}});
+}
+}  // namespace
+
+FourStateNames etkin_names(double u0_mps) {
+    FourStateNames n{"etkin", tr_later("Etkin & Reid's form"), "Δu", "u₀", true,
+                     {{"du_mps", s4_speed, 1.0, "Δu [m/s]", true, true},
+                      {"dV_hat", s4_speed, 1.0 / u0_mps, "Δu/u₀", false, true}},
+                     {"u_mps", "dalpha_rad", "q_rad_s", "dtheta_rad"},
+                     {"u_mps2", "dalpha_rad_per_s", "q_rad_s2", "dtheta_rad_per_s"}};
+    add_four_state_angles(n.forms);
+    return n;
+}
+
+FourStateNames dimensional_names(double V_mps) {
+    FourStateNames n{"dimensional", tr_later("the dimensional-derivative model"), "ΔV", "V", false,
+                     {{"dV_mps", s4_speed, 1.0, "ΔV [m/s]", true, true},
+                      {"dV_hat", s4_speed, 1.0 / V_mps, "ΔV/V", false, true}},
+                     {"V_mps", "dalpha_rad", "q_rad_s", "dtheta_rad"},
+                     {"V_mps2", "dalpha_rad_per_s", "q_rad_s2", "dtheta_rad_per_s"}};
+    add_four_state_angles(n.forms);
+    return n;
 }
 
 std::vector<Form> full_forms(double speed_mps) {
@@ -83,17 +103,9 @@ json columns_json(const Table& t) {
     return series;
 }
 
-json state_json(const Eigen::Vector3d& x) { return {{"V_hat", x(0)}, {"H_m", x(1)}, {"gamma_rad", x(2)}}; }
-
-json state_json(const Vector5d& x) {
-    return {{"V_hat", x(0)}, {"H_m", x(1)}, {"gamma_rad", x(2)}, {"dalpha_rad", x(3)}, {"q_rad_s", x(4)}};
-}
-
-json state_json(const Vector4d& x) {
-    json j;
-    for (std::size_t i = 0; i < etkin_state_keys.size(); ++i) j[etkin_state_keys[i]] = x(static_cast<Eigen::Index>(i));
-    return j;
-}
+json state_json(const Eigen::Vector3d& x) { return keyed_state_json<3>(x, state_keys); }
+json state_json(const Vector5d& x) { return keyed_state_json<5>(x, full_state_keys); }
+json state_json(const Vector4d& x, const FourStateNames& names) { return keyed_state_json<4>(x, names.state_keys); }
 
 std::string horizon_text(const DefaultTimeGrid& d, bool translate);
 
@@ -243,9 +255,9 @@ std::string initial_text(const Vector5d& x0, double V) {
            fmt::format(", Δα = {} deg, q = {} deg/s", number(x0(3) * rad_deg), number(x0(4) * rad_deg));
 }
 
-std::string initial_text(const Vector4d& x0) {
-    return fmt::format("Δu = {} m/s, Δα = {} deg, q = {} deg/s, Δθ = {} deg", number(x0(es_u)),
-                       number(x0(es_alpha) * rad_deg), number(x0(es_q) * rad_deg), number(x0(es_theta) * rad_deg));
+std::string initial_text(const Vector4d& x0, const FourStateNames& names) {
+    return fmt::format("{} = {} m/s, Δα = {} deg, q = {} deg/s, Δθ = {} deg", names.speed, number(x0(s4_speed)),
+                       number(x0(s4_alpha) * rad_deg), number(x0(s4_q) * rad_deg), number(x0(s4_theta) * rad_deg));
 }
 
 std::string sampled_history_text(const Table& all, const std::vector<Form>& fs, bool nonlinear, const char* more) {
@@ -468,40 +480,39 @@ std::string full_response_text(const Analysis& an, const FullAnalysis& full, con
     return out + sampled_history_text(full_response_table(an, run), fs, run.nonlinear.has_value());
 }
 
-Table etkin_response_table(const StabilityDerivatives& d, const EtkinResponseRun& run) {
-    return state_history_table(etkin_forms(d.speed_mps), run.times, run.linear, run.nonlinear);
+Table four_state_response_table(const FourStateView& v, const FourStateResponseRun& run) {
+    return state_history_table(v.names.forms, run.times, run.linear, run.nonlinear);
 }
 
-json etkin_response_json(const Analysis& an, const StabilityDerivatives& d, const EtkinResponseRun& run,
-                         std::size_t perturbation) {
+json four_state_response_json(const Analysis& an, const FourStateView& v, const FourStateResponseRun& run,
+                              std::size_t perturbation) {
     json j;
     j["name"] = an.name;
-    j["model"] = "etkin";
+    j["model"] = v.names.model;
     j["perturbation"] = perturbation;
-    j["initial"] = state_json(run.x0);
+    j["initial"] = state_json(run.x0, v.names);
     j["time_grid"] = grid_json(run);
-    j["roots"] = full_roots_json(an.etkin->modes);
-    j["summary"] = peaks_summary(etkin_forms(d.speed_mps), run);
+    j["roots"] = full_roots_json(v.form.modes);
+    j["summary"] = peaks_summary(v.names.forms, run);
     j["nonlinear"] = nullptr;
-    j["series"] = columns_json(etkin_response_table(d, run));
+    j["series"] = columns_json(four_state_response_table(v, run));
     return j;
 }
 
-std::string etkin_response_text(const Analysis& an, const StabilityDerivatives& d, const EtkinResponseRun& run,
-                                std::size_t perturbation) {
-    const std::vector<Form> fs = etkin_forms(d.speed_mps);
-    std::string out = trf("phugoid response: {}, Etkin & Reid's form (4 states), perturbation {}: Δu = {} m/s, Δθ = {} "
-                          "deg",
-                          an.name, perturbation, number(run.x0(es_u)), number(run.x0(es_theta) * rad_deg)) +
+std::string four_state_response_text(const Analysis& an, const FourStateView& v, const FourStateResponseRun& run,
+                                     std::size_t perturbation) {
+    std::string out = trf("phugoid response: {}, {} (4 states), perturbation {}: {} = {} m/s, Δθ = {} deg", an.name,
+                          tr(v.names.title), perturbation, v.names.speed, number(run.x0(s4_speed)),
+                          number(run.x0(s4_theta) * rad_deg)) +
                       '\n';
     out += grid_text(run);
-    const Mode& ph = an.etkin->modes.phugoid;
+    const Mode& ph = v.form.modes.phugoid;
     if (ph.period_s)
         out += trf("Phugoid {} ± {}i 1/s (T = {} s)", number(ph.eigenvalues[0].real()),
                    number(std::abs(ph.eigenvalues[0].imag())), number(*ph.period_s)) +
                '\n';
-    out += '\n' + to_text(peaks_table(fs, run), digits) + '\n';
-    return out + sampled_history_text(etkin_response_table(d, run), fs, false);
+    out += '\n' + to_text(peaks_table(v.names.forms, run), digits) + '\n';
+    return out + sampled_history_text(four_state_response_table(v, run), v.names.forms, false);
 }
 
 }  // namespace phugoid::io

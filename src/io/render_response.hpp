@@ -9,14 +9,15 @@
 
 #include "core/analysis.hpp"
 #include "core/case.hpp"
-#include "core/etkin_history.hpp"
-#include "core/etkin_step.hpp"
+#include "core/four_state_history.hpp"
+#include "core/four_state_step.hpp"
 #include "core/full_analysis.hpp"
 #include "core/full_history.hpp"
 #include "core/full_step.hpp"
 #include "core/history.hpp"
 #include "core/step.hpp"
 #include "io/number_format.hpp"
+#include "io/render_history.hpp"
 
 namespace phugoid::io {
 
@@ -40,19 +41,27 @@ nlohmann::json full_response_json(const Analysis& analysis, const FullAnalysis& 
                                   std::size_t perturbation);
 std::string full_response_text(const Analysis& analysis, const FullAnalysis& full, const FullResponseRun& run,
                                std::size_t perturbation);
-// Etkin & Reid's form (--model etkin): t_s,du_mps,dV_hat,dalpha_rad,dalpha_deg,q_rad_s,q_deg_s,
-// dtheta_rad,dtheta_deg; linear only.
-Table etkin_response_table(const StabilityDerivatives& d, const EtkinResponseRun& run);
-nlohmann::json etkin_response_json(const Analysis& analysis, const StabilityDerivatives& d, const EtkinResponseRun& run,
-                                   std::size_t perturbation);
-std::string etkin_response_text(const Analysis& analysis, const StabilityDerivatives& d, const EtkinResponseRun& run,
-                                std::size_t perturbation);
+// A 4-state form (--model etkin or dimensional, four_state.hpp) as its histories and steps show it:
+// the form and its states' names (render_history.hpp: etkin_names, dimensional_names).
+struct FourStateView {
+    FourStateForm form;
+    history::FourStateNames names;
+};
 
-// Etkin & Reid's form (--model etkin): the columns of its response; JSON with its states' keys, the
-// stepped system (state_space: A, B) and the steady flight-path angle dtheta - dalpha.
-Table etkin_step_table(const StabilityDerivatives& d, const EtkinStepRun& run);
-nlohmann::json etkin_step_json(const Analysis& analysis, const StabilityDerivatives& d, const EtkinStepRun& run);
-std::string etkin_step_text(const Analysis& analysis, const StabilityDerivatives& d, const EtkinStepRun& run);
+// The free response of a 4-state form: t_s and its names' columns (Etkin & Reid's: du_mps,dV_hat,
+// dalpha_rad,dalpha_deg,q_rad_s,q_deg_s,dtheta_rad,dtheta_deg); linear only.
+Table four_state_response_table(const FourStateView& view, const FourStateResponseRun& run);
+nlohmann::json four_state_response_json(const Analysis& analysis, const FourStateView& view,
+                                        const FourStateResponseRun& run, std::size_t perturbation);
+std::string four_state_response_text(const Analysis& analysis, const FourStateView& view,
+                                     const FourStateResponseRun& run, std::size_t perturbation);
+
+// The step of a 4-state form: the columns of its response; JSON with its states' keys, the stepped
+// system (state_space: A, B, a control the case does not give as a column of nulls) and the steady
+// flight-path angle dtheta - dalpha.
+Table four_state_step_table(const FourStateView& view, const FourStateStepRun& run);
+nlohmann::json four_state_step_json(const Analysis& analysis, const FourStateView& view, const FourStateStepRun& run);
+std::string four_state_step_text(const Analysis& analysis, const FourStateView& view, const FourStateStepRun& run);
 
 Table full_step_table(const Analysis& analysis, const FullStepRun& run);
 nlohmann::json full_step_json(const Analysis& analysis, const FullStepRun& run);

@@ -1,5 +1,5 @@
-// The output of `phugoid step`, for the CG model (3 states), the full model (5 states) and Etkin &
-// Reid's form (4 states) alike.
+// The output of `phugoid step`, for the CG model (3 states), the full model (5 states) and the
+// 4-state forms (Etkin & Reid's, the dimensional derivatives') alike.
 #include <array>
 #include <optional>
 #include <string_view>
@@ -71,16 +71,15 @@ std::string retrim_message(const Retrim& rt, NoEquilibrium why, bool full_model,
 // The keys of the steady rates under a singular A, in state order.
 constexpr std::array<const char*, 5> rate_keys{"V_hat_per_s", "H_mps", "gamma_rad_per_s", "dalpha_rad_per_s", "q_rad_s2"};
 constexpr std::array<const char*, 3> cg_rate_keys{rate_keys[0], rate_keys[1], rate_keys[2]};
-constexpr std::array<const char*, 4> etkin_rate_keys{"u_mps2", "dalpha_rad_per_s", "q_rad_s2", "dtheta_rad_per_s"};
 
 // The JSON every model writes alike: initial state, new equilibrium (or the asymptote and rates of a
-// singular A), each variable's metrics and the time grid. `run` is a StepRun, a FullStepRun or an
-// EtkinStepRun; `keys` and `rates` name its states and their rates.
+// singular A), each variable's metrics and the time grid. `run` is a StepRun, a FullStepRun or a
+// FourStateStepRun; `keys` and `rates` name its states and their rates.
 template <std::size_t N, typename Run>
 json step_json_common(const std::array<const char*, N>& keys, const std::array<const char*, N>& rates, const Run& run) {
     const auto& s = run.response;
     json j, steady, vars;
-    j["initial"] = state_json(s.x0);
+    j["initial"] = keyed_state_json<static_cast<int>(N)>(s.x0, keys);
     j["singular"] = s.singular;
     for (std::size_t i = 0; i < N; ++i)
         steady[keys[i]] = s.settles[i] ? json(s.steady_state(static_cast<Eigen::Index>(i))) : json(nullptr);
@@ -89,7 +88,7 @@ json step_json_common(const std::array<const char*, N>& keys, const std::array<c
         json steady_rates;
         for (std::size_t i = 0; i < N; ++i) steady_rates[rates[i]] = s.rates(static_cast<Eigen::Index>(i));
         j["steady_rates"] = steady_rates;
-        j["asymptote_at_t0"] = state_json(s.steady_state);
+        j["asymptote_at_t0"] = keyed_state_json<static_cast<int>(N)>(s.steady_state, keys);
         j["explanation"] = no_equilibrium_text(s.why_singular, N == 5, false);
     } else {
         j["steady_rates"] = nullptr;
@@ -356,47 +355,50 @@ std::string full_step_text(const Case& c, const Analysis& an, const FullStepRun&
     return out + sampled_history_text(full_step_table(an, run), fs, run.nonlinear.has_value());
 }
 
-Table etkin_step_table(const StabilityDerivatives& d, const EtkinStepRun& run) {
-    return state_history_table(etkin_forms(d.speed_mps), run.times, run.history, std::optional<SimulationOf<4>>{});
+Table four_state_step_table(const FourStateView& v, const FourStateStepRun& run) {
+    return state_history_table(v.names.forms, run.times, run.history, std::optional<SimulationOf<4>>{});
 }
 
-json etkin_step_json(const Analysis& an, const StabilityDerivatives& d, const EtkinStepRun& run) {
-    const EtkinStepResponse& s = run.response;
-    json j = step_json_common(etkin_state_keys, etkin_rate_keys, run);
+json four_state_step_json(const Analysis& an, const FourStateView& v, const FourStateStepRun& run) {
+    const FourStateStep& s = run.response;
+    json j = step_json_common(v.names.state_keys, v.names.rate_keys, run);
     j["name"] = an.name;
-    j["model"] = "etkin";
-    j["control"] = {{"delevator_rad", s.control(ec_elevator)},
-                    {"delevator_deg", s.control(ec_elevator) * rad_deg},
-                    {"dthrust", s.control(ec_throttle)}};
+    j["model"] = v.names.model;
+    j["control"] = {{"delevator_rad", s.control(u4_elevator)}, {"delevator_deg", s.control(u4_elevator) * rad_deg}};
+    if (v.names.throttle) j["control"]["dthrust"] = s.control(u4_throttle);
     // The system stepped, so that -A^-1 B U can be checked; a control without its derivatives has
     // a column of nulls (its step is refused).
-    json B = matrix_json(run.system.B);
-    for (const EtkinControl u : {ec_elevator, ec_throttle})
-        if (!etkin_missing_control_derivatives(d, u).empty())
+    json B = matrix_json(v.form.system.B);
+    for (const FourStateControl u : {u4_elevator, u4_throttle})
+        if (!v.form.control_given[static_cast<std::size_t>(u)])
             for (json& row : B) row[static_cast<std::size_t>(u)] = nullptr;
-    j["state_space"] = {{"states", etkin_state_keys},
-                        {"controls", {"delevator_rad", "dthrust"}},
-                        {"A", matrix_json(run.system.A)},
-                        {"B", B}};
-    const auto settles = [&](EtkinState i) { return s.settles[static_cast<std::size_t>(i)]; };
-    const auto deg = [&](EtkinState i) { return settles(i) ? json(s.steady_state(i) * rad_deg) : json(nullptr); };
-    j["steady_state_dalpha_deg"] = deg(es_alpha);
-    j["steady_state_dtheta_deg"] = deg(es_theta);
-    const bool climb = settles(es_alpha) && settles(es_theta);
-    const double gamma = s.steady_state(es_theta) - s.steady_state(es_alpha);
+    if (!v.names.throttle)
+        for (json& row : B) row.erase(static_cast<std::size_t>(u4_throttle));
+    json controls = {"delevator_rad"};
+    if (v.names.throttle) controls.push_back("dthrust");
+    j["state_space"] = {
+        {"states", v.names.state_keys}, {"controls", controls}, {"A", matrix_json(v.form.system.A)}, {"B", B}};
+    const auto settles = [&](FourState i) { return s.settles[static_cast<std::size_t>(i)]; };
+    const auto deg = [&](FourState i) { return settles(i) ? json(s.steady_state(i) * rad_deg) : json(nullptr); };
+    j["steady_state_dalpha_deg"] = deg(s4_alpha);
+    j["steady_state_dtheta_deg"] = deg(s4_theta);
+    const bool climb = settles(s4_alpha) && settles(s4_theta);
+    const double gamma = s.steady_state(s4_theta) - s.steady_state(s4_alpha);
     j["steady_state_gamma_deg"] = climb ? json(gamma * rad_deg) : json(nullptr);
-    j["steady_climb_rate_mps"] = climb ? json(d.speed_mps * gamma) : json(nullptr);
+    j["steady_climb_rate_mps"] = climb ? json(v.form.speed_mps * gamma) : json(nullptr);
     j["nonlinear"] = nullptr;
-    j["series"] = columns_json(etkin_step_table(d, run));
+    j["series"] = columns_json(four_state_step_table(v, run));
     return j;
 }
 
-std::string etkin_step_text(const Analysis& an, const StabilityDerivatives& d, const EtkinStepRun& run) {
-    const EtkinStepResponse& s = run.response;
-    const std::vector<Form> fs = etkin_forms(d.speed_mps);
-    std::string out = trf("phugoid step: {}, Etkin & Reid's form (4 states): Δδ_e = {} deg, ΔF/F_e = {:+}, ", an.name,
-                          number(s.control(ec_elevator) * rad_deg), s.control(ec_throttle));
-    out += (s.x0 == Vector4d::Zero() ? std::string(tr("from trim")) : trf("from {}", initial_text(s.x0))) + '\n';
+std::string four_state_step_text(const Analysis& an, const FourStateView& v, const FourStateStepRun& run) {
+    const FourStateStep& s = run.response;
+    const std::vector<Form>& fs = v.names.forms;
+    std::string out = trf("phugoid step: {}, {} (4 states): Δδ_e = {} deg, ", an.name, tr(v.names.title),
+                          number(s.control(u4_elevator) * rad_deg));
+    if (v.names.throttle) out += fmt::format("ΔF/F_e = {:+}, ", s.control(u4_throttle));
+    out += (s.x0 == Vector4d::Zero() ? std::string(tr("from trim")) : trf("from {}", initial_text(s.x0, v.names))) +
+           '\n';
     out += grid_text(run) + '\n';
 
     Table t = equilibrium_table(tr("No new equilibrium: A is singular (a root 0)"), fs, run);
@@ -405,10 +407,10 @@ std::string etkin_step_text(const Analysis& an, const StabilityDerivatives& d, c
         note += "  " + no_equilibrium_text(s.why_singular, false, true) + ".\n" +
                 std::string(tr("  'steady state' of a ramping variable is blank.")) + '\n';
     else {
-        const double gamma = s.steady_state(es_theta) - s.steady_state(es_alpha);
+        const double gamma = s.steady_state(s4_theta) - s.steady_state(s4_alpha);
         note += trf("  The form has no altitude: the new equilibrium is a steady climb or descent, Δγ = Δθ − Δα = {} "
-                    "deg, dH/dt = u₀ Δγ = {} m/s.",
-                    number(gamma * rad_deg), number(d.speed_mps * gamma)) +
+                    "deg, dH/dt = {} Δγ = {} m/s.",
+                    number(gamma * rad_deg), v.names.reference_speed, number(v.form.speed_mps * gamma)) +
                 '\n';
     }
     note += settling_note(run.settling_time_s);
@@ -416,7 +418,7 @@ std::string etkin_step_text(const Analysis& an, const StabilityDerivatives& d, c
     note += tr("  within 5 % after, overshoot and peak as for the CG model's step (phugoid step --help).");
     t.note = note;
     out += to_text(t, digits) + '\n';
-    return out + sampled_history_text(etkin_step_table(d, run), fs, false);
+    return out + sampled_history_text(four_state_step_table(v, run), fs, false);
 }
 
 }  // namespace phugoid::io

@@ -26,10 +26,12 @@ phugoid_cli_test(fq.UnknownCategory 2 "expected a MIL-F-8785C Flight Phase Categ
                  analyze configs/boeing-747-approach.yaml --set flying_qualities.category=D)
 phugoid_cli_test(fq.VaryIntoClassII 2 "class II in Category C"
                  sweep configs/boeing-747-approach.yaml --set flying_qualities.class=II --vary flying_qualities.category=B,C)
-phugoid_cli_test(fq.DimensionalResponseRefused 2 "response and step do not yet"
-                 response configs/boeing-747-fc10-dimensional.yaml)
-phugoid_cli_test(fq.DimensionalStepRefused 2 "response and step do not yet"
-                 step configs/boeing-747-fc10-dimensional.yaml --dthrust 0.1)
+phugoid_cli_test(fq.DimensionalResponseNeedsItsModel 2
+                 "dimensional_derivatives: the case is given by its dimensional derivatives: phugoid response and step take it with --model dimensional"
+                 response configs/boeing-747-fc10-dimensional.yaml --set "perturbations=[{dV: 10 m/s}]")
+phugoid_cli_test(fq.DimensionalStepHasNoThrust 2
+                 "dimensional_derivatives: dimensional derivatives carry no thrust control (X_dT, Z_dT, M_dT): a step of --dthrust is not possible"
+                 step configs/boeing-747-fc10-dimensional.yaml --model dimensional --dthrust 0.1)
 phugoid_cli_test(fq.DimensionalSingular 2 "dimensional_derivatives.Z_wdot: Z_wdot = 1"
                  analyze configs/boeing-747-fc10-dimensional.yaml --set dimensional_derivatives.Z_wdot=1)
 phugoid_cli_test(fq.DimensionalAlphaInStabilityAxes 2 "dimensional_derivatives.alpha0: must be 0 in stability axes"
