@@ -21,7 +21,9 @@
 #   unit, and the points of a curve of 12 or fewer marked.
 # With no --response, --step or --sweep: the free response of each shipped case (speed and γ, height,
 #   the two modes), a thrust step and an angle-of-attack step, the parameter studies of the notes'
-#   §10.4 (phugoid sweep) and the CG model's errors against the full model over speed (747 in approach).
+#   §10.4 (phugoid sweep), the CG model's errors against the full model over speed (747 in approach)
+#   and the 747's short-period level of MIL-F-8785C (Category C, Class III) over speed and altitude:
+#   OUT/fq-747-approach-sp-level, its cells coloured by level, the line of CAP = 0.16 (Level 1's minimum).
 # OPTIONS:
 #   --phugoid PATH   the binary (default: PREFIX/bin/phugoid beside an installed plots.sh, else the
 #                    source tree's build/phugoid, else phugoid on PATH)
@@ -627,11 +629,23 @@ sweep_figure period "$data/periods.csv" "$out/sweep-period"
 gp plot-full-errors.gp "data=$(gq "$data/full-errors-747.csv"); out=$(gq "$out/full-errors-747"); \
   name=$(gq "$(t 'Boeing 747 (CR-2144 FC2 data)'), $(t "sea level, ISA, jet law")")"
 
+# ---- flying qualities: the short-period level (MIL-F-8785C) over speed and altitude (747, Category C) ----
+# From 70 m/s: slower, above 7000 m, the trim angle of attack passes 30 deg, beyond the polar. The
+# rows get a blank line where the altitude changes (a grid, for the contour line of CAP = 0.16, the
+# Level 1 minimum of Category C).
+"$phugoid" sweep "$configs/boeing-747-approach.yaml" --set flying_qualities.category=C --set flying_qualities.class=III \
+  --vary condition.altitude=0:8000:250 --vary condition.speed=70:140:2.5 \
+  --columns altitude_m,speed_mps,sp_level,cap_per_g_s2 --format csv --output "$data/fq-747.csv"
+awk -F, 'NR > 2 && $1 != h { print "" } { print; h = $1 }' "$data/fq-747.csv" > "$data/fq-747-grid.csv"
+gp plot-fq-level.gp "data=$(gq "$data/fq-747-grid.csv"); out=$(gq "$out/fq-747-approach-sp-level"); cap1=0.16; \
+  name=$(gq "$(t 'Boeing 747 (CR-2144 FC2 data)'), $(t 'ISA, jet law, Category C, Class III')")"
+
 # ---- the figures the README shows ----
 if [ "$readme" = 1 ]; then
   mkdir -p "$root/scripts/figures"
   for f in mirage-iii-response-speed-gamma mirage-iii-response-height mirage-iii-response-modes \
-           mirage-iii-step-thrust mirage-iii-step-alpha sweep-s1-vs-speed sweep-engines sweep-period full-errors-747; do
+           mirage-iii-step-thrust mirage-iii-step-alpha sweep-s1-vs-speed sweep-engines sweep-period full-errors-747 \
+           fq-747-approach-sp-level; do
     cp "$out/$f.svg" "$root/scripts/figures/"
   done
 fi
