@@ -85,7 +85,7 @@ grep -q ">speed Vₑ \[m/s\]<" "my figs/speeds sweep-s1.svg" || fail "no speed a
 # The shipped configs' figures by default, into ./phugoid-plots.
 run "$plots" --formats svg
 n=$(find phugoid-plots -name '*.svg' | wc -l)
-[ "$n" -eq 24 ] || fail "the default run drew $n figures into ./phugoid-plots, not 24"
+[ "$n" -eq 25 ] || fail "the default run drew $n figures into ./phugoid-plots, not 25"
 complete phugoid-plots/*.svg
 grep -q "Figure 1" phugoid-plots/mirage-iii-response-height.svg || fail "the default run lost the notes' Figure 1"
 # Portuguese, from the installed catalog.

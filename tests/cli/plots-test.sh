@@ -30,10 +30,31 @@ plots --phugoid "$phugoid" --out "$dir/all"
 for ext in svg png pdf; do
   n=$(find "$dir/all" -name "*.$ext" | wc -l)
   echo "$n $ext figures"
-  [ "$n" -eq 24 ] || fail "expected 24 $ext figures (6 cases x 3, 2 steps, 3 sweeps, the full model's errors), got $n"
+  [ "$n" -eq 25 ] || fail "expected 25 $ext figures (6 cases x 3, 2 steps, 3 sweeps, the full model's errors, the short-period level), got $n"
 done
 for f in "$dir"/all/*; do complete "$f"; done
 grep -q "(T_CG − T)/T" "$dir/all/full-errors-747.svg" || fail "full-errors-747.svg has no period-error curve"
+# The short-period level map: a legend entry per level, the CAP line at Category C's Level 1 minimum,
+# and one filled cell per point of the 33 x 29 grid (0:8000:250 m, 70:140:2.5 m/s) in its level's
+# colour, as many of each level as the sweep's sp_level column has (Levels 1 and 2 only: the README's
+# table, Level 1 at sea level and Level 2 from 3000 m), plus the key's sample; no cell below Level 3,
+# so no such entry.
+fq=$dir/all/fq-747-approach-sp-level.svg
+for w in ">Level 1<" ">Level 2<" ">Level 3<" ">CAP = 0.16 1/(s² g)<" "short-period level (MIL-F-8785C)" ">speed Vₑ \[m/s\]<" \
+         ">altitude H \[m\]<"; do
+  grep -q "$w" "$fq" || fail "fq-747-approach-sp-level.svg has no $w"
+done
+if grep -q "below Level 3" "$fq"; then fail "a below-Level-3 entry in fq-747-approach-sp-level.svg"; fi
+"$phugoid" sweep configs/boeing-747-approach.yaml --set flying_qualities.category=C --set flying_qualities.class=III \
+  --vary condition.altitude=0:8000:250 --vary condition.speed=70:140:2.5 --columns altitude_m,speed_mps,sp_level \
+  --format csv --output "$dir/fq.csv"
+n1=$(awk -F, 'NR > 1 && $3 == "1"' "$dir/fq.csv" | wc -l); n2=$(awk -F, 'NR > 1 && $3 == "2"' "$dir/fq.csv" | wc -l)
+awk -F, 'NR > 1 && $1 == 0 && $3 != "1" || NR > 1 && $1 >= 3000 && $3 != "2"' "$dir/fq.csv" | grep -q . &&
+  fail "the 747's short period is not Level 1 at sea level and Level 2 from 3000 m (the README's table)"
+[ $((n1 + n2)) -eq 957 ] || fail "the 747's sweep has $n1 + $n2 points of Levels 1 and 2, not 33 x 29 = 957"
+green=$(grep -c "fill = 'rgb( 26, 152,  80)'" "$fq"); amber=$(grep -c "fill = 'rgb(240, 162,   2)'" "$fq")
+[ "$green" -eq $((n1 + 1)) ] && [ "$amber" -eq $((n2 + 1)) ] ||
+  fail "fq-747-approach-sp-level.svg: $green green and $amber amber cells and samples, not $((n1 + 1)) and $((n2 + 1))"
 # Titles from the data: only the notes' case is the notes' Figure 1.
 grep -q "Figure 1" "$dir/all/mirage-iii-response-height.svg" || fail "the notes' case lost its Figure 1 title"
 if grep -l "Figure 1" "$dir"/all/*-height.svg | grep -v "/mirage-iii-response-height.svg"; then fail "Figure 1 on another case"; fi
@@ -73,6 +94,11 @@ grep -q ">Mirage III: Δα = 0 deg, ΔF/F_e = +0.1, a partir do equilíbrio<" "$
   fail "step title not Portuguese"
 grep -q ">Boeing 747 (dados do CR-2144 FC2), nível do mar, ISA, lei de jato<" "$dir/pt/full-errors-747.svg" ||
   fail "full-errors title not Portuguese"
+for w in ">Boeing 747 (dados do CR-2144 FC2), ISA, lei de jato, Categoria C, Classe III<" \
+         ">nível do período curto (MIL-F-8785C): o pior entre amortecimento e frequência<" ">Nível 1<" ">Nível 2<" ">Nível 3<" \
+         ">velocidade Vₑ \[m/s\]<"; do
+  grep -q "$w" "$dir/pt/fq-747-approach-sp-level.svg" || fail "fq-747-approach-sp-level.svg: no Portuguese $w"
+done
 # Every text of every Portuguese figure (titles, axes, legends, notes): no English word left.
 english='perturbation|from|trim|response|step|model|density|data|sea|level|jet|law|equilibrium|free|height|speed|nonlinear|against|figure|modes|period|root|damping|error|dotted|new|the|of|and|points'
 texts() { grep -oh '<text[^>]*>[^<]*</text>\|<tspan[^>]*>[^<]*</tspan>' "$@" | sed 's/<[^>]*>//g'; }
