@@ -2,10 +2,13 @@
 # sp_level) as a map against the trim speed (x) and altitude (y), from a `phugoid sweep --format csv`
 # over condition.speed and condition.altitude of a case with a short period; columns are taken by
 # header name. Each point is a cell coloured by its level (1 green, 2 amber, 3 red, below Level 3
-# dark red); a row with an empty level (no short period, no trim) is left blank. By hand:
+# dark red); a row with an empty level (no short period, no trim) is left blank. By hand (the awk
+# line puts a blank line where the altitude, the first column, changes: a grid for the CAP line):
 #   phugoid sweep configs/boeing-747-approach.yaml --set flying_qualities.category=C \
-#     --vary condition.altitude=0:8000:250 --vary condition.speed=70:140:2.5 --format csv --output fq.csv
-#   gnuplot -e "data='fq.csv'; out='fq-level'; cap1=0.16" scripts/plot-fq-level.gp
+#     --set flying_qualities.class=III --vary condition.altitude=0:8000:250 \
+#     --vary condition.speed=70:140:2.5 --format csv --output fq.csv
+#   awk -F, 'NR > 2 && $1 != h { print "" } { print; h = $1 }' fq.csv > fq-grid.csv
+#   gnuplot -e "data='fq-grid.csv'; out='fq-level'; cap1=0.16" scripts/plot-fq-level.gp
 # Variables: data, out (path without extension), fmt (svg, png, pdf), lang, localedir (as in
 # plot-terminal.gp), name (the case, for the title), xcol and ycol (default speed_mps and
 # altitude_m), dx and dy (a cell's width and height; default: the smallest step between rows),
