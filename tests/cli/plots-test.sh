@@ -2,6 +2,8 @@
 # scripts.Plots: scripts/plots.sh draws every figure of the shipped configs in SVG, PNG and PDF, and
 # the figures of sweeps over other keys (three altitudes, the speed alone, engines against Mach with
 # --columns), each without a gnuplot error or warning, one curve per value of the other varied key;
+# the 747's short-period level map has one cell per point of its sweep in its level's colour and a
+# legend for Levels 1-3 and the CAP line;
 # with --lang pt (or LANG=pt_BR.UTF-8) the titles (the tool's headings and the cases' names included), axes
 # and legends are in Portuguese, without an English word left.
 # usage: tests/cli/plots-test.sh PHUGOID (from the source tree); exit 77 (skipped) without gnuplot.
