@@ -59,7 +59,7 @@ _phugoid() {
         --run | --mass) compopt -o filenames 2>/dev/null; mapfile -t COMPREPLY < <(compgen -f -- "$cur"); return ;;
         --format) mapfile -t COMPREPLY < <(compgen -W "table csv tsv json" -- "$cur"); return ;;
         --model)
-            local models="cg full etkin"
+            local models="cg full etkin dimensional"
             [[ $cmd == export ]] && models="all full cg etkin dimensional"
             mapfile -t COMPREPLY < <(compgen -W "$models" -- "$cur"); return ;;
         --table)

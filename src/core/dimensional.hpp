@@ -54,7 +54,7 @@ DimensionalAnalysis dimensional_analysis(const DimensionalDerivatives& d);
 // (1/V, 1/V, 1, 1)... of one size as the Etkin form's. Precondition: analysis.ok().
 LinearSystem<4, 1> dimensional_system(const DimensionalAnalysis& analysis);
 // The model as the 4-state histories and steps take it (four_state.hpp): x = (dV, dalpha, q,
-// dtheta) = T (du, dw, q, dtheta) with T's first rows those of P (§6.3 of docs/flying-qualities.md),
+// dtheta) = T (du, dw, q, dtheta) with T's rows those of P that give dV and dalpha (the wind variables),
 // A = T A T^-1, B's elevator column T B (zero without M_de) and no throttle column (the derivatives
 // carry no thrust control), scales (1/V, 1, 1, 1). Precondition: analysis.ok().
 FourStateForm dimensional_form(const DimensionalAnalysis& analysis);

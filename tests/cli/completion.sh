@@ -50,6 +50,7 @@ expect_bash "phugoid import avl x.st --atmosphere c" "constant_density"
 expect_bash "phugoid export m" "matlab"
 expect_bash "phugoid export csv x.yaml --table " "matrices transfer_functions"
 expect_bash "phugoid export json x.yaml --model " "all full cg etkin dimensional"
+expect_bash "phugoid step x.yaml --model " "cg full etkin dimensional"
 echo "bash completion checked"
 
 if ! command -v zsh >/dev/null; then
