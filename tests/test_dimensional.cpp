@@ -17,6 +17,7 @@
 #include "core/flying_qualities_model.hpp"
 #include "io/case_loader.hpp"
 #include "io/render_flying_qualities.hpp"
+#include "same_airplane.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -199,22 +200,8 @@ TEST(DimensionalModel, SameAirplaneAsEtkinDerivatives) {
     const StabilityDerivatives& s = *ce.stability_derivatives;
     const EtkinAnalysis e = etkin_analysis(s);
     const EtkinDimensional& k = e.dimensional;
-    const double m = s.mass_kg, Iy = s.pitch_inertia_kg_m2;
-    DimensionalDerivatives d;
-    d.body_axes = false;
-    d.U0_mps = s.speed_mps;
-    d.theta0_rad = s.theta0_rad;
-    d.gravity_mps2 = s.gravity_mps2;
-    d.X_u = k.X_u / m;
-    d.X_w = k.X_w / m;
-    d.Z_u = k.Z_u / m;
-    d.Z_w = k.Z_w / m;
-    d.Z_q = k.Z_q / m;
-    d.Z_wdot = k.Z_wdot / m;
-    d.M_u = k.M_u / Iy;
-    d.M_w = k.M_w / Iy;
-    d.M_q = k.M_q / Iy;
-    d.M_wdot = k.M_wdot / Iy;
+    const double m = s.mass_kg;
+    const DimensionalDerivatives d = test::dimensional_of_etkin(s, e, false);
     const DimensionalAnalysis a = dimensional_analysis(d);
     ASSERT_TRUE(a.ok());
     EXPECT_LE(max_abs(a.A - e.A), 1e-12 * max_abs(e.A));

@@ -21,6 +21,7 @@
 #include "core/four_state_step.hpp"
 #include "io/case_loader.hpp"
 #include "linear_algebra.hpp"
+#include "same_airplane.hpp"
 #include "test_support.hpp"
 
 namespace phugoid::test {
@@ -203,28 +204,7 @@ SameAirplane same_airplane() {
     a.s.Cz_delta_e = -0.3648;
     a.s.Cm_delta_e = -1.444;
     a.e = etkin_analysis(a.s);
-    const EtkinDimensional& k = a.e.dimensional;
-    const EtkinControlDimensional& u = a.e.control;
-    const double m = a.s.mass_kg, Iy = a.s.pitch_inertia_kg_m2;
-    DimensionalDerivatives d;
-    d.body_axes = false;
-    d.U0_mps = a.s.speed_mps;
-    d.theta0_rad = a.s.theta0_rad;
-    d.gravity_mps2 = a.s.gravity_mps2;
-    d.X_u = k.X_u / m;
-    d.X_w = k.X_w / m;
-    d.Z_u = k.Z_u / m;
-    d.Z_w = k.Z_w / m;
-    d.Z_q = k.Z_q / m;
-    d.Z_wdot = k.Z_wdot / m;
-    d.M_u = k.M_u / Iy;
-    d.M_w = k.M_w / Iy;
-    d.M_q = k.M_q / Iy;
-    d.M_wdot = k.M_wdot / Iy;
-    d.X_de = u.X_delta_e / m;
-    d.Z_de = u.Z_delta_e / m;
-    d.M_de = u.M_delta_e / Iy;
-    a.d = dimensional_analysis(d);
+    a.d = dimensional_analysis(dimensional_of_etkin(a.s, a.e, true));
     return a;
 }
 
