@@ -216,6 +216,45 @@ std::string full_text(const FullAnalysis& f) {
     return out + section(c);
 }
 
+// The matrix A of a 4-state form, x = (du, dw, q, dtheta), and a note; with `elevator_column`, or
+// when `B` holds one, B's elevator column (a dash in each row without B).
+std::string four_state_matrix_table(std::string title, const Eigen::Matrix4d& A,
+                                    const std::optional<Eigen::Vector4d>& B, std::string note = {},
+                                    bool elevator_column = false) {
+    Table t{std::move(title), {"", "Δu [m/s]", "Δw [m/s]", "q [rad/s]", "Δθ [rad]"}, {}, {}};
+    if (B || elevator_column) t.header.emplace_back("δ_e [rad]");
+    const char* rows[4] = {"dΔu/dt [m/s²]", "dΔw/dt [m/s²]", "dq/dt [rad/s²]", "dΔθ/dt [rad/s]"};
+    for (int i = 0; i < 4; ++i) {
+        Row row{std::string(rows[i])};
+        for (int j = 0; j < 4; ++j) row.emplace_back(A(i, j) == 0.0 ? 0.0 : A(i, j));
+        if (B) row.emplace_back((*B)(i) == 0.0 ? 0.0 : (*B)(i));
+        else if (elevator_column) row.emplace_back(std::string("—"));
+        t.rows.push_back(std::move(row));
+    }
+    t.note = std::move(note);
+    return section(t);
+}
+
+Table characteristic_table(const std::array<double, 4>& c) {
+    Table ce{tr("Characteristic equation  s⁴ + c1 s³ + c2 s² + c3 s + c4 = 0"), {}, {}, {}};
+    const char* units[4] = {"1/s", "1/s²", "1/s³", "1/s⁴"};
+    for (std::size_t i = 0; i < 4; ++i) ce.rows.push_back(quantity(fmt::format("c{}", i + 1), c[i], units[i]));
+    return ce;
+}
+
+// The phugoid of a 4-state form (its row `model`) against its reductions, Lanchester's and, where
+// the form has it, Phillips's.
+Table four_state_comparison_table(std::string model, const FourStateComparison& r, bool phillips) {
+    Table c =
+        comparison_header(tr("How good is the phugoid approximation? (relative errors against the 4-state model)"));
+    c.rows.push_back(comparison_cells(std::move(model), r.full, true));
+    c.rows.push_back(comparison_cells(tr("quasi-static"), r.quasi_static, false));
+    c.rows.push_back(comparison_cells(tr("quasi-static, 1st order"), r.quasi_static_1, false));
+    c.rows.push_back(comparison_cells("Lanchester", r.lanchester, false));
+    if (phillips) c.rows.push_back(comparison_cells("Phillips (2000, eq. 38)", r.phillips, false));
+    return c;
+}
+
 std::string etkin_text(const EtkinAnalysis& e) {
     if (!e.ok()) {
         Table t{tr("Stability-axis model (Etkin & Reid)"), {}, {}, {}};
@@ -238,30 +277,9 @@ std::string etkin_text(const EtkinAnalysis& e) {
     dt.rows.push_back(quantity("M_ẇ", d.M_wdot, "kg m"));
     std::string out = section(dt);
 
-    Table t{tr("Stability-axis model  dx/dt = A x,  x = (Δu, Δw, q, Δθ)"),
-            {"", "Δu [m/s]", "Δw [m/s]", "q [rad/s]", "Δθ [rad]"},
-            {},
-            {}};
-    const char* rows[4] = {"dΔu/dt [m/s²]", "dΔw/dt [m/s²]", "dq/dt [rad/s²]", "dΔθ/dt [rad/s]"};
-    for (int i = 0; i < 4; ++i) {
-        Row row{std::string(rows[i])};
-        for (int j = 0; j < 4; ++j) row.emplace_back(e.A(i, j) == 0.0 ? 0.0 : e.A(i, j));
-        t.rows.push_back(std::move(row));
-    }
-    out += section(t);
-
-    Table ce{tr("Characteristic equation  s⁴ + c1 s³ + c2 s² + c3 s + c4 = 0"), {}, {}, {}};
-    const char* units[4] = {"1/s", "1/s²", "1/s³", "1/s⁴"};
-    for (std::size_t i = 0; i < 4; ++i) ce.rows.push_back(quantity(fmt::format("c{}", i + 1), e.characteristic[i], units[i]));
-    out += section(ce) + section(modes_table(e.modes));
-
-    Table c =
-        comparison_header(tr("How good is the phugoid approximation? (relative errors against the 4-state model)"));
-    c.rows.push_back(comparison_cells(tr("stability-axis model (4 states)"), e.comparison.full, true));
-    c.rows.push_back(comparison_cells(tr("quasi-static"), e.comparison.quasi_static, false));
-    c.rows.push_back(comparison_cells(tr("quasi-static, 1st order"), e.comparison.quasi_static_1, false));
-    c.rows.push_back(comparison_cells("Lanchester", e.comparison.lanchester, false));
-    c.rows.push_back(comparison_cells("Phillips (2000, eq. 38)", e.comparison.phillips, false));
+    out += four_state_matrix_table(tr("Stability-axis model  dx/dt = A x,  x = (Δu, Δw, q, Δθ)"), e.A, std::nullopt);
+    out += section(characteristic_table(e.characteristic)) + section(modes_table(e.modes));
+    Table c = four_state_comparison_table(tr("stability-axis model (4 states)"), e.comparison, true);
     c.note = "  " + trf("MIL-F-8785C 3.2.1.2 phugoid: {}", level_reason(e.flying_qualities, e.modes.phugoid));
     c.note += fmt::format("\n  Phillips: R_s = {}, R_D = {}, R_P = {}", number(e.phillips.R_s), number(e.phillips.R_D),
                           number(e.phillips.R_P));
@@ -275,32 +293,15 @@ std::string dimensional_text(const DimensionalAnalysis& d) {
         t.note = "  " + std::string(tr("NOT COMPUTED: 1 - Z_wdot = 0 (singular descriptor)"));
         return section(t);
     }
-    Table t{d.body_axes ? tr("Dimensional-derivative model (body axes)  dx/dt = A x + B δ_e,  x = (Δu, Δw, q, Δθ)")
-                        : tr("Dimensional-derivative model (stability axes)  dx/dt = A x + B δ_e,  x = (Δu, Δw, q, Δθ)"),
-            {"", "Δu [m/s]", "Δw [m/s]", "q [rad/s]", "Δθ [rad]", "δ_e [rad]"},
-            {},
-            {}};
-    const char* rows[4] = {"dΔu/dt [m/s²]", "dΔw/dt [m/s²]", "dq/dt [rad/s²]", "dΔθ/dt [rad/s]"};
-    for (int i = 0; i < 4; ++i) {
-        Row row{std::string(rows[i])};
-        for (int j = 0; j < 4; ++j) row.emplace_back(d.A(i, j) == 0.0 ? 0.0 : d.A(i, j));
-        if (d.has_elevator) row.emplace_back(d.B[i] == 0.0 ? 0.0 : d.B[i]);
-        else row.emplace_back(std::string("—"));
-        t.rows.push_back(std::move(row));
-    }
-    t.note = fmt::format("  U0 = {} m/s, W0 = {} m/s, V = {} m/s, θ0 = {} deg", number(d.U0_mps), number(d.W0_mps),
-                         number(d.V_mps), number(d.theta0_rad * constants::rad_deg));
-    std::string out = section(t);
-    Table ce{tr("Characteristic equation  s⁴ + c1 s³ + c2 s² + c3 s + c4 = 0"), {}, {}, {}};
-    const char* units[4] = {"1/s", "1/s²", "1/s³", "1/s⁴"};
-    for (std::size_t i = 0; i < 4; ++i) ce.rows.push_back(quantity(fmt::format("c{}", i + 1), d.characteristic[i], units[i]));
-    out += section(ce) + section(modes_table(d.modes));
-    Table c =
-        comparison_header(tr("How good is the phugoid approximation? (relative errors against the 4-state model)"));
-    c.rows.push_back(comparison_cells(tr("dimensional-derivative model (4 states)"), d.comparison.full, true));
-    c.rows.push_back(comparison_cells(tr("quasi-static"), d.comparison.quasi_static, false));
-    c.rows.push_back(comparison_cells(tr("quasi-static, 1st order"), d.comparison.quasi_static_1, false));
-    c.rows.push_back(comparison_cells("Lanchester", d.comparison.lanchester, false));
+    std::string out = four_state_matrix_table(
+        d.body_axes ? tr("Dimensional-derivative model (body axes)  dx/dt = A x + B δ_e,  x = (Δu, Δw, q, Δθ)")
+                    : tr("Dimensional-derivative model (stability axes)  dx/dt = A x + B δ_e,  x = (Δu, Δw, q, Δθ)"),
+        d.A, d.has_elevator ? std::optional<Eigen::Vector4d>(d.B) : std::optional<Eigen::Vector4d>(),
+        fmt::format("  U0 = {} m/s, W0 = {} m/s, V = {} m/s, θ0 = {} deg", number(d.U0_mps), number(d.W0_mps),
+                    number(d.V_mps), number(d.theta0_rad * constants::rad_deg)),
+        true);
+    out += section(characteristic_table(d.characteristic)) + section(modes_table(d.modes));
+    Table c = four_state_comparison_table(tr("dimensional-derivative model (4 states)"), d.comparison, false);
     c.note = "  " + std::string(tr("CG model and Phillips: need the drag polar and the mass data, which dimensional "
                                    "derivatives do not carry"));
     c.note += "\n  " + trf("MIL-F-8785C 3.2.1.2 phugoid: {}", level_reason(d.flying_qualities, d.modes.phugoid));
@@ -482,6 +483,23 @@ json etkin_reduced_json(const std::optional<EtkinReduced>& r) {
             {"phugoid", mode_json(r->phugoid)}};
 }
 
+// What the JSON of every 4-state form has beside its model: the reductions, the comparison (no CG
+// row; Phillips's where the form has it, `phillips` not null) and the phugoid's level.
+void add_four_state_comparison_json(json& j, const std::optional<EtkinReduced>& quasi_static,
+                                    const std::optional<EtkinReduced>& quasi_static_1, const FourStateComparison& c,
+                                    const Phillips* phillips, const PhugoidFlyingQualities& fq) {
+    j["quasi_static"] = etkin_reduced_json(quasi_static);
+    j["quasi_static_1"] = etkin_reduced_json(quasi_static_1);
+    j["comparison"] = {{"full", row_json(c.full)},
+                       {"quasi_static", row_json(c.quasi_static)},
+                       {"quasi_static_1", row_json(c.quasi_static_1)},
+                       {"cg", nullptr},
+                       {"lanchester", row_json(c.lanchester)},
+                       {"phillips", phillips ? row_json(c.phillips) : json(nullptr)}};
+    j["phillips"] = phillips ? phillips_json(*phillips) : json(nullptr);
+    j["flying_qualities"] = {{"phugoid", fq_json(fq)}, {"cg_phugoid", nullptr}};
+}
+
 void add_etkin_json(json& j, const EtkinAnalysis& e) {
     if (!e.ok()) {
         j["stability_model"] = {{"status", "singular_descriptor"}, {"message", etkin_failure_text(e, false)}};
@@ -500,16 +518,7 @@ void add_etkin_json(json& j, const EtkinAnalysis& e) {
                             {"characteristic", c},
                             {"eigenvalues", eigenvalues_json(e.eigenvalues)},
                             {"modes", modes_json(e.modes)}};
-    j["quasi_static"] = etkin_reduced_json(e.quasi_static);
-    j["quasi_static_1"] = etkin_reduced_json(e.quasi_static_1);
-    j["comparison"] = {{"full", row_json(e.comparison.full)},
-                       {"quasi_static", row_json(e.comparison.quasi_static)},
-                       {"quasi_static_1", row_json(e.comparison.quasi_static_1)},
-                       {"cg", nullptr},
-                       {"lanchester", row_json(e.comparison.lanchester)},
-                       {"phillips", row_json(e.comparison.phillips)}};
-    j["phillips"] = phillips_json(e.phillips);
-    j["flying_qualities"] = {{"phugoid", fq_json(e.flying_qualities)}, {"cg_phugoid", nullptr}};
+    add_four_state_comparison_json(j, e.quasi_static, e.quasi_static_1, e.comparison, &e.phillips, e.flying_qualities);
 }
 
 void add_dimensional_json(json& j, const DimensionalAnalysis& d) {
@@ -541,16 +550,7 @@ void add_dimensional_json(json& j, const DimensionalAnalysis& d) {
                               {"characteristic", c},
                               {"eigenvalues", eigenvalues_json(d.eigenvalues)},
                               {"modes", modes_json(d.modes)}};
-    j["quasi_static"] = etkin_reduced_json(d.quasi_static);
-    j["quasi_static_1"] = etkin_reduced_json(d.quasi_static_1);
-    j["comparison"] = {{"full", row_json(d.comparison.full)},
-                       {"quasi_static", row_json(d.comparison.quasi_static)},
-                       {"quasi_static_1", row_json(d.comparison.quasi_static_1)},
-                       {"cg", nullptr},
-                       {"lanchester", row_json(d.comparison.lanchester)},
-                       {"phillips", nullptr}};
-    j["phillips"] = nullptr;
-    j["flying_qualities"] = {{"phugoid", fq_json(d.flying_qualities)}, {"cg_phugoid", nullptr}};
+    add_four_state_comparison_json(j, d.quasi_static, d.quasi_static_1, d.comparison, nullptr, d.flying_qualities);
 }
 
 }  // namespace
