@@ -5,6 +5,7 @@
 // numbers; and the same airplane given as Etkin & Reid's stability derivatives, whose response and
 // step the 4-state core computes from that form's own A and B.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <numbers>
