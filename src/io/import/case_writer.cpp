@@ -120,6 +120,8 @@ WrittenCase write_case(const ImportedCase& c, const WriteOptions& o, bool placeh
                                      fmt::join(missing, ", "), c.format, missing.size() == 1 ? "it" : "them"));
 
     WrittenCase out;
+    // A warning about keys stays with the keys no --set gives; `in_file`: each kept warning's flag.
+    std::vector<bool> in_file;
     for (const ImportWarning& w : c.warnings) {
         std::vector<std::string> keys;
         for (const std::string& k : w.keys) {
@@ -131,6 +133,7 @@ WrittenCase write_case(const ImportedCase& c, const WriteOptions& o, bool placeh
         if (!w.keys.empty() && keys.empty()) continue;
         std::string text = w.keys.empty() ? w.text : fmt::format("{}{}", fmt::join(keys, ", "), w.text);
         out.warnings.push_back(safe(text));
+        in_file.push_back(w.in_file);
     }
     if (!missing.empty() && o.partial)
         out.warnings.push_back(fmt::format("the case is partial: {} not provided by {} (give --set KEY=VALUE; analyze "
@@ -142,25 +145,12 @@ WrittenCase write_case(const ImportedCase& c, const WriteOptions& o, bool placeh
     t += "# " + c.description + "\n";
     t += "# Every number cites its source (file:line); review the assumptions listed under \"warnings\".\n";
     {
-        std::size_t in_file = 0;
         std::vector<std::string> lines;
         // The file repeats the warnings that belong to it (all but the ones about the files' pairing).
-        std::size_t k = 0;
-        for (const ImportWarning& w : c.warnings) {
-            std::vector<std::string> keys;
-            for (const std::string& key : w.keys) {
-                bool is_set = false;
-                for (const CaseEntry& e : c.entries)
-                    if (e.key == key && set_value(path_of(e)) != nullptr) is_set = true;
-                if (!is_set) keys.push_back(key);
-            }
-            if (!w.keys.empty() && keys.empty()) continue;
-            if (w.in_file) lines.push_back(out.warnings[k]);
-            ++k;
-        }
+        for (std::size_t k = 0; k < in_file.size(); ++k)
+            if (in_file[k]) lines.push_back(out.warnings[k]);
         if (!missing.empty() && o.partial) lines.push_back(out.warnings.back());
-        in_file = lines.size();
-        if (in_file > 0) {
+        if (!lines.empty()) {
             t += "# warnings:\n";
             for (const std::string& l : lines) t += "#   " + l + "\n";
         }
